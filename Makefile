@@ -1,0 +1,31 @@
+# nao-lab: `make run` and `make test` each set up .venv themselves.
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: setup run test bench fidelity clean
+
+$(STAMP): pyproject.toml
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	@touch $(STAMP)
+
+setup: $(STAMP)  ## create .venv and install nao-lab with its test extras
+
+run: $(STAMP)  ## the main job on the default config
+	$(BIN)/nao-lab mode=run
+
+test: $(STAMP)  ## the test suite (well under 10 minutes on 2 cores)
+	$(BIN)/python -m pytest -q
+
+bench: $(STAMP)  ## speed benchmarks -> bench/results.json
+	$(BIN)/python -m nao_lab.bench
+
+fidelity: $(STAMP)  ## replay the league server's traces -> bench/fidelity.json
+	$(BIN)/python -m nao_lab.fidelity
+
+clean:
+	rm -rf $(VENV) outputs multirun .pytest_cache

@@ -1,0 +1,11 @@
+# The league server around the physics (rcssserver3d 0.7.3 in sync mode).
+defaults:
+  - /schema/server@_here_
+action_delay: 1       # cycles from sending a speed command to its effect; the server's is 1 (fidelity_notes.md)
+beam_noise_xy: 0.0    # m, std of the start position noise (server: 0.05 when its beam noise is on)
+beam_noise_angle: 0.0 # deg, std of the start heading noise (server: 10 when on)
+noise_joint: 0.0      # deg, std of joint-angle sensor noise (the server adds none)
+noise_gyro: 0.0       # deg/s, std of gyroscope noise
+noise_acc: 0.0        # m/s^2, std of accelerometer noise
+noise_frp: 0.0        # N, std of foot force noise
+blowup_speed: 50.0    # m/s; any body faster ends the episode with info.sim_failed (a blown-up simulation)

@@ -1,0 +1,15 @@
+# pybullet, the faithful preset: the settings that best match the league server (make fidelity).
+defaults:
+  - /schema/sim@_here_
+cycle: 0.02             # s, the league's agent cycle (50 Hz); the server takes one ODE step per cycle
+time_step: 0.005        # s per physics substep; must divide the cycle (0.005 x 4: fidelity_notes.md)
+solver_iterations: 50   # Bullet's iterative solver; 10 breaks the replays, 200 changes little
+lateral_friction: 1.0   # Coulomb mu of robot and ground (the server: unlimited friction with slip)
+spinning_friction: 0.0  # torsional friction (the server has none)
+rolling_friction: 0.0   # rolling resistance (the server has none)
+contact_stiffness: 0.0  # N/m of soft contacts; 0 = pybullet's rigid contacts with contact_erp
+contact_damping: 0.0    # N*s/m of soft contacts (used when contact_stiffness > 0)
+contact_erp: 0.2        # share of a contact's penetration corrected per substep
+drag: bodies            # the server's drag (-0.01 v, -0.01 omega): bodies (each body) | lumped (on the torso) | off
+grip: 0.0               # N*s/m per contact point emulating the server's slip law; 0 = off (Coulomb only)
+grip_cap: 1.0           # grip limited to grip_cap * link mass / cycle / contacts (explicit-force stability)

@@ -1,0 +1,15 @@
+# pybullet, the fast preset: the fastest settings that stay physically sound (make bench).
+defaults:
+  - /schema/sim@_here_
+cycle: 0.02             # s, the league's agent cycle (50 Hz)
+time_step: 0.01         # s per physics substep (2 per cycle): half the cost of the faithful preset
+solver_iterations: 50   # Bullet's iterative solver iterations per substep
+lateral_friction: 1.0   # Coulomb mu of robot and ground
+spinning_friction: 0.0  # torsional friction
+rolling_friction: 0.0   # rolling resistance
+contact_stiffness: 0.0  # N/m of soft contacts; 0 = rigid contacts with contact_erp
+contact_damping: 0.0    # N*s/m of soft contacts
+contact_erp: 0.2        # share of a contact's penetration corrected per substep
+drag: lumped            # the server's drag summed onto the torso: 2 engine calls a cycle instead of 46
+grip: 0.0               # slip-law emulation off
+grip_cap: 1.0           # unused while grip is 0

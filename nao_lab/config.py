@@ -1,0 +1,103 @@
+"""Typed config schemas, stored in Hydra's ConfigStore.
+
+``conf/config.yaml`` extends ``nao_lab_schema``, so a misspelt key or a wrong type fails
+at compose time with the key named. Every value lives in ``conf/`` with a comment (no
+defaults hidden here: fields are MISSING until a YAML file sets them). Each group's node
+carries a ``_target_`` that ``instantiate`` turns into a plain settings object; code past
+``build_*`` never sees a DictConfig.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+
+@dataclass
+class RobotConf:
+    _target_: str = "nao_lab.robot.build_robot"
+    type_id: int = MISSING
+
+
+@dataclass
+class SimConf:
+    _target_: str = "nao_lab.sim.pybullet_backend.PybulletSettings"
+    cycle: float = MISSING
+    time_step: float = MISSING
+    solver_iterations: int = MISSING
+    lateral_friction: float = MISSING
+    spinning_friction: float = MISSING
+    rolling_friction: float = MISSING
+    contact_stiffness: float = MISSING
+    contact_damping: float = MISSING
+    contact_erp: float = MISSING
+    drag: str = MISSING
+    grip: float = MISSING
+    grip_cap: float = MISSING
+
+
+@dataclass
+class ServerConf:
+    _target_: str = "nao_lab.sim.simulator.ServerSettings"
+    action_delay: int = MISSING
+    beam_noise_xy: float = MISSING
+    beam_noise_angle: float = MISSING
+    noise_joint: float = MISSING
+    noise_gyro: float = MISSING
+    noise_acc: float = MISSING
+    noise_frp: float = MISSING
+    blowup_speed: float = MISSING
+
+
+@dataclass
+class RefereeConf:
+    _target_: str = "nao_lab.sim.referee.RefereeSettings"
+    mode: str = MISSING
+    tolerance: float = MISSING
+    penalty: str = MISSING
+    frozen_time: float = MISSING
+    thaw_time: float = MISSING
+    allowance_poses: list[str] = MISSING
+
+
+@dataclass
+class EnvConf:
+    start_pose: str = MISSING
+    action_mode: str = MISSING
+    ball: bool = MISSING
+
+
+@dataclass
+class DemoConf:
+    seconds: float = MISSING
+    amplitude_deg: float = MISSING
+    frequency_hz: float = MISSING
+
+
+@dataclass
+class CheckConf:
+    cycles: int = MISSING
+
+
+@dataclass
+class Config:
+    robot: RobotConf = MISSING
+    sim: SimConf = MISSING
+    server: ServerConf = MISSING
+    referee: RefereeConf = MISSING
+    env: EnvConf = field(default_factory=EnvConf)
+    demo: DemoConf = field(default_factory=DemoConf)
+    check: CheckConf = field(default_factory=CheckConf)
+    mode: str = MISSING
+    seed: int = MISSING
+
+
+def register() -> None:
+    cs = ConfigStore.instance()
+    cs.store(name="nao_lab_schema", node=Config)
+    # Group schemas live in their own group, so `--help` and error messages list only real choices.
+    cs.store(group="schema", name="robot", node=RobotConf)
+    cs.store(group="schema", name="sim", node=SimConf)
+    cs.store(group="schema", name="server", node=ServerConf)
+    cs.store(group="schema", name="referee", node=RefereeConf)

@@ -1,0 +1,213 @@
+"""The NAO as a Gymnasium environment over the emulated league server.
+
+### Description
+One simulated RoboCup 3D league NAO (any of the five heterogeneous types) in a pybullet
+world, driven at the league's 50 Hz agent cycle. The base environment has no task: it
+rewards nothing and ends only when the simulation fails. Tasks (get-up, kick) plug in
+through ``task`` (extra observations, reward, termination) and recorders through
+``hooks``.
+
+### Action Space
+``action_mode="targets"`` (default): ``Box`` of the 20 controlled joints' target angles in
+**degrees**, FC Portugal order without head1/head2 (type 4: 22, with the toes), bounded by
+the league ranges (the dissertation's Table 4.1). Targets outside a range are clipped (the
+server's joint stops would stop the joint there anyway); NaN or inf is refused with a
+ValueError naming the joint. Each target becomes a capped speed command as league agents
+compute it (``TargetTracker``); head and neck are held at 0.
+``"targets_all"``: the same for every joint including head1/head2.
+``"speeds"``: raw effector speeds, rad/s, every joint, bounded by each joint's speed limit.
+
+| index | joint (targets mode) | unit |
+|---|---|---|
+| 0, 1 | lleg1, rleg1 (hip yaw-pitch) | deg |
+| 2, 3 | lleg2, rleg2 (hip roll) | deg |
+| 4, 5 | lleg3, rleg3 (hip pitch) | deg |
+| 6, 7 | lleg4, rleg4 (knee) | deg |
+| 8, 9 | lleg5, rleg5 (ankle pitch) | deg |
+| 10, 11 | lleg6, rleg6 (ankle roll) | deg |
+| 12, 13 | larm1, rarm1 (shoulder pitch) | deg |
+| 14, 15 | larm2, rarm2 (shoulder roll) | deg |
+| 16, 17 | larm3, rarm3 (elbow yaw) | deg |
+| 18, 19 | larm4, rarm4 (elbow roll) | deg |
+
+### Observation Space
+``Box`` (float32), clipped to its bounds:
+
+| index | observation | unit |
+|---|---|---|
+| 0 .. J-1 | joint angles of all J joints (22; type 4: 24), FC Portugal order | deg |
+| J .. J+2 | gyroscope, torso frame (x right, y forward, z up) | deg/s |
+| J+3 .. J+5 | accelerometer, torso frame (about +9.81 on z at rest) | m/s^2 |
+| J+6 .. | the task's extra terms (``task.observation_terms``), in order | per term |
+
+### Rewards
+None in the base environment (0.0); a task's ``reward`` adds them, and ``info`` carries
+its ``reward_<term>`` values.
+
+### Starting State
+``start_pose``: ``standing_zero``, ``standing_bent_knees``, ``lying_face_up``,
+``lying_face_down``, ``fall_back``, ``fall_forward`` (a real fall from standing). Built
+once per world, restored from a snapshot on every reset; beam noise (``server``) from the
+episode's seed.
+
+### Episode End
+``terminated`` when the simulation fails (NaN state or a body faster than
+``server.blowup_speed``; ``info["sim_failed"] = True``) or the task says so; truncation by
+the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s).
+
+### Arguments
+| argument | default | meaning |
+|---|---|---|
+| robot | 0 | heterogeneous type 0..4, or a ``RobotModel`` |
+| sim | ``PybulletSettings()`` | physics settings |
+| referee | ``RefereeSettings()`` | self-collision rule (mode, tolerance, penalty) |
+| server | ``ServerSettings()`` | command delay, beam and sensor noise, blow-up speed |
+| start_pose | "standing_zero" | see Starting State |
+| action_mode | "targets" | see Action Space |
+| ball | False | put a ball in the world (kick tasks) |
+| task | None | an ``EnvTask`` |
+
+### Info
+``sim_time`` (s), ``head_height`` (m), ``fouls`` (this episode), ``new_fouls`` (this
+step: time, pair, depth), ``frozen_joints`` (names), ``sim_failed``.
+
+### Version History
+v0: first version.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Protocol, Sequence
+
+import gymnasium as gym
+import numpy as np
+
+from nao_lab.recorders.hooks import EpisodeHooks
+from nao_lab.robot.model import RobotModel, build_robot
+from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import Perception, ServerSettings, Simulator
+
+ACTION_MODES = ("targets", "targets_all", "speeds")
+
+
+class ObservationTerm(Protocol):
+    name: str
+    low: np.ndarray
+    high: np.ndarray
+
+    def __call__(self, perception: Perception) -> np.ndarray: ...
+
+
+class EnvTask(Protocol):
+    """What a task adds to the base environment."""
+
+    observation_terms: Sequence[ObservationTerm]
+
+    def on_reset(self, env: "NaoEnv", perception: Perception) -> None: ...
+
+    def reward(self, perception: Perception) -> tuple[float, dict[str, float]]: ...
+
+    def terminated(self, perception: Perception) -> bool: ...
+
+
+class NaoEnv(gym.Env):
+    metadata = {"render_modes": []}
+
+    def __init__(self, robot: int | RobotModel = 0, sim: PybulletSettings | None = None,
+                 referee: RefereeSettings | None = None, server: ServerSettings | None = None,
+                 start_pose: str = "standing_zero", action_mode: str = "targets", ball: bool = False,
+                 task: EnvTask | None = None) -> None:
+        if action_mode not in ACTION_MODES:
+            raise ValueError(f"env.action_mode={action_mode!r}: choose one of {', '.join(ACTION_MODES)}")
+        self.robot = robot if isinstance(robot, RobotModel) else build_robot(int(robot))
+        from nao_lab.sim.poses import start_pose as check_pose
+
+        check_pose(start_pose)
+        self.start_pose, self.action_mode, self.task = start_pose, action_mode, task
+        self.sim = Simulator(self.robot, PybulletBackend(self.robot, sim or PybulletSettings(), ball=ball),
+                             referee or RefereeSettings(), server or ServerSettings())
+        self.hooks = EpisodeHooks()
+        self.sim.after_step.append(self.hooks.after_step)
+        joints = self.robot.joints
+        names = self.robot.controlled_joints if action_mode == "targets" else self.robot.joint_names
+        self.action_joints = names
+        self._action_idx = np.array([self.robot.joint_names.index(n) for n in names])
+        if action_mode == "speeds":
+            limit = np.array([j.max_speed for j in joints], np.float32)
+            self.action_space = gym.spaces.Box(-limit, limit, dtype=np.float32)
+        else:
+            lo = np.degrees([self.robot.joint[n].lower for n in names]).astype(np.float32)
+            hi = np.degrees([self.robot.joint[n].upper for n in names]).astype(np.float32)
+            self.action_space = gym.spaces.Box(lo, hi, dtype=np.float32)
+        self._action_low = self.action_space.low.astype(float)
+        self._action_high = self.action_space.high.astype(float)
+        # Measured angles can pass a stop by a little; the bounds leave room, then clip.
+        lo = [np.degrees(j.lower) - 10 for j in joints] + [-1e4] * 3 + [-1e3] * 3
+        hi = [np.degrees(j.upper) + 10 for j in joints] + [1e4] * 3 + [1e3] * 3
+        self._terms = list(task.observation_terms) if task is not None else []
+        for term in self._terms:
+            lo += list(np.atleast_1d(term.low))
+            hi += list(np.atleast_1d(term.high))
+        self.observation_space = gym.spaces.Box(np.array(lo, np.float32), np.array(hi, np.float32), dtype=np.float32)
+        self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
+        self._targets = np.zeros(len(joints))
+        self._fouls = 0
+
+    # -- gymnasium API ---------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        p = self.sim.reset(self.start_pose, self.np_random)
+        self._targets = np.radians(p.q) * 0.0
+        self._targets[self._action_idx] = np.radians(p.q)[self._action_idx] if self.action_mode != "speeds" else 0.0
+        self._fouls = 0
+        if self.task is not None:
+            self.task.on_reset(self, p)
+        self.hooks.on_reset(p)
+        return self._observe(p), self._info(p, {})
+
+    def step(self, action):
+        action = np.asarray(action, dtype=float)
+        if action.shape != self.action_space.shape:
+            raise ValueError(f"action has shape {action.shape}, expected {self.action_space.shape}")
+        bad = np.nonzero(~np.isfinite(action))[0]
+        if len(bad):
+            raise ValueError(f"action for joint {self.action_joints[bad[0]]} is {action[bad[0]]}: actions must be finite")
+        action = np.clip(action, self._action_low, self._action_high)
+        if self.action_mode == "speeds":
+            p = self.sim.step(action, self.np_random)
+        else:
+            self._targets[self._action_idx] = np.radians(action)
+            p = self.sim.step_targets(self._targets, self.np_random)
+        self._fouls += len(p.fouls)
+        reward, terms = (0.0, {}) if self.task is None else self.task.reward(p)
+        terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
+        info = self._info(p, terms)
+        if terminated:
+            self.hooks.on_episode_end(p)
+        return self._observe(p), float(reward), bool(terminated), False, info
+
+    def close(self) -> None:
+        self.sim.close()
+
+    # -- helpers ---------------------------------------------------------------------------
+    def _observe(self, p: Perception) -> np.ndarray:
+        parts = [p.q, p.gyro, p.acc] + [np.atleast_1d(term(p)) for term in self._terms]
+        obs = np.concatenate(parts).astype(np.float32)
+        np.nan_to_num(obs, copy=False, nan=0.0)
+        return np.clip(obs, self._obs_low, self._obs_high)
+
+    def _info(self, p: Perception, terms: dict[str, float]) -> dict[str, Any]:
+        info = {
+            "sim_time": p.time, "head_height": float(p.head_pos[2]), "fouls": self._fouls,
+            "new_fouls": [{"time": f.time, "pair": f.pair, "depth": f.depth} for f in p.fouls],
+            "frozen_joints": [n for n, fr in zip(self.robot.joint_names, p.frozen) if fr],
+            "sim_failed": p.sim_failed,
+        }
+        info.update({f"reward_{k}": v for k, v in terms.items()})
+        return info
+
+
+def make_env_factory(**kwargs) -> Callable[[], NaoEnv]:
+    """A picklable-arguments factory for worker processes."""
+    return lambda: NaoEnv(**kwargs)

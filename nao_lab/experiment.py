@@ -1,0 +1,138 @@
+"""What a ``nao-lab`` run does: config in, plain objects built once, the mode run, a summary out."""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from hydra.errors import InstantiationException
+from hydra.utils import instantiate
+from omegaconf import DictConfig
+
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.errors import NaoLabError
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.pybullet_backend import PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+
+log = logging.getLogger("nao_lab")
+MODES = ("run", "check")
+
+
+@dataclass(frozen=True)
+class Parts:
+    """The config translated once into plain settings objects."""
+
+    robot: RobotModel
+    sim: PybulletSettings
+    server: ServerSettings
+    referee: RefereeSettings
+
+
+def build_parts(cfg: DictConfig) -> Parts:
+    try:
+        return Parts(
+            robot=instantiate(cfg.robot),
+            sim=instantiate(cfg.sim),
+            server=instantiate(cfg.server),
+            referee=instantiate(cfg.referee, _convert_="all"),
+        )
+    except InstantiationException as err:  # a bad value in conf/: say which, in one line
+        raise NaoLabError(str(err.__cause__ or err)) from None
+
+
+def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:
+    return NaoEnv(robot=parts.robot, sim=parts.sim, referee=parts.referee, server=parts.server,
+                  start_pose=start_pose, action_mode=action_mode, ball=ball, task=task)
+
+
+def run_experiment(cfg: DictConfig) -> float | None:
+    if cfg.mode not in MODES:
+        raise NaoLabError(f"mode={cfg.mode!r} is not a mode: choose one of {', '.join(MODES)}")
+    parts = build_parts(cfg)
+    out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
+    if cfg.mode == "check":
+        return _check(cfg, parts)
+    return _demo(cfg, parts, out_dir)
+
+
+def _hydra_dir() -> str | None:
+    try:
+        from hydra.core.hydra_config import HydraConfig
+
+        return HydraConfig.get().runtime.output_dir
+    except Exception:  # outside a Hydra run (tests call run_experiment directly)
+        return None
+
+
+def _check(cfg: DictConfig, parts: Parts) -> float:
+    """Robot summary, then a passive episode (every motor commanded to speed 0)."""
+    for line in parts.robot.summary().splitlines():
+        log.info(line)
+    env = make_env(parts, cfg.env.start_pose, action_mode="speeds", ball=cfg.env.ball)
+    try:
+        _, info = env.reset(seed=cfg.seed)
+        zeros = np.zeros(env.action_space.shape)
+        t0 = time.perf_counter()
+        for _ in range(cfg.check.cycles):
+            _, _, terminated, _, info = env.step(zeros)
+            if terminated:
+                break
+        rate = cfg.check.cycles / (time.perf_counter() - t0)
+    finally:
+        env.close()
+    log.info("passive episode from %s: %d cycles, head height %.3f m, fouls %d, sim_failed %s, %.0f cycles/s",
+             cfg.env.start_pose, cfg.check.cycles, info["head_height"], info["fouls"], info["sim_failed"], rate)
+    return info["head_height"]
+
+
+@dataclass(frozen=True)
+class DemoSummary:
+    """What the demo episode leaves in ``demo.json``."""
+
+    robot_type: int
+    start_pose: str
+    cycles: int
+    sim_time: float
+    head_height_final: float
+    head_height_min: float
+    fouls: int
+    sim_failed: bool
+    cycles_per_second: float
+
+
+def _demo(cfg: DictConfig, parts: Parts, out_dir: Path) -> float:
+    """Stand and wave the arms on sine targets: the simulator end to end, with a summary file."""
+    env = make_env(parts, cfg.env.start_pose, action_mode="targets", ball=cfg.env.ball)
+    try:
+        _, info = env.reset(seed=cfg.seed)
+        names = env.action_joints
+        start = np.array(env.sim.last.q)[[env.robot.joint_names.index(n) for n in names]]
+        arms = np.array([n[1:3] == "aj" and n[-1] in "12" for n in names])
+        cycles = round(cfg.demo.seconds / env.sim.cycle)
+        heights = []
+        t0 = time.perf_counter()
+        for k in range(cycles):
+            wave = cfg.demo.amplitude_deg * np.sin(2 * np.pi * cfg.demo.frequency_hz * k * env.sim.cycle)
+            target = start + np.where(arms, wave, 0.0)
+            _, _, terminated, _, info = env.step(np.clip(target, env.action_space.low, env.action_space.high))
+            heights.append(info["head_height"])
+            if terminated:
+                break
+        rate = len(heights) / (time.perf_counter() - t0)
+    finally:
+        env.close()
+    summary = DemoSummary(parts.robot.type_id, cfg.env.start_pose, len(heights), info["sim_time"],
+                          info["head_height"], float(min(heights)), info["fouls"], info["sim_failed"], rate)
+    path = out_dir / "demo.json"
+    path.write_text(json.dumps(asdict(summary), indent=2))
+    log.info("demo: %d cycles (%.1f s) from %s, head height %.3f m (min %.3f), fouls %d, %.0f cycles/s",
+             summary.cycles, summary.sim_time, summary.start_pose, summary.head_height_final,
+             summary.head_height_min, summary.fouls, rate)
+    log.info("results in %s", path)
+    return summary.head_height_final

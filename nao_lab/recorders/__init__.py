@@ -1,0 +1,1 @@
+"""Recorders: whatever watches episodes (traces for rewards, later Rerun streams) plugs in here."""

@@ -1,0 +1,87 @@
+"""The physics backend interface: what the league emulation needs from an engine.
+
+A backend owns one world (ground, robot, optional ball) and knows nothing of the league's
+rules: it applies motor speeds with a torque cap, steps one 20 ms control cycle and
+reports raw state in SI units in the URDF frame. ``nao_lab.sim.simulator.Simulator``
+adds the server's behaviour (command delay, speed clamp, self-collision referee,
+sensors in league units) on top, so a second engine (MuJoCo, ODE) only implements this.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Protocol
+
+import numpy as np
+
+
+@dataclass
+class RawState:
+    """One cycle's ground truth, SI units, world frame x forward / y left / z up.
+
+    Arrays are views a backend may reuse on the next cycle: copy what you keep.
+    """
+
+    q: np.ndarray  # joint angles, rad, model joint order
+    qd: np.ndarray  # joint speeds, rad/s
+    torso_pos: np.ndarray  # (3,)
+    torso_quat: np.ndarray  # (4,) x, y, z, w
+    torso_lin_vel: np.ndarray  # (3,) world
+    torso_ang_vel: np.ndarray  # (3,) world
+    box_pos: np.ndarray  # (n_boxes, 3) centres of the collider boxes (``Backend.box_names`` order)
+    box_rot: np.ndarray  # (n_boxes, 3, 3) rotation matrices body -> world
+    head_pos: np.ndarray  # (3,)
+    ball_pos: np.ndarray | None
+    ball_vel: np.ndarray | None
+    max_link_speed: float  # fastest body, m/s (for blow-up detection)
+    # Ground contacts are read only when asked for (they cost a query): returns
+    # (foot -> (point, force) in the foot frame, lowest contact point's z; negative = penetration).
+    contacts: Callable[[], tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]]
+
+    @property
+    def foot_contacts(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        return self.contacts()[0]
+
+    @property
+    def min_ground_z(self) -> float:
+        return self.contacts()[1]
+
+
+@dataclass(frozen=True)
+class StartState:
+    """A place to put the robot: base pose plus joint angles (rad, model order)."""
+
+    torso_pos: tuple[float, float, float]
+    torso_quat: tuple[float, float, float, float]
+    q: tuple[float, ...]
+
+
+class PhysicsBackend(Protocol):
+    """One simulated world. Implementations: ``nao_lab.sim.pybullet_backend.PybulletBackend``."""
+
+    cycle: float  # s, one control cycle
+    box_names: tuple[str, ...]  # collider boxes the referee checks, in ``RawState.box_*`` order
+
+    def place(self, start: StartState) -> None:
+        """Teleport the robot (zero velocities, motors at rest)."""
+
+    def shift(self, dx: float, dy: float, yaw: float) -> None:
+        """Move the robot as it stands by (dx, dy) and turn it by ``yaw`` about the vertical (beam noise)."""
+
+    def place_ball(self, pos: tuple[float, float, float] | None) -> None:
+        """Put the ball at rest at ``pos`` (None: out of play)."""
+
+    def save(self) -> int:
+        """Snapshot the whole world; returns a handle for ``restore``."""
+
+    def restore(self, handle: int) -> None: ...
+
+    def set_joint_speeds(self, speeds: np.ndarray) -> None:
+        """Motor target speeds (rad/s, model joint order), reached with at most the joint's torque."""
+
+    def step_cycle(self) -> None:
+        """Advance one control cycle."""
+
+    def state(self) -> RawState: ...
+
+    def close(self) -> None: ...

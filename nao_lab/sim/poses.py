@@ -1,0 +1,82 @@
+"""Named joint configurations and start poses.
+
+Joint sets (FC Portugal lists its poses as changes from 0; its Fall_* keep Zero's arms down,
+as the server traces show) are written in FC Portugal's convention (its ``behaviors/Poses.py``, as restated
+in fcp/SOURCE.md) and converted to the server's raw signs, because its get-ups and kicks
+start from and end in these poses.
+
+Start poses: standing in the zero pose or FC Portugal's bent-knee stance, lying face up or
+face down (placed, then settled), and a real fall from standing forward or backward (FC
+Portugal's Fall_Front / Fall_Back targets tracked from its Zero pose until the robot lies
+still). The simulator builds each one the first time it is asked for and snapshots it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nao_lab.robot import facts as F
+from nao_lab.robot.model import RobotModel
+
+# FC Portugal poses: {fcp index: degrees in FCP's sign convention}; unlisted joints are 0.
+FCP_POSES: dict[str, dict[int, float]] = {
+    "zero": {},
+    "fcp_zero": {14: -90, 15: -90, 18: 90, 19: 90},
+    "bent_knees": {14: -90, 15: -90, 18: 90, 19: 90, 6: 30, 7: 30, 8: -60, 9: -60, 10: 30, 11: 30},
+    "fall_back": {14: -90, 15: -90, 18: 90, 19: 90, 10: -20, 11: -20},
+    "fall_front": {14: -90, 15: -90, 18: 90, 19: 90, 10: 45, 11: 45},
+    # deep squat (for tests and the referee): thighs up, knees fully bent, arms down
+    "squat": {14: -90, 15: -90, 18: 90, 19: 90, 6: 100, 7: 100, 8: -130, 9: -130, 10: 60, 11: 60},
+}
+
+
+def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
+    """FC Portugal {index: degrees} -> raw server angles in radians, model order, clamped to range."""
+    q = np.zeros(len(robot.joints))
+    for j_idx, j in enumerate(robot.joints):
+        deg = fcp_deg.get(j.index, 0.0)
+        if j.name in F.FCP_SIGN_FLIPPED:
+            deg = -deg
+        q[j_idx] = np.clip(math.radians(deg), j.lower, j.upper)
+    return q
+
+
+def named_joint_angles(robot: RobotModel, name: str) -> np.ndarray:
+    if name not in FCP_POSES:
+        raise ValueError(f"unknown pose {name!r}: choose one of {', '.join(FCP_POSES)}")
+    return fcp_to_raw(robot, FCP_POSES[name])
+
+
+@dataclass(frozen=True)
+class StartPose:
+    """How to reach a start pose: place the robot, then (optionally) track targets until still."""
+
+    name: str
+    joints: str  # named joint set placed at the start
+    pitch: float = 0.0  # torso rotation about y at placement, rad (+ = face down)
+    settle_joints: str | None = None  # joint set tracked while settling (default: ``joints``)
+    # s at least; every pose settles a little so the snapshot holds the ground contacts
+    # (pybullet restores contact manifolds only from a state saved after a step).
+    settle_time: float = 0.1
+    until_still: bool = False  # keep going (up to max_time) until the torso is still
+    max_time: float = 0.0
+    drop: float = 0.001  # m of clearance at placement
+
+
+START_POSES: dict[str, StartPose] = {
+    "standing_zero": StartPose("standing_zero", "zero"),
+    "standing_bent_knees": StartPose("standing_bent_knees", "bent_knees", settle_time=0.2),
+    "lying_face_up": StartPose("lying_face_up", "fcp_zero", pitch=-math.pi / 2, settle_time=1.0, until_still=True, max_time=3.0, drop=0.01),
+    "lying_face_down": StartPose("lying_face_down", "fcp_zero", pitch=math.pi / 2, settle_time=1.0, until_still=True, max_time=3.0, drop=0.01),
+    "fall_back": StartPose("fall_back", "fcp_zero", settle_joints="fall_back", settle_time=1.0, until_still=True, max_time=4.0),
+    "fall_forward": StartPose("fall_forward", "fcp_zero", settle_joints="fall_front", settle_time=1.0, until_still=True, max_time=4.0),
+}
+
+
+def start_pose(name: str) -> StartPose:
+    if name not in START_POSES:
+        raise ValueError(f"unknown start pose {name!r}: choose one of {', '.join(START_POSES)}")
+    return START_POSES[name]

@@ -1,0 +1,315 @@
+"""The NAO world in pybullet (DIRECT mode, one client per world).
+
+Choices, each measured (README "Physics choices" and ``make bench`` / ``make fidelity``):
+- Motors: VELOCITY_CONTROL with the commanded speed and the joint's 10 N*m, as ODE's
+  hinge motor. pybullet computes a motor's impulse cap from the *outer* time step, so
+  with ``numSubSteps`` the cap would be substeps x 10 N*m; we pass torque / substeps
+  (``tests/sim`` checks the resulting acceleration).
+- Substeps: pybullet's internal ``numSubSteps`` with one ``stepSimulation`` per cycle, so
+  the Python cost is per cycle, not per substep; external forces persist across substeps.
+- No self-collision (the server's robot space disables inner collisions): the URDF is
+  loaded without URDF_USE_SELF_COLLISION.
+- Drag: the server adds -0.01 v and -0.01 omega to every body each step; we apply the same
+  law as external forces computed once per cycle (``drag=True``), or leave it out.
+- pybullet's default link damping (0.04) is switched off: the server has none.
+- Contacts: Coulomb friction ``lateral_friction``; optional soft contacts; optional
+  emulation of the server's force-dependent slip (a viscous grip per contact point,
+  ``grip`` N*s/m, capped for explicit stability), see fidelity_notes.md.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+
+import numpy as np
+
+from nao_lab.sim._quiet import quiet_stdout
+
+import pybullet as pb
+
+from nao_lab.robot import facts as F
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.backend import RawState, StartState
+from nao_lab.sim.urdf import robot_urdf
+
+
+@dataclass(frozen=True)
+class PybulletSettings:
+    """Physics knobs of one pybullet world (``conf/sim/*.yaml`` documents each)."""
+
+    cycle: float = 0.02
+    time_step: float = 0.005
+    solver_iterations: int = 50
+    lateral_friction: float = 1.0
+    spinning_friction: float = 0.0
+    rolling_friction: float = 0.0
+    contact_stiffness: float = 0.0  # 0: rigid contacts (pybullet's ERP-based default)
+    contact_damping: float = 0.0
+    contact_erp: float = 0.2
+    drag: str = "bodies"  # bodies | lumped | off (see _apply_drag)
+    grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
+    grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
+
+    @property
+    def substeps(self) -> int:
+        n = round(self.cycle / self.time_step)
+        if n < 1 or abs(n * self.time_step - self.cycle) > 1e-9:
+            raise ValueError(f"sim.time_step={self.time_step} must divide the control cycle {self.cycle} s evenly")
+        return n
+
+
+_URDF_CACHE: dict[int, str] = {}
+
+
+def _urdf_file(robot: RobotModel) -> str:
+    """Write the robot's URDF once per process and type (pybullet loads from files only)."""
+    path = _URDF_CACHE.get(robot.type_id)
+    if path is None or not os.path.exists(path):
+        fd, path = tempfile.mkstemp(prefix=f"nao{robot.type_id}_", suffix=".urdf")
+        with os.fdopen(fd, "w") as fh:
+            fh.write(robot_urdf(robot))
+        _URDF_CACHE[robot.type_id] = path
+    return path
+
+
+class PybulletBackend:
+    """One pybullet world holding ground, the NAO and (optionally) the ball."""
+
+    def __init__(self, robot: RobotModel, settings: PybulletSettings, ball: bool = False) -> None:
+        self.robot, self.settings = robot, settings
+        self.cycle = settings.cycle
+        self._substeps = settings.substeps
+        with quiet_stdout():  # the banner is printed at connect
+            c = self._client = pb.connect(pb.DIRECT)
+        pb.setGravity(0, 0, -F.GRAVITY, physicsClientId=c)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=settings.cycle, numSubSteps=self._substeps,
+            numSolverIterations=settings.solver_iterations, contactERP=settings.contact_erp,
+            deterministicOverlappingPairs=1, physicsClientId=c,
+        )
+        self._plane = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
+        self._robot = pb.loadURDF(_urdf_file(robot), [0, 0, 1], flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        n = pb.getNumJoints(self._robot, physicsClientId=c)
+        link_of = {pb.getJointInfo(self._robot, i, physicsClientId=c)[12].decode(): i for i in range(n)}
+        link_of[robot.bodies[0].name] = -1
+        joint_of = {pb.getJointInfo(self._robot, i, physicsClientId=c)[1].decode(): i for i in range(n)}
+        self._joints = [joint_of[name] for name in robot.joint_names]  # model order -> pybullet index
+        self._forces = [j.max_torque / self._substeps for j in robot.joints]  # see module docstring
+        contact = dict(lateralFriction=settings.lateral_friction, spinningFriction=settings.spinning_friction,
+                       rollingFriction=settings.rolling_friction, restitution=0.0)
+        if settings.contact_stiffness > 0:
+            contact.update(contactStiffness=settings.contact_stiffness, contactDamping=settings.contact_damping)
+        for link in range(-1, n):
+            pb.changeDynamics(self._robot, link, linearDamping=0, angularDamping=0, jointDamping=0,
+                              physicsClientId=c, **contact)
+        pb.changeDynamics(self._plane, -1, physicsClientId=c, **contact)
+        # Default motors: pybullet creates velocity motors with its own force; replace them by ours.
+        pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,
+                                     targetVelocities=[0.0] * n, forces=self._forces, physicsClientId=c)
+        self.box_names = tuple(b.name for b in robot.bodies if b.collider and b.shape == "box")
+        box_links = [link_of[b] for b in self.box_names]
+        # pybullet reports a link's inertial frame, which the URDF puts at the box centre.
+        self._box_is_base = np.array([link == -1 for link in box_links])
+        self._box_rows = np.array([max(link, 0) for link in box_links])
+        self._head_link = link_of["head"]
+        self._feet = {name: link_of[name] for name in robot.feet}
+        self._all_links = list(range(n))
+        self._masses = np.array([pb.getDynamicsInfo(self._robot, i, physicsClientId=c)[0] for i in range(-1, n)])
+        self._state: RawState | None = None
+        self._contact_cache = None
+        self._ball = None
+        if ball:
+            shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
+            self._ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=[0, 0, -10], physicsClientId=c)
+            pb.changeDynamics(self._ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
+                              lateralFriction=settings.lateral_friction, rollingFriction=settings.rolling_friction,
+                              physicsClientId=c)
+
+    # -- placing ---------------------------------------------------------------------------
+    def place(self, start: StartState) -> None:
+        c = self._client
+        pb.resetBasePositionAndOrientation(self._robot, start.torso_pos, start.torso_quat, physicsClientId=c)
+        pb.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        for idx, q in zip(self._joints, start.q):
+            pb.resetJointState(self._robot, idx, q, 0.0, physicsClientId=c)
+        self.set_joint_speeds(np.zeros(len(self._joints)))
+        self._state = None
+
+    def shift(self, dx: float, dy: float, yaw: float) -> None:
+        c = self._client
+        pos, quat = pb.getBasePositionAndOrientation(self._robot, physicsClientId=c)
+        turn = pb.getQuaternionFromEuler([0, 0, yaw])
+        _, new_quat = pb.multiplyTransforms([0, 0, 0], turn, [0, 0, 0], quat)
+        pb.resetBasePositionAndOrientation(self._robot, [pos[0] + dx, pos[1] + dy, pos[2]], new_quat, physicsClientId=c)
+        self._state = None
+
+    def place_ball(self, pos) -> None:
+        if self._ball is None:
+            raise ValueError("this world has no ball: build it with ball=True")
+        c = self._client
+        pb.resetBasePositionAndOrientation(self._ball, pos if pos is not None else (0, 0, -10), (0, 0, 0, 1), physicsClientId=c)
+        pb.resetBaseVelocity(self._ball, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        self._state = None
+
+    def save(self) -> int:
+        return pb.saveState(physicsClientId=self._client)
+
+    def restore(self, handle: int) -> None:
+        pb.restoreState(stateId=handle, physicsClientId=self._client)
+        # restoreState leaves the broadphase's pair cache as the last episode left it; rebuilding
+        # the contacts now makes the next step independent of what ran before (same seed, same run).
+        pb.performCollisionDetection(physicsClientId=self._client)
+        self._state = None
+
+    # -- stepping --------------------------------------------------------------------------
+    def set_joint_speeds(self, speeds: np.ndarray) -> None:
+        pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,
+                                     targetVelocities=speeds, forces=self._forces, physicsClientId=self._client)
+
+    def step_cycle(self) -> None:
+        if self.settings.drag != "off":
+            self._apply_drag()
+        if self.settings.grip > 0:
+            self._apply_grip()
+        pb.stepSimulation(physicsClientId=self._client)
+        self._state = None
+
+    def _apply_drag(self) -> None:
+        """The server's DragController: -c v and -c omega on every body, from the cycle's start velocities.
+
+        ``drag="bodies"`` applies it to each body as the server does; ``"lumped"`` applies the
+        same total force and torque (about the torso) to the torso alone: 2 calls instead of
+        46, identical for the robot as a whole, without the (tiny) damping of limb swings.
+        """
+        c, rid = self._client, self._robot
+        st = self.state()
+        kl, ka = F.BODY_DRAG_LINEAR, F.BODY_DRAG_ANGULAR
+        if self.settings.drag == "bodies":
+            pb.applyExternalForce(rid, -1, (-kl * st.torso_lin_vel).tolist(), st.torso_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(rid, -1, (-ka * st.torso_ang_vel).tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            for link, p, v, w in zip(self._all_links, self._link_pos, self._link_lin, self._link_ang):
+                pb.applyExternalForce(rid, link, (-kl * v).tolist(), p.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+                pb.applyExternalTorque(rid, link, (-ka * w).tolist(), pb.WORLD_FRAME, physicsClientId=c)
+        else:
+            forces = -kl * self._link_lin
+            force = forces.sum(0) - kl * st.torso_lin_vel
+            torque = (np.cross(self._link_pos - st.torso_pos, forces).sum(0)
+                      - ka * (self._link_ang.sum(0) + st.torso_ang_vel))
+            pb.applyExternalForce(rid, -1, force.tolist(), st.torso_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(rid, -1, torque.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+        if self._ball is not None and st.ball_vel is not None:
+            lin, ang = pb.getBaseVelocity(self._ball, physicsClientId=c)
+            pb.applyExternalForce(self._ball, -1, [-F.BALL_DRAG_LINEAR * v for v in lin], st.ball_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(self._ball, -1, [-F.BALL_DRAG_ANGULAR * w for w in ang], pb.WORLD_FRAME, physicsClientId=c)
+
+    def _apply_grip(self) -> None:
+        """Viscous tangential grip at each ground contact: the server's slip law, -v_t / slip."""
+        c, rid = self._client, self._robot
+        st = self.state()
+        contacts = self._contacts()
+        if not contacts:
+            return
+        count: dict[int, int] = {}
+        for cp in contacts:
+            count[cp[3]] = count.get(cp[3], 0) + 1
+        for cp in contacts:
+            link, point = cp[3], np.asarray(cp[5])
+            if link == -1:
+                com, lin, ang = st.torso_pos, st.torso_lin_vel, st.torso_ang_vel
+            else:
+                com, lin, ang = self._link_pos[link], self._link_lin[link], self._link_ang[link]
+            v = lin + np.cross(ang, point - com)
+            v[2] = 0.0  # tangential to the ground plane
+            cap = self.settings.grip_cap * self._masses[link + 1] / self.cycle / count[link]
+            force = -min(self.settings.grip, cap) * v
+            pb.applyExternalForce(rid, link, force.tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+
+    # -- reading ---------------------------------------------------------------------------
+    def _contacts(self):
+        if self._contact_cache is None:
+            self._contact_cache = pb.getContactPoints(self._robot, self._plane, physicsClientId=self._client)
+        return self._contact_cache
+
+    def state(self) -> RawState:
+        """The world now; cached until the next step, so several readers cost one read."""
+        if self._state is not None:
+            return self._state
+        c, rid = self._client, self._robot
+        self._contact_cache = None
+        js = pb.getJointStates(rid, self._joints, physicsClientId=c)
+        q = np.array([s[0] for s in js])
+        qd = np.array([s[1] for s in js])
+        pos, quat = pb.getBasePositionAndOrientation(rid, physicsClientId=c)
+        lin, ang = pb.getBaseVelocity(rid, physicsClientId=c)
+        links = pb.getLinkStates(rid, self._all_links, computeLinkVelocity=1, physicsClientId=c)
+        self._link_pos = np.array([s[0] for s in links])
+        self._link_quat = np.array([s[1] for s in links])
+        self._link_lin = np.array([s[6] for s in links])
+        self._link_ang = np.array([s[7] for s in links])
+        lin, torso_pos, quat = np.array(lin), np.array(pos), np.array(quat)
+        box_pos = np.where(self._box_is_base[:, None], torso_pos, self._link_pos[self._box_rows])
+        box_quat = np.where(self._box_is_base[:, None], quat, self._link_quat[self._box_rows])
+        speed = max(float(np.sqrt((self._link_lin ** 2).sum(1)).max()), float(np.sqrt(lin @ lin)))
+        ball_pos = ball_vel = None
+        if self._ball is not None:
+            ball_pos = np.array(pb.getBasePositionAndOrientation(self._ball, physicsClientId=c)[0])
+            ball_vel = np.array(pb.getBaseVelocity(self._ball, physicsClientId=c)[0])
+        self._state = RawState(
+            q=q, qd=qd, torso_pos=torso_pos, torso_quat=quat, torso_lin_vel=lin, torso_ang_vel=np.array(ang),
+            box_pos=box_pos, box_rot=quats_to_matrices(box_quat), head_pos=self._link_pos[self._head_link],
+            ball_pos=ball_pos, ball_vel=ball_vel, max_link_speed=speed, contacts=self._contact_reading,
+        )
+        return self._state
+
+    def _contact_reading(self) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]:
+        """(foot -> (point, force) in the foot frame, lowest contact z) from this cycle's contacts."""
+        contacts = self._contacts()
+        feet = {}
+        for name, link in self._feet.items():
+            cps = [cp for cp in contacts if cp[3] == link]
+            if cps:
+                feet[name] = self._foot_reading(cps, self._link_pos[link], self._link_quat[link], self._substeps)
+        min_z = min((cp[5][2] for cp in contacts), default=0.0)
+        return feet, float(min_z)
+
+    @staticmethod
+    def _foot_reading(cps, link_pos, link_quat, scale: float) -> tuple[np.ndarray, np.ndarray]:
+        """Force-weighted contact point and summed contact force, both in the foot's frame."""
+        # pybullet reports contact impulses over the outer step; with substeps, scale to forces.
+        forces = np.array([cp[9] for cp in cps]) * scale
+        # contactNormalOnB points from the plane (B) to the foot (A): the normal force on the foot.
+        f_world = scale * sum(np.array(cp[7]) * cp[9] + np.array(cp[11]) * cp[10] + np.array(cp[13]) * cp[12] for cp in cps)
+        pts = np.array([cp[5] for cp in cps])
+        w = forces / forces.sum() if forces.sum() > 0 else np.full(len(cps), 1.0 / len(cps))
+        p_world = (pts * w[:, None]).sum(0)
+        rot = np.array(pb.getMatrixFromQuaternion(link_quat)).reshape(3, 3)
+        return rot.T @ (p_world - link_pos), rot.T @ f_world
+
+    def close(self) -> None:
+        if self._client is not None and pb.isConnected(self._client):
+            pb.disconnect(self._client)
+        self._client = None
+
+    def __del__(self) -> None:  # worlds are cheap to forget; never leak a client
+        try:
+            self.close()
+        except Exception:
+            pass
+
+
+def quats_to_matrices(q: np.ndarray) -> np.ndarray:
+    """(n, 4) quaternions x, y, z, w -> (n, 3, 3) rotation matrices."""
+    x, y, z, w = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    out = np.empty((len(q), 3, 3))
+    out[:, 0, 0] = 1 - 2 * (y * y + z * z)
+    out[:, 0, 1] = 2 * (x * y - z * w)
+    out[:, 0, 2] = 2 * (x * z + y * w)
+    out[:, 1, 0] = 2 * (x * y + z * w)
+    out[:, 1, 1] = 1 - 2 * (x * x + z * z)
+    out[:, 1, 2] = 2 * (y * z - x * w)
+    out[:, 2, 0] = 2 * (x * z - y * w)
+    out[:, 2, 1] = 2 * (y * z + x * w)
+    out[:, 2, 2] = 1 - 2 * (x * x + y * y)
+    return out

@@ -1,0 +1,200 @@
+"""The self-collision referee: the 2019 rule, judged every cycle.
+
+Two ways to judge a pair of collider boxes (the server checks only boxes: torso, upper and
+lower arms, thighs, shanks, feet, type-4 toes; it skips thigh-torso, shank-thigh,
+foot-shank and toe-foot of the same side):
+
+- ``mode="penetration"``: the true penetration depth of the two boxes (the smallest
+  overlap over the 15 separating axes, each normalised: exact for boxes). A foul when the
+  depth exceeds ``tolerance`` (default 4 mm, the 2019 rule) *beyond the pair's resting
+  overlap*: some pairs of the server's model overlap in ordinary poses (thigh and forearm
+  by ~17 mm with the arms hanging), so each pair's allowance is its deepest overlap over
+  ``allowance_poses`` (default: the zero pose and FC Portugal's arms-down Zero), computed
+  once by forward kinematics. Pairs that do not overlap there get no allowance.
+- ``mode="simspark"``: the server's own test (boxcollider.cpp) replicated: a pair collides
+  unless some axis L of the 15 (edge cross products *not* normalised) has
+  |T.L| + tolerance > sum of projected half extents; tolerance 0.04 m as the server loads.
+
+Penalty: ``freeze`` as the server (every joint of the involved limbs commanded to speed 0
+for ``frozen_time``, then immune for ``thaw_time``), ``record`` (fouls counted, nothing
+frozen) or ``off`` (no checks, no cost). A foul is the onset of a colliding pair (it did not
+collide the cycle before); ``Foul`` records time, pair and depth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import combinations
+
+import numpy as np
+
+from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import body_poses
+from nao_lab.robot.model import RobotModel
+
+MODES = ("penetration", "simspark")
+PENALTIES = ("freeze", "record", "off")
+
+
+@dataclass(frozen=True)
+class RefereeSettings:
+    """Knobs of the self-collision referee (``conf/referee/*.yaml``)."""
+
+    mode: str = "penetration"
+    tolerance: float = 0.004  # m; simspark mode uses the server's 0.04
+    penalty: str = "freeze"
+    frozen_time: float = F.SELF_COLLISION_FROZEN_TIME
+    thaw_time: float = F.SELF_COLLISION_THAW_TIME
+    allowance_poses: tuple[str, ...] = ("zero", "fcp_zero")
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "allowance_poses", tuple(self.allowance_poses))  # lists from YAML
+        if self.mode not in MODES:
+            raise ValueError(f"referee.mode={self.mode!r}: choose one of {', '.join(MODES)}")
+        if self.penalty not in PENALTIES:
+            raise ValueError(f"referee.penalty={self.penalty!r}: choose one of {', '.join(PENALTIES)}")
+        if self.tolerance < 0:
+            raise ValueError(f"referee.tolerance={self.tolerance} must be >= 0")
+
+
+@dataclass(frozen=True)
+class Foul:
+    time: float  # s since the episode began
+    pair: tuple[str, str]
+    depth: float  # m; in simspark mode the normalised penetration depth, for information
+
+
+def _excluded(a: str, b: str) -> bool:
+    """The server's addNotCollideWithColliderName pairs (same side only)."""
+    pair = {a[1:] if a[0] in "lr" else a, b[1:] if b[0] in "lr" else b}
+    same_side = a[0] == b[0]
+    if pair == {"thigh", "torso"}:
+        return True
+    return same_side and pair in ({"shank", "thigh"}, {"foot", "shank"}, {"toe", "foot"})
+
+
+def sat_depth(T: np.ndarray, A: np.ndarray, ha: np.ndarray, B: np.ndarray, hb: np.ndarray,
+              tolerance: float = 0.0, normalise: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Separating-axis test for P box pairs at once.
+
+    T (P,3) centre difference; A, B (P,3,3) rotations (columns = box axes); ha, hb (P,3)
+    half extents. Returns (depth, colliding): with ``normalise`` the depth is the exact
+    penetration (negative: separated by that gap along the best axis); without it the
+    server's arithmetic decides ``colliding`` and depth is what normalising gives.
+    """
+    P = len(T)
+    axes = np.empty((P, 15, 3))
+    a = A.transpose(0, 2, 1)  # rows = box axes
+    b = B.transpose(0, 2, 1)
+    axes[:, 0:3], axes[:, 3:6] = a, b
+    ai, bj = a[:, :, None, :], b[:, None, :, :]  # all 9 edge pairs, crossed by hand (np.cross is slow on small arrays)
+    cross = axes[:, 6:15].reshape(P, 3, 3, 3)
+    cross[..., 0] = ai[..., 1] * bj[..., 2] - ai[..., 2] * bj[..., 1]
+    cross[..., 1] = ai[..., 2] * bj[..., 0] - ai[..., 0] * bj[..., 2]
+    cross[..., 2] = ai[..., 0] * bj[..., 1] - ai[..., 1] * bj[..., 0]
+    dist = np.abs(np.einsum("pk,pak->pa", T, axes))
+    ra = np.einsum("pi,pai->pa", ha, np.abs(np.einsum("pki,pak->pai", A, axes)))
+    rb = np.einsum("pi,pai->pa", hb, np.abs(np.einsum("pki,pak->pai", B, axes)))
+    norm = np.linalg.norm(axes, axis=2)
+    valid = norm > 1e-9
+    overlap = np.where(valid, (ra + rb - dist) / np.where(valid, norm, 1.0), np.inf)
+    depth = overlap.min(axis=1)
+    if normalise:
+        colliding = depth > tolerance
+    else:  # server: separated on an axis when |T.L| + tol > rA + rB (degenerate L=0 separates)
+        colliding = ~np.any(dist + tolerance > ra + rb, axis=1)
+    return depth, colliding
+
+
+class SelfCollisionReferee:
+    """Judges the robot's collider boxes each cycle and keeps the freeze timers."""
+
+    def __init__(self, robot: RobotModel, box_names: tuple[str, ...], settings: RefereeSettings) -> None:
+        self.settings = settings
+        self.box_names = box_names
+        boxes = [robot.body[n] for n in box_names]
+        pairs = [(i, k) for i, k in combinations(range(len(boxes)), 2) if not _excluded(box_names[i], box_names[k])]
+        self._ia = np.array([p[0] for p in pairs])
+        self._ib = np.array([p[1] for p in pairs])
+        half = np.array([np.asarray(b.size) / 2 for b in boxes])
+        self._ha, self._hb = half[self._ia], half[self._ib]
+        radius = np.linalg.norm(half, axis=1)
+        self._reach = radius[self._ia] + radius[self._ib]  # broad phase: bounding spheres
+        self.pair_names = [(box_names[i], box_names[k]) for i, k in pairs]
+        # Joints each box freezes: every joint of its limb (the torso lists none).
+        limb_joints = {}
+        for idx, j in enumerate(robot.joints):
+            limb_joints.setdefault(j.limb, []).append(idx)
+        self._freeze_of = [np.array(limb_joints.get(b.limb, []) if b.limb != "torso" else [], int) for b in boxes]
+        self._n_joints = len(robot.joints)
+        self.allowance = np.zeros(len(self.pair_names))
+        self.allowance = self._allowances(robot, boxes)
+        self.reset()
+
+    def _allowances(self, robot: RobotModel, boxes) -> np.ndarray:
+        if self.settings.mode != "penetration":
+            return np.zeros(len(self.pair_names))
+        from nao_lab.sim.poses import named_joint_angles  # poses depend on the referee's robot only
+
+        worst = np.zeros(len(self.pair_names))
+        for pose in self.settings.allowance_poses:
+            poses = body_poses(robot, named_joint_angles(robot, pose))
+            pos = np.array([poses[b.name][0] for b in boxes])
+            rot = np.array([poses[b.name][1] for b in boxes])
+            depth, _ = self._judge(pos, rot, all_pairs=True)
+            worst = np.maximum(worst, depth)
+        return worst
+
+    def reset(self) -> None:
+        self.fouls: list[Foul] = []
+        self.colliding_cycles = 0
+        self._was_colliding = np.zeros(len(self.pair_names), bool)
+        self.frozen_until = np.full(self._n_joints, -np.inf)
+        self.immune_until = np.full(self._n_joints, -np.inf)
+
+    def _judge(self, pos: np.ndarray, rot: np.ndarray, all_pairs: bool = False):
+        T = pos[self._ib] - pos[self._ia]
+        depth = np.full(len(T), -np.inf)
+        cand = np.arange(len(T)) if all_pairs else np.nonzero(np.linalg.norm(T, axis=1) < self._reach)[0]
+        colliding = np.zeros(len(T), bool)
+        if len(cand):
+            s = self.settings
+            simspark = s.mode == "simspark"
+            d, c = sat_depth(T[cand], rot[self._ia[cand]], self._ha[cand], rot[self._ib[cand]], self._hb[cand],
+                             tolerance=s.tolerance if simspark else 0.0, normalise=not simspark)
+            depth[cand] = d
+            colliding[cand] = c if simspark else d > s.tolerance + self.allowance[cand]
+        return depth, colliding
+
+    def judge(self, time: float, pos: np.ndarray, rot: np.ndarray) -> list[Foul]:
+        """Check one cycle's box poses; returns the fouls that began now (and freezes joints)."""
+        if self.settings.penalty == "off":
+            return []
+        depth, colliding = self._judge(pos, rot)
+        if colliding.any():
+            self.colliding_cycles += 1
+        onset = np.nonzero(colliding & ~self._was_colliding)[0]
+        self._was_colliding = colliding
+        new = [Foul(time, self.pair_names[p], float(depth[p])) for p in onset]
+        self.fouls.extend(new)
+        if self.settings.penalty == "freeze":
+            for p in np.nonzero(colliding)[0]:
+                joints = np.concatenate([self._freeze_of[self._ia[p]], self._freeze_of[self._ib[p]]])
+                free = joints[(self.immune_until[joints] <= time + 1e-9) & (self.frozen_until[joints] <= time + 1e-9)]
+                self.frozen_until[free] = time + self.settings.frozen_time
+                self.immune_until[free] = time + self.settings.frozen_time + self.settings.thaw_time
+        return new
+
+    def frozen(self, time: float) -> np.ndarray:
+        """Boolean mask (model joint order) of joints held at speed 0 at ``time``."""
+        return self.frozen_until > time + 1e-9
+
+
+def penetration_depth(robot: RobotModel, q: np.ndarray, a: str, b: str) -> float:
+    """Exact penetration depth (m, negative = gap) of two collider boxes for joint angles ``q``."""
+    poses = body_poses(robot, q)
+    (pa, Ra), (pb_, Rb) = poses[a], poses[b]
+    d, _ = sat_depth((pb_ - pa)[None], Ra[None], np.asarray(robot.body[a].size)[None] / 2,
+                     Rb[None], np.asarray(robot.body[b].size)[None] / 2)
+    return float(d[0])
+

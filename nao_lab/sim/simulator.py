@@ -1,0 +1,201 @@
+"""The league server, emulated over a physics backend.
+
+``Simulator`` owns one backend world and adds what the server does around its physics:
+the one-cycle command delay and speed clamp, frozen joints of the self-collision rule,
+start poses (built once, then restored from a snapshot), beam noise, sensors in league
+units (degrees, deg/s, m/s^2, torso frame with x right / y forward / z up as the server
+reports GYR and ACC), optional Gaussian sensor noise, and blow-up detection. Every cycle
+ends by calling the ``after_step`` hooks (referees, recorders) with the new ``Perception``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import axis_angle, lowest_point
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.actuation import CommandDelay, TargetTracker
+from nao_lab.sim.backend import PhysicsBackend, RawState, StartState
+from nao_lab.sim.poses import StartPose, named_joint_angles, start_pose
+from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
+
+_TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF (x fwd, y left) -> rsg (x right, y fwd)
+
+
+@dataclass(frozen=True)
+class ServerSettings:
+    """League-server behaviour around the physics (``conf/server/*.yaml``)."""
+
+    action_delay: int = 1  # cycles between sending a command and its effect (the server's: 1)
+    beam_noise_xy: float = 0.0  # m, std of the start position noise
+    beam_noise_angle: float = 0.0  # deg, std of the start heading noise
+    noise_joint: float = 0.0  # deg, std of joint-angle noise
+    noise_gyro: float = 0.0  # deg/s
+    noise_acc: float = 0.0  # m/s^2
+    noise_frp: float = 0.0  # N
+    blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
+
+
+@dataclass
+class Perception:
+    """What the robot senses in one cycle (league units), plus the ground truth tasks need."""
+
+    time: float  # s since reset
+    q: np.ndarray  # joint angles, deg, model joint order
+    qd: np.ndarray  # joint speeds, deg/s
+    gyro: np.ndarray  # deg/s, torso frame (x right, y forward, z up)
+    acc: np.ndarray  # m/s^2, torso frame, ~(0, 0, +9.81) at rest
+    head_pos: np.ndarray  # m, world (x forward, y left, z up); head_pos[2] is the get-up's h
+    torso_pos: np.ndarray
+    torso_quat: np.ndarray  # x, y, z, w
+    ball_pos: np.ndarray | None
+    frozen: np.ndarray  # bool per joint: held by the self-collision rule
+    fouls: list[Foul] = field(default_factory=list)  # fouls that began this cycle
+    sim_failed: bool = False
+    raw: RawState | None = None  # the backend's state, SI units (valid until the next step)
+    _frp: Callable[[], dict] | dict | None = None
+
+    @property
+    def frp(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Foot force sensors: foot -> (point m, force N) in the foot frame (x right, y forward),
+        only for feet touching the ground. Read on demand (contacts cost a query)."""
+        if callable(self._frp):
+            self._frp = self._frp()
+        return self._frp or {}
+
+
+class Simulator:
+    """One emulated league server with one robot (and optionally a ball)."""
+
+    def __init__(self, robot: RobotModel, backend: PhysicsBackend, referee: RefereeSettings,
+                 server: ServerSettings) -> None:
+        self.robot, self.backend, self.server = robot, backend, server
+        self.cycle = backend.cycle
+        self.referee = SelfCollisionReferee(robot, backend.box_names, referee)
+        self.max_speed = np.array([j.max_speed for j in robot.joints])
+        self.delay = CommandDelay(len(robot.joints), server.action_delay)
+        self.tracker = TargetTracker(self.max_speed, self.cycle)
+        self.after_step: list[Callable[[Perception], None]] = []
+        self._snapshots: dict[str, int] = {}
+        self.time, self._cycles = 0.0, 0
+        self._prev_vel = np.zeros(3)
+        self.last: Perception | None = None
+
+    # -- episodes ----------------------------------------------------------------------------
+    def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
+        """Restore start pose ``pose`` (built and snapshotted on first use), with beam noise from ``rng``."""
+        if pose not in self._snapshots:
+            self._build(start_pose(pose))
+            self._snapshots[pose] = self.backend.save()
+        self.backend.restore(self._snapshots[pose])
+        self.delay.reset()
+        self.referee.reset()
+        s = self.server
+        if rng is not None and (s.beam_noise_xy > 0 or s.beam_noise_angle > 0):
+            dx, dy = rng.normal(0.0, s.beam_noise_xy, 2) if s.beam_noise_xy > 0 else (0.0, 0.0)
+            yaw = math.radians(rng.normal(0.0, s.beam_noise_angle)) if s.beam_noise_angle > 0 else 0.0
+            self.backend.shift(dx, dy, yaw)
+        self.time, self._cycles = 0.0, 0
+        raw = self.backend.state()
+        self._prev_vel = raw.torso_lin_vel.copy()
+        self.last = self._perceive(raw, [], rng)
+        return self.last
+
+    def _build(self, pose: StartPose) -> None:
+        """Place the robot for ``pose`` and let it settle (a real fall for the fall poses)."""
+        q = named_joint_angles(self.robot, pose.joints)
+        rot = axis_angle(np.array([0.0, 1.0, 0.0]), pose.pitch)
+        z = -lowest_point(self.robot, q, rot) + pose.drop
+        w = math.cos(pose.pitch / 2)
+        self.backend.place(StartState((0.0, 0.0, z), (0.0, math.sin(pose.pitch / 2), 0.0, w), tuple(q)))
+        self.delay.reset()
+        self.referee.reset()
+        self.time, self._cycles = 0.0, 0
+        raw = self.backend.state()
+        self._prev_vel = raw.torso_lin_vel.copy()
+        self.last = self._perceive(raw, [], None)
+        target = named_joint_angles(self.robot, pose.settle_joints or pose.joints)
+        steps = round(pose.settle_time / self.cycle)
+        limit = round(max(pose.max_time, pose.settle_time) / self.cycle)
+        still = 0
+        for k in range(limit):
+            p = self.step_targets(target)
+            moving = np.linalg.norm(p.raw.torso_lin_vel) > 0.02 or np.linalg.norm(p.raw.torso_ang_vel) > 0.1
+            still = 0 if moving else still + 1
+            if k + 1 >= steps and (not pose.until_still or still >= 5):
+                break
+        # The snapshot starts with the motors at rest, so every episode begins the same way.
+        self.backend.set_joint_speeds(np.zeros(len(self.robot.joints)))
+
+    # -- cycles ------------------------------------------------------------------------------
+    def step(self, speeds: np.ndarray | None, rng: np.random.Generator | None = None) -> Perception:
+        """Send one speed command (rad/s, model order; None = keep the last) and run one cycle."""
+        realised = self.delay.push(speeds)
+        applied = np.clip(realised, -self.max_speed, self.max_speed)
+        frozen = self.referee.frozen(self.time)
+        if frozen.any():
+            applied = np.where(frozen, 0.0, applied)
+        self.backend.set_joint_speeds(applied)
+        self.backend.step_cycle()
+        self._cycles += 1
+        self.time = self._cycles * self.cycle  # a counter, so 10 s is 10.0 and not 9.99999
+        raw = self.backend.state()
+        fouls = self.referee.judge(self.time, raw.box_pos, raw.box_rot)
+        p = self._perceive(raw, fouls, rng)
+        self.last = p
+        for hook in self.after_step:
+            hook(p)
+        return p
+
+    def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
+        """One cycle towards target angles (rad) through the agent-side ``TargetTracker``."""
+        q = self.last.raw.q if self.last is not None and self.last.raw is not None else self.backend.state().q
+        return self.step(self.tracker(target, q, self.delay.in_flight), rng)
+
+    # -- sensing -----------------------------------------------------------------------------
+    def _perceive(self, raw: RawState, fouls: list[Foul], rng: np.random.Generator | None) -> Perception:
+        rot = _quat_matrix(raw.torso_quat)
+        to_torso = _TO_RSG @ rot.T
+        accel = (raw.torso_lin_vel - self._prev_vel) / self.cycle + np.array([0.0, 0.0, F.GRAVITY])
+        self._prev_vel = raw.torso_lin_vel.copy()
+        q = np.degrees(raw.q)
+        qd = np.degrees(raw.qd)
+        gyro = np.degrees(to_torso @ raw.torso_ang_vel)
+        acc = to_torso @ accel
+        def frp():
+            return {name: (_TO_RSG @ pt, _TO_RSG @ f) for name, (pt, f) in raw.foot_contacts.items()}
+
+        s = self.server
+        if rng is not None:
+            if s.noise_joint > 0:
+                q = q + rng.normal(0.0, s.noise_joint, q.shape)
+            if s.noise_gyro > 0:
+                gyro = gyro + rng.normal(0.0, s.noise_gyro, 3)
+            if s.noise_acc > 0:
+                acc = acc + rng.normal(0.0, s.noise_acc, 3)
+            if s.noise_frp > 0:  # drawn now, so the random stream does not depend on who reads what
+                frp = {k: (pt, f + rng.normal(0.0, s.noise_frp, 3)) for k, (pt, f) in frp().items()}
+        failed = not (np.all(np.isfinite(raw.q)) and np.all(np.isfinite(raw.torso_pos))
+                      and np.isfinite(raw.max_link_speed)) or raw.max_link_speed > s.blowup_speed
+        return Perception(
+            time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, _frp=frp, head_pos=raw.head_pos,
+            torso_pos=raw.torso_pos, torso_quat=raw.torso_quat, ball_pos=raw.ball_pos,
+            frozen=self.referee.frozen(self.time), fouls=fouls, sim_failed=bool(failed), raw=raw,
+        )
+
+    def close(self) -> None:
+        self.backend.close()
+
+
+def _quat_matrix(q: np.ndarray) -> np.ndarray:
+    x, y, z, w = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
