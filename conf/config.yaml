@@ -26,8 +26,8 @@ hydra:
     name: nao-lab         # names the run's log file
   help:
     app_name: nao-lab     # shown by nao-lab --help
-    header: "nao-lab: optimise low-level skills of the RoboCup 3D league's simulated NAO (pybullet, Hydra)"
-    footer: "Examples: nao-lab mode=check robot=nao2 | nao-lab sim=pybullet_fast | nao-lab --cfg job"
+    header: "nao-lab: optimise low-level skills of the RoboCup 3D league's simulated NAO (pybullet, Hydra)"  # first line of --help
+    footer: "Examples: nao-lab mode=check robot=nao2 | nao-lab sim=pybullet_fast | nao-lab --cfg job"  # last line of --help
 
 check:                    # mode=check
   cycles: 100             # passive episode length (cycles of 20 ms): motors hold speed 0

@@ -24,13 +24,11 @@ import tempfile
 from dataclasses import dataclass
 
 import numpy as np
-
-from nao_lab.sim._quiet import quiet_stdout
-
 import pybullet as pb
 
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import RobotModel
+from nao_lab.sim._quiet import quiet_stdout
 from nao_lab.sim.backend import RawState, StartState
 from nao_lab.sim.urdf import robot_urdf
 
@@ -81,7 +79,7 @@ class PybulletBackend:
         self.robot, self.settings = robot, settings
         self.cycle = settings.cycle
         self._substeps = settings.substeps
-        with quiet_stdout():  # the banner is printed at connect
+        with quiet_stdout():  # flushes pybullet's C banner (buffered since import) into /dev/null
             c = self._client = pb.connect(pb.DIRECT)
         pb.setGravity(0, 0, -F.GRAVITY, physicsClientId=c)
         pb.setPhysicsEngineParameter(
@@ -102,8 +100,10 @@ class PybulletBackend:
         if settings.contact_stiffness > 0:
             contact.update(contactStiffness=settings.contact_stiffness, contactDamping=settings.contact_damping)
         for link in range(-1, n):
+            # maxJointVelocity: Bullet clamps joint speeds at 100 rad/s by default; the server does
+            # not clamp (its speed limit is on the command), so lift it out of the way.
             pb.changeDynamics(self._robot, link, linearDamping=0, angularDamping=0, jointDamping=0,
-                              physicsClientId=c, **contact)
+                              maxJointVelocity=1000.0, physicsClientId=c, **contact)
         pb.changeDynamics(self._plane, -1, physicsClientId=c, **contact)
         # Default motors: pybullet creates velocity motors with its own force; replace them by ours.
         pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,

@@ -81,6 +81,8 @@ class Simulator:
         self.delay = CommandDelay(len(robot.joints), server.action_delay)
         self.tracker = TargetTracker(self.max_speed, self.cycle)
         self.after_step: list[Callable[[Perception], None]] = []
+        self._hold = np.zeros(len(robot.joints))
+        self._was_frozen = np.zeros(len(robot.joints), bool)
         self._snapshots: dict[str, int] = {}
         self.time, self._cycles = 0.0, 0
         self._prev_vel = np.zeros(3)
@@ -95,6 +97,7 @@ class Simulator:
         self.backend.restore(self._snapshots[pose])
         self.delay.reset()
         self.referee.reset()
+        self._was_frozen[:] = False
         s = self.server
         if rng is not None and (s.beam_noise_xy > 0 or s.beam_noise_angle > 0):
             dx, dy = rng.normal(0.0, s.beam_noise_xy, 2) if s.beam_noise_xy > 0 else (0.0, 0.0)
@@ -139,7 +142,15 @@ class Simulator:
         applied = np.clip(realised, -self.max_speed, self.max_speed)
         frozen = self.referee.frozen(self.time)
         if frozen.any():
-            applied = np.where(frozen, 0.0, applied)
+            # The server commands speed 0 and ODE's exact solver holds it; pybullet's iterative
+            # solver lets a loaded speed-0 motor creep (degrees per second), so a frozen joint
+            # is held at the angle it had when it froze.
+            q = self.last.raw.q
+            newly = frozen & ~self._was_frozen
+            self._hold[newly] = q[newly]
+            hold = np.clip((self._hold - q) / self.cycle, -self.max_speed, self.max_speed)
+            applied = np.where(frozen, hold, applied)
+        self._was_frozen = frozen
         self.backend.set_joint_speeds(applied)
         self.backend.step_cycle()
         self._cycles += 1
@@ -167,7 +178,11 @@ class Simulator:
         qd = np.degrees(raw.qd)
         gyro = np.degrees(to_torso @ raw.torso_ang_vel)
         acc = to_torso @ accel
+        cycle_now = self._cycles
+
         def frp():
+            if self._cycles != cycle_now or self.backend is None:
+                raise RuntimeError("foot forces are read on demand: read Perception.frp before the next step")
             return {name: (_TO_RSG @ pt, _TO_RSG @ f) for name, (pt, f) in raw.foot_contacts.items()}
 
         s = self.server

@@ -51,9 +51,9 @@ def robot_urdf(robot: RobotModel) -> str:
         out.append(
             f"<joint name={quoteattr(j.name)} type=\"revolute\"><parent link={quoteattr(j.parent)}/>"
             f"<child link={quoteattr(j.child)}/><origin xyz=\"{_xyz(origin)}\"/><axis xyz=\"{_xyz(j.axis)}\"/>"
-            # velocity is not used as a cap (fidelity_notes: it worsens ground penetration); the
-            # speed clamp lives in the actuation.
-            f'<limit lower="{j.lower:.9g}" upper="{j.upper:.9g}" effort="{j.max_torque:.9g}" velocity="100"/>'
+            # velocity is no cap (fidelity_notes: capping there worsens ground penetration);
+            # the speed clamp lives in the actuation.
+            f'<limit lower="{j.lower:.9g}" upper="{j.upper:.9g}" effort="{j.max_torque:.9g}" velocity="1000"/>'
             f'<dynamics damping="0" friction="0"/></joint>'
         )
     out.append("</robot>")

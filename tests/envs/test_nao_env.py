@@ -1,0 +1,134 @@
+"""The Gymnasium environment: API checks, seeded replay, bad actions, failed simulations."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import nao_lab.envs  # noqa: F401  (registers NaoLab/Nao-v0)
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.sim.simulator import ServerSettings
+
+ROLLOUT = """
+import json, sys, numpy as np
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.sim.simulator import ServerSettings
+env = NaoEnv(start_pose=sys.argv[1], server=ServerSettings(beam_noise_xy=0.02, noise_gyro=1.0))
+obs, _ = env.reset(seed=7)
+rng = np.random.default_rng(3)
+out = [obs.tolist()]
+for _ in range(40):
+    obs, *_ = env.step(rng.uniform(env.action_space.low, env.action_space.high))
+    out.append(obs.tolist())
+print(json.dumps(out))
+"""
+
+
+def _rollout_here(pose: str) -> np.ndarray:
+    env = NaoEnv(start_pose=pose, server=ServerSettings(beam_noise_xy=0.02, noise_gyro=1.0))
+    obs, _ = env.reset(seed=7)
+    rng = np.random.default_rng(3)
+    out = [obs]
+    for _ in range(40):
+        obs, *_ = env.step(rng.uniform(env.action_space.low, env.action_space.high))
+        out.append(obs)
+    env.close()
+    return np.array(out)
+
+
+def test_passes_the_gymnasium_checker():
+    env = gym.make("NaoLab/Nao-v0")
+    check_env(env.unwrapped, skip_render_check=True)
+    assert env.spec.max_episode_steps == 500
+    env.close()
+
+
+@pytest.mark.parametrize("mode, size", [("targets", 20), ("targets_all", 22), ("speeds", 22)])
+def test_action_modes(mode, size):
+    env = NaoEnv(action_mode=mode)
+    assert env.action_space.shape == (size,)
+    env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    assert obs.shape == (28,) and env.observation_space.contains(obs)
+    assert reward == 0.0 and not terminated and info["sim_time"] == pytest.approx(0.02)
+    env.close()
+
+
+def test_same_seed_same_trajectory_in_one_process_and_across_processes():
+    a = _rollout_here("standing_zero")
+    b = _rollout_here("standing_zero")
+    assert np.array_equal(a, b)
+    out = subprocess.run([sys.executable, "-c", ROLLOUT, "standing_zero"], capture_output=True, text=True, check=True)
+    c = np.array(json.loads(out.stdout.strip().splitlines()[-1]), dtype=np.float32)
+    assert np.array_equal(a, c)
+
+
+def test_reset_after_an_episode_replays_the_first():
+    env = NaoEnv(start_pose="fall_back")
+    runs = []
+    for _ in range(3):
+        obs, _ = env.reset(seed=1)
+        rows = [obs]
+        for k in range(30):
+            rows.append(env.step(np.full(20, 10.0 * np.sin(k)).clip(env.action_space.low, env.action_space.high))[0])
+        runs.append(np.array(rows))
+    env.close()
+    assert np.array_equal(runs[0], runs[1]) and np.array_equal(runs[1], runs[2])
+
+
+def test_nan_action_is_refused_naming_the_joint():
+    env = NaoEnv()
+    env.reset(seed=0)
+    action = np.zeros(20)
+    action[6] = np.nan  # lleg4 / llj4
+    with pytest.raises(ValueError, match="llj4"):
+        env.step(action)
+    action[6] = np.inf
+    with pytest.raises(ValueError, match="finite"):
+        env.step(action)
+    env.close()
+
+
+def test_out_of_range_targets_are_clipped():
+    env = NaoEnv(start_pose="standing_zero")
+    env.reset(seed=0)
+    big = np.full(20, 1000.0)
+    for _ in range(60):
+        obs, *_ = env.step(big)
+    env.close()
+    knee = env.robot.joint_names.index("llj4")
+    assert obs[knee] <= np.degrees(env.robot.joint["llj4"].upper) + 2
+
+
+def test_a_blown_up_simulation_ends_the_episode_without_crashing():
+    env = NaoEnv(server=ServerSettings(blowup_speed=0.05))  # any swing counts as blown up
+    env.reset(seed=0)
+    for _ in range(50):
+        obs, _, terminated, _, info = env.step(env.action_space.high)
+        if terminated:
+            break
+    env.close()
+    assert terminated and info["sim_failed"]
+    assert np.all(np.isfinite(obs))
+
+
+def test_info_reports_fouls_and_frozen_joints():
+    from tests.sim.test_referee import LEGS_CROSSED
+
+    env = NaoEnv(start_pose="lying_face_up")
+    env.reset(seed=0)
+    action = np.array([LEGS_CROSSED.get(n, 0.0) for n in env.action_joints])
+    action[[env.action_joints.index(n) for n in ("laj1", "raj1")]] = -90
+    seen = []
+    for _ in range(25):
+        _, _, _, _, info = env.step(action)
+        seen += info["new_fouls"]
+    env.close()
+    assert info["fouls"] == len(seen) > 0
+    assert "llj4" in info["frozen_joints"]

@@ -1,0 +1,126 @@
+"""The league server around the physics: delay, speed clamp, start poses, sensors, blow-ups."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from nao_lab.robot import build_robot
+from nao_lab.sim.actuation import CommandDelay, TargetTracker
+from nao_lab.sim.backend import RawState
+from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings, Simulator
+
+
+def _sim(type_id=0, delay=1, **server):
+    r = build_robot(type_id)
+    return Simulator(r, PybulletBackend(r, PybulletSettings()), RefereeSettings(penalty="record"),
+                     ServerSettings(action_delay=delay, **server))
+
+
+def test_command_delay_realises_one_cycle_late_and_persists():
+    d = CommandDelay(2, delay=1)
+    assert d.push(np.array([1.0, 2.0])) == pytest.approx([0, 0])
+    assert d.push(None) == pytest.approx([1, 2])  # realised now, then kept
+    assert d.push(None) == pytest.approx([1, 2])
+    assert CommandDelay(2, delay=0).push(np.array([3.0, 4.0])) == pytest.approx([3, 4])
+    with pytest.raises(ValueError, match="action_delay"):
+        CommandDelay(2, delay=-1)
+
+
+def test_tracker_subtracts_the_command_in_flight_and_caps():
+    track = TargetTracker(np.array([6.0, 6.0]), cycle=0.02)
+    speeds = track(np.array([0.1, 10.0]), np.zeros(2), in_flight=np.array([2.0, 0.0]))
+    assert speeds == pytest.approx([(0.1 - 0.04) / 0.02, 6.0])
+
+
+def test_speed_is_clamped_to_the_joint_limit_and_the_delay_is_one_cycle():
+    sim = _sim()
+    sim.reset("standing_zero")
+    idx = sim.robot.joint_names.index("laj1")  # shoulder pitch: moves freely standing
+    cmd = np.zeros(len(sim.robot.joints))
+    cmd[idx] = 20.0  # far above the 6.1395 rad/s cap
+    q = [sim.step(cmd).q[idx]]
+    q += [sim.step(cmd).q[idx] for _ in range(4)]
+    sim.close()
+    assert abs(q[0] - q[1 - 1]) < 0.05  # first cycle: the command is still in flight
+    speeds = np.diff(q) / 0.02  # deg/s
+    assert max(speeds) == pytest.approx(np.degrees(6.1395), rel=0.03)
+
+
+@pytest.mark.parametrize("pose, head_max", [("lying_face_up", 0.1), ("lying_face_down", 0.1),
+                                            ("fall_back", 0.1), ("fall_forward", 0.1)])
+def test_lying_and_fallen_start_poses(pose, head_max):
+    sim = _sim()
+    p = sim.reset(pose)
+    sim.close()
+    assert p.head_pos[2] < head_max
+    # at rest the accelerometer reads gravity: along the torso's y (forward) axis when on the back
+    assert np.linalg.norm(p.acc) == pytest.approx(9.81, abs=0.5)
+    forward = p.acc[1]
+    assert forward > 8 if pose in ("lying_face_up", "fall_back") else forward < -8
+
+
+def test_fall_back_travels_like_the_server():
+    """On the server the back fall moves the head 0.58 m back and leaves it at 0.064 m."""
+    sim = _sim()
+    p = sim.reset("fall_back")
+    sim.close()
+    assert p.head_pos[0] == pytest.approx(-0.58, abs=0.06)
+    assert p.head_pos[2] == pytest.approx(0.064, abs=0.005)
+
+
+def test_sensors_standing_still():
+    sim = _sim()
+    target = np.radians(sim.reset("standing_bent_knees").q)
+    for _ in range(50):
+        p = sim.step_targets(target)
+    frp = p.frp
+    stale = sim.step_targets(target)
+    sim.step_targets(target)
+    with pytest.raises(RuntimeError, match="before the next step"):
+        stale.frp  # contacts are read on demand; an old perception says so instead of lying
+    sim.close()
+    assert p.acc == pytest.approx([0, 0, 9.81], abs=0.3)
+    assert np.abs(p.gyro).max() < 2.0
+    assert set(frp) == {"lfoot", "rfoot"}
+    assert sum(f[2] for _, f in frp.values()) == pytest.approx(4.6071 * 9.81, rel=0.1)
+    assert p.head_pos[2] == pytest.approx(0.507, abs=0.01)  # the server: 0.507 in ZBK
+
+
+def test_beam_noise_moves_the_start_and_is_seeded():
+    sim = _sim(beam_noise_xy=0.05, beam_noise_angle=10.0)
+    a = sim.reset("standing_zero", np.random.default_rng(1)).torso_pos.copy()
+    b = sim.reset("standing_zero", np.random.default_rng(1)).torso_pos.copy()
+    c = sim.reset("standing_zero", np.random.default_rng(2)).torso_pos.copy()
+    sim.close()
+    assert np.array_equal(a, b)
+    assert np.linalg.norm(a[:2] - c[:2]) > 1e-4
+
+
+def test_noise_is_off_by_default_and_on_when_asked():
+    sim = _sim()
+    p1 = sim.reset("standing_zero", np.random.default_rng(0))
+    noisy = _sim(noise_joint=1.0)
+    p2 = noisy.reset("standing_zero", np.random.default_rng(0))
+    sim.close(), noisy.close()
+    assert np.abs(p1.q).max() < 0.5
+    assert np.abs(p2.q - p1.q).max() > 0.5
+
+
+def test_blown_up_state_is_reported_not_raised():
+    sim = _sim()
+    p = sim.reset("standing_zero")
+    bad = RawState(**{**p.raw.__dict__, "q": np.full_like(p.raw.q, np.nan)})
+    assert sim._perceive(bad, [], None).sim_failed
+    fast = RawState(**{**p.raw.__dict__, "max_link_speed": 80.0})
+    assert sim._perceive(fast, [], None).sim_failed
+    sim.close()
+
+
+def test_unknown_start_pose_is_refused():
+    sim = _sim()
+    with pytest.raises(ValueError, match="unknown start pose"):
+        sim.reset("handstand")
+    sim.close()
