@@ -170,10 +170,10 @@ class NaoEnv(gym.Env):
         action = np.asarray(action, dtype=float)
         if action.shape != self.action_space.shape:
             raise ValueError(f"action has shape {action.shape}, expected {self.action_space.shape}")
-        bad = np.nonzero(~np.isfinite(action))[0]
-        if len(bad):
-            raise ValueError(f"action for joint {self.action_joints[bad[0]]} is {action[bad[0]]}: actions must be finite")
-        action = np.clip(action, self._action_low, self._action_high)
+        if not np.isfinite(action).all():
+            bad = np.nonzero(~np.isfinite(action))[0][0]
+            raise ValueError(f"action for joint {self.action_joints[bad]} is {action[bad]}: actions must be finite")
+        action = np.minimum(np.maximum(action, self._action_low), self._action_high)
         if self.action_mode == "speeds":
             p = self.sim.step(action, self.np_random)
         else:
@@ -194,14 +194,15 @@ class NaoEnv(gym.Env):
     def _observe(self, p: Perception) -> np.ndarray:
         parts = [p.q, p.gyro, p.acc] + [np.atleast_1d(term(p)) for term in self._terms]
         obs = np.concatenate(parts).astype(np.float32)
-        np.nan_to_num(obs, copy=False, nan=0.0)
-        return np.clip(obs, self._obs_low, self._obs_high)
+        if not np.isfinite(obs).all():  # a failed simulation still returns a valid observation
+            np.nan_to_num(obs, copy=False, nan=0.0)
+        return np.minimum(np.maximum(obs, self._obs_low), self._obs_high)
 
     def _info(self, p: Perception, terms: dict[str, float]) -> dict[str, Any]:
         info = {
             "sim_time": p.time, "head_height": float(p.head_pos[2]), "fouls": self._fouls,
             "new_fouls": [{"time": f.time, "pair": f.pair, "depth": f.depth} for f in p.fouls],
-            "frozen_joints": [n for n, fr in zip(self.robot.joint_names, p.frozen) if fr],
+            "frozen_joints": [n for n, fr in zip(self.robot.joint_names, p.frozen) if fr] if p.frozen.any() else [],
             "sim_failed": p.sim_failed,
         }
         info.update({f"reward_{k}": v for k, v in terms.items()})

@@ -60,3 +60,134 @@ def lowest_point(robot: RobotModel, q: np.ndarray, torso_rot: np.ndarray) -> flo
             half = R[:, 2] * b.size[1] / 2
             low = min(low, min(c[2] + half[2], c[2] - half[2]) - b.size[0])
     return float(low)
+
+
+def _quat_products_to_matrix() -> np.ndarray:
+    """The (16, 9) map from the products q_i q_j of a unit quaternion (x, y, z, w) to its rotation matrix."""
+    M = np.zeros((4, 4, 9))
+    x, y, z, w = range(4)
+
+    def put(entry, terms):
+        for coef, i, j in terms:
+            M[i, j, entry] += coef
+
+    put(0, [(1, w, w), (1, x, x), (-1, y, y), (-1, z, z)])
+    put(1, [(2, x, y), (-2, z, w)])
+    put(2, [(2, x, z), (2, y, w)])
+    put(3, [(2, x, y), (2, z, w)])
+    put(4, [(1, w, w), (-1, x, x), (1, y, y), (-1, z, z)])
+    put(5, [(2, y, z), (-2, x, w)])
+    put(6, [(2, x, z), (-2, y, w)])
+    put(7, [(2, y, z), (2, x, w)])
+    put(8, [(1, w, w), (-1, x, x), (-1, y, y), (1, z, z)])
+    return M.reshape(16, 9)
+
+
+_QUAT_MAP = _quat_products_to_matrix()
+
+
+def quats_to_matrices(q: np.ndarray) -> np.ndarray:
+    """(n, 4) unit quaternions x, y, z, w -> (n, 3, 3) rotation matrices (two numpy calls: hot path)."""
+    outer = (q[:, :, None] * q[:, None, :]).reshape(len(q), 16)
+    return (outer @ _QUAT_MAP).reshape(len(q), 3, 3)
+
+
+class ChainKernel:
+    """Compiled forward kinematics and body velocities for one robot (the simulator's hot path).
+
+    From joint angles and speeds plus the torso's pose and velocity, gives the world pose of
+    chosen bodies and the speed of the fastest body, without asking the engine for link
+    states (one compiled call instead of an engine query and a dozen small numpy steps).
+    ``tests/sim`` checks it against pybullet's own link states.
+    """
+
+    def __init__(self, robot: RobotModel, bodies: tuple[str, ...]) -> None:
+        names = [b.name for b in robot.bodies]
+        self.parent = np.array([names.index(j.parent) for j in robot.joints], np.int64)
+        self.child = np.array([names.index(j.child) for j in robot.joints], np.int64)
+        self.anchor = np.array([j.anchor for j in robot.joints])
+        self.axis = np.array([j.axis for j in robot.joints])
+        self.centre = np.array([b.centre for b in robot.bodies])
+        self.wanted = np.array([names.index(b) for b in bodies], np.int64)
+        n = len(names)
+        self._R = np.empty((n, 3, 3))
+        self._d = np.empty((n, 3))
+        self._w = np.empty((n, 3))
+        self._v = np.empty((n, 3))
+        self.pos = np.empty((len(bodies), 3))
+        self.rot = np.empty((len(bodies), 3, 3))
+
+    def __call__(self, q, qd, torso_pos, torso_rot, torso_lin, torso_ang) -> float:
+        """Fills ``pos`` and ``rot`` of the wanted bodies; returns the fastest body's speed (m/s)."""
+        return _chain(q, qd, torso_pos, torso_rot, torso_lin, torso_ang, self.parent, self.child,
+                      self.anchor, self.axis, self.centre, self.wanted, self._R, self._d, self._w, self._v,
+                      self.pos, self.rot)
+
+
+from numba import njit  # noqa: E402  (kept next to its only user)
+
+
+@njit(cache=True)
+def _chain(q, qd, tp, tR, tv, tw, parent, child, anchor, axis, centre, wanted, R, d, w, v, out_pos, out_rot):
+    # body 0 is the torso: model frame = torso frame at the torso centre
+    for i in range(3):
+        for k in range(3):
+            R[0, i, k] = tR[i, k]
+        d[0, i] = tp[i]
+        w[0, i] = tw[i]
+        v[0, i] = tv[i]
+    fastest = tv[0] * tv[0] + tv[1] * tv[1] + tv[2] * tv[2]
+    for j in range(q.shape[0]):
+        p, c = parent[j], child[j]
+        x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
+        co, si = np.cos(q[j]), np.sin(q[j])
+        C = 1.0 - co
+        J = np.empty((3, 3))
+        J[0, 0] = co + x * x * C
+        J[0, 1] = x * y * C - z * si
+        J[0, 2] = x * z * C + y * si
+        J[1, 0] = y * x * C + z * si
+        J[1, 1] = co + y * y * C
+        J[1, 2] = y * z * C - x * si
+        J[2, 0] = z * x * C - y * si
+        J[2, 1] = z * y * C + x * si
+        J[2, 2] = co + z * z * C
+        # world motion of the child: x_w = R_c x + d_c, with R_c = R_p J and the anchor fixed
+        a = anchor[j]
+        for i in range(3):
+            for k in range(3):
+                R[c, i, k] = R[p, i, 0] * J[0, k] + R[p, i, 1] * J[1, k] + R[p, i, 2] * J[2, k]
+        aw = np.empty(3)
+        ax = np.empty(3)
+        for i in range(3):
+            aw[i] = R[p, i, 0] * a[0] + R[p, i, 1] * a[1] + R[p, i, 2] * a[2] + d[p, i]
+            ax[i] = R[p, i, 0] * x + R[p, i, 1] * y + R[p, i, 2] * z
+        for i in range(3):
+            d[c, i] = aw[i] - (R[c, i, 0] * a[0] + R[c, i, 1] * a[1] + R[c, i, 2] * a[2])
+        # velocities: the anchor moves with the parent; the child adds qd about the world axis
+        cp = np.empty(3)
+        cc = np.empty(3)
+        for i in range(3):
+            cp[i] = R[p, i, 0] * centre[p, 0] + R[p, i, 1] * centre[p, 1] + R[p, i, 2] * centre[p, 2] + d[p, i]
+            cc[i] = R[c, i, 0] * centre[c, 0] + R[c, i, 1] * centre[c, 1] + R[c, i, 2] * centre[c, 2] + d[c, i]
+        r1 = aw - cp
+        va = np.empty(3)
+        va[0] = v[p, 0] + w[p, 1] * r1[2] - w[p, 2] * r1[1]
+        va[1] = v[p, 1] + w[p, 2] * r1[0] - w[p, 0] * r1[2]
+        va[2] = v[p, 2] + w[p, 0] * r1[1] - w[p, 1] * r1[0]
+        for i in range(3):
+            w[c, i] = w[p, i] + qd[j] * ax[i]
+        r2 = cc - aw
+        v[c, 0] = va[0] + w[c, 1] * r2[2] - w[c, 2] * r2[1]
+        v[c, 1] = va[1] + w[c, 2] * r2[0] - w[c, 0] * r2[2]
+        v[c, 2] = va[2] + w[c, 0] * r2[1] - w[c, 1] * r2[0]
+        s = v[c, 0] * v[c, 0] + v[c, 1] * v[c, 1] + v[c, 2] * v[c, 2]
+        if s > fastest or s != s:  # NaN propagates as the fastest
+            fastest = s
+    for m in range(wanted.shape[0]):
+        b = wanted[m]
+        for i in range(3):
+            out_pos[m, i] = R[b, i, 0] * centre[b, 0] + R[b, i, 1] * centre[b, 1] + R[b, i, 2] * centre[b, 2] + d[b, i]
+            for k in range(3):
+                out_rot[m, i, k] = R[b, i, k]
+    return np.sqrt(fastest)

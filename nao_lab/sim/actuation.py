@@ -31,7 +31,7 @@ class CommandDelay:
 
     def push(self, command: np.ndarray | None) -> np.ndarray:
         """Send ``command``; returns the speeds in force during the coming step."""
-        self._queue.append(None if command is None else np.array(command, float))
+        self._queue.append(None if command is None else np.asarray(command, float))
         realised = self._queue.popleft()
         if realised is not None:
             self.current = realised
@@ -40,6 +40,9 @@ class CommandDelay:
     @property
     def in_flight(self) -> np.ndarray:
         """Sum of the commands sent but not yet realised (each will act for one cycle or more)."""
+        if self.delay == 1:  # the league's case, on the hot path
+            pending = self._queue[0]
+            return self.current if pending is None else pending
         out = np.zeros(self._n)
         last = self.current
         for cmd in self._queue:

@@ -26,6 +26,7 @@ class RawState:
     qd: np.ndarray  # joint speeds, rad/s
     torso_pos: np.ndarray  # (3,)
     torso_quat: np.ndarray  # (4,) x, y, z, w
+    torso_rot: np.ndarray  # (3, 3) the same orientation as a matrix, torso -> world
     torso_lin_vel: np.ndarray  # (3,) world
     torso_ang_vel: np.ndarray  # (3,) world
     box_pos: np.ndarray  # (n_boxes, 3) centres of the collider boxes (``Backend.box_names`` order)

@@ -27,6 +27,7 @@ import numpy as np
 import pybullet as pb
 
 from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import ChainKernel
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim._quiet import quiet_stdout
 from nao_lab.sim.backend import RawState, StartState
@@ -109,11 +110,10 @@ class PybulletBackend:
         pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,
                                      targetVelocities=[0.0] * n, forces=self._forces, physicsClientId=c)
         self.box_names = tuple(b.name for b in robot.bodies if b.collider and b.shape == "box")
-        box_links = [link_of[b] for b in self.box_names]
-        # pybullet reports a link's inertial frame, which the URDF puts at the box centre.
-        self._box_is_base = np.array([link == -1 for link in box_links])
-        self._box_rows = np.array([max(link, 0) for link in box_links])
-        self._head_link = link_of["head"]
+        self._chain = ChainKernel(robot, self.box_names + ("head",))
+        self._n_boxes = len(self.box_names)
+        self._n_bodies = len(robot.bodies)
+        self._ball_ang_vel = np.zeros(3)
         self._feet = {name: link_of[name] for name in robot.feet}
         self._all_links = list(range(n))
         self._masses = np.array([pb.getDynamicsInfo(self._robot, i, physicsClientId=c)[0] for i in range(-1, n)])
@@ -165,8 +165,8 @@ class PybulletBackend:
 
     # -- stepping --------------------------------------------------------------------------
     def set_joint_speeds(self, speeds: np.ndarray) -> None:
-        pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,
-                                     targetVelocities=speeds, forces=self._forces, physicsClientId=self._client)
+        pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,  # a list converts faster
+                                     targetVelocities=speeds.tolist(), forces=self._forces, physicsClientId=self._client)
 
     def step_cycle(self) -> None:
         if self.settings.drag != "off":
@@ -179,9 +179,10 @@ class PybulletBackend:
     def _apply_drag(self) -> None:
         """The server's DragController: -c v and -c omega on every body, from the cycle's start velocities.
 
-        ``drag="bodies"`` applies it to each body as the server does; ``"lumped"`` applies the
-        same total force and torque (about the torso) to the torso alone: 2 calls instead of
-        46, identical for the robot as a whole, without the (tiny) damping of limb swings.
+        ``drag="bodies"`` applies it to each body as the server does (46 engine calls a cycle);
+        ``"lumped"`` puts the drag of all bodies, as if they moved with the torso, on the torso
+        (2 calls): the same for the robot moving as a whole, without the tiny damping of limb
+        swings (a forearm at 6 rad/s feels 0.06 N*m against its 10 N*m motor).
         """
         c, rid = self._client, self._robot
         st = self.state()
@@ -189,20 +190,18 @@ class PybulletBackend:
         if self.settings.drag == "bodies":
             pb.applyExternalForce(rid, -1, (-kl * st.torso_lin_vel).tolist(), st.torso_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
             pb.applyExternalTorque(rid, -1, (-ka * st.torso_ang_vel).tolist(), pb.WORLD_FRAME, physicsClientId=c)
-            for link, p, v, w in zip(self._all_links, self._link_pos, self._link_lin, self._link_ang):
-                pb.applyExternalForce(rid, link, (-kl * v).tolist(), p.tolist(), pb.WORLD_FRAME, physicsClientId=c)
-                pb.applyExternalTorque(rid, link, (-ka * w).tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            links = pb.getLinkStates(rid, self._all_links, computeLinkVelocity=1, physicsClientId=c)
+            for link, ls in zip(self._all_links, links):
+                pb.applyExternalForce(rid, link, [-kl * v for v in ls[6]], ls[0], pb.WORLD_FRAME, physicsClientId=c)
+                pb.applyExternalTorque(rid, link, [-ka * w for w in ls[7]], pb.WORLD_FRAME, physicsClientId=c)
         else:
-            forces = -kl * self._link_lin
-            force = forces.sum(0) - kl * st.torso_lin_vel
-            torque = (np.cross(self._link_pos - st.torso_pos, forces).sum(0)
-                      - ka * (self._link_ang.sum(0) + st.torso_ang_vel))
-            pb.applyExternalForce(rid, -1, force.tolist(), st.torso_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
-            pb.applyExternalTorque(rid, -1, torque.tolist(), pb.WORLD_FRAME, physicsClientId=c)
-        if self._ball is not None and st.ball_vel is not None:
-            lin, ang = pb.getBaseVelocity(self._ball, physicsClientId=c)
-            pb.applyExternalForce(self._ball, -1, [-F.BALL_DRAG_LINEAR * v for v in lin], st.ball_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
-            pb.applyExternalTorque(self._ball, -1, [-F.BALL_DRAG_ANGULAR * w for w in ang], pb.WORLD_FRAME, physicsClientId=c)
+            n = self._n_bodies
+            pb.applyExternalForce(rid, -1, (-kl * n * st.torso_lin_vel).tolist(), st.torso_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(rid, -1, (-ka * n * st.torso_ang_vel).tolist(), pb.WORLD_FRAME, physicsClientId=c)
+        if self._ball is not None:
+            lin, ang = st.ball_vel, self._ball_ang_vel
+            pb.applyExternalForce(self._ball, -1, (-F.BALL_DRAG_LINEAR * lin).tolist(), st.ball_pos.tolist(), pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(self._ball, -1, (-F.BALL_DRAG_ANGULAR * ang).tolist(), pb.WORLD_FRAME, physicsClientId=c)
 
     def _apply_grip(self) -> None:
         """Viscous tangential grip at each ground contact: the server's slip law, -v_t / slip."""
@@ -214,12 +213,16 @@ class PybulletBackend:
         count: dict[int, int] = {}
         for cp in contacts:
             count[cp[3]] = count.get(cp[3], 0) + 1
+        vel = {}
+        for link in count:
+            if link == -1:
+                vel[link] = (st.torso_pos, st.torso_lin_vel, st.torso_ang_vel)
+            else:
+                ls = pb.getLinkState(rid, link, computeLinkVelocity=1, physicsClientId=c)
+                vel[link] = (np.array(ls[0]), np.array(ls[6]), np.array(ls[7]))
         for cp in contacts:
             link, point = cp[3], np.asarray(cp[5])
-            if link == -1:
-                com, lin, ang = st.torso_pos, st.torso_lin_vel, st.torso_ang_vel
-            else:
-                com, lin, ang = self._link_pos[link], self._link_lin[link], self._link_ang[link]
+            com, lin, ang = vel[link]
             v = lin + np.cross(ang, point - com)
             v[2] = 0.0  # tangential to the ground plane
             cap = self.settings.grip_cap * self._masses[link + 1] / self.cycle / count[link]
@@ -233,32 +236,34 @@ class PybulletBackend:
         return self._contact_cache
 
     def state(self) -> RawState:
-        """The world now; cached until the next step, so several readers cost one read."""
+        """The world now; cached until the next step, so several readers cost one read.
+
+        Body poses come from the compiled kinematic chain (``ChainKernel``) rather than from
+        pybullet's link states: the same numbers (tests/sim compares them) at a fraction of
+        the cost. ``box_pos``/``box_rot`` are reused buffers, valid until the next step.
+        """
         if self._state is not None:
             return self._state
         c, rid = self._client, self._robot
         self._contact_cache = None
         js = pb.getJointStates(rid, self._joints, physicsClientId=c)
-        q = np.array([s[0] for s in js])
-        qd = np.array([s[1] for s in js])
+        qqd = np.array([s[:2] for s in js])
+        q, qd = qqd[:, 0], qqd[:, 1]
         pos, quat = pb.getBasePositionAndOrientation(rid, physicsClientId=c)
         lin, ang = pb.getBaseVelocity(rid, physicsClientId=c)
-        links = pb.getLinkStates(rid, self._all_links, computeLinkVelocity=1, physicsClientId=c)
-        self._link_pos = np.array([s[0] for s in links])
-        self._link_quat = np.array([s[1] for s in links])
-        self._link_lin = np.array([s[6] for s in links])
-        self._link_ang = np.array([s[7] for s in links])
-        lin, torso_pos, quat = np.array(lin), np.array(pos), np.array(quat)
-        box_pos = np.where(self._box_is_base[:, None], torso_pos, self._link_pos[self._box_rows])
-        box_quat = np.where(self._box_is_base[:, None], quat, self._link_quat[self._box_rows])
-        speed = max(float(np.sqrt((self._link_lin ** 2).sum(1)).max()), float(np.sqrt(lin @ lin)))
+        torso = np.array(pos + quat + lin + ang)
+        rot = np.array(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
+        speed = self._chain(q, qd, torso[:3], rot, torso[7:10], torso[10:])
+        chain, n = self._chain, self._n_boxes
         ball_pos = ball_vel = None
         if self._ball is not None:
             ball_pos = np.array(pb.getBasePositionAndOrientation(self._ball, physicsClientId=c)[0])
-            ball_vel = np.array(pb.getBaseVelocity(self._ball, physicsClientId=c)[0])
+            bl, ba = pb.getBaseVelocity(self._ball, physicsClientId=c)
+            ball_vel, self._ball_ang_vel = np.array(bl), np.array(ba)
         self._state = RawState(
-            q=q, qd=qd, torso_pos=torso_pos, torso_quat=quat, torso_lin_vel=lin, torso_ang_vel=np.array(ang),
-            box_pos=box_pos, box_rot=quats_to_matrices(box_quat), head_pos=self._link_pos[self._head_link],
+            q=q, qd=qd, torso_pos=torso[:3], torso_quat=torso[3:7], torso_rot=rot,
+            torso_lin_vel=torso[7:10], torso_ang_vel=torso[10:],
+            box_pos=chain.pos[:n], box_rot=chain.rot[:n], head_pos=chain.pos[n].copy(),
             ball_pos=ball_pos, ball_vel=ball_vel, max_link_speed=speed, contacts=self._contact_reading,
         )
         return self._state
@@ -270,7 +275,8 @@ class PybulletBackend:
         for name, link in self._feet.items():
             cps = [cp for cp in contacts if cp[3] == link]
             if cps:
-                feet[name] = self._foot_reading(cps, self._link_pos[link], self._link_quat[link], self._substeps)
+                ls = pb.getLinkState(self._robot, link, physicsClientId=self._client)
+                feet[name] = self._foot_reading(cps, np.array(ls[0]), ls[1], self._substeps)
         min_z = min((cp[5][2] for cp in contacts), default=0.0)
         return feet, float(min_z)
 
@@ -297,19 +303,3 @@ class PybulletBackend:
             self.close()
         except Exception:
             pass
-
-
-def quats_to_matrices(q: np.ndarray) -> np.ndarray:
-    """(n, 4) quaternions x, y, z, w -> (n, 3, 3) rotation matrices."""
-    x, y, z, w = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    out = np.empty((len(q), 3, 3))
-    out[:, 0, 0] = 1 - 2 * (y * y + z * z)
-    out[:, 0, 1] = 2 * (x * y - z * w)
-    out[:, 0, 2] = 2 * (x * z + y * w)
-    out[:, 1, 0] = 2 * (x * y + z * w)
-    out[:, 1, 1] = 1 - 2 * (x * x + z * z)
-    out[:, 1, 2] = 2 * (y * z - x * w)
-    out[:, 2, 0] = 2 * (x * z - y * w)
-    out[:, 2, 1] = 2 * (y * z + x * w)
-    out[:, 2, 2] = 1 - 2 * (x * x + y * y)
-    return out

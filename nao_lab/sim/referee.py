@@ -31,6 +31,7 @@ import numpy as np
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
+from nao_lab.sim._sat_kernel import judge_pairs
 
 MODES = ("penetration", "simspark")
 PENALTIES = ("freeze", "record", "off")
@@ -92,10 +93,10 @@ def sat_depth(T: np.ndarray, A: np.ndarray, ha: np.ndarray, B: np.ndarray, hb: n
     cross[..., 0] = ai[..., 1] * bj[..., 2] - ai[..., 2] * bj[..., 1]
     cross[..., 1] = ai[..., 2] * bj[..., 0] - ai[..., 0] * bj[..., 2]
     cross[..., 2] = ai[..., 0] * bj[..., 1] - ai[..., 1] * bj[..., 0]
-    dist = np.abs(np.einsum("pk,pak->pa", T, axes))
-    ra = np.einsum("pi,pai->pa", ha, np.abs(np.einsum("pki,pak->pai", A, axes)))
-    rb = np.einsum("pi,pai->pa", hb, np.abs(np.einsum("pki,pak->pai", B, axes)))
-    norm = np.linalg.norm(axes, axis=2)
+    dist = np.abs(axes @ T[:, :, None])[..., 0]  # |T.L| per axis
+    ra = (np.abs(axes @ A) @ ha[:, :, None])[..., 0]  # sum_i h_i |a_i . L|
+    rb = (np.abs(axes @ B) @ hb[:, :, None])[..., 0]
+    norm = np.sqrt((axes * axes).sum(2))
     valid = norm > 1e-9
     overlap = np.where(valid, (ra + rb - dist) / np.where(valid, norm, 1.0), np.inf)
     depth = overlap.min(axis=1)
@@ -114,12 +115,13 @@ class SelfCollisionReferee:
         self.box_names = box_names
         boxes = [robot.body[n] for n in box_names]
         pairs = [(i, k) for i, k in combinations(range(len(boxes)), 2) if not _excluded(box_names[i], box_names[k])]
-        self._ia = np.array([p[0] for p in pairs])
-        self._ib = np.array([p[1] for p in pairs])
+        self._ia = np.array([p[0] for p in pairs], np.int64)
+        self._ib = np.array([p[1] for p in pairs], np.int64)
         half = np.array([np.asarray(b.size) / 2 for b in boxes])
         self._ha, self._hb = half[self._ia], half[self._ib]
-        radius = np.linalg.norm(half, axis=1)
-        self._reach = radius[self._ia] + radius[self._ib]  # broad phase: bounding spheres
+        self._half = np.ascontiguousarray(half)
+        self._depth = np.empty(len(pairs))
+        self._colliding = np.zeros(len(pairs), bool)
         self.pair_names = [(box_names[i], box_names[k]) for i, k in pairs]
         # Joints each box freezes: every joint of its limb (the torso lists none).
         limb_joints = {}
@@ -153,18 +155,19 @@ class SelfCollisionReferee:
         self.immune_until = np.full(self._n_joints, -np.inf)
 
     def _judge(self, pos: np.ndarray, rot: np.ndarray, all_pairs: bool = False):
+        """(depth, colliding) per pair. The hot path runs the compiled kernel; ``all_pairs``
+        (allowances, tests) runs the vectorised reference ``sat_depth`` on every pair."""
+        s = self.settings
+        simspark = s.mode == "simspark"
+        tol = s.tolerance
+        if not all_pairs:
+            judge_pairs(pos, rot, self._half, self._ia, self._ib, tol, not simspark, self.allowance,
+                        self._depth, self._colliding)
+            return self._depth, self._colliding
         T = pos[self._ib] - pos[self._ia]
-        depth = np.full(len(T), -np.inf)
-        cand = np.arange(len(T)) if all_pairs else np.nonzero(np.linalg.norm(T, axis=1) < self._reach)[0]
-        colliding = np.zeros(len(T), bool)
-        if len(cand):
-            s = self.settings
-            simspark = s.mode == "simspark"
-            d, c = sat_depth(T[cand], rot[self._ia[cand]], self._ha[cand], rot[self._ib[cand]], self._hb[cand],
-                             tolerance=s.tolerance if simspark else 0.0, normalise=not simspark)
-            depth[cand] = d
-            colliding[cand] = c if simspark else d > s.tolerance + self.allowance[cand]
-        return depth, colliding
+        depth, hit = sat_depth(T, rot[self._ia], self._ha, rot[self._ib], self._hb,
+                               tolerance=tol if simspark else 0.0, normalise=not simspark)
+        return depth, hit if simspark else depth > tol + self.allowance
 
     def judge(self, time: float, pos: np.ndarray, rot: np.ndarray) -> list[Foul]:
         """Check one cycle's box poses; returns the fouls that began now (and freezes joints)."""
@@ -174,7 +177,7 @@ class SelfCollisionReferee:
         if colliding.any():
             self.colliding_cycles += 1
         onset = np.nonzero(colliding & ~self._was_colliding)[0]
-        self._was_colliding = colliding
+        self._was_colliding = colliding.copy()
         new = [Foul(time, self.pair_names[p], float(depth[p])) for p in onset]
         self.fouls.extend(new)
         if self.settings.penalty == "freeze":

@@ -22,8 +22,10 @@ from nao_lab.robot.model import RobotModel
 from nao_lab.sim.actuation import CommandDelay, TargetTracker
 from nao_lab.sim.backend import PhysicsBackend, RawState, StartState
 from nao_lab.sim.poses import StartPose, named_joint_angles, start_pose
+
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
 
+_DEG = 180.0 / math.pi
 _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF (x fwd, y left) -> rsg (x right, y fwd)
 
 
@@ -81,11 +83,14 @@ class Simulator:
         self.delay = CommandDelay(len(robot.joints), server.action_delay)
         self.tracker = TargetTracker(self.max_speed, self.cycle)
         self.after_step: list[Callable[[Perception], None]] = []
+        self._min_speed = -self.max_speed
+        self._frozen = np.zeros(len(robot.joints), bool)
         self._hold = np.zeros(len(robot.joints))
         self._was_frozen = np.zeros(len(robot.joints), bool)
         self._snapshots: dict[str, int] = {}
         self.time, self._cycles = 0.0, 0
         self._prev_vel = np.zeros(3)
+        self._gravity = np.array([0.0, 0.0, F.GRAVITY])
         self.last: Perception | None = None
 
     # -- episodes ----------------------------------------------------------------------------
@@ -98,6 +103,7 @@ class Simulator:
         self.delay.reset()
         self.referee.reset()
         self._was_frozen[:] = False
+        self._frozen = np.zeros(len(self.robot.joints), bool)
         s = self.server
         if rng is not None and (s.beam_noise_xy > 0 or s.beam_noise_angle > 0):
             dx, dy = rng.normal(0.0, s.beam_noise_xy, 2) if s.beam_noise_xy > 0 else (0.0, 0.0)
@@ -118,6 +124,7 @@ class Simulator:
         self.backend.place(StartState((0.0, 0.0, z), (0.0, math.sin(pose.pitch / 2), 0.0, w), tuple(q)))
         self.delay.reset()
         self.referee.reset()
+        self._frozen = np.zeros(len(self.robot.joints), bool)
         self.time, self._cycles = 0.0, 0
         raw = self.backend.state()
         self._prev_vel = raw.torso_lin_vel.copy()
@@ -139,8 +146,8 @@ class Simulator:
     def step(self, speeds: np.ndarray | None, rng: np.random.Generator | None = None) -> Perception:
         """Send one speed command (rad/s, model order; None = keep the last) and run one cycle."""
         realised = self.delay.push(speeds)
-        applied = np.clip(realised, -self.max_speed, self.max_speed)
-        frozen = self.referee.frozen(self.time)
+        applied = np.minimum(np.maximum(realised, self._min_speed), self.max_speed)
+        frozen = self._frozen
         if frozen.any():
             # The server commands speed 0 and ODE's exact solver holds it; pybullet's iterative
             # solver lets a loaded speed-0 motor creep (degrees per second), so a frozen joint
@@ -157,6 +164,7 @@ class Simulator:
         self.time = self._cycles * self.cycle  # a counter, so 10 s is 10.0 and not 9.99999
         raw = self.backend.state()
         fouls = self.referee.judge(self.time, raw.box_pos, raw.box_rot)
+        self._frozen = self.referee.frozen(self.time)
         p = self._perceive(raw, fouls, rng)
         self.last = p
         for hook in self.after_step:
@@ -170,13 +178,12 @@ class Simulator:
 
     # -- sensing -----------------------------------------------------------------------------
     def _perceive(self, raw: RawState, fouls: list[Foul], rng: np.random.Generator | None) -> Perception:
-        rot = _quat_matrix(raw.torso_quat)
-        to_torso = _TO_RSG @ rot.T
-        accel = (raw.torso_lin_vel - self._prev_vel) / self.cycle + np.array([0.0, 0.0, F.GRAVITY])
-        self._prev_vel = raw.torso_lin_vel.copy()
-        q = np.degrees(raw.q)
-        qd = np.degrees(raw.qd)
-        gyro = np.degrees(to_torso @ raw.torso_ang_vel)
+        to_torso = _TO_RSG @ raw.torso_rot.T
+        accel = (raw.torso_lin_vel - self._prev_vel) / self.cycle + self._gravity
+        self._prev_vel = raw.torso_lin_vel
+        q = raw.q * _DEG
+        qd = raw.qd * _DEG
+        gyro = to_torso @ raw.torso_ang_vel * _DEG
         acc = to_torso @ accel
         cycle_now = self._cycles
 
@@ -195,22 +202,15 @@ class Simulator:
                 acc = acc + rng.normal(0.0, s.noise_acc, 3)
             if s.noise_frp > 0:  # drawn now, so the random stream does not depend on who reads what
                 frp = {k: (pt, f + rng.normal(0.0, s.noise_frp, 3)) for k, (pt, f) in frp().items()}
-        failed = not (np.all(np.isfinite(raw.q)) and np.all(np.isfinite(raw.torso_pos))
-                      and np.isfinite(raw.max_link_speed)) or raw.max_link_speed > s.blowup_speed
+        # NaN anywhere in the state reaches the fastest-body speed (and NaN <= x is False);
+        # the sum catches a backend that reports NaN angles without velocities.
+        failed = not (raw.max_link_speed <= s.blowup_speed and math.isfinite(raw.q.sum()))
         return Perception(
             time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, _frp=frp, head_pos=raw.head_pos,
             torso_pos=raw.torso_pos, torso_quat=raw.torso_quat, ball_pos=raw.ball_pos,
-            frozen=self.referee.frozen(self.time), fouls=fouls, sim_failed=bool(failed), raw=raw,
+            frozen=self._frozen, fouls=fouls, sim_failed=bool(failed), raw=raw,
         )
 
     def close(self) -> None:
         self.backend.close()
 
-
-def _quat_matrix(q: np.ndarray) -> np.ndarray:
-    x, y, z, w = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])

@@ -126,3 +126,35 @@ def test_saved_state_restores_exactly():
 def test_settings_refuse_a_time_step_that_does_not_divide_the_cycle():
     with pytest.raises(ValueError, match="divide the control cycle"):
         PybulletSettings(time_step=0.003).substeps
+
+
+def test_compiled_chain_matches_pybullets_link_states():
+    """Box poses, head position and the fastest body's speed, against pybullet's own numbers."""
+    import pybullet as pb
+
+    r, b = _backend()
+    rng = np.random.default_rng(0)
+    try:
+        b.place(StartState((0, 0, 0.6), (0.1, 0.2, 0.0, 0.97), tuple(rng.uniform(-0.5, 0.5, len(r.joints)))))
+        speeds = rng.uniform(-5, 5, len(r.joints))
+        for _ in range(5):
+            b.set_joint_speeds(speeds)
+            b.step_cycle()
+        st = b.state()
+        link_of = {pb.getJointInfo(b._robot, i, physicsClientId=b._client)[12].decode(): i
+                   for i in range(pb.getNumJoints(b._robot, physicsClientId=b._client))}
+        fastest = 0.0
+        for name, link in link_of.items():
+            ls = pb.getLinkState(b._robot, link, computeLinkVelocity=1, computeForwardKinematics=1,
+                                 physicsClientId=b._client)
+            fastest = max(fastest, np.linalg.norm(ls[6]))
+            if name in b.box_names:
+                k = b.box_names.index(name)
+                assert st.box_pos[k] == pytest.approx(ls[0], abs=1e-6), name
+                rot = np.array(pb.getMatrixFromQuaternion(ls[1])).reshape(3, 3)
+                assert st.box_rot[k] == pytest.approx(rot, abs=1e-6), name
+            if name == "head":
+                assert st.head_pos == pytest.approx(ls[0], abs=1e-6)
+        assert st.max_link_speed == pytest.approx(max(fastest, np.linalg.norm(st.torso_lin_vel)), rel=1e-4)
+    finally:
+        b.close()

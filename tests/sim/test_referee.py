@@ -124,3 +124,25 @@ def test_record_counts_without_freezing():
     referee, rows = _crossing_run("record", seconds=1.5)
     assert referee.fouls
     assert not any(r[2].any() for r in rows)
+
+
+@pytest.mark.parametrize("mode", ["penetration", "simspark"])
+def test_compiled_kernel_agrees_with_the_reference(mode):
+    """The per-cycle kernel and the vectorised reference judge random poses alike."""
+    ref = SelfCollisionReferee(ROBOT, BOXES, RefereeSettings(mode=mode, tolerance=0.004 if mode == "penetration" else 0.04))
+    rng = np.random.default_rng(0)
+    lo = np.array([j.lower for j in ROBOT.joints])
+    hi = np.array([j.upper for j in ROBOT.joints])
+    hits = 0
+    for _ in range(300):
+        poses = body_poses(ROBOT, rng.uniform(lo, hi))
+        pos = np.array([poses[b][0] for b in BOXES])
+        rot = np.array([poses[b][1] for b in BOXES])
+        fast_depth, fast_hit = (x.copy() for x in ref._judge(pos, rot))
+        slow_depth, slow_hit = ref._judge(pos, rot, all_pairs=True)
+        assert np.array_equal(fast_hit, slow_hit)
+        met = np.isfinite(fast_depth)
+        assert fast_depth[met] == pytest.approx(slow_depth[met], abs=1e-12)
+        assert np.all(slow_depth[~met] < 0)
+        hits += fast_hit.sum()
+    assert hits > (10 if mode == "penetration" else 0)  # random poses do collide now and then

@@ -1,0 +1,251 @@
+"""``make bench``: control cycles per second per core, reset cost, memory, physical soundness.
+
+Measured for each ``sim`` preset (conf/sim/*.yaml) and two workloads (a standing robot
+holding the bent-knee stance, and sine targets on every joint):
+  (a) raw: the minimal control loop on the bare pybullet world (set motor speeds, step,
+      read joint states), i.e. the engine with this model and these settings;
+  (b) env: the same through ``NaoEnv.step`` with the self-collision referee on;
+  (c) two workers: (b) in two processes at once, total cycles/s.
+Soundness (faithful to "physically sound"): 10 s standing in the zero pose stays upright
+(head above 0.5 m), no joint faster than its speed limit (5% slack), ground penetration
+below 5 mm. A sweep over time step, solver iterations and drag shows what each costs.
+Writes ``bench/results.json`` (fields in the README) and prints a table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import multiprocessing as mp
+import os
+import time
+from dataclasses import asdict, replace
+from pathlib import Path
+
+import numpy as np
+import psutil
+import yaml
+
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.robot import build_robot
+from nao_lab.sim.poses import named_joint_angles
+from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+
+log = logging.getLogger("nao_lab.bench")
+ROOT = Path(__file__).resolve().parent.parent
+WORKLOADS = ("standing", "sine")
+SINE_AMPLITUDE = 15.0  # deg around the bent-knee stance
+SINE_FREQUENCY = 1.0  # Hz
+
+
+def preset(name: str) -> PybulletSettings:
+    """A sim preset from conf/sim/<name>.yaml, without Hydra (the bench is a plain script)."""
+    data = yaml.safe_load((ROOT / "conf" / "sim" / f"{name}.yaml").read_text())
+    fields = {k: v for k, v in data.items() if k not in ("defaults", "_target_")}
+    return PybulletSettings(**fields)
+
+
+def _targets(robot, workload: str, k: int, base: np.ndarray, phase: np.ndarray) -> np.ndarray:
+    if workload == "standing":
+        return base
+    return base + np.radians(SINE_AMPLITUDE) * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)
+
+
+def bench_raw(settings: PybulletSettings, workload: str, cycles: int) -> float:
+    """(a) Cycles/s of the bare engine loop: speeds from joint states, one step, read back."""
+    robot = build_robot(0)
+    backend = PybulletBackend(robot, replace(settings, drag="off", grip=0.0))
+    import pybullet as pb
+
+    env_like = NaoEnv(robot=robot, sim=settings, start_pose="standing_bent_knees")  # only to get the start state
+    env_like.reset(seed=0)
+    start = env_like.sim.backend.state()
+    env_like.close()
+    from nao_lab.sim.backend import StartState
+
+    backend.place(StartState(tuple(start.torso_pos), tuple(start.torso_quat), tuple(start.q)))
+    c, rid, joints, forces = backend._client, backend._robot, backend._joints, backend._forces
+    lo = np.array([j.lower for j in robot.joints])
+    hi = np.array([j.upper for j in robot.joints])
+    vmax = np.array([j.max_speed for j in robot.joints])
+    base = named_joint_angles(robot, "bent_knees")
+    phase = np.arange(len(joints)) * 0.9
+    t0 = time.perf_counter()
+    for k in range(cycles):
+        q = np.array([s[0] for s in pb.getJointStates(rid, joints, physicsClientId=c)])
+        target = np.clip(_targets(robot, workload, k, base, phase), lo, hi)
+        speeds = np.clip((target - q) / 0.02, -vmax, vmax)
+        pb.setJointMotorControlArray(rid, joints, pb.VELOCITY_CONTROL, targetVelocities=speeds, forces=forces, physicsClientId=c)
+        pb.stepSimulation(physicsClientId=c)
+    rate = cycles / (time.perf_counter() - t0)
+    backend.close()
+    return rate
+
+
+def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
+    """(b) Cycles/s through ``NaoEnv.step`` with the referee judging every cycle (freeze penalty)."""
+    env = NaoEnv(sim=settings, referee=RefereeSettings(), start_pose="standing_bent_knees")
+    env.reset(seed=0)
+    robot = env.robot
+    idx = [robot.joint_names.index(n) for n in env.action_joints]
+    base = np.degrees(named_joint_angles(robot, "bent_knees"))[idx]
+    phase = np.arange(len(idx)) * 0.9
+    lo, hi = env.action_space.low, env.action_space.high
+    actions = [np.clip(base + (0 if workload == "standing" else SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)), lo, hi)
+               for k in range(cycles)]
+    t0 = time.perf_counter()
+    for a in actions:
+        _, _, terminated, _, _ = env.step(a)
+        if terminated:
+            env.reset(seed=0)
+    rate = cycles / (time.perf_counter() - t0)
+    env.close()
+    return rate
+
+
+def _worker(args) -> float:
+    settings, workload, cycles = args
+    return bench_env(settings, workload, cycles)
+
+
+def bench_two_workers(settings: PybulletSettings, workload: str, cycles: int) -> float:
+    """(c) Total cycles/s of two processes each running (b)."""
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(2) as pool:
+        pool.map(_worker, [(settings, workload, 200)] * 2)  # warm up imports and snapshots
+        t0 = time.perf_counter()
+        pool.map(_worker, [(settings, workload, cycles)] * 2)
+        elapsed = time.perf_counter() - t0
+    return 2 * cycles / elapsed
+
+
+def bench_reset(settings: PybulletSettings, resets: int = 200) -> float:
+    """Seconds per ``reset`` once the start pose's snapshot exists."""
+    env = NaoEnv(sim=settings, start_pose="fall_back")
+    env.reset(seed=0)
+    t0 = time.perf_counter()
+    for k in range(resets):
+        env.reset(seed=k)
+    per = (time.perf_counter() - t0) / resets
+    env.close()
+    return per
+
+
+def bench_memory(settings: PybulletSettings, worlds: int = 6) -> float:
+    """MB of resident memory each additional world costs (after its first episode)."""
+    proc = psutil.Process(os.getpid())
+    first = NaoEnv(sim=settings)
+    first.reset(seed=0)
+    before = proc.memory_info().rss
+    envs = []
+    for _ in range(worlds):
+        env = NaoEnv(sim=settings)
+        env.reset(seed=0)
+        env.step(env.action_space.sample())
+        envs.append(env)
+    per = (proc.memory_info().rss - before) / worlds / 2**20
+    for env in envs + [first]:
+        env.close()
+    return per
+
+
+def soundness(settings: PybulletSettings) -> dict:
+    """Stand 10 s in the zero pose: upright, no joint over its limit, penetration under 5 mm."""
+    env = NaoEnv(sim=settings, start_pose="standing_zero")
+    env.reset(seed=0)
+    limit = np.array([j.max_speed for j in env.robot.joints])
+    zero = np.zeros(env.action_space.shape)
+    worst_speed, lowest = 0.0, 0.0
+    for _ in range(500):
+        _, _, terminated, _, info = env.step(zero)
+        raw = env.sim.last.raw
+        worst_speed = max(worst_speed, float(np.max(np.abs(raw.qd) / limit)))
+        lowest = min(lowest, raw.min_ground_z)
+        if terminated:
+            break
+    env.close()
+    upright = info["head_height"] > 0.5
+    return {"head_height_after_10s": info["head_height"], "max_joint_speed_over_limit": worst_speed,
+            "ground_penetration_mm": -1000 * lowest,
+            "sound": bool(upright and worst_speed <= 1.05 and -lowest < 0.005 and not info["sim_failed"])}
+
+
+def measure_preset(name: str, cycles: int) -> dict:
+    settings = preset(name)
+    out = {"preset": name, "settings": asdict(settings)}
+    for w in WORKLOADS:
+        raw = bench_raw(settings, w, cycles)
+        env = bench_env(settings, w, cycles)
+        two = bench_two_workers(settings, w, cycles)
+        out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": env / raw,
+                  "two_workers_cycles_per_s": two, "two_over_one": two / env}
+    out["reset_ms"] = 1000 * bench_reset(settings)
+    out["memory_mb_per_world"] = bench_memory(settings)
+    out.update(soundness(settings))
+    return out
+
+
+SWEEP = [
+    dict(time_step=0.005, solver_iterations=50, drag="bodies"),
+    dict(time_step=0.005, solver_iterations=50, drag="lumped"),
+    dict(time_step=0.005, solver_iterations=20, drag="lumped"),
+    dict(time_step=0.01, solver_iterations=50, drag="lumped"),
+    dict(time_step=0.01, solver_iterations=30, drag="lumped"),
+    dict(time_step=0.01, solver_iterations=20, drag="lumped"),
+    dict(time_step=0.01, solver_iterations=50, drag="off"),
+    dict(time_step=0.02, solver_iterations=50, drag="lumped"),
+    dict(time_step=0.02, solver_iterations=100, drag="lumped"),
+]
+
+
+def sweep(cycles: int) -> list[dict]:
+    rows = []
+    for change in SWEEP:
+        settings = replace(preset("pybullet"), **change)
+        rows.append({**change, "env_sine_cycles_per_s": bench_env(settings, "sine", cycles), **soundness(settings)})
+    return rows
+
+
+def table(results: dict) -> str:
+    lines = ["preset         workload  raw c/s  env c/s  env/raw  2 workers  x1 worker",
+             "-------------  --------  -------  -------  -------  ---------  ---------"]
+    for p in results["presets"]:
+        for w in WORKLOADS:
+            r = p[w]
+            lines.append(f"{p['preset']:13s}  {w:8s}  {r['raw_cycles_per_s']:7.0f}  {r['env_cycles_per_s']:7.0f}  "
+                         f"{r['env_over_raw']:7.2f}  {r['two_workers_cycles_per_s']:9.0f}  {r['two_over_one']:9.2f}")
+        lines.append(f"{'':13s}  reset {p['reset_ms']:.2f} ms, memory {p['memory_mb_per_world']:.1f} MB/world, "
+                     f"stand 10 s: head {p['head_height_after_10s']:.3f} m, joint speed {p['max_joint_speed_over_limit']:.2f} x limit, "
+                     f"penetration {p['ground_penetration_mm']:.1f} mm, sound {p['sound']}")
+    if results.get("sweep"):
+        lines += ["", "time_step  iters  drag    env sine c/s  head 10 s  speed/limit  pen mm  sound"]
+        for r in results["sweep"]:
+            lines.append(f"{r['time_step']:9.3f}  {r['solver_iterations']:5d}  {r['drag']:6s}  {r['env_sine_cycles_per_s']:12.0f}  "
+                         f"{r['head_height_after_10s']:9.3f}  {r['max_joint_speed_over_limit']:11.2f}  {r['ground_penetration_mm']:6.1f}  {r['sound']}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cycles", type=int, default=3000, help="cycles per measurement")
+    parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast"])
+    parser.add_argument("--no-sweep", action="store_true", help="skip the settings sweep")
+    parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    results = {"machine": {"cpus": os.cpu_count(), "python": os.sys.version.split()[0]},
+               "cycles_per_measurement": args.cycles,
+               "presets": [measure_preset(p, args.cycles) for p in args.presets],
+               "sweep": [] if args.no_sweep else sweep(args.cycles)}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(results, indent=2))
+    tmp.replace(out)
+    log.info("%s\n\nwritten to %s", table(results), out)
+
+
+if __name__ == "__main__":
+    main()
