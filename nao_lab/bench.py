@@ -36,8 +36,31 @@ from nao_lab.sim.referee import RefereeSettings
 log = logging.getLogger("nao_lab.bench")
 ROOT = Path(__file__).resolve().parent.parent
 WORKLOADS = ("standing", "sine")
-SINE_AMPLITUDE = 15.0  # deg around the bent-knee stance
+SINE_AMPLITUDE = 10.0  # deg around the bent-knee stance
 SINE_FREQUENCY = 1.0  # Hz
+
+
+def sine_phases(robot, names) -> tuple[np.ndarray, np.ndarray]:
+    """Per joint (phase, gain) of the sine workload: every joint moves, the robot stays up.
+
+    Left/right partners move as mirror images; hip pitch, knee and ankle pitch move together
+    as a squat (+1, -2, +1: the torso stays upright; a knee swinging alone tips the robot
+    over); every other pair has its own phase.
+    """
+    squat = {"lj3": 1.0, "lj4": -2.0, "lj5": 1.0}
+    keys = sorted({min(m, robot.mirror[m][0]) for m in names})
+    phase, gain = [], []
+    for n in names:
+        other, s = robot.mirror[n]
+        key = min(n, other)
+        side = s if n != key else 1.0
+        if n[1:] in squat:
+            phase.append(0.0)
+            gain.append(squat[n[1:]] * side)
+        else:
+            phase.append(0.9 * (1 + keys.index(key)))
+            gain.append(side)
+    return np.array(phase), np.array(gain)
 
 
 def preset(name: str) -> PybulletSettings:
@@ -47,61 +70,64 @@ def preset(name: str) -> PybulletSettings:
     return PybulletSettings(**fields)
 
 
-def _targets(robot, workload: str, k: int, base: np.ndarray, phase: np.ndarray) -> np.ndarray:
+def _targets(workload: str, k: int, base: np.ndarray, phase: np.ndarray, sign: np.ndarray) -> np.ndarray:
+    """Target angles (units of ``base``) of cycle k; the sine amplitude is in degrees."""
     if workload == "standing":
         return base
-    return base + np.radians(SINE_AMPLITUDE) * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)
+    return base + sign * SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)  # sign: gain
+
+
+def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
+    env = NaoEnv(sim=settings, referee=RefereeSettings(), start_pose="standing_bent_knees")
+    robot = env.robot
+    idx = [robot.joint_names.index(n) for n in env.action_joints]
+    base = np.degrees(named_joint_angles(robot, "bent_knees"))[idx]
+    phase, gain = sine_phases(robot, env.action_joints)
+    lo, hi = env.action_space.low, env.action_space.high
+    return env, [np.clip(_targets(workload, k, base, phase, gain), lo, hi) for k in range(cycles)]
 
 
 def bench_raw(settings: PybulletSettings, workload: str, cycles: int) -> float:
-    """(a) Cycles/s of the bare engine loop: speeds from joint states, one step, read back."""
-    robot = build_robot(0)
-    backend = PybulletBackend(robot, replace(settings, drag="off", grip=0.0))
+    """(a) Cycles/s of the bare engine replaying the same motion: the speed commands the
+    environment sent for this workload, one ``setJointMotorControlArray`` and one
+    ``stepSimulation`` a cycle, from the same start state (the engine's own cost)."""
+    env, actions = _env_and_actions(settings, workload, cycles)
+    env.reset(seed=0)
+    backend = env.sim.backend
+    sent: list[list[float]] = []
+    original = backend.set_joint_speeds
+    backend.set_joint_speeds = lambda speeds: (sent.append(list(speeds)), original(speeds))
+    for a in actions:
+        env.step(a)
+    backend.set_joint_speeds = original
+    env.reset(seed=0)  # the same start, restored
     import pybullet as pb
 
-    env_like = NaoEnv(robot=robot, sim=settings, start_pose="standing_bent_knees")  # only to get the start state
-    env_like.reset(seed=0)
-    start = env_like.sim.backend.state()
-    env_like.close()
-    from nao_lab.sim.backend import StartState
-
-    backend.place(StartState(tuple(start.torso_pos), tuple(start.torso_quat), tuple(start.q)))
     c, rid, joints, forces = backend._client, backend._robot, backend._joints, backend._forces
-    lo = np.array([j.lower for j in robot.joints])
-    hi = np.array([j.upper for j in robot.joints])
-    vmax = np.array([j.max_speed for j in robot.joints])
-    base = named_joint_angles(robot, "bent_knees")
-    phase = np.arange(len(joints)) * 0.9
     t0 = time.perf_counter()
-    for k in range(cycles):
-        q = np.array([s[0] for s in pb.getJointStates(rid, joints, physicsClientId=c)])
-        target = np.clip(_targets(robot, workload, k, base, phase), lo, hi)
-        speeds = np.clip((target - q) / 0.02, -vmax, vmax)
+    for speeds in sent[-cycles:]:
         pb.setJointMotorControlArray(rid, joints, pb.VELOCITY_CONTROL, targetVelocities=speeds, forces=forces, physicsClientId=c)
         pb.stepSimulation(physicsClientId=c)
     rate = cycles / (time.perf_counter() - t0)
-    backend.close()
+    env.close()
     return rate
 
 
 def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
     """(b) Cycles/s through ``NaoEnv.step`` with the referee judging every cycle (freeze penalty)."""
-    env = NaoEnv(sim=settings, referee=RefereeSettings(), start_pose="standing_bent_knees")
+    env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
-    robot = env.robot
-    idx = [robot.joint_names.index(n) for n in env.action_joints]
-    base = np.degrees(named_joint_angles(robot, "bent_knees"))[idx]
-    phase = np.arange(len(idx)) * 0.9
-    lo, hi = env.action_space.low, env.action_space.high
-    actions = [np.clip(base + (0 if workload == "standing" else SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)), lo, hi)
-               for k in range(cycles)]
+    falls = 0
     t0 = time.perf_counter()
     for a in actions:
-        _, _, terminated, _, _ = env.step(a)
-        if terminated:
+        _, _, terminated, _, info = env.step(a)
+        if terminated or info["head_height"] < 0.3:
+            falls += 1
             env.reset(seed=0)
     rate = cycles / (time.perf_counter() - t0)
     env.close()
+    if falls:
+        log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
     return rate
 
 
@@ -193,10 +219,12 @@ SWEEP = [
     dict(time_step=0.005, solver_iterations=20, drag="lumped"),
     dict(time_step=0.01, solver_iterations=50, drag="lumped"),
     dict(time_step=0.01, solver_iterations=30, drag="lumped"),
+    dict(time_step=0.01, solver_iterations=30, drag="bodies"),
     dict(time_step=0.01, solver_iterations=20, drag="lumped"),
-    dict(time_step=0.01, solver_iterations=50, drag="off"),
     dict(time_step=0.02, solver_iterations=50, drag="lumped"),
     dict(time_step=0.02, solver_iterations=100, drag="lumped"),
+    dict(time_step=0.02, solver_iterations=60, drag="lumped", contact_erp=0.3),
+    dict(time_step=0.02, solver_iterations=30, drag="lumped"),
 ]
 
 
@@ -204,7 +232,8 @@ def sweep(cycles: int) -> list[dict]:
     rows = []
     for change in SWEEP:
         settings = replace(preset("pybullet"), **change)
-        rows.append({**change, "env_sine_cycles_per_s": bench_env(settings, "sine", cycles), **soundness(settings)})
+        rows.append({**change, "contact_erp": settings.contact_erp,
+                     "env_sine_cycles_per_s": bench_env(settings, "sine", cycles), **soundness(settings)})
     return rows
 
 
@@ -220,9 +249,9 @@ def table(results: dict) -> str:
                      f"stand 10 s: head {p['head_height_after_10s']:.3f} m, joint speed {p['max_joint_speed_over_limit']:.2f} x limit, "
                      f"penetration {p['ground_penetration_mm']:.1f} mm, sound {p['sound']}")
     if results.get("sweep"):
-        lines += ["", "time_step  iters  drag    env sine c/s  head 10 s  speed/limit  pen mm  sound"]
+        lines += ["", "time_step  iters  drag    erp   env sine c/s  head 10 s  speed/limit  pen mm  sound"]
         for r in results["sweep"]:
-            lines.append(f"{r['time_step']:9.3f}  {r['solver_iterations']:5d}  {r['drag']:6s}  {r['env_sine_cycles_per_s']:12.0f}  "
+            lines.append(f"{r['time_step']:9.3f}  {r['solver_iterations']:5d}  {r['drag']:6s}  {r['contact_erp']:4.2f}  {r['env_sine_cycles_per_s']:12.0f}  "
                          f"{r['head_height_after_10s']:9.3f}  {r['max_joint_speed_over_limit']:11.2f}  {r['ground_penetration_mm']:6.1f}  {r['sound']}")
     return "\n".join(lines)
 

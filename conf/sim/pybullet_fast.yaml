@@ -3,7 +3,7 @@ defaults:
   - /schema/sim@_here_
 cycle: 0.02             # s, the league's agent cycle (50 Hz)
 time_step: 0.01         # s per physics substep (2 per cycle): half the cost of the faithful preset
-solver_iterations: 50   # Bullet's iterative solver iterations per substep
+solver_iterations: 30   # Bullet's iterative solver iterations per substep (fewer: faster, more penetration; make bench sweeps it)
 lateral_friction: 1.0   # Coulomb mu of robot and ground
 spinning_friction: 0.0  # torsional friction
 rolling_friction: 0.0   # rolling resistance

@@ -129,7 +129,10 @@ from numba import njit  # noqa: E402  (kept next to its only user)
 
 @njit(cache=True)
 def _chain(q, qd, tp, tR, tv, tw, parent, child, anchor, axis, centre, wanted, R, d, w, v, out_pos, out_rot):
-    # body 0 is the torso: model frame = torso frame at the torso centre
+    """Per body: R, d (x_world = R x_model + d), angular velocity w and centre velocity v.
+
+    Scalars only inside the loop: small-array allocations would cost more than the maths.
+    """
     for i in range(3):
         for k in range(3):
             R[0, i, k] = tR[i, k]
@@ -142,45 +145,46 @@ def _chain(q, qd, tp, tR, tv, tw, parent, child, anchor, axis, centre, wanted, R
         x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
         co, si = np.cos(q[j]), np.sin(q[j])
         C = 1.0 - co
-        J = np.empty((3, 3))
-        J[0, 0] = co + x * x * C
-        J[0, 1] = x * y * C - z * si
-        J[0, 2] = x * z * C + y * si
-        J[1, 0] = y * x * C + z * si
-        J[1, 1] = co + y * y * C
-        J[1, 2] = y * z * C - x * si
-        J[2, 0] = z * x * C - y * si
-        J[2, 1] = z * y * C + x * si
-        J[2, 2] = co + z * z * C
-        # world motion of the child: x_w = R_c x + d_c, with R_c = R_p J and the anchor fixed
-        a = anchor[j]
+        j00, j01, j02 = co + x * x * C, x * y * C - z * si, x * z * C + y * si
+        j10, j11, j12 = y * x * C + z * si, co + y * y * C, y * z * C - x * si
+        j20, j21, j22 = z * x * C - y * si, z * y * C + x * si, co + z * z * C
+        a0, a1, a2 = anchor[j, 0], anchor[j, 1], anchor[j, 2]
+        c0, c1, c2 = centre[c, 0], centre[c, 1], centre[c, 2]
+        e0, e1, e2 = centre[p, 0], centre[p, 1], centre[p, 2]
         for i in range(3):
-            for k in range(3):
-                R[c, i, k] = R[p, i, 0] * J[0, k] + R[p, i, 1] * J[1, k] + R[p, i, 2] * J[2, k]
-        aw = np.empty(3)
-        ax = np.empty(3)
-        for i in range(3):
-            aw[i] = R[p, i, 0] * a[0] + R[p, i, 1] * a[1] + R[p, i, 2] * a[2] + d[p, i]
-            ax[i] = R[p, i, 0] * x + R[p, i, 1] * y + R[p, i, 2] * z
-        for i in range(3):
-            d[c, i] = aw[i] - (R[c, i, 0] * a[0] + R[c, i, 1] * a[1] + R[c, i, 2] * a[2])
-        # velocities: the anchor moves with the parent; the child adds qd about the world axis
-        cp = np.empty(3)
-        cc = np.empty(3)
-        for i in range(3):
-            cp[i] = R[p, i, 0] * centre[p, 0] + R[p, i, 1] * centre[p, 1] + R[p, i, 2] * centre[p, 2] + d[p, i]
-            cc[i] = R[c, i, 0] * centre[c, 0] + R[c, i, 1] * centre[c, 1] + R[c, i, 2] * centre[c, 2] + d[c, i]
-        r1 = aw - cp
-        va = np.empty(3)
-        va[0] = v[p, 0] + w[p, 1] * r1[2] - w[p, 2] * r1[1]
-        va[1] = v[p, 1] + w[p, 2] * r1[0] - w[p, 0] * r1[2]
-        va[2] = v[p, 2] + w[p, 0] * r1[1] - w[p, 1] * r1[0]
-        for i in range(3):
-            w[c, i] = w[p, i] + qd[j] * ax[i]
-        r2 = cc - aw
-        v[c, 0] = va[0] + w[c, 1] * r2[2] - w[c, 2] * r2[1]
-        v[c, 1] = va[1] + w[c, 2] * r2[0] - w[c, 0] * r2[2]
-        v[c, 2] = va[2] + w[c, 0] * r2[1] - w[c, 1] * r2[0]
+            # the child's rotation: R_c = R_p J (the anchor stays where the parent has it)
+            r0, r1, r2 = R[p, i, 0], R[p, i, 1], R[p, i, 2]
+            R[c, i, 0] = r0 * j00 + r1 * j10 + r2 * j20
+            R[c, i, 1] = r0 * j01 + r1 * j11 + r2 * j21
+            R[c, i, 2] = r0 * j02 + r1 * j12 + r2 * j22
+        aw0 = R[p, 0, 0] * a0 + R[p, 0, 1] * a1 + R[p, 0, 2] * a2 + d[p, 0]
+        aw1 = R[p, 1, 0] * a0 + R[p, 1, 1] * a1 + R[p, 1, 2] * a2 + d[p, 1]
+        aw2 = R[p, 2, 0] * a0 + R[p, 2, 1] * a1 + R[p, 2, 2] * a2 + d[p, 2]
+        d[c, 0] = aw0 - (R[c, 0, 0] * a0 + R[c, 0, 1] * a1 + R[c, 0, 2] * a2)
+        d[c, 1] = aw1 - (R[c, 1, 0] * a0 + R[c, 1, 1] * a1 + R[c, 1, 2] * a2)
+        d[c, 2] = aw2 - (R[c, 2, 0] * a0 + R[c, 2, 1] * a1 + R[c, 2, 2] * a2)
+        ax0 = R[p, 0, 0] * x + R[p, 0, 1] * y + R[p, 0, 2] * z
+        ax1 = R[p, 1, 0] * x + R[p, 1, 1] * y + R[p, 1, 2] * z
+        ax2 = R[p, 2, 0] * x + R[p, 2, 1] * y + R[p, 2, 2] * z
+        # centres in the world
+        cp0 = R[p, 0, 0] * e0 + R[p, 0, 1] * e1 + R[p, 0, 2] * e2 + d[p, 0]
+        cp1 = R[p, 1, 0] * e0 + R[p, 1, 1] * e1 + R[p, 1, 2] * e2 + d[p, 1]
+        cp2 = R[p, 2, 0] * e0 + R[p, 2, 1] * e1 + R[p, 2, 2] * e2 + d[p, 2]
+        cc0 = R[c, 0, 0] * c0 + R[c, 0, 1] * c1 + R[c, 0, 2] * c2 + d[c, 0]
+        cc1 = R[c, 1, 0] * c0 + R[c, 1, 1] * c1 + R[c, 1, 2] * c2 + d[c, 1]
+        cc2 = R[c, 2, 0] * c0 + R[c, 2, 1] * c1 + R[c, 2, 2] * c2 + d[c, 2]
+        # the anchor moves with the parent; the child adds qd about the joint's world axis
+        s0, s1, s2 = aw0 - cp0, aw1 - cp1, aw2 - cp2
+        va0 = v[p, 0] + w[p, 1] * s2 - w[p, 2] * s1
+        va1 = v[p, 1] + w[p, 2] * s0 - w[p, 0] * s2
+        va2 = v[p, 2] + w[p, 0] * s1 - w[p, 1] * s0
+        w[c, 0] = w[p, 0] + qd[j] * ax0
+        w[c, 1] = w[p, 1] + qd[j] * ax1
+        w[c, 2] = w[p, 2] + qd[j] * ax2
+        t0, t1, t2 = cc0 - aw0, cc1 - aw1, cc2 - aw2
+        v[c, 0] = va0 + w[c, 1] * t2 - w[c, 2] * t1
+        v[c, 1] = va1 + w[c, 2] * t0 - w[c, 0] * t2
+        v[c, 2] = va2 + w[c, 0] * t1 - w[c, 1] * t0
         s = v[c, 0] * v[c, 0] + v[c, 1] * v[c, 1] + v[c, 2] * v[c, 2]
         if s > fastest or s != s:  # NaN propagates as the fastest
             fastest = s

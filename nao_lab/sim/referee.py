@@ -151,6 +151,9 @@ class SelfCollisionReferee:
         self.fouls: list[Foul] = []
         self.colliding_cycles = 0
         self._was_colliding = np.zeros(len(self.pair_names), bool)
+        self._any_was_colliding = False
+        self._last_thaw = -np.inf
+        self._none_frozen = np.zeros(self._n_joints, bool)
         self.frozen_until = np.full(self._n_joints, -np.inf)
         self.immune_until = np.full(self._n_joints, -np.inf)
 
@@ -174,10 +177,15 @@ class SelfCollisionReferee:
         if self.settings.penalty == "off":
             return []
         depth, colliding = self._judge(pos, rot)
-        if colliding.any():
-            self.colliding_cycles += 1
+        if not colliding.any():  # the usual cycle: nothing to record or freeze
+            if self._any_was_colliding:
+                self._was_colliding[:] = False
+                self._any_was_colliding = False
+            return []
+        self.colliding_cycles += 1
         onset = np.nonzero(colliding & ~self._was_colliding)[0]
         self._was_colliding = colliding.copy()
+        self._any_was_colliding = True
         new = [Foul(time, self.pair_names[p], float(depth[p])) for p in onset]
         self.fouls.extend(new)
         if self.settings.penalty == "freeze":
@@ -186,10 +194,13 @@ class SelfCollisionReferee:
                 free = joints[(self.immune_until[joints] <= time + 1e-9) & (self.frozen_until[joints] <= time + 1e-9)]
                 self.frozen_until[free] = time + self.settings.frozen_time
                 self.immune_until[free] = time + self.settings.frozen_time + self.settings.thaw_time
+            self._last_thaw = float(self.frozen_until.max())
         return new
 
     def frozen(self, time: float) -> np.ndarray:
         """Boolean mask (model joint order) of joints held at speed 0 at ``time``."""
+        if time + 1e-9 >= self._last_thaw:  # nothing frozen: skip the comparison
+            return self._none_frozen
         return self.frozen_until > time + 1e-9
 
 
