@@ -35,6 +35,8 @@ class SimConf:
     drag: str = MISSING
     grip: float = MISSING
     grip_cap: float = MISSING
+    hold_gain: float = MISSING
+    hold_window: float = MISSING
 
 
 @dataclass

@@ -13,3 +13,5 @@ contact_erp: 0.2        # share of a contact's penetration corrected per substep
 drag: bodies            # the server's drag (-0.01 v, -0.01 omega): bodies (each body) | lumped (on the torso) | off
 grip: 0.0               # N*s/m per contact point emulating the server's slip law; 0 = off (Coulomb only)
 grip_cap: 1.0           # grip limited to grip_cap * link mass / cycle / contacts (explicit-force stability)
+hold_gain: 0.1          # creep-free motors: share of the position error (vs the commanded speeds' integral) corrected per substep; 0 = plain velocity motors that creep under load
+hold_window: 0.035      # rad the motor's reference may lead a stalled joint (bounds the push against the ground)

@@ -13,3 +13,5 @@ contact_erp: 0.2        # share of a contact's penetration corrected per substep
 drag: lumped            # the server's drag summed onto the torso: 2 engine calls a cycle instead of 46
 grip: 0.0               # slip-law emulation off
 grip_cap: 1.0           # unused while grip is 0
+hold_gain: 0.1          # creep-free motors: share of the position error (vs the commanded speeds' integral) corrected per substep; 0 = plain velocity motors that creep under load
+hold_window: 0.035      # rad the motor's reference may lead a stalled joint (bounds the push against the ground)

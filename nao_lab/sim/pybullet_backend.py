@@ -50,6 +50,8 @@ class PybulletSettings:
     drag: str = "bodies"  # bodies | lumped | off (see _apply_drag)
     grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
     grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
+    hold_gain: float = 0.0  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
+    hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
 
     @property
     def substeps(self) -> int:
@@ -119,6 +121,9 @@ class PybulletBackend:
         self._masses = np.array([pb.getDynamicsInfo(self._robot, i, physicsClientId=c)[0] for i in range(-1, n)])
         self._state: RawState | None = None
         self._contact_cache = None
+        self._hold_gains = [settings.hold_gain] * n
+        self._unit_gains = [1.0] * n
+        self._reference = np.zeros(n)
         self._ball = None
         if ball:
             shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
@@ -134,8 +139,9 @@ class PybulletBackend:
         pb.resetBaseVelocity(self._robot, [0, 0, 0], [0, 0, 0], physicsClientId=c)
         for idx, q in zip(self._joints, start.q):
             pb.resetJointState(self._robot, idx, q, 0.0, physicsClientId=c)
-        self.set_joint_speeds(np.zeros(len(self._joints)))
         self._state = None
+        self._reference = np.array(start.q, float)
+        self.set_joint_speeds(np.zeros(len(self._joints)))
 
     def shift(self, dx: float, dy: float, yaw: float) -> None:
         c = self._client
@@ -162,11 +168,33 @@ class PybulletBackend:
         # the contacts now makes the next step independent of what ran before (same seed, same run).
         pb.performCollisionDetection(physicsClientId=self._client)
         self._state = None
+        self._reference = self.state().q.copy()
 
     # -- stepping --------------------------------------------------------------------------
     def set_joint_speeds(self, speeds: np.ndarray) -> None:
-        pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,  # a list converts faster
-                                     targetVelocities=speeds.tolist(), forces=self._forces, physicsClientId=self._client)
+        """Motor target speeds for the coming cycle, reached with at most each joint's torque.
+
+        Bullet's iterative solver lets a loaded velocity motor creep (a robot told to hold
+        still in the Zero pose slowly tips over; the server's exact ODE step holds it). With
+        ``hold_gain`` > 0 each motor also tracks the position its commanded speeds imply,
+        inside the solver: target speed v plus hold_gain x (reference - angle) / substep,
+        the reference being the integral of v, kept within ``hold_window`` of the joint so a
+        stalled joint (against the ground, or torque-limited) does not wind it up. The target
+        is the reference at mid-cycle, so the correction averages out within the cycle.
+        """
+        if self.settings.hold_gain <= 0:
+            pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,  # a list converts faster
+                                         targetVelocities=speeds.tolist(), forces=self._forces, physicsClientId=self._client)
+            return
+        q = self.state().q
+        w = self.settings.hold_window
+        self._reference = np.minimum(np.maximum(self._reference, q - w), q + w)
+        target = self._reference + speeds * (0.5 * self.cycle)
+        pb.setJointMotorControlArray(self._robot, self._joints, pb.POSITION_CONTROL, targetPositions=target.tolist(),
+                                     targetVelocities=speeds.tolist(), forces=self._forces,
+                                     positionGains=self._hold_gains, velocityGains=self._unit_gains,
+                                     physicsClientId=self._client)
+        self._reference = self._reference + speeds * self.cycle
 
     def step_cycle(self) -> None:
         if self.settings.drag != "off":

@@ -115,6 +115,25 @@ class Simulator:
         self.last = self._perceive(raw, [], rng)
         return self.last
 
+    def start_from(self, start: StartState, realised: np.ndarray | None = None,
+                   in_flight: np.ndarray | None = None) -> Perception:
+        """Begin an episode from an arbitrary state (a recorded one, say): the robot at ``start``
+        at rest, the motors running ``realised`` and ``in_flight`` the command sent last cycle."""
+        self.backend.place(start)
+        self.delay.reset()
+        if realised is not None:
+            self.delay.current = np.asarray(realised, float)
+        if in_flight is not None and self.delay.delay >= 1:
+            self.delay._queue[-1] = np.asarray(in_flight, float)
+        self.referee.reset()
+        self._was_frozen[:] = False
+        self._frozen = np.zeros(len(self.robot.joints), bool)
+        self.time, self._cycles = 0.0, 0
+        raw = self.backend.state()
+        self._prev_vel = raw.torso_lin_vel.copy()
+        self.last = self._perceive(raw, [], None)
+        return self.last
+
     def _build(self, pose: StartPose) -> None:
         """Place the robot for ``pose`` and let it settle (a real fall for the fall poses)."""
         q = named_joint_angles(self.robot, pose.joints)
