@@ -35,6 +35,7 @@ class SimConf:
     drag: str = MISSING
     grip: float = MISSING
     grip_cap: float = MISSING
+    ball_rolling_friction: float = MISSING
     hold_gain: float = MISSING
     hold_window: float = MISSING
 

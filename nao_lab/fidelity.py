@@ -12,7 +12,7 @@ commands open loop through our league emulation (one-cycle delay, speed clamp):
   the segments in which the robot tipped over on the server;
 - get-ups (back, front): from the start of the fall (standing in Zero) and from the start of
   the get-up (lying); the head-height curve's RMS error and the outcome (standing or not);
-- kick: from the bent-knee stance with the ball placed as the trainer placed it; ball
+- kick: from the bent-knee stance just before the kick, the ball where the trainer put it; ball
   distance and direction.
 
 Writes ``bench/fidelity.json`` and prints a table. ``--sim pybullet_fast`` and setting
@@ -189,7 +189,8 @@ def fidelity_getup(sim: Simulator, trace: Trace) -> dict:
 
 
 def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
-    first, _ = trace.phase("ball_placed")
+    # the trainer's ball appears a few rows into "ball_placed": start just before the kick
+    first = trace.phase("kick_slot")[0] - 5
     end = len(trace.q) - 1
     ours = replay(sim, trace, first, end, ball=True)
     start_ball = trace.ball[first]

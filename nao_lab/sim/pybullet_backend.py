@@ -50,6 +50,7 @@ class PybulletSettings:
     drag: str = "bodies"  # bodies | lumped | off (see _apply_drag)
     grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
     grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
+    ball_rolling_friction: float = 0.0  # rolling resistance of the ball (the server's soft ball contact slows it)
     hold_gain: float = 0.0  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
     hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
 
@@ -129,7 +130,7 @@ class PybulletBackend:
             shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
             self._ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=[0, 0, -10], physicsClientId=c)
             pb.changeDynamics(self._ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
-                              lateralFriction=settings.lateral_friction, rollingFriction=settings.rolling_friction,
+                              lateralFriction=settings.lateral_friction, rollingFriction=settings.ball_rolling_friction,
                               physicsClientId=c)
 
     # -- placing ---------------------------------------------------------------------------
