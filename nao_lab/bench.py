@@ -36,7 +36,7 @@ from nao_lab.sim.referee import RefereeSettings
 log = logging.getLogger("nao_lab.bench")
 ROOT = Path(__file__).resolve().parent.parent
 WORKLOADS = ("standing", "sine")
-SINE_AMPLITUDE = 10.0  # deg around the bent-knee stance
+SINE_AMPLITUDE = 6.0  # deg around the bent-knee stance (at 8 the squatting robot tips over now and then)
 SINE_FREQUENCY = 1.0  # Hz
 
 
@@ -117,12 +117,13 @@ def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
     """(b) Cycles/s through ``NaoEnv.step`` with the referee judging every cycle (freeze penalty)."""
     env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
-    falls = 0
+    falls, start = 0, 0
     t0 = time.perf_counter()
-    for a in actions:
-        _, _, terminated, _, info = env.step(a)
+    for k in range(cycles):
+        _, _, terminated, _, info = env.step(actions[k - start])
         if terminated or info["head_height"] < 0.3:
             falls += 1
+            start = k + 1  # the motion starts over with the episode
             env.reset(seed=0)
     rate = cycles / (time.perf_counter() - t0)
     env.close()
@@ -132,19 +133,20 @@ def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
 
 
 def _worker(args) -> float:
-    settings, workload, cycles = args
+    settings, workload, cycles, barrier = args
+    bench_env(settings, workload, 200)  # imports, compiled kernels and snapshots warm
+    barrier.wait()  # both workers step at the same time
     return bench_env(settings, workload, cycles)
 
 
 def bench_two_workers(settings: PybulletSettings, workload: str, cycles: int) -> float:
-    """(c) Total cycles/s of two processes each running (b)."""
+    """(c) Total cycles/s of two processes each running (b) at the same time."""
     ctx = mp.get_context("spawn")
-    with ctx.Pool(2) as pool:
-        pool.map(_worker, [(settings, workload, 200)] * 2)  # warm up imports and snapshots
-        t0 = time.perf_counter()
-        pool.map(_worker, [(settings, workload, cycles)] * 2)
-        elapsed = time.perf_counter() - t0
-    return 2 * cycles / elapsed
+    with ctx.Manager() as manager:
+        barrier = manager.Barrier(2)
+        with ctx.Pool(2) as pool:
+            rates = pool.map(_worker, [(settings, workload, cycles, barrier)] * 2)
+    return float(sum(rates))
 
 
 def bench_reset(settings: PybulletSettings, resets: int = 200) -> float:
@@ -198,13 +200,17 @@ def soundness(settings: PybulletSettings) -> dict:
             "sound": bool(upright and worst_speed <= 1.05 and -lowest < 0.005 and not info["sim_failed"])}
 
 
+REPEATS = 3  # each speed is the median of this many runs, (a) and (b) interleaved: the machine is noisy
+
+
 def measure_preset(name: str, cycles: int) -> dict:
     settings = preset(name)
     out = {"preset": name, "settings": asdict(settings)}
     for w in WORKLOADS:
-        raw = bench_raw(settings, w, cycles)
-        env = bench_env(settings, w, cycles)
-        two = bench_two_workers(settings, w, cycles)
+        runs = [(bench_raw(settings, w, cycles), bench_env(settings, w, cycles)) for _ in range(REPEATS)]
+        raw = float(np.median([r for r, _ in runs]))
+        env = float(np.median([e for _, e in runs]))
+        two = float(np.median([bench_two_workers(settings, w, cycles) for _ in range(REPEATS)]))
         out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": env / raw,
                   "two_workers_cycles_per_s": two, "two_over_one": two / env}
     out["reset_ms"] = 1000 * bench_reset(settings)
@@ -232,8 +238,8 @@ def sweep(cycles: int) -> list[dict]:
     rows = []
     for change in SWEEP:
         settings = replace(preset("pybullet"), **change)
-        rows.append({**change, "contact_erp": settings.contact_erp,
-                     "env_sine_cycles_per_s": bench_env(settings, "sine", cycles), **soundness(settings)})
+        rate = float(np.median([bench_env(settings, "sine", cycles) for _ in range(REPEATS)]))
+        rows.append({**change, "contact_erp": settings.contact_erp, "env_sine_cycles_per_s": rate, **soundness(settings)})
     return rows
 
 
@@ -258,7 +264,7 @@ def table(results: dict) -> str:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cycles", type=int, default=3000, help="cycles per measurement")
+    parser.add_argument("--cycles", type=int, default=2000, help="cycles per measurement")
     parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast"])
     parser.add_argument("--no-sweep", action="store_true", help="skip the settings sweep")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))

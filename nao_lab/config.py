@@ -50,6 +50,7 @@ class ServerConf:
     noise_gyro: float = MISSING
     noise_acc: float = MISSING
     noise_frp: float = MISSING
+    noise_command: float = MISSING
     blowup_speed: float = MISSING
 
 

@@ -8,4 +8,5 @@ noise_joint: 0.0      # deg, std of joint-angle sensor noise (the server adds no
 noise_gyro: 0.0       # deg/s, std of gyroscope noise
 noise_acc: 0.0        # m/s^2, std of accelerometer noise
 noise_frp: 0.0        # N, std of foot force noise
+noise_command: 0.0    # rad/s, std of noise on each realised speed command (the agent's imprecision)
 blowup_speed: 50.0    # m/s; any body faster ends the episode with info.sim_failed (a blown-up simulation)

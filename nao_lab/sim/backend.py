@@ -38,6 +38,7 @@ class RawState:
     # Ground contacts are read only when asked for (they cost a query): returns
     # (foot -> (point, force) in the foot frame, lowest contact point's z; negative = penetration).
     contacts: Callable[[], tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]]
+    touching: Callable[[], bool]  # does any body part touch the ground (read on demand)
 
     @property
     def foot_contacts(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:

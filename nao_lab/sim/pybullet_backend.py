@@ -294,8 +294,12 @@ class PybulletBackend:
             torso_lin_vel=torso[7:10], torso_ang_vel=torso[10:],
             box_pos=chain.pos[:n], box_rot=chain.rot[:n], head_pos=chain.pos[n].copy(),
             ball_pos=ball_pos, ball_vel=ball_vel, max_link_speed=speed, contacts=self._contact_reading,
+            touching=self._touching,
         )
         return self._state
+
+    def _touching(self) -> bool:
+        return bool(self._contacts())
 
     def _contact_reading(self) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]:
         """(foot -> (point, force) in the foot frame, lowest contact z) from this cycle's contacts."""

@@ -26,6 +26,7 @@ from nao_lab.sim.poses import StartPose, named_joint_angles, start_pose
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
 
 _DEG = 180.0 / math.pi
+_RAD = math.pi / 180.0
 _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF (x fwd, y left) -> rsg (x right, y fwd)
 
 
@@ -40,6 +41,7 @@ class ServerSettings:
     noise_gyro: float = 0.0  # deg/s
     noise_acc: float = 0.0  # m/s^2
     noise_frp: float = 0.0  # N
+    noise_command: float = 0.0  # rad/s, std of noise on every realised speed command (the agent's imprecision)
     blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
 
 
@@ -165,6 +167,8 @@ class Simulator:
     def step(self, speeds: np.ndarray | None, rng: np.random.Generator | None = None) -> Perception:
         """Send one speed command (rad/s, model order; None = keep the last) and run one cycle."""
         realised = self.delay.push(speeds)
+        if rng is not None and self.server.noise_command > 0:
+            realised = realised + rng.normal(0.0, self.server.noise_command, realised.shape)
         applied = np.minimum(np.maximum(realised, self._min_speed), self.max_speed)
         frozen = self._frozen
         if frozen.any():
@@ -191,8 +195,9 @@ class Simulator:
         return p
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
-        """One cycle towards target angles (rad) through the agent-side ``TargetTracker``."""
-        q = self.last.raw.q if self.last is not None and self.last.raw is not None else self.backend.state().q
+        """One cycle towards target angles (rad) through the agent-side ``TargetTracker``, which
+        sees the joint angles as perceived (with their noise, if any), as an agent does."""
+        q = self.last.q * _RAD if self.last is not None else self.backend.state().q
         return self.step(self.tracker(target, q, self.delay.in_flight), rng)
 
     # -- sensing -----------------------------------------------------------------------------

@@ -1,0 +1,140 @@
+"""Slot behaviours: an ordered list of slots, each a duration and joint targets.
+
+Angles are degrees in the server's raw sign convention, keyed by perceptor name (``llj3``);
+FC Portugal's sign-flipped convention exists only in its XML format (``xml_io``). A joint a
+slot does not list keeps its previous target.
+
+``SlotPlayer`` turns a behaviour into per-cycle target angles: each slot interpolates from
+where the previous slot's targets left off (the first from the joints' angles when the
+behaviour starts) to its own targets over ``delta`` seconds, with
+- ``sinusoidal`` (the dissertation): start + (end - start) * (1 - cos(pi * t / delta)) / 2,
+- ``linear`` (FC Portugal's engine): start + (end - start) * min(1, t / delta),
+where t is the slot time at the end of the coming cycle (elapsed + cycle), so the first
+cycle already moves and the last reaches the target. A slot ends once elapsed >= delta (its
+time then restarts at 0 with the next slot), so deltas that are not multiples of the cycle
+work. Targets are clamped to the joint ranges when sent; the next slot interpolates from the
+unclamped target, as FC Portugal's engine does.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from nao_lab.robot.model import RobotModel
+
+PROFILES = ("sinusoidal", "linear")
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One key frame: hold ``delta`` seconds to reach ``targets`` (joint -> degrees, raw sign)."""
+
+    delta: float
+    targets: dict[str, float]
+    name: str | None = None
+
+
+@dataclass(frozen=True)
+class SlotBehaviour:
+    """An ordered list of slots plus what the XML formats carry around them."""
+
+    slots: tuple[Slot, ...]
+    name: str = "behaviour"
+    description: str = ""
+    auto_head: bool = False
+
+    @property
+    def duration(self) -> float:
+        return sum(s.delta for s in self.slots)
+
+    def cycles(self, cycle: float) -> int:
+        """Cycles the player needs to finish every slot."""
+        return sum(max(1, math.ceil(s.delta / cycle - 1e-9)) for s in self.slots)
+
+    def joints(self) -> list[str]:
+        seen: dict[str, None] = {}
+        for s in self.slots:
+            seen.update(dict.fromkeys(s.targets))
+        return list(seen)
+
+
+@dataclass
+class SlotPlayer:
+    """Plays a behaviour one cycle at a time: ``targets(q)`` -> radians for every joint."""
+
+    behaviour: SlotBehaviour
+    robot: RobotModel
+    cycle: float
+    profile: str = "sinusoidal"
+    _slot: int = 0
+    _elapsed: float = 0.0
+    _start: np.ndarray | None = None  # unclamped targets at the current slot's start, rad
+    _end: np.ndarray | None = None
+    _listed: np.ndarray = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.profile not in PROFILES:
+            raise ValueError(f"behaviour.profile={self.profile!r}: choose one of {', '.join(PROFILES)}")
+        names = self.robot.joint_names
+        self._index = {n: i for i, n in enumerate(names)}
+        self._lo = np.array([j.lower for j in self.robot.joints])
+        self._hi = np.array([j.upper for j in self.robot.joints])
+        # per slot: the unclamped end targets (rad), unlisted joints carrying the previous target
+        self._ends: list[np.ndarray] = []
+        self._masks: list[np.ndarray] = []
+        for s in self.behaviour.slots:
+            unknown = [j for j in s.targets if j not in self._index]
+            if unknown:
+                raise ValueError(f"slot lists joint {unknown[0]!r}, which NAO type {self.robot.type_id} does not have")
+            mask = np.zeros(len(names), bool)
+            end = np.zeros(len(names))
+            for j, deg in s.targets.items():
+                mask[self._index[j]] = True
+                end[self._index[j]] = math.radians(deg)
+            self._ends.append(end)
+            self._masks.append(mask)
+
+    @property
+    def done(self) -> bool:
+        return self._slot >= len(self.behaviour.slots)
+
+    @property
+    def slot_index(self) -> int:
+        """0-based index of the slot being played (== number of slots when done)."""
+        return self._slot
+
+    def start(self, q: np.ndarray) -> None:
+        """Begin at joint angles ``q`` (rad)."""
+        self._slot, self._elapsed = 0, 0.0
+        self._start = np.array(q, float)
+        self._begin_slot()
+
+    def _begin_slot(self) -> None:
+        if self.done:
+            return
+        mask = self._masks[self._slot]
+        self._end = np.where(mask, self._ends[self._slot], self._start)
+
+    def targets(self) -> np.ndarray:
+        """Targets (rad, clamped to the ranges) for the coming cycle; advances the slot clock."""
+        if self._start is None:
+            raise RuntimeError("call start(q) before targets()")
+        if self.done:
+            return np.clip(self._start, self._lo, self._hi)
+        delta = self.behaviour.slots[self._slot].delta
+        t = min(self._elapsed + self.cycle, delta)
+        if self.profile == "linear":
+            progress = t / delta
+        else:
+            progress = (1.0 - math.cos(math.pi * t / delta)) / 2.0
+        out = self._start + (self._end - self._start) * progress
+        self._elapsed += self.cycle
+        if self._elapsed >= delta - 1e-9:  # the slot is over: the next starts from its targets
+            self._start = self._end
+            self._slot += 1
+            self._elapsed = 0.0
+            self._begin_slot()
+        return np.clip(out, self._lo, self._hi)

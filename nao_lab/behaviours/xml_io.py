@@ -1,0 +1,203 @@
+"""Slot behaviours in and out of XML: the dissertation's format and FC Portugal's.
+
+Dissertation (``format="dissertation"``)::
+
+    <behavior name="ArmsWideOpen" type="SlotBehavior">
+      <slot name="Standing" delta="0.5"> <move id="lleg1;" angle="0"/> ... </slot>
+    </behavior>
+
+ids are FC Portugal's joint names (``head1``, ``lleg1`` .. ``rarm4``, type 4 ``lleg7``), a
+trailing ``;`` allowed; angles in degrees, the server's raw sign.
+
+FC Portugal (``format="fcp"``)::
+
+    <behavior description="..." auto_head="0"> <slot delta="0.2"> <move id="0" angle="..."/> ...
+
+ids are its joint indices 0..21 (22, 23: toes) and angles are in its symmetry-fixed sign
+convention: ids 5, 13, 17, 18, 20 (rleg2, rleg6, rarm2, larm3, larm4) are negated against the
+server's raw sign (fcp/SOURCE.md); reading and writing convert.
+
+Parsing is safe: a DOCTYPE (and with it any entity, internal or external) is refused before
+anything is expanded. Every problem is one ``BehaviourFileError`` line naming the file and the
+line: not XML, no slots, an unknown joint id, delta <= 0, a non-numeric or non-finite angle, or,
+in the dissertation format, an angle outside the joint's range. FC Portugal's own optimised
+files send targets beyond the ranges on purpose (its engine clamps them when sent, e.g. a 265
+degree hip pitch in Get_Up_Front), so the FC Portugal format accepts them and the player clamps.
+
+Writing keeps every float's shortest exact repr, so a round trip in either format is lossless.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.parsers.expat
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.errors import NaoLabError
+from nao_lab.robot import facts as F
+from nao_lab.robot.model import RobotModel, build_robot
+
+FORMATS = ("dissertation", "fcp")
+
+
+class BehaviourFileError(NaoLabError):
+    """A behaviour file that cannot be used; the message names the file and the line."""
+
+
+@dataclass
+class _Element:
+    tag: str
+    attrs: dict[str, str]
+    line: int
+    children: list["_Element"]
+
+
+def _parse_tree(text: str, where: str) -> _Element:
+    """A minimal expat tree with line numbers; DOCTYPE and entities are refused, not expanded."""
+    parser = xml.parsers.expat.ParserCreate()
+    root: list[_Element] = []
+    stack: list[_Element] = []
+
+    def refuse_doctype(*_args):
+        raise BehaviourFileError(f"{where}:{parser.CurrentLineNumber}: DOCTYPE/entities are not allowed in a behaviour file")
+
+    def start(tag, attrs):
+        el = _Element(tag, dict(attrs), parser.CurrentLineNumber, [])
+        (stack[-1].children if stack else root).append(el)
+        stack.append(el)
+
+    def end(_tag):
+        stack.pop()
+
+    parser.StartDoctypeDeclHandler = refuse_doctype
+    parser.EntityDeclHandler = refuse_doctype
+    parser.ExternalEntityRefHandler = refuse_doctype
+    parser.StartElementHandler = start
+    parser.EndElementHandler = end
+    try:
+        parser.Parse(text, True)
+    except xml.parsers.expat.ExpatError as err:
+        raise BehaviourFileError(f"{where}:{err.lineno}: not XML ({xml.parsers.expat.ErrorString(err.code)})") from None
+    if not root:
+        raise BehaviourFileError(f"{where}:1: not XML (no element)")
+    return root[0]
+
+
+def _float(value: str | None, what: str, where: str, line: int) -> float:
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not a number") from None
+    if not math.isfinite(x):
+        raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not finite")
+    return x
+
+
+def _joint_by_fcp_id(robot: RobotModel) -> dict[str, str]:
+    return {j.fcp_id: j.name for j in robot.joints}
+
+
+def _joint_by_index(robot: RobotModel) -> dict[int, str]:
+    return {j.index: j.name for j in robot.joints}
+
+
+def detect_format(root: _Element) -> str:
+    """FC Portugal's files use numeric move ids (and description/auto_head); the dissertation's names."""
+    for slot in root.children:
+        for move in slot.children:
+            return "fcp" if move.attrs.get("id", "").strip().rstrip(";").isdigit() else "dissertation"
+    return "fcp" if "description" in root.attrs else "dissertation"
+
+
+def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", fmt: str | None = None) -> SlotBehaviour:
+    """Parse behaviour XML (format detected unless ``fmt`` is given)."""
+    robot = robot or build_robot(0)
+    root = _parse_tree(text, where)
+    if root.tag != "behavior":
+        raise BehaviourFileError(f"{where}:{root.line}: the root element is <{root.tag}>, expected <behavior>")
+    fmt = fmt or detect_format(root)
+    if fmt not in FORMATS:
+        raise ValueError(f"behaviour format {fmt!r}: choose one of {', '.join(FORMATS)}")
+    by_name, by_index = _joint_by_fcp_id(robot), _joint_by_index(robot)
+    slots = []
+    for el in root.children:
+        if el.tag != "slot":
+            raise BehaviourFileError(f"{where}:{el.line}: <{el.tag}> inside <behavior>, expected <slot>")
+        delta = _float(el.attrs.get("delta"), "delta", where, el.line)
+        if delta <= 0:
+            raise BehaviourFileError(f"{where}:{el.line}: slot delta={delta} must be > 0 s")
+        targets: dict[str, float] = {}
+        for move in el.children:
+            if move.tag != "move":
+                raise BehaviourFileError(f"{where}:{move.line}: <{move.tag}> inside <slot>, expected <move>")
+            raw_id = move.attrs.get("id", "").strip().rstrip(";").strip()
+            angle = _float(move.attrs.get("angle"), "angle", where, move.line)
+            if fmt == "fcp":
+                if not raw_id.isdigit() or int(raw_id) not in by_index:
+                    raise BehaviourFileError(f"{where}:{move.line}: unknown joint id {raw_id!r} (FC Portugal ids 0..{len(robot.joints) - 1})")
+                joint = by_index[int(raw_id)]
+                if joint in F.FCP_SIGN_FLIPPED:
+                    angle = -angle
+            else:
+                if raw_id not in by_name:
+                    raise BehaviourFileError(f"{where}:{move.line}: unknown joint id {raw_id!r} (expected {', '.join(list(by_name)[:3])}, ...)")
+                joint = by_name[raw_id]
+                lo, hi = robot.joint[joint].range_deg
+                if not lo - 1e-9 <= angle <= hi + 1e-9:
+                    raise BehaviourFileError(f"{where}:{move.line}: angle {angle} of {raw_id} is outside its range [{lo:g}, {hi:g}] deg")
+            targets[joint] = angle
+        slots.append(Slot(delta, targets, el.attrs.get("name")))
+    if not slots:
+        raise BehaviourFileError(f"{where}:{root.line}: the behaviour has no slots")
+    return SlotBehaviour(tuple(slots), name=root.attrs.get("name", Path(where).stem if where != "<string>" else "behaviour"),
+                         description=root.attrs.get("description", ""), auto_head=root.attrs.get("auto_head", "0") == "1")
+
+
+def load(path: str | Path, robot: RobotModel | None = None, fmt: str | None = None) -> SlotBehaviour:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise BehaviourFileError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise BehaviourFileError(f"{path}: cannot be read ({err})") from None
+    return loads(text, robot, str(path), fmt)
+
+
+def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = "dissertation") -> str:
+    robot = robot or build_robot(0)
+    if fmt not in FORMATS:
+        raise ValueError(f"behaviour format {fmt!r}: choose one of {', '.join(FORMATS)}")
+    lines = ['<?xml version="1.0" encoding="utf-8"?>']
+    if fmt == "fcp":
+        lines.append(f"<behavior description={quoteattr(behaviour.description or behaviour.name)} auto_head=\"{int(behaviour.auto_head)}\">")
+    else:
+        lines.append(f"<behavior name={quoteattr(behaviour.name)} type=\"SlotBehavior\">")
+    order = {n: i for i, n in enumerate(robot.joint_names)}
+    for s in behaviour.slots:
+        name = f" name={quoteattr(s.name)}" if s.name is not None and fmt == "dissertation" else ""
+        lines.append(f"    <slot{name} delta=\"{s.delta!r}\">")
+        for joint in sorted(s.targets, key=order.__getitem__):
+            j = robot.joint[joint]
+            angle = s.targets[joint]
+            if fmt == "fcp":
+                if joint in F.FCP_SIGN_FLIPPED:
+                    angle = -angle
+                ident = str(j.index)
+            else:
+                ident = j.fcp_id
+            lines.append(f"        <move id=\"{ident}\" angle=\"{float(angle)!r}\"/>")
+        lines.append("    </slot>")
+    lines.append("</behavior>")
+    return "\n".join(lines) + "\n"
+
+
+def save(behaviour: SlotBehaviour, path: str | Path, robot: RobotModel | None = None, fmt: str = "dissertation") -> None:
+    """Write atomically (a temporary file renamed into place): a reader never sees half a file."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(dumps(behaviour, robot, fmt))
+    tmp.replace(path)

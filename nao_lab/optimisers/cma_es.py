@@ -1,0 +1,303 @@
+"""CMA-ES over slot behaviours: pycma's ask / evaluate / tell, with the run's records.
+
+The loop asks pycma for candidates (unit-box vectors, ``SlotEncoding``), hands the decoded
+behaviours to an ``Evaluator`` (``trials`` episodes each, seeds from the run seed, the
+generation, the candidate and the trial: so a seed's result does not depend on the workers),
+and tells pycma the negated mean fitness (pycma minimises; a NaN, from a failed simulation,
+is scored below the generation's worst and logged). A run directory receives
+``generations.csv`` (one row a generation), ``best.xml`` / ``best_fcp.xml`` (the best mean
+fitness so far, kept current), ``checkpoint.pkl`` (atomic, every ``checkpoint_every``
+generations, on Ctrl-C and at the end) and, at the end, ``summary.json`` (``RunSummary``).
+A checkpoint bundles pycma's whole state, numpy's global random state (pycma samples from
+it), the counters and the best so far, so ``resume`` continues to exactly the result of an
+uninterrupted run.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+import os
+import pickle
+import time
+import warnings
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+with warnings.catch_warnings():  # pycma warns that matplotlib (its plots) is absent
+    warnings.simplefilter("ignore")
+    import cma
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import SlotBehaviour
+from nao_lab.optimisers.encoding import SlotEncoding
+from nao_lab.optimisers.evaluator import EvalJob, Evaluator
+from nao_lab.robot.model import RobotModel
+from nao_lab.tasks.getup import GetUpOutcome
+
+log = logging.getLogger("nao_lab")
+CSV_FIELDS = ["generation", "evaluations", "best", "mean", "median", "std", "sem_best", "success_rate", "fouls", "wall_time"]
+
+
+@dataclass(frozen=True)
+class CmaSettings:
+    """``conf/optimiser/cma.yaml``."""
+
+    popsize: int = 16
+    sigma0: float = 0.3  # in the unit box of the encoding
+    seed: int = 1
+    max_generations: int = 40
+    max_wall_time: float = 0.0  # s; 0 = no limit
+    target_fitness: float | None = None
+    trials: int = 1
+    checkpoint_every: int = 5
+    summary_trials: int = 200
+    options: dict = field(default_factory=dict)  # passed to pycma as they are
+
+    def __post_init__(self) -> None:
+        if self.popsize < 2 or self.trials < 1 or self.checkpoint_every < 1:
+            raise ValueError("optimiser: popsize >= 2, trials >= 1 and checkpoint_every >= 1 are required")
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """The dissertation's Table 5.1 row for a run (plus what we measure beside it).
+
+    success_rate: share of ``summary_trials`` fresh trials (noise on) of the best behaviour that
+    stood; success_ci95: its 95% Wilson interval; duration_mean: mean time to stand over the
+    successful trials (s); first_success_generation: first generation with a candidate that
+    stood in a trial (None: never); best_generation: where the best mean fitness was found;
+    total_generations; fouls_mean: fouls per summary trial; best_fitness; wall_time (s);
+    stop: why the run stopped.
+    """
+
+    success_rate: float
+    success_ci95: tuple[float, float]
+    duration_mean: float | None
+    first_success_generation: int | None
+    best_generation: int | None
+    total_generations: int
+    evaluations: int
+    fouls_mean: float
+    best_fitness: float
+    wall_time: float
+    stop: str
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """95% Wilson score interval of a success proportion."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def trial_seed(run_seed: int, generation: int, candidate: int, trial: int) -> int:
+    return int(np.random.SeedSequence([run_seed, generation, candidate, trial]).generate_state(1)[0])
+
+
+@dataclass
+class _State:
+    """What a checkpoint holds besides pycma itself."""
+
+    generation: int = 0
+    evaluations: int = 0
+    wall_time: float = 0.0
+    best_fitness: float = -math.inf
+    best_x: list[float] | None = None
+    best_generation: int | None = None
+    first_success_generation: int | None = None
+    last_success_rate: float = 0.0
+
+
+class CmaRun:
+    def __init__(self, encoding: SlotEncoding, evaluator: Evaluator, settings: CmaSettings, out_dir: Path,
+                 robot: RobotModel, deterministic: bool, config_yaml: str = "",
+                 summary_evaluator=None) -> None:
+        self.encoding, self.evaluator, self.settings = encoding, evaluator, settings
+        # the summary's fresh trials run with evaluation noise on: a callable building that evaluator
+        self.summary_evaluator = summary_evaluator
+        self.out, self.robot, self.config_yaml = Path(out_dir), robot, config_yaml
+        # without noise every trial of a candidate is the same episode: run it once
+        self.trials = 1 if deterministic else settings.trials
+        self.out.mkdir(parents=True, exist_ok=True)
+
+    # -- checkpoints -------------------------------------------------------------------------
+    def _checkpoint(self, es, state: _State) -> None:
+        blob = {"es": es, "state": state, "np_random": np.random.get_state(), "config": self.config_yaml}
+        tmp = self.out / "checkpoint.pkl.tmp"
+        with tmp.open("wb") as fh:
+            pickle.dump(blob, fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        tmp.replace(self.out / "checkpoint.pkl")
+
+    @staticmethod
+    def load_checkpoint(run_dir: Path) -> dict:
+        path = Path(run_dir) / "checkpoint.pkl"
+        if not path.exists():
+            from nao_lab.errors import NaoLabError
+
+            raise NaoLabError(f"resume={run_dir}: no checkpoint.pkl there")
+        with path.open("rb") as fh:
+            return pickle.load(fh)
+
+    # -- the loop ----------------------------------------------------------------------------
+    def run(self, resume: dict | None = None) -> RunSummary:
+        s = self.settings
+        if resume is None:
+            opts = {"popsize": s.popsize, "seed": s.seed, "bounds": [0.0, 1.0], "verbose": -9}
+            opts.update(s.options)
+            es = cma.CMAEvolutionStrategy(self.encoding.initial(), s.sigma0, opts)
+            state = _State()
+            self._write_csv_header()
+        else:
+            es, state = resume["es"], resume["state"]
+            np.random.set_state(resume["np_random"])
+            self._truncate_csv(state.generation)
+            log.info("resumed at generation %d (%d evaluations)", state.generation, state.evaluations)
+        started = time.time() - state.wall_time
+        stop = ""
+        bar = _progress(s.max_generations, state.generation)
+        last_good = pickle.dumps((es, state, np.random.get_state()))
+        try:
+            while not stop:
+                self._generation(es, state, started)
+                last_good = pickle.dumps((es, state, np.random.get_state()))
+                bar(state)
+                if state.generation % s.checkpoint_every == 0:
+                    self._checkpoint(es, state)
+                stop = self._stop_reason(es, state, started)
+        except KeyboardInterrupt:
+            es, state, rng = pickle.loads(last_good)
+            np.random.set_state(rng)
+            self._checkpoint(es, state)
+            log.warning("interrupted: checkpoint of generation %d written to %s; resume with resume=%s",
+                        state.generation, self.out / "checkpoint.pkl", self.out)
+            raise
+        self._checkpoint(es, state)
+        log.info("stopped after generation %d: %s", state.generation, stop)
+        return self._summarise(state, stop)
+
+    def _stop_reason(self, es, state: _State, started: float) -> str:
+        s = self.settings
+        if state.generation >= s.max_generations:
+            return f"max_generations={s.max_generations}"
+        if s.max_wall_time and time.time() - started >= s.max_wall_time:
+            return f"max_wall_time={s.max_wall_time} s"
+        if s.target_fitness is not None and state.best_fitness >= s.target_fitness:
+            return f"target_fitness={s.target_fitness} reached"
+        reasons = es.stop()
+        return ", ".join(f"pycma {k}" for k in reasons) if reasons else ""
+
+    def _generation(self, es, state: _State, started: float) -> None:
+        X = es.ask()
+        g = state.generation + 1
+        jobs = [EvalJob(self.encoding.decode(x), trial_seed(self.settings.seed, g, i, t))
+                for i, x in enumerate(X) for t in range(self.trials)]
+        outs = self.evaluator.evaluate(jobs)
+        per = [outs[i * self.trials:(i + 1) * self.trials] for i in range(len(X))]
+        means = np.array([np.mean([o.fitness for o in p]) for p in per])
+        sems = np.array([np.std([o.fitness for o in p], ddof=1) / math.sqrt(len(p)) if len(p) > 1 else 0.0 for p in per])
+        bad = ~np.isfinite(means)
+        if bad.any():
+            log.warning("generation %d: %d candidates failed in simulation; scored below the worst", g, int(bad.sum()))
+            worst = means[~bad].min() if (~bad).any() else 0.0
+            means = np.where(bad, worst - 1.0, means)
+        es.tell(X, (-means).tolist())
+        state.generation = g
+        state.evaluations += len(jobs)
+        state.wall_time = time.time() - started
+        stood = [o.stood for o in outs]
+        state.last_success_rate = float(np.mean(stood))
+        if any(stood) and state.first_success_generation is None:
+            state.first_success_generation = g
+        k = int(np.argmax(means))
+        if means[k] > state.best_fitness:
+            state.best_fitness, state.best_x, state.best_generation = float(means[k]), [float(v) for v in X[k]], g
+            self._write_best(self.encoding.decode(X[k]))
+        row = dict(generation=g, evaluations=state.evaluations, best=float(means.max()), mean=float(means.mean()),
+                   median=float(np.median(means)), std=float(means.std()), sem_best=float(sems[k]),
+                   success_rate=float(np.mean(stood)), fouls=int(sum(o.fouls for o in outs)),
+                   wall_time=round(state.wall_time, 2))
+        with (self.out / "generations.csv").open("a", newline="") as fh:
+            csv.DictWriter(fh, CSV_FIELDS).writerow(row)
+
+    def _write_best(self, behaviour: SlotBehaviour) -> None:
+        named = SlotBehaviour(behaviour.slots, name="best", description="nao-lab CMA-ES get-up")
+        xml_io.save(named, self.out / "best.xml", self.robot, "dissertation")
+        xml_io.save(named, self.out / "best_fcp.xml", self.robot, "fcp")
+
+    def _write_csv_header(self) -> None:
+        with (self.out / "generations.csv").open("w", newline="") as fh:
+            csv.DictWriter(fh, CSV_FIELDS).writeheader()
+
+    def _truncate_csv(self, generation: int) -> None:
+        """Drop rows past the checkpoint (written before an interruption), so the file matches."""
+        path = self.out / "generations.csv"
+        if not path.exists():
+            self._write_csv_header()
+            return
+        with path.open() as fh:
+            rows = [r for r in csv.DictReader(fh) if int(r["generation"]) <= generation]
+        with path.open("w", newline="") as fh:
+            w = csv.DictWriter(fh, CSV_FIELDS)
+            w.writeheader()
+            w.writerows(rows)
+
+    def _summarise(self, state: _State, stop: str) -> RunSummary:
+        best = self.encoding.decode(np.array(state.best_x)) if state.best_x is not None else None
+        outs: list[GetUpOutcome] = []
+        if best is not None and self.settings.summary_trials > 0:
+            evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
+            try:
+                outs = evaluate_behaviour(evaluator, best, self.settings.summary_trials, self.settings.seed + 10_000)
+            finally:
+                if evaluator is not self.evaluator:
+                    evaluator.close()
+        summary = summarise_trials(outs, state, stop)
+        (self.out / "summary.json").write_text(json.dumps(asdict(summary), indent=2))
+        return summary
+
+
+def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int) -> list[GetUpOutcome]:
+    jobs = [EvalJob(behaviour, trial_seed(seed, 0, 0, t)) for t in range(trials)]
+    return evaluator.evaluate(jobs)
+
+
+def summarise_trials(outs: list[GetUpOutcome], state: _State | None = None, stop: str = "") -> RunSummary:
+    n = len(outs)
+    wins = [o for o in outs if o.stood]
+    return RunSummary(
+        success_rate=len(wins) / n if n else 0.0,
+        success_ci95=wilson_interval(len(wins), n),
+        duration_mean=float(np.mean([o.dt for o in wins])) if wins else None,
+        first_success_generation=state.first_success_generation if state else None,
+        best_generation=state.best_generation if state else None,
+        total_generations=state.generation if state else 0,
+        evaluations=state.evaluations if state else n,
+        fouls_mean=float(np.mean([o.fouls for o in outs])) if n else 0.0,
+        best_fitness=state.best_fitness if state else float(np.nanmean([o.fitness for o in outs])) if n else float("nan"),
+        wall_time=state.wall_time if state else 0.0,
+        stop=stop,
+    )
+
+
+def _progress(total: int, start: int):
+    """A one-line progress bar (tqdm) showing generation, best fitness and success rate."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, initial=start, unit="gen", dynamic_ncols=True, leave=True)
+
+    def update(state: _State) -> None:
+        bar.update(state.generation - bar.n)
+        bar.set_postfix(best=f"{state.best_fitness:.3f}", success=f"{state.last_success_rate:.0%}",
+                        first_success=state.first_success_generation)
+
+    return update

@@ -1,0 +1,107 @@
+"""The slot search space: a vector in [0, 1]^n <-> a slot behaviour.
+
+Per slot: the searched joints' angles plus the slot's delta, 21 parameters for 20 joints
+(``symmetric``: the 10 left joints plus delta, mirrored onto the right with the sign the
+joint axes give: roll and yaw joints flip). Each parameter is scaled to [0, 1] between its
+bounds, so CMA-ES works on a unit box with one sigma for all (as pycma's ScaleCoordinates
+would): the joint's range, or with an initial solution ``init`` the interval of
+``search_radius`` degrees around its value (eq. 6.5) within the range; deltas between
+``delta_min`` and ``delta_max``. With ``init``, a slot searches only the joints that the init
+lists in that slot (an unlisted joint keeps its previous target, in execution and search).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.robot.model import RobotModel
+
+
+@dataclass(frozen=True)
+class Param:
+    slot: int
+    joint: str | None  # None: the slot's delta
+    lower: float
+    upper: float
+
+
+class SlotEncoding:
+    def __init__(self, robot: RobotModel, slots: int, symmetric: bool = False, init: SlotBehaviour | None = None,
+                 search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0) -> None:
+        if init is not None:
+            slots = len(init.slots)
+        if slots < 1:
+            raise ValueError(f"behaviour.slots={slots} must be >= 1")
+        if not 0 < delta_min <= delta_max:
+            raise ValueError(f"behaviour delta bounds [{delta_min}, {delta_max}] must satisfy 0 < min <= max")
+        self.robot, self.symmetric, self.slots = robot, symmetric, slots
+        self.init = init
+        controlled = list(robot.controlled_joints)
+        searched_all = [j for j in controlled if j[0] == "l"] if symmetric else controlled
+        self.fixed: list[dict[str, float]] = []  # per slot: joints listed by init but not searched (head)
+        params: list[Param] = []
+        for s in range(slots):
+            listed = init.slots[s].targets if init is not None else None
+            joints = [j for j in searched_all if listed is None or j in listed
+                      or (symmetric and robot.mirror[j][0] in listed)]
+            for j in joints:
+                lo, hi = robot.joint[j].range_deg
+                if listed is not None:
+                    centre = self._init_value(listed, j)
+                    centre = min(max(centre, lo), hi)  # FC Portugal's files may sit beyond a stop
+                    lo, hi = max(lo, centre - search_radius), min(hi, centre + search_radius)
+                params.append(Param(s, j, lo, hi))
+            params.append(Param(s, None, delta_min, delta_max))
+            self.fixed.append({j: v for j, v in (listed or {}).items() if j not in controlled})
+        self.params = params
+        self.lower = np.array([p.lower for p in params])
+        self.upper = np.array([p.upper for p in params])
+        self.names = [f"s{p.slot}.{p.joint or 'delta'}" for p in params]
+
+    def _init_value(self, listed: dict[str, float], joint: str) -> float:
+        if joint in listed:
+            return listed[joint]
+        other, sign = self.robot.mirror[joint]
+        return sign * listed[other]
+
+    @property
+    def dimension(self) -> int:
+        return len(self.params)
+
+    def decode(self, x: np.ndarray) -> SlotBehaviour:
+        """Unit-box vector -> behaviour (values outside [0, 1] are clipped onto the bounds)."""
+        v = self.lower + np.clip(np.asarray(x, float), 0.0, 1.0) * (self.upper - self.lower)
+        slots: list[dict] = [dict(self.fixed[s]) for s in range(self.slots)]
+        deltas = [0.0] * self.slots
+        for p, value in zip(self.params, v):
+            if p.joint is None:
+                deltas[p.slot] = float(value)
+                continue
+            slots[p.slot][p.joint] = float(value)
+            if self.symmetric:
+                other, sign = self.robot.mirror[p.joint]
+                if other != p.joint:
+                    slots[p.slot][other] = float(sign * value) + 0.0
+        return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised")
+
+    def encode(self, behaviour: SlotBehaviour) -> np.ndarray:
+        """Behaviour -> unit-box vector (joints it does not list take the middle of their bounds)."""
+        x = np.empty(self.dimension)
+        for k, p in enumerate(self.params):
+            slot = behaviour.slots[p.slot] if p.slot < len(behaviour.slots) else None
+            if p.joint is None:
+                value = slot.delta if slot else (p.lower + p.upper) / 2
+            elif slot is not None and (p.joint in slot.targets or (self.symmetric and self.robot.mirror[p.joint][0] in slot.targets)):
+                value = self._init_value(slot.targets, p.joint)
+            else:
+                value = (p.lower + p.upper) / 2
+            span = p.upper - p.lower
+            x[k] = 0.5 if span <= 0 else (min(max(value, p.lower), p.upper) - p.lower) / span
+        return x
+
+    def initial(self) -> np.ndarray:
+        """CMA-ES's starting mean: the init's values, else the middle of every bound."""
+        return self.encode(self.init) if self.init is not None else np.full(self.dimension, 0.5)

@@ -1,0 +1,142 @@
+"""Evaluators: run get-up episodes for an optimiser, serially or in worker processes.
+
+The optimiser never sees a simulator: it hands over ``EvalJob``s (a behaviour and the seed of
+one trial) and gets ``GetUpOutcome`` records back, in order. A job's outcome depends only on
+the job (each world restores its start snapshot, the seed drives all noise), so results do
+not depend on the worker count or on which worker ran what. ``ProcessEvaluator`` keeps one
+world per worker process; a worker that dies is replaced and its jobs re-run (a job that
+kills workers ``max_retries`` times comes back as a failed, NaN-fitness outcome).
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing as mp
+from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from typing import Protocol
+
+from nao_lab.behaviours.slots import SlotBehaviour
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.robot.model import build_robot
+from nao_lab.sim.pybullet_backend import PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.getup import GetUpOutcome, GetUpSettings, GetUpTask
+
+log = logging.getLogger("nao_lab")
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    """Everything a worker needs to build its world and task: plain, picklable settings."""
+
+    robot_type: int
+    sim: PybulletSettings
+    referee: RefereeSettings
+    server: ServerSettings
+    task: GetUpSettings
+
+
+@dataclass(frozen=True)
+class EvalJob:
+    behaviour: SlotBehaviour
+    seed: int
+
+
+class Evaluator(Protocol):
+    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]: ...
+
+    def close(self) -> None: ...
+
+
+def build_task(spec: WorldSpec) -> GetUpTask:
+    env = NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
+                 start_pose=spec.task.start_pose, action_mode="targets_all")
+    return GetUpTask(env, spec.task)
+
+
+class SerialEvaluator:
+    """One world in this process."""
+
+    def __init__(self, spec: WorldSpec) -> None:
+        self.task = build_task(spec)
+
+    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]:
+        return [self.task.run(j.behaviour, j.seed) for j in jobs]
+
+    def close(self) -> None:
+        self.task.env.close()
+
+
+_TASK: GetUpTask | None = None
+
+
+def _init_worker(spec: WorldSpec) -> None:
+    global _TASK
+    logging.getLogger().setLevel(logging.WARNING)
+    _TASK = build_task(spec)
+
+
+def _run(job: EvalJob) -> GetUpOutcome:
+    assert _TASK is not None
+    return _TASK.run(job.behaviour, job.seed)
+
+
+FAILED = GetUpOutcome(float("nan"), float("nan"), False, float("nan"), float("nan"), 0, 0.0, 0, True)
+
+
+class ProcessEvaluator:
+    """``workers`` processes, one world each."""
+
+    def __init__(self, spec: WorldSpec, workers: int, max_retries: int = 3) -> None:
+        if workers < 1:
+            raise ValueError(f"optimiser.workers={workers} must be >= 1")
+        self.spec, self.workers, self.max_retries = spec, workers, max_retries
+        self.replaced = 0
+        self._pool = self._new_pool()
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
+                                   initializer=_init_worker, initargs=(self.spec,))
+
+    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]:
+        results: list[GetUpOutcome | None] = [None] * len(jobs)
+        tries = [0] * len(jobs)
+        pending = set(range(len(jobs)))
+        while pending:
+            futures = {self._pool.submit(_run, jobs[i]): i for i in sorted(pending)}
+            done, _ = wait(futures, return_when=FIRST_EXCEPTION)
+            broken = False
+            for fut in list(futures):
+                i = futures[fut]
+                if not fut.done():
+                    fut.cancel()
+                    continue
+                err = fut.exception()
+                if err is None:
+                    results[i] = fut.result()
+                    pending.discard(i)
+                elif isinstance(err, BrokenProcessPool):
+                    broken = True
+                    tries[i] += 1
+                    if tries[i] >= self.max_retries:
+                        log.error("a candidate crashed a worker %d times; scored as failed", tries[i])
+                        results[i] = FAILED
+                        pending.discard(i)
+                else:
+                    raise err
+            if broken:
+                self.replaced += 1
+                log.warning("a worker died: replacing the workers and re-running %d evaluations", len(pending))
+                self._pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = self._new_pool()
+        return [r for r in results if r is not None]
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def make_evaluator(spec: WorldSpec, workers: int) -> Evaluator:
+    return SerialEvaluator(spec) if workers == 1 else ProcessEvaluator(spec, workers)

@@ -1,0 +1,1 @@
+"""Rewards: one small pure function per dissertation equation, of an episode trace."""

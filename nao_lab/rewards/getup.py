@@ -1,0 +1,74 @@
+"""Get-up fitness functions (dissertation chapter 5), pure functions of a ``GetUpTrace``.
+
+Notation (``shared/reference/dissertation.md``): h_f the final head height; dt the time from
+lying on the ground until standing if the robot stood, else the duration of the motion; h_i
+the head height at cycle i = 0..n of the motion; ``standing`` the standing head height (0.54 m).
+All are maximised. A robot counts as standing when its head is within ``tolerance`` of
+``standing`` (the zero pose rests 1 mm low on its contacts).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class GetUpTrace:
+    """What a get-up episode leaves for its fitness."""
+
+    heights: tuple[float, ...]  # head height per cycle of the motion, m (i = 0..n)
+    final_height: float  # h_f, m
+    stood: bool  # stood stably before the episode ended
+    dt: float  # s: time until standing if stood, else the motion's duration
+    fouls: int = 0
+    airborne: float = 0.0  # s with no body part on the ground
+
+
+def _stands(t: GetUpTrace, standing: float, tolerance: float) -> bool:
+    return t.stood and t.final_height >= standing - tolerance
+
+
+def getup_final_height(t: GetUpTrace, standing: float = 0.54) -> float:
+    """Eq. 5.4: f = min(0.54, h_f) / 0.54, the final head height as a share of standing."""
+    return min(standing, t.final_height) / standing
+
+
+def getup_time(t: GetUpTrace, standing: float = 0.54, tolerance: float = 0.02) -> float:
+    """Eq. 5.5: f = h_f / 0.54 while not standing; f = 1 + 3 / dt once standing (faster is higher)."""
+    if not _stands(t, standing, tolerance):
+        return min(standing, t.final_height) / standing
+    return 1.0 + 3.0 / t.dt
+
+
+def getup_time_capped(t: GetUpTrace, standing: float = 0.54, tolerance: float = 0.02, limit: float = 10.0) -> float:
+    """Eq. 5.6: f = 10 / dt if dt > 10 s; 1 + h_f / 0.54 if not standing within 10 s;
+    2 + 3 / dt if standing within 10 s. f < 1: longer than 10 s; 1..2: did not stand; > 2: stood."""
+    if t.dt > limit:
+        return limit / t.dt
+    if not _stands(t, standing, tolerance):
+        return 1.0 + min(standing, t.final_height) / standing
+    return 2.0 + 3.0 / t.dt
+
+
+def getup_discounted(t: GetUpTrace, standing: float = 0.54, tolerance: float = 0.02, limit: float = 10.0,
+                     gamma: float = 0.98) -> float:
+    """Eq. 5.7 (the dissertation's choice): as eq. 5.6, but a robot that did not stand scores
+    1 + sum_i g^(n-i) h_i / sum_i g^(n-i) 0.54, a discounted mean of its head heights that
+    weighs the last cycles most (g = ``gamma``, 0.98)."""
+    if t.dt > limit:
+        return limit / t.dt
+    if not _stands(t, standing, tolerance):
+        h = np.minimum(np.asarray(t.heights, float), standing)
+        w = gamma ** np.arange(len(h) - 1, -1, -1)  # g^(n-i), i = 0..n
+        return 1.0 + float(w @ h) / float(w.sum() * standing)
+    return 2.0 + 3.0 / t.dt
+
+
+REWARDS = {
+    "getup_final_height": getup_final_height,
+    "getup_time": getup_time,
+    "getup_time_capped": getup_time_capped,
+    "getup_discounted": getup_discounted,
+}

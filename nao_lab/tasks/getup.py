@@ -1,0 +1,144 @@
+"""The get-up task: lying after a fall, play a slot behaviour, stand up (dissertation chapter 5).
+
+An episode: the robot starts lying after a real fall from standing (``fall="back"`` or
+``"front"``; ``start="placed"`` puts it down lying instead), plays the candidate behaviour
+through the league actuation, then holds ``after_pose`` (the zero pose; FC Portugal judges its
+own get-ups with its Zero_Bent_Knees). It ends once the robot stands stably (head within
+``stand_tolerance`` of ``standing_height`` for ``stand_hold`` seconds), at ``timeout`` seconds
+after the behaviour began, or early once the behaviour is over and the robot lies still.
+The head height is recorded every cycle (50 Hz). The outcome is a plain record; the fitness is
+``reward`` of its trace (nao_lab.rewards.getup) minus the configured penalties for fouls, time
+with no ground contact (hops that exploit the contact model) and nothing else.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.rewards.getup import REWARDS, GetUpTrace
+from nao_lab.sim.poses import named_joint_angles
+
+FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
+         ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down"}
+
+
+@dataclass(frozen=True)
+class GetUpSettings:
+    """Knobs of the get-up task and its fitness (``conf/task/getup.yaml``, ``conf/reward/*.yaml``)."""
+
+    fall: str = "back"  # back | front
+    start: str = "fall"  # fall (a real fall from standing) | placed (put down lying)
+    timeout: float = 10.0  # s after the behaviour starts
+    standing_height: float = 0.54  # m, head standing
+    lying_height: float = 0.06  # m, head lying (for the record: the rewards normalise by standing)
+    stand_tolerance: float = 0.02  # m below standing_height that still counts as standing
+    stand_hold: float = 0.5  # s of standing (head high, torso upright) to count as a stable stand
+    after_pose: str = "zero"  # pose held once the behaviour is over
+    still_time: float = 1.0  # s: a robot lying still this long after the behaviour ends the episode
+    reward: str = "getup_discounted"
+    gamma: float = 0.98  # eq. 5.7's discount
+    foul_penalty: float = 0.5  # fitness lost per self-collision foul
+    airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
+    profile: str = "sinusoidal"  # slot interpolation: sinusoidal | linear
+
+    def __post_init__(self) -> None:
+        if (self.start, self.fall) not in FALLS:
+            raise ValueError(f"task.start={self.start!r}, task.fall={self.fall!r}: start is fall | placed, fall is back | front")
+        if self.reward not in REWARDS:
+            raise ValueError(f"reward {self.reward!r} is not a get-up reward: choose one of {', '.join(REWARDS)}")
+
+    @property
+    def start_pose(self) -> str:
+        return FALLS[(self.start, self.fall)]
+
+
+@dataclass(frozen=True)
+class GetUpOutcome:
+    """One episode's result: plain numbers, picklable, what evaluators hand back."""
+
+    fitness: float
+    reward: float
+    stood: bool
+    dt: float  # s until standing (or the motion's duration)
+    final_height: float
+    fouls: int
+    airborne: float
+    cycles: int
+    sim_failed: bool
+
+
+def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
+    """(fitness, reward): the configured reward minus the penalties. Maximised."""
+    fn = REWARDS[s.reward]
+    kwargs: dict = {"standing": s.standing_height}
+    if s.reward != "getup_final_height":
+        kwargs["tolerance"] = s.stand_tolerance
+    if s.reward == "getup_discounted":
+        kwargs["gamma"] = s.gamma
+    reward = fn(trace, **kwargs)
+    fitness = reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
+    return fitness, reward
+
+
+class GetUpTask:
+    """Runs get-up episodes of slot behaviours in one environment (one world)."""
+
+    def __init__(self, env: NaoEnv, settings: GetUpSettings) -> None:
+        if env.action_mode != "targets_all":
+            raise ValueError("the get-up task drives every joint: build its NaoEnv with action_mode='targets_all'")
+        self.env, self.settings = env, settings
+        self.cycle = env.sim.cycle
+        self._after = np.degrees(named_joint_angles(env.robot, settings.after_pose))
+        self._lo, self._hi = env.action_space.low, env.action_space.high
+
+    def run(self, behaviour: SlotBehaviour, seed: int) -> GetUpOutcome:
+        s, env, cycle = self.settings, self.env, self.cycle
+        env.reset(seed=seed)
+        sim = env.sim
+        player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
+        player.start(np.radians(sim.last.q))
+        heights: list[float] = []
+        stand_cycles = round(s.stand_hold / cycle)
+        still_cycles = round(s.still_time / cycle)
+        threshold = s.standing_height - s.stand_tolerance
+        up_run = still_run = airborne = 0
+        stood_at = None
+        info = {"fouls": 0, "sim_failed": False, "head_height": float(sim.last.head_pos[2])}
+        limit = round(s.timeout / cycle)
+        motion_cycles = behaviour.cycles(cycle)
+        k = 0
+        for k in range(1, limit + 1):
+            targets = np.degrees(player.targets()) if not player.done else self._after
+            _, _, terminated, _, info = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
+            p = sim.last
+            h = info["head_height"]
+            if k <= motion_cycles:
+                heights.append(h)
+            if not p.raw.touching():
+                airborne += 1
+            if terminated:
+                break
+            upright = p.acc[2] > 8.0  # gravity along the torso's axis
+            up_run = up_run + 1 if (h >= threshold and upright) else 0
+            if up_run >= stand_cycles:
+                stood_at = (k - up_run + 1) * cycle
+                break
+            if player.done:
+                still = np.abs(p.gyro).max() < 10.0 and h < threshold
+                still_run = still_run + 1 if still else 0
+                if still_run >= still_cycles:
+                    break
+        stood = stood_at is not None
+        dt = stood_at if stood else behaviour.duration
+        trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
+                           int(info["fouls"]), airborne * cycle)
+        fitness, reward = score(trace, s)
+        failed = bool(info["sim_failed"])
+        if failed or not math.isfinite(fitness):
+            fitness, reward = float("nan"), float("nan")
+        return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k, failed)
