@@ -6,17 +6,32 @@ defaults:
   - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
+  - task: getup           # the skill: getup
+  - reward: getup_discounted  # fitness: getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7)
+  - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
+  - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - _self_
+  - experiment: null      # a whole setup as one diff: getup_a | getup_b | fcp_getup
 
-mode: run                 # run: the main job (for now a short demo episode) | check: robot summary and a passive episode
-seed: 0                   # seeds every random stream of a run (beam noise, sensor noise)
+mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | check: robot summary + passive episode | demo: wave the arms
+seed: 0                   # seeds the demo and check episodes (optimisations use optimiser.seed)
+resume: null              # a run directory: continue its checkpoint (mode=run)
+
+evaluate:                 # mode=evaluate, and the fresh trials of a run's summary
+  trials: 200             # episodes played
+  seed: 7                 # first seed of the trials
+  workers: 0              # worker processes; 0 = all cores
+  beam_noise_xy: 0.01     # m, start position noise of each trial
+  beam_noise_angle: 2.0   # deg, start heading noise
+  noise_joint: 0.2        # deg, joint-sensor noise (what the agent's controller sees)
+  noise_command: 0.05     # rad/s, noise on each realised speed command
 
 env:
   start_pose: standing_bent_knees  # standing_zero | standing_bent_knees | lying_face_up | lying_face_down | fall_back | fall_forward
   action_mode: targets    # targets (20 joint angles, deg) | targets_all (22) | speeds (raw rad/s)
   ball: false             # put the ball (r 0.042 m, 0.026 kg) in the world
 
-demo:                     # mode=run for now: wave the arms on sine targets while standing
+demo:                     # mode=demo: wave the arms on sine targets while standing
   seconds: 3.0            # episode length, s of simulated time
   amplitude_deg: 40.0     # sine amplitude on the shoulder pitch and roll joints
   frequency_hz: 0.5       # sine frequency

@@ -10,6 +10,7 @@ carries a ``_target_`` that ``instantiate`` turns into a plain settings object; 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
@@ -66,6 +67,67 @@ class RefereeConf:
 
 
 @dataclass
+class TaskConf:
+    name: str = MISSING
+    fall: str = MISSING
+    start: str = MISSING
+    timeout: float = MISSING
+    standing_height: float = MISSING
+    lying_height: float = MISSING
+    stand_tolerance: float = MISSING
+    stand_hold: float = MISSING
+    after_pose: str = MISSING
+    still_time: float = MISSING
+    foul_penalty: float = MISSING
+    airborne_penalty: float = MISSING
+
+
+@dataclass
+class RewardConf:
+    name: str = MISSING
+    gamma: float = MISSING
+
+
+@dataclass
+class BehaviourConf:
+    slots: int = MISSING
+    symmetric: bool = MISSING
+    profile: str = MISSING
+    init_file: Optional[str] = MISSING
+    search_radius: float = MISSING
+    delta_min: float = MISSING
+    delta_max: float = MISSING
+    file: Optional[str] = MISSING
+
+
+@dataclass
+class OptimiserConf:
+    name: str = MISSING
+    popsize: int = MISSING
+    sigma0: float = MISSING
+    seed: int = MISSING
+    max_generations: int = MISSING
+    max_wall_time: float = MISSING
+    target_fitness: Optional[float] = MISSING
+    trials: int = MISSING
+    workers: int = MISSING
+    checkpoint_every: int = MISSING
+    summary_trials: int = MISSING
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class EvaluateConf:
+    trials: int = MISSING
+    seed: int = MISSING
+    workers: int = MISSING
+    beam_noise_xy: float = MISSING
+    beam_noise_angle: float = MISSING
+    noise_joint: float = MISSING
+    noise_command: float = MISSING
+
+
+@dataclass
 class EnvConf:
     start_pose: str = MISSING
     action_mode: str = MISSING
@@ -90,6 +152,12 @@ class Config:
     sim: SimConf = MISSING
     server: ServerConf = MISSING
     referee: RefereeConf = MISSING
+    task: TaskConf = MISSING
+    reward: RewardConf = MISSING
+    behaviour: BehaviourConf = MISSING
+    optimiser: OptimiserConf = MISSING
+    evaluate: EvaluateConf = field(default_factory=EvaluateConf)
+    resume: Optional[str] = MISSING
     env: EnvConf = field(default_factory=EnvConf)
     demo: DemoConf = field(default_factory=DemoConf)
     check: CheckConf = field(default_factory=CheckConf)
@@ -105,3 +173,7 @@ def register() -> None:
     cs.store(group="schema", name="sim", node=SimConf)
     cs.store(group="schema", name="server", node=ServerConf)
     cs.store(group="schema", name="referee", node=RefereeConf)
+    cs.store(group="schema", name="task", node=TaskConf)
+    cs.store(group="schema", name="reward", node=RewardConf)
+    cs.store(group="schema", name="behaviour", node=BehaviourConf)
+    cs.store(group="schema", name="optimiser", node=OptimiserConf)

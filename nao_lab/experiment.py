@@ -21,7 +21,7 @@ from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 
 log = logging.getLogger("nao_lab")
-MODES = ("run", "check")
+MODES = ("run", "evaluate", "check", "demo")
 
 
 @dataclass(frozen=True)
@@ -58,7 +58,13 @@ def run_experiment(cfg: DictConfig) -> float | None:
     out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
     if cfg.mode == "check":
         return _check(cfg, parts)
-    return _demo(cfg, parts, out_dir)
+    if cfg.mode == "demo":
+        return _demo(cfg, parts, out_dir)
+    from nao_lab.skills import evaluate_skill, optimise_skill
+
+    if cfg.mode == "evaluate":
+        return evaluate_skill(cfg, parts, out_dir)
+    return optimise_skill(cfg, parts, out_dir)
 
 
 def _hydra_dir() -> str | None:

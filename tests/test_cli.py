@@ -14,6 +14,8 @@ from tests.conftest import ROOT
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml")) for g in ("robot", "sim", "server", "referee")}
+PLAIN_GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml"))
+                for g in ("task", "reward", "behaviour", "optimiser", "experiment")}
 
 
 def _run(tmp_path: Path, *args: str):
@@ -25,6 +27,12 @@ def test_every_group_option_composes_and_instantiates(compose, group, option):
     cfg = compose(f"{group}={option}")
     obj = instantiate(cfg[group], _convert_="all")
     assert obj is not None
+
+
+@pytest.mark.parametrize("group, option", [(g, o) for g, opts in PLAIN_GROUPS.items() for o in opts])
+def test_every_other_option_composes(compose, group, option):
+    cfg = compose(f"{group}={option}")
+    assert cfg.task.name == "getup" and cfg.optimiser.popsize >= 2
 
 
 def test_every_key_has_a_comment():
@@ -43,8 +51,8 @@ def test_check_mode_prints_the_robot_and_runs(tmp_path):
     assert "4.6071 kg" in text and "llj4" in text and "passive episode" in text
 
 
-def test_run_mode_writes_its_summary(tmp_path):
-    out = _run(tmp_path, "mode=run", "demo.seconds=0.4", "robot=nao2")
+def test_demo_mode_writes_its_summary(tmp_path):
+    out = _run(tmp_path, "mode=demo", "demo.seconds=0.4", "robot=nao2")
     assert out.returncode == 0, out.stderr
     summary = json.loads((tmp_path / "demo.json").read_text())
     assert summary["robot_type"] == 2 and summary["cycles"] == 20 and not summary["sim_failed"]
@@ -53,7 +61,7 @@ def test_run_mode_writes_its_summary(tmp_path):
 def test_help_lists_the_groups(tmp_path):
     out = _run(tmp_path, "--help")
     assert out.returncode == 0
-    for group in GROUPS:
+    for group in list(GROUPS) + list(PLAIN_GROUPS):
         assert f"{group}:" in out.stdout
 
 
@@ -63,9 +71,47 @@ def test_help_lists_the_groups(tmp_path):
     (["referee.mode=gentle"], "referee.mode='gentle'"),
     (["sim.time_step=0.003"], "must divide the control cycle"),
     (["sim.bogus=1"], "Key 'bogus' not in"),
+    (["task.fall=sideways"], "task.fall='sideways'"),
+    (["mode=evaluate"], "needs behaviour.file"),
+    (["mode=evaluate", "behaviour.file=/nonexistent.xml"], "/nonexistent.xml: no such file"),
+    (["resume=/nonexistent"], "no checkpoint.pkl"),
 ])
 def test_user_mistakes_get_a_clear_error_and_no_traceback(tmp_path, args, words):
     out = _run(tmp_path, *args)
     assert out.returncode != 0
     assert words in out.stderr + out.stdout
+    assert "Traceback" not in out.stderr + out.stdout
+
+
+TINY = ["optimiser.max_generations=2", "optimiser.popsize=4", "optimiser.summary_trials=3", "optimiser.workers=1",
+        "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast", "optimiser.max_wall_time=60"]
+
+
+def test_the_getup_optimisation_runs_end_to_end_and_resumes(tmp_path):
+    out = _run(tmp_path, "task=getup", "optimiser=cma", *TINY)
+    assert out.returncode == 0, out.stderr
+    for name in ("generations.csv", "best.xml", "best_fcp.xml", "summary.json", "checkpoint.pkl"):
+        assert (tmp_path / name).exists(), name
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    for key in ("success_rate", "success_ci95", "duration_mean", "first_success_generation", "best_generation",
+                "total_generations", "fouls_mean", "wall_time"):
+        assert key in summary
+    assert summary["total_generations"] == 2
+    more = _run(tmp_path / "again", *TINY[1:], "optimiser.max_generations=3", f"resume={tmp_path}")
+    assert more.returncode == 0, more.stderr
+    assert json.loads((tmp_path / "summary.json").read_text())["total_generations"] == 3
+    # the best behaviour can be played back
+    played = _run(tmp_path / "eval", "mode=evaluate", f"behaviour.file={tmp_path / 'best.xml'}", "evaluate.trials=3",
+                  "evaluate.workers=1", "sim=pybullet_fast", "task.timeout=1.5")
+    assert played.returncode == 0, played.stderr
+    evaluation = json.loads((tmp_path / "eval" / "evaluation.json").read_text())
+    assert evaluation["trials"] == 3 and {"success_rate", "success_ci95", "duration_mean", "fouls_mean"} <= set(evaluation)
+
+
+def test_a_malformed_behaviour_file_is_one_line(tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<behavior><slot delta='0.1'><move id='lleg4' angle='20'/></slot></behavior>")
+    out = _run(tmp_path, "mode=evaluate", f"behaviour.file={bad}")
+    assert out.returncode == 2
+    assert f"{bad}:1: angle 20.0 of lleg4 is outside its range" in out.stderr + out.stdout
     assert "Traceback" not in out.stderr + out.stdout

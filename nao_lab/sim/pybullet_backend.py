@@ -24,12 +24,15 @@ import tempfile
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
-from nao_lab.robot import facts as F
-from nao_lab.robot.kinematics import ChainKernel
-from nao_lab.robot.model import RobotModel
 from nao_lab.sim._quiet import quiet_stdout
+
+with quiet_stdout():  # pybullet's C banner, buffered since import, is flushed into /dev/null
+    import pybullet as pb
+
+from nao_lab.robot import facts as F  # noqa: E402
+from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
+from nao_lab.robot.model import RobotModel  # noqa: E402
 from nao_lab.sim.backend import RawState, StartState
 from nao_lab.sim.urdf import robot_urdf
 
@@ -53,6 +56,13 @@ class PybulletSettings:
     ball_rolling_friction: float = 0.0  # rolling resistance of the ball (the server's soft ball contact slows it)
     hold_gain: float = 0.0  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
     hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
+
+    def __post_init__(self) -> None:
+        self.substeps  # noqa: B018  (validates the time step now, not in a worker later)
+        if self.drag not in ("bodies", "lumped", "off"):
+            raise ValueError(f"sim.drag={self.drag!r}: choose one of bodies, lumped, off")
+        if self.solver_iterations < 1:
+            raise ValueError(f"sim.solver_iterations={self.solver_iterations} must be >= 1")
 
     @property
     def substeps(self) -> int:

@@ -125,7 +125,7 @@ def test_saved_state_restores_exactly():
 
 def test_settings_refuse_a_time_step_that_does_not_divide_the_cycle():
     with pytest.raises(ValueError, match="divide the control cycle"):
-        PybulletSettings(time_step=0.003).substeps
+        PybulletSettings(time_step=0.003)
 
 
 def test_compiled_chain_matches_pybullets_link_states():

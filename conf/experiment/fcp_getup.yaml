@@ -1,0 +1,12 @@
+# @package _global_
+# Judge a get-up as FC Portugal does on the league server: its slot engine (linear), then its
+# Zero_Bent_Knees pose, then standing or not (head at ZBK height), under the server's own
+# self-collision test. Use with mode=evaluate behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Back.xml
+defaults:
+  - override /referee: simspark
+task:
+  after_pose: bent_knees    # FC Portugal's get-up ends in its Zero_Bent_Knees
+  standing_height: 0.507    # m, the head in Zero_Bent_Knees (server: 0.507 for type 0)
+  stand_tolerance: 0.03     # m below it that still counts as standing
+behaviour:
+  profile: linear           # FC Portugal's slot engine

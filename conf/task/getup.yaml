@@ -1,0 +1,15 @@
+# The get-up (dissertation chapter 5): lying after a fall, play the behaviour, stand up.
+defaults:
+  - /schema/task@_here_
+name: getup             # the task
+fall: back              # back | front: which way the robot falls before getting up
+start: fall             # fall: a real fall from standing | placed: put down lying
+timeout: 10.0           # s after the behaviour starts; the dissertation's 10 s
+standing_height: 0.54   # m, head height standing (the zero pose)
+lying_height: 0.06      # m, head height lying (for the record; the rewards normalise by standing_height)
+stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
+stand_hold: 0.5         # s the head must stay up (torso upright) to count as a stable stand
+after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)
+still_time: 1.0         # s: a robot lying still this long after the behaviour ends the episode early
+foul_penalty: 0.5       # fitness lost per self-collision foul (so the optimum is collision-free)
+airborne_penalty: 2.0   # fitness lost per second with no body part on the ground (hops that exploit the contacts)

@@ -1,0 +1,66 @@
+"""Playing slot behaviours: profiles, timing, unlisted joints, clamping."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nao_lab.behaviours.slots import Slot, SlotBehaviour, SlotPlayer
+from nao_lab.robot import build_robot
+
+R = build_robot(0)
+KNEE = R.joint_names.index("llj4")
+HIP = R.joint_names.index("llj3")
+
+
+def _play(behaviour, profile, cycles):
+    p = SlotPlayer(behaviour, R, 0.02, profile)
+    p.start(np.zeros(len(R.joints)))
+    return np.degrees([p.targets() for _ in range(cycles)]), p
+
+
+def test_linear_follows_fc_portugals_formula():
+    b = SlotBehaviour((Slot(0.1, {"llj3": 50.0}),))
+    out, p = _play(b, "linear", 5)
+    # progress = (elapsed + 0.02) / delta: 0.2, 0.4, ..., 1.0
+    assert out[:, HIP] == pytest.approx([10, 20, 30, 40, 50])
+    assert p.done
+
+
+def test_sinusoidal_follows_the_dissertation():
+    b = SlotBehaviour((Slot(0.1, {"llj3": 50.0}),))
+    out, _ = _play(b, "sinusoidal", 5)
+    expected = [50 * (1 - math.cos(math.pi * t / 0.1)) / 2 for t in (0.02, 0.04, 0.06, 0.08, 0.1)]
+    assert out[:, HIP] == pytest.approx(expected)
+
+
+def test_deltas_that_are_not_cycle_multiples():
+    b = SlotBehaviour((Slot(0.03, {"llj3": 30.0}), Slot(0.05, {"llj3": 0.0})))
+    assert b.cycles(0.02) == 2 + 3
+    out, p = _play(b, "linear", 5)
+    assert out[0, HIP] == pytest.approx(20.0) and out[1, HIP] == pytest.approx(30.0)
+    assert out[4, HIP] == pytest.approx(0.0) and p.done
+
+
+def test_unlisted_joints_keep_their_previous_target():
+    b = SlotBehaviour((Slot(0.04, {"llj3": 40.0, "llj4": -40.0}), Slot(0.04, {"llj3": 0.0})))
+    out, _ = _play(b, "linear", 4)
+    assert out[3, HIP] == pytest.approx(0.0)
+    assert out[2, KNEE] == pytest.approx(-40.0) and out[3, KNEE] == pytest.approx(-40.0)
+
+
+def test_clamped_when_sent_but_interpolated_from_the_unclamped_target():
+    b = SlotBehaviour((Slot(0.02, {"llj3": 200.0}), Slot(0.04, {"llj3": 0.0})))
+    out, _ = _play(b, "linear", 3)
+    assert out[0, HIP] == pytest.approx(100.0)  # the range's top
+    assert out[1, HIP] == pytest.approx(100.0)  # halfway from 200, not from 100
+    assert out[2, HIP] == pytest.approx(0.0)
+
+
+def test_unknown_profile_and_joint_are_refused():
+    with pytest.raises(ValueError, match="behaviour.profile"):
+        SlotPlayer(SlotBehaviour((Slot(0.1, {}),)), R, 0.02, "cubic")
+    with pytest.raises(ValueError, match="llj7"):
+        SlotPlayer(SlotBehaviour((Slot(0.1, {"llj7": 1.0}),)), R, 0.02)

@@ -1,0 +1,90 @@
+"""XML in and out: both formats, lossless round trips, one-line errors, safe parsing."""
+
+from __future__ import annotations
+
+import pytest
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.behaviours.xml_io import BehaviourFileError
+from nao_lab.robot import build_robot
+from tests.conftest import shared_file
+
+R0 = build_robot(0)
+
+
+def test_fcp_files_load_with_their_sign_convention():
+    b = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", "Get_Up_Front.xml"), R0)
+    assert len(b.slots) == 9 and b.slots[0].delta == pytest.approx(0.2)
+    first = b.slots[0].targets
+    assert first["llj2"] == pytest.approx(14.641327)  # id 4: as written
+    assert first["rlj2"] == pytest.approx(-14.641327)  # id 5: FCP flips it
+    assert first["laj3"] == pytest.approx(6.9379196) and first["raj3"] == pytest.approx(-6.9379196)
+    assert b.slots[1].targets["llj3"] == pytest.approx(265.17767)  # beyond the stop, kept (FCP clamps when sent)
+
+
+def test_kick_lists_only_some_joints():
+    b = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", "Kick_Motion.xml"), R0)
+    assert set(b.slots[1].targets) == {"rlj1", "llj3", "rlj3", "llj4", "rlj4", "llj5"}
+
+
+@pytest.mark.parametrize("fmt", ["dissertation", "fcp"])
+def test_round_trip_is_lossless(fmt):
+    b = SlotBehaviour((Slot(0.123456789, {"llj3": 12.3456789012345, "rlj2": -7.1, "laj4": -33.0}, "first"),
+                       Slot(0.05, {"raj1": 1e-7})), name="x", description="a test", auto_head=True)
+    text = xml_io.dumps(b, R0, fmt)
+    again = xml_io.loads(text, R0, fmt=fmt)
+    assert [s.targets for s in again.slots] == [s.targets for s in b.slots]
+    assert [s.delta for s in again.slots] == [s.delta for s in b.slots]
+    assert xml_io.dumps(again, R0, fmt) == text
+
+
+@pytest.mark.parametrize("name", ["Get_Up_Back", "Get_Up_Front", "Kick_Motion"])
+def test_fcp_files_survive_a_round_trip_through_both_formats(name):
+    b = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", f"{name}.xml"), R0)
+    fcp = xml_io.loads(xml_io.dumps(b, R0, "fcp"), R0)
+    assert [s.targets for s in fcp.slots] == [s.targets for s in b.slots]
+
+
+def test_dissertation_ids_may_carry_a_semicolon():
+    text = '<behavior name="ArmsWideOpen" type="SlotBehavior"><slot name="Standing" delta="0.5"><move id="lleg1;" angle="0"/><move id="larm2;" angle="90"/></slot></behavior>'
+    b = xml_io.loads(text, R0)
+    assert b.name == "ArmsWideOpen" and b.slots[0].targets == {"llj1": 0.0, "laj2": 90.0}
+
+
+@pytest.mark.parametrize("text, words", [
+    ("<behavior><slot delta='0.1'>", "not XML"),
+    ("just text", "not XML"),
+    ("<behavior name='x' type='SlotBehavior'></behavior>", "no slots"),
+    ("<behavior><slot delta='0.1'><move id='lleg9' angle='0'/></slot></behavior>", "unknown joint id 'lleg9'"),
+    ("<behavior><slot delta='0.1'><move id='77' angle='0'/></slot></behavior>", "unknown joint id '77'"),
+    ("<behavior><slot delta='0'><move id='lleg1' angle='0'/></slot></behavior>", "delta=0.0 must be > 0"),
+    ("<behavior><slot delta='-1'><move id='lleg1' angle='0'/></slot></behavior>", "must be > 0"),
+    ("<behavior><slot delta='0.1'><move id='lleg4' angle='20'/></slot></behavior>", "outside its range [-130, 1]"),
+    ("<behavior><slot delta='0.1'><move id='lleg4' angle='nan'/></slot></behavior>", "not finite"),
+    ("<behavior><slot delta='x'/></behavior>", "delta='x' is not a number"),
+    ("<plan/>", "expected <behavior>"),
+])
+def test_malformed_files_get_one_line_naming_file_and_line(tmp_path, text, words):
+    path = tmp_path / "bad.xml"
+    path.write_text("\n" + text)
+    with pytest.raises(BehaviourFileError) as err:
+        xml_io.load(path, R0)
+    message = str(err.value)
+    assert words in message and str(path) in message and "\n" not in message
+    assert message.split(":")[1].isdigit()  # the line
+
+
+def test_entities_are_refused_not_expanded(tmp_path):
+    bomb = ('<?xml version="1.0"?><!DOCTYPE b [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;">]>'
+            '<behavior><slot delta="0.1"><move id="lleg1" angle="0"/></slot></behavior>')
+    with pytest.raises(BehaviourFileError, match="DOCTYPE"):
+        xml_io.loads(bomb, R0)
+    external = '<?xml version="1.0"?><!DOCTYPE b SYSTEM "file:///etc/passwd"><behavior/>'
+    with pytest.raises(BehaviourFileError, match="DOCTYPE"):
+        xml_io.loads(external, R0)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(BehaviourFileError, match="no such file"):
+        xml_io.load(tmp_path / "nope.xml", R0)

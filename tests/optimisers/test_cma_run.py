@@ -1,0 +1,55 @@
+"""The CMA-ES run: its files, NaN handling, and resume giving exactly the uninterrupted result."""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+
+from nao_lab.bench import preset
+from nao_lab.optimisers.cma_es import CmaRun, CmaSettings, wilson_interval
+from nao_lab.optimisers.encoding import SlotEncoding
+from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+from nao_lab.robot import build_robot
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.getup import GetUpSettings
+
+R = build_robot(0)
+SPEC = WorldSpec(0, preset("pybullet_fast"), RefereeSettings(), ServerSettings(noise_command=0.05),
+                 GetUpSettings(fall="back", timeout=1.5, still_time=0.3))
+
+
+def _run(out, generations, resume=None):
+    ev = SerialEvaluator(SPEC)
+    settings = CmaSettings(popsize=4, sigma0=0.3, seed=3, max_generations=generations, trials=2,
+                           checkpoint_every=1, summary_trials=4)
+    run = CmaRun(SlotEncoding(R, 1, symmetric=True, delta_max=0.3), ev, settings, out, R, deterministic=False)
+    try:
+        return run.run(resume)
+    finally:
+        ev.close()
+
+
+def _rows(path):
+    with open(path) as fh:
+        return [{k: v for k, v in r.items() if k != "wall_time"} for r in csv.DictReader(fh)]
+
+
+def test_resume_continues_to_exactly_the_uninterrupted_result(tmp_path):
+    whole = _run(tmp_path / "whole", 3)
+    _run(tmp_path / "split", 1)
+    resumed = _run(tmp_path / "split", 3, resume=CmaRun.load_checkpoint(tmp_path / "split"))
+    assert _rows(tmp_path / "whole" / "generations.csv") == _rows(tmp_path / "split" / "generations.csv")
+    assert (tmp_path / "whole" / "best.xml").read_text() == (tmp_path / "split" / "best.xml").read_text()
+    assert whole.best_fitness == resumed.best_fitness and resumed.total_generations == 3
+    for name in ("best.xml", "best_fcp.xml", "summary.json", "checkpoint.pkl"):
+        assert (tmp_path / "whole" / name).exists()
+    assert len(_rows(tmp_path / "whole" / "generations.csv")) == 3
+
+
+def test_wilson_interval():
+    lo, hi = wilson_interval(200, 200)
+    assert np.isclose(hi, 1.0) and 0.98 < lo < 0.99  # 200 of 200: at least ~98.1%
+    lo, hi = wilson_interval(50, 100)
+    assert np.isclose((lo + hi) / 2, 0.5) and 0.40 < lo < 0.41

@@ -1,0 +1,47 @@
+"""Get-up rewards (eqs. 5.4-5.7) against hand-worked numbers."""
+
+from __future__ import annotations
+
+import pytest
+
+from nao_lab.rewards.getup import (GetUpTrace, getup_discounted, getup_final_height, getup_time,
+                                   getup_time_capped)
+
+STOOD = GetUpTrace(heights=(0.06, 0.3, 0.54), final_height=0.54, stood=True, dt=1.5)
+SAT_UP = GetUpTrace(heights=(0.06, 0.16, 0.27), final_height=0.27, stood=False, dt=2.0)
+TOO_SLOW = GetUpTrace(heights=(0.06, 0.1), final_height=0.1, stood=False, dt=12.0)
+TALL = GetUpTrace(heights=(0.06, 0.6), final_height=0.6, stood=True, dt=2.0)
+
+
+def test_eq_5_4_final_height():
+    assert getup_final_height(STOOD) == pytest.approx(1.0)
+    assert getup_final_height(SAT_UP) == pytest.approx(0.5)  # 0.27 / 0.54
+    assert getup_final_height(TOO_SLOW) == pytest.approx(0.1 / 0.54)
+    assert getup_final_height(TALL) == pytest.approx(1.0)  # min(0.54, 0.6)
+
+
+def test_eq_5_5_time():
+    assert getup_time(STOOD) == pytest.approx(3.0)  # 1 + 3 / 1.5
+    assert getup_time(SAT_UP) == pytest.approx(0.5)
+    assert getup_time(TALL) == pytest.approx(2.5)  # 1 + 3 / 2
+
+
+def test_eq_5_6_time_capped():
+    assert getup_time_capped(STOOD) == pytest.approx(4.0)  # 2 + 3 / 1.5
+    assert getup_time_capped(SAT_UP) == pytest.approx(1.5)  # 1 + 0.27 / 0.54
+    assert getup_time_capped(TOO_SLOW) == pytest.approx(10 / 12)
+
+
+def test_eq_5_7_discounted():
+    assert getup_discounted(STOOD) == pytest.approx(4.0)
+    # weights g^(n-i) = 0.98^2, 0.98, 1: (0.9604*0.06 + 0.98*0.16 + 0.27) / (2.9404*0.54) = 0.484424 / 1.587816
+    assert getup_discounted(SAT_UP) == pytest.approx(1 + 0.484424 / 1.587816)
+    assert getup_discounted(TOO_SLOW) == pytest.approx(10 / 12)
+    # a smaller discount weighs the final height more
+    assert getup_discounted(SAT_UP, gamma=0.5) > getup_discounted(SAT_UP, gamma=0.98)
+
+
+def test_standing_needs_the_height_not_only_the_flag():
+    low = GetUpTrace(heights=(0.06, 0.4), final_height=0.4, stood=True, dt=1.0)
+    assert getup_time_capped(low) == pytest.approx(1 + 0.4 / 0.54)
+    assert getup_time_capped(low, standing=0.41) == pytest.approx(2 + 3.0)  # within 2 cm of 0.41

@@ -1,0 +1,59 @@
+"""The get-up task: an FC Portugal get-up stands; lying still ends early; fouls and hops are charged."""
+
+from __future__ import annotations
+
+import pytest
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+from nao_lab.robot import build_robot
+from nao_lab.sim.pybullet_backend import PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.getup import GetUpSettings, score
+from nao_lab.rewards.getup import GetUpTrace
+from tests.conftest import ROOT, shared_file
+from nao_lab.bench import preset
+
+FCP_JUDGED = dict(after_pose="bent_knees", standing_height=0.507, stand_tolerance=0.03, profile="linear")
+
+
+def _evaluator(**task):
+    spec = WorldSpec(0, preset("pybullet"), RefereeSettings(mode="simspark", tolerance=0.04), ServerSettings(),
+                     GetUpSettings(**task))
+    return SerialEvaluator(spec)
+
+
+def test_fc_portugals_back_get_up_stands_as_on_the_server():
+    behaviour = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", "Get_Up_Back.xml"), build_robot(0))
+    ev = _evaluator(fall="back", **FCP_JUDGED)
+    out = ev.task.run(behaviour, seed=0)
+    ev.close()
+    assert out.stood and out.fouls == 0
+    assert 0.8 < out.dt < 2.0  # its 0.84 s of slots, then the stance
+    assert out.fitness > 2.0  # eq. 5.7: > 2 means it stood
+
+
+def test_a_behaviour_that_does_nothing_stays_down_and_ends_early():
+    nothing = SlotBehaviour((Slot(0.2, {}),))
+    ev = _evaluator(fall="back")
+    out = ev.task.run(nothing, seed=0)
+    ev.close()
+    assert not out.stood and out.final_height < 0.1
+    assert out.cycles < 300  # lying still for 1 s after the behaviour ends it, not the 10 s (500-cycle) timeout
+    assert 1.0 < out.fitness < 1.2  # eq. 5.7's "did not stand" band, low
+
+
+def test_penalties_lower_the_fitness():
+    trace = GetUpTrace((0.06, 0.54), 0.54, True, 1.5, fouls=2, airborne=0.1)
+    s = GetUpSettings(foul_penalty=0.5, airborne_penalty=2.0)
+    fitness, reward = score(trace, s)
+    assert reward == pytest.approx(4.0) and fitness == pytest.approx(4.0 - 1.0 - 0.2)
+
+
+def test_settings_refuse_unknown_values():
+    with pytest.raises(ValueError, match="task.start"):
+        GetUpSettings(fall="sideways")
+    with pytest.raises(ValueError, match="not a get-up reward"):
+        GetUpSettings(reward="kick_distance")
