@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import sys  # noqa: F401  (SystemExit above)
 from dataclasses import asdict, replace
 from pathlib import Path
 
@@ -72,6 +73,8 @@ def optimise_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
         run = CmaRun(encoding, evaluator, settings, out_dir, robot, deterministic=not _noisy(spec.server),
                      config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers))
         summary = run.run(checkpoint)
+    except KeyboardInterrupt:  # the run has written its checkpoint and said how to resume
+        raise SystemExit(130) from None
     finally:
         evaluator.close()
     log.info("success %.1f%% (95%% CI %.1f-%.1f%%) over %d fresh trials, mean time to stand %s, "

@@ -115,3 +115,24 @@ def test_a_malformed_behaviour_file_is_one_line(tmp_path):
     assert out.returncode == 2
     assert f"{bad}:1: angle 20.0 of lleg4 is outside its range" in out.stderr + out.stdout
     assert "Traceback" not in out.stderr + out.stdout
+
+
+def test_ctrl_c_checkpoints_and_the_run_resumes(tmp_path):
+    import signal
+    import time
+
+    proc = subprocess.Popen([*NAO_LAB, f"hydra.run.dir={tmp_path}", *TINY, "optimiser.max_generations=50",
+                             "optimiser.checkpoint_every=100"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    csv_path = tmp_path / "generations.csv"
+    deadline = time.time() + 120
+    while time.time() < deadline and (not csv_path.exists() or len(csv_path.read_text().splitlines()) < 3):
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err[-2000:]
+    assert "interrupted: checkpoint of generation" in out + err and "Traceback" not in out + err
+    assert (tmp_path / "checkpoint.pkl").exists()  # checkpoint_every=100: only Ctrl-C wrote it
+    done = len(csv_path.read_text().splitlines()) - 1
+    more = _run(tmp_path / "again", *TINY[1:], f"optimiser.max_generations={done + 1}", f"resume={tmp_path}")
+    assert more.returncode == 0, more.stderr
+    assert json.loads((tmp_path / "summary.json").read_text())["total_generations"] == done + 1
