@@ -7,10 +7,13 @@ defaults:
 behaviour:
   slots: 10             # Table 5.1: 10 slots
   symmetric: false      # 20 joints + delta per slot
+  delta_max: 0.3        # s per slot: 10 slots stay under 3 s (the dissertation's best took 1.858 s)
+task:
+  still_time: 0.5       # s lying still after the behaviour ends a failed episode
 optimiser:
   max_generations: 100000   # run on wall time
-  max_wall_time: 4500.0     # s: 75 minutes
-  trials: 3                 # noisy trials per candidate
+  max_wall_time: 4200.0     # s: 70 minutes
+  trials: 2                 # noisy trials per candidate
 server:
   noise_command: 0.05   # rad/s of command noise during the search
   noise_joint: 0.2      # deg of joint-sensor noise

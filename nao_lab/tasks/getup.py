@@ -107,6 +107,7 @@ class GetUpTask:
         still_cycles = round(s.still_time / cycle)
         threshold = s.standing_height - s.stand_tolerance
         up_run = still_run = airborne = 0
+        still_from = -1.0
         stood_at = None
         info = {"fouls": 0, "sim_failed": False, "head_height": float(sim.last.head_pos[2])}
         limit = round(s.timeout / cycle)
@@ -128,9 +129,11 @@ class GetUpTask:
             if up_run >= stand_cycles:
                 stood_at = (k - up_run + 1) * cycle
                 break
-            if player.done:
-                still = np.abs(p.gyro).max() < 10.0 and h < threshold
-                still_run = still_run + 1 if still else 0
+            if player.done:  # lying still: the head stays within 1 cm (gyros jitter under noise)
+                if h < threshold and abs(h - still_from) < 0.01:
+                    still_run += 1
+                else:
+                    still_from, still_run = h, 0
                 if still_run >= still_cycles:
                     break
         stood = stood_at is not None

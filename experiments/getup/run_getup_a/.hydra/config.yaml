@@ -49,7 +49,7 @@ task:
   stand_tolerance: 0.02
   stand_hold: 0.5
   after_pose: zero
-  still_time: 1.0
+  still_time: 0.5
   foul_penalty: 0.5
   airborne_penalty: 2.0
 reward:
@@ -62,7 +62,7 @@ behaviour:
   init_file: null
   search_radius: 45.0
   delta_min: 0.06
-  delta_max: 1.0
+  delta_max: 0.5
   file: null
 optimiser:
   name: cma
@@ -70,9 +70,9 @@ optimiser:
   sigma0: 0.25
   seed: 1
   max_generations: 100000
-  max_wall_time: 4500.0
+  max_wall_time: 4200.0
   target_fitness: null
-  trials: 3
+  trials: 2
   workers: 0
   checkpoint_every: 5
   summary_trials: 200

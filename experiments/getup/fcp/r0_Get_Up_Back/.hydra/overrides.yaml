@@ -1,7 +1,0 @@
-- mode=evaluate
-- experiment=fcp_getup
-- robot=nao0
-- task.fall=back
-- behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Back.xml
-- evaluate.trials=200
-- evaluate.workers=1
