@@ -1,0 +1,71 @@
+"""Print the get-up experiment tables (Markdown) from the committed run and evaluation files.
+
+    .venv/bin/python experiments/getup/report.py
+
+Reads run_getup_a/ (generations.csv, summary.json), evaluation_best_getup_a/evaluation.json and
+fcp/r<N>_<file>/evaluation.json; the league server's outcomes come from
+../shared/reference/simspark_traces/summary.json when it is there.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SERVER = HERE.parent.parent.parent / "shared" / "reference" / "simspark_traces" / "summary.json"
+
+
+def _json(path: Path) -> dict | None:
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def table_5_1() -> str:
+    run = HERE / "run_getup_a"
+    s = _json(run / "summary.json")
+    ev = _json(HERE / "evaluation_best_getup_a" / "evaluation.json")
+    if s is None:
+        return "(run_getup_a/summary.json is missing)"
+    with (run / "generations.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    first_wall = next((float(r["wall_time"]) for r in rows if float(r["success_rate"]) > 0), None)
+    lines = ["| | slots | success | duration | 1st success gen | best solution gen | total gens | fouls/trial | wall time |",
+             "|---|---|---|---|---|---|---|---|---|",
+             "| dissertation Getup A | 5 | > 99% | 1.715 s | 18 | 1506 | 2750 | 0 | (days, SimSpark) |"]
+    lo, hi = s["success_ci95"]
+    dur = f"{s['duration_mean']:.3f} s" if s["duration_mean"] else "-"
+    lines.append(f"| nao-lab getup_a (summary, {s.get('evaluations', '?')} evaluations) | 5 | {100 * s['success_rate']:.1f}% "
+                 f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | {s['first_success_generation']} "
+                 f"({first_wall:.0f} s) | {s['best_generation']} | {s['total_generations']} | {s['fouls_mean']:.2f} | {s['wall_time'] / 60:.0f} min |")
+    if ev:
+        lo, hi = ev["success_ci95"]
+        dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
+        lines.append(f"| best_getup_a.xml, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
+                     f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.2f} | |")
+    return "\n".join(lines)
+
+
+def fcp_table() -> str:
+    server = _json(SERVER) or {}
+    lines = ["| type | file | server (rcssserver3d 0.7.3) | nao-lab success (95% CI) | duration | fouls/trial |",
+             "|---|---|---|---|---|---|"]
+    for t in range(5):
+        for name, key in (("Get_Up_Back", "getup_back"), ("Get_Up_Front", "getup_front")):
+            ev = _json(HERE / "fcp" / f"r{t}_{name}" / "evaluation.json")
+            srv = server.get(f"r{t}", {}).get(key, {}).get("success")
+            srv_text = "-" if srv is None else ("stands" if srv else "falls")
+            if ev is None:
+                lines.append(f"| r{t} | {name} | {srv_text} | (not run) | | |")
+                continue
+            lo, hi = ev["success_ci95"]
+            dur = f"{ev['duration_mean']:.2f} s" if ev["duration_mean"] else "-"
+            lines.append(f"| r{t} | {name} | {srv_text} | {100 * ev['success_rate']:.1f}% ({100 * lo:.0f}-{100 * hi:.0f}%) "
+                         f"| {dur} | {ev['fouls_mean']:.2f} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(table_5_1())
+    print()
+    print(fcp_table())
