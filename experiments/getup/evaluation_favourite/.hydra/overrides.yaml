@@ -1,0 +1,3 @@
+- mode=evaluate
+- behaviour.file=experiments/getup/run_getup_a/favourite.xml
+- evaluate.trials=200
