@@ -124,7 +124,9 @@ class GetUpTask:
                 airborne += 1
             if terminated:
                 break
-            upright = p.acc[2] > 8.0  # gravity along the torso's axis
+            # upright: the torso's axis within 30 degrees of vertical (ground truth; the accelerometer
+            # jitters under noise and would delay the stand it is meant to confirm)
+            upright = p.raw.torso_rot[2, 2] > 0.866
             up_run = up_run + 1 if (h >= threshold and upright) else 0
             if up_run >= stand_cycles:
                 stood_at = (k - up_run + 1) * cycle

@@ -1,0 +1,6 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao0
+- task.fall=back
+- behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Back.xml
+- evaluate.trials=200

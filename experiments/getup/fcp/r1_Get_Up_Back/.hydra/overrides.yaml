@@ -1,0 +1,6 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao1
+- task.fall=back
+- behaviour.file=../shared/fcp/behaviors/slot/r1/Get_Up_Back.xml
+- evaluate.trials=200

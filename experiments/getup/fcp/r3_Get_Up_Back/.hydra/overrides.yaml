@@ -1,0 +1,6 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao3
+- task.fall=back
+- behaviour.file=../shared/fcp/behaviors/slot/r3/Get_Up_Back.xml
+- evaluate.trials=200
