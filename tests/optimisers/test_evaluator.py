@@ -34,20 +34,20 @@ def test_workers_and_serial_agree():
 
 def test_a_killed_worker_is_replaced_and_its_jobs_rerun():
     serial = SerialEvaluator(SPEC)
-    expected = serial.evaluate(JOBS * 3)
+    expected = serial.evaluate(JOBS * 10)
     serial.close()
     pool = ProcessEvaluator(SPEC, workers=2)
     try:
         pool.evaluate(JOBS[:2])  # workers up
 
         def kill_one():
-            time.sleep(0.3)
+            time.sleep(0.05)
             pid = next(iter(pool._pool._processes))
             os.kill(pid, signal.SIGKILL)
 
         killer = threading.Thread(target=kill_one)
         killer.start()
-        got = pool.evaluate(JOBS * 3)
+        got = pool.evaluate(JOBS * 10)  # about 2 s of work: the kill lands in the middle
         killer.join()
         assert got == expected
         assert pool.replaced >= 1
