@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import logging
 import os
-import sys  # noqa: F401  (SystemExit above)
 from dataclasses import asdict, replace
 from pathlib import Path
 

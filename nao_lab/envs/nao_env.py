@@ -77,7 +77,7 @@ v0: first version.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Protocol, Sequence
+from typing import Any, Protocol, Sequence
 
 import gymnasium as gym
 import numpy as np
@@ -158,8 +158,8 @@ class NaoEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
         p = self.sim.reset(self.start_pose, self.np_random)
-        self._targets = np.radians(p.q) * 0.0
-        self._targets[self._action_idx] = np.radians(p.q)[self._action_idx] if self.action_mode != "speeds" else 0.0
+        # start by holding the pose the episode starts in (held joints included)
+        self._targets = np.radians(p.q) if self.action_mode != "speeds" else np.zeros(len(p.q))
         self._fouls = 0
         if self.task is not None:
             self.task.on_reset(self, p)
@@ -208,7 +208,3 @@ class NaoEnv(gym.Env):
         info.update({f"reward_{k}": v for k, v in terms.items()})
         return info
 
-
-def make_env_factory(**kwargs) -> Callable[[], NaoEnv]:
-    """A picklable-arguments factory for worker processes."""
-    return lambda: NaoEnv(**kwargs)
