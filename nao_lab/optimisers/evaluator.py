@@ -76,7 +76,25 @@ _TASK: GetUpTask | None = None
 def _init_worker(spec: WorldSpec) -> None:
     global _TASK
     logging.getLogger().setLevel(logging.WARNING)
+    _watch_parent()
     _TASK = build_task(spec)
+
+
+def _watch_parent() -> None:
+    """Exit when the optimiser's process dies (killed, not shut down): no orphaned worlds."""
+    import os
+    import threading
+    import time
+
+    parent = os.getppid()
+
+    def watch() -> None:
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent:
+                os._exit(0)
+
+    threading.Thread(target=watch, daemon=True).start()
 
 
 def _run(job: EvalJob) -> GetUpOutcome:
