@@ -103,19 +103,12 @@ class Simulator:
             self._snapshots[pose] = self.backend.save()
         self.backend.restore(self._snapshots[pose])
         self.delay.reset()
-        self.referee.reset()
-        self._was_frozen[:] = False
-        self._frozen = np.zeros(len(self.robot.joints), bool)
         s = self.server
         if rng is not None and (s.beam_noise_xy > 0 or s.beam_noise_angle > 0):
             dx, dy = rng.normal(0.0, s.beam_noise_xy, 2) if s.beam_noise_xy > 0 else (0.0, 0.0)
             yaw = math.radians(rng.normal(0.0, s.beam_noise_angle)) if s.beam_noise_angle > 0 else 0.0
             self.backend.shift(dx, dy, yaw)
-        self.time, self._cycles = 0.0, 0
-        raw = self.backend.state()
-        self._prev_vel = raw.torso_lin_vel.copy()
-        self.last = self._perceive(raw, [], rng)
-        return self.last
+        return self._begin(rng)
 
     def start_from(self, start: StartState, realised: np.ndarray | None = None,
                    in_flight: np.ndarray | None = None) -> Perception:
@@ -127,13 +120,17 @@ class Simulator:
             self.delay.current = np.asarray(realised, float)
         if in_flight is not None and self.delay.delay >= 1:
             self.delay._queue[-1] = np.asarray(in_flight, float)
+        return self._begin(None)
+
+    def _begin(self, rng: np.random.Generator | None) -> Perception:
+        """The clock, the referee and the sensors start afresh from the world as it is now."""
         self.referee.reset()
         self._was_frozen[:] = False
         self._frozen = np.zeros(len(self.robot.joints), bool)
         self.time, self._cycles = 0.0, 0
         raw = self.backend.state()
         self._prev_vel = raw.torso_lin_vel.copy()
-        self.last = self._perceive(raw, [], None)
+        self.last = self._perceive(raw, [], rng)
         return self.last
 
     def _build(self, pose: StartPose) -> None:
@@ -144,12 +141,7 @@ class Simulator:
         w = math.cos(pose.pitch / 2)
         self.backend.place(StartState((0.0, 0.0, z), (0.0, math.sin(pose.pitch / 2), 0.0, w), tuple(q)))
         self.delay.reset()
-        self.referee.reset()
-        self._frozen = np.zeros(len(self.robot.joints), bool)
-        self.time, self._cycles = 0.0, 0
-        raw = self.backend.state()
-        self._prev_vel = raw.torso_lin_vel.copy()
-        self.last = self._perceive(raw, [], None)
+        self._begin(None)
         target = named_joint_angles(self.robot, pose.settle_joints or pose.joints)
         steps = round(pose.settle_time / self.cycle)
         limit = round(max(pose.max_time, pose.settle_time) / self.cycle)
