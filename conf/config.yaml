@@ -6,12 +6,12 @@ defaults:
   - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
-  - task: getup           # the skill: getup
-  - reward: getup_discounted  # fitness: getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7)
+  - task: getup           # the skill: getup | kick | targeted_kick
+  - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_sparse (6.4) | target_distance (7.2)
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - _self_
-  - experiment: null      # a whole setup as one diff: getup_a | getup_b | fcp_getup
+  - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma
 
 mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | check: robot summary + passive episode | demo: wave the arms
 seed: 0                   # seeds the demo and check episodes (optimisations use optimiser.seed)
@@ -25,6 +25,7 @@ evaluate:                 # mode=evaluate, and the fresh trials of a run's summa
   beam_noise_angle: 2.0   # deg, start heading noise
   noise_joint: 0.2        # deg, joint-sensor noise (what the agent's controller sees)
   noise_command: 0.05     # rad/s, noise on each realised speed command
+  target_grid: [4, 3]     # targeted kick: targets at the cells of an nx x ny grid over task.target_box, each played trials/(nx*ny) times
 
 env:
   start_pose: standing_bent_knees  # standing_zero | standing_bent_knees | lying_face_up | lying_face_down | fall_back | fall_forward

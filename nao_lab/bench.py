@@ -38,6 +38,11 @@ ROOT = Path(__file__).resolve().parent.parent
 WORKLOADS = ("standing", "sine")
 SINE_AMPLITUDE = 6.0  # deg around the bent-knee stance (at 8 the squatting robot tips over now and then)
 SINE_FREQUENCY = 1.0  # Hz
+# Added to the bent-knee stance for both workloads (deg): arms out, elbows and hips off their
+# range ends (a sine there is half clipped away), feet apart, so that
+# the mirrored swings neither cross the legs nor sweep the forearms through the thighs.
+# Without it the referee judged a robot fouling in 70% of the cycles and frozen in a third.
+STANCE_OFFSET = {"laj2": 20.0, "raj2": -20.0, "laj4": -20.0, "raj4": 20.0, "llj1": -6.0, "rlj1": -6.0, "llj2": 4.0, "rlj2": -4.0, "llj6": -4.0, "rlj6": 4.0}
 
 
 def sine_phases(robot, names) -> tuple[np.ndarray, np.ndarray]:
@@ -45,9 +50,13 @@ def sine_phases(robot, names) -> tuple[np.ndarray, np.ndarray]:
 
     Left/right partners move as mirror images; hip pitch, knee and ankle pitch move together
     as a squat (+1, -2, +1: the torso stays upright; a knee swinging alone tips the robot
-    over); every other pair has its own phase.
+    over); hip and ankle roll sway; every other pair has its own phase. The motion is
+    foul-free (tests/test_bench.py), so the referee's cost is that of an ordinary cycle.
     """
     squat = {"lj3": 1.0, "lj4": -2.0, "lj5": 1.0}
+    # hip and ankle roll sway: both legs lean the same way (same sign on both sides), the
+    # ankles counter the hips so the feet stay flat; mirrored they would cross the legs
+    sway = {"lj2": 1.0, "lj6": -1.0}
     keys = sorted({min(m, robot.mirror[m][0]) for m in names})
     phase, gain = [], []
     for n in names:
@@ -57,6 +66,9 @@ def sine_phases(robot, names) -> tuple[np.ndarray, np.ndarray]:
         if n[1:] in squat:
             phase.append(0.0)
             gain.append(squat[n[1:]] * side)
+        elif n[1:] in sway:
+            phase.append(0.9 * (1 + keys.index("llj2")))
+            gain.append(sway[n[1:]])
         else:
             phase.append(0.9 * (1 + keys.index(key)))
             gain.append(side)
@@ -82,6 +94,7 @@ def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
     robot = env.robot
     idx = [robot.joint_names.index(n) for n in env.action_joints]
     base = np.degrees(named_joint_angles(robot, "bent_knees"))[idx]
+    base = base + np.array([STANCE_OFFSET.get(n, 0.0) for n in env.action_joints])
     phase, gain = sine_phases(robot, env.action_joints)
     lo, hi = env.action_space.low, env.action_space.high
     return env, [np.clip(_targets(workload, k, base, phase, gain), lo, hi) for k in range(cycles)]
@@ -89,25 +102,25 @@ def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
 
 def bench_raw(settings: PybulletSettings, workload: str, cycles: int) -> float:
     """(a) Cycles/s of the bare engine replaying the same motion: the speed commands the
-    environment sent for this workload, one ``setJointMotorControlArray`` and one
-    ``stepSimulation`` a cycle, from the same start state (the engine's own cost)."""
+    environment sent for this workload, replayed from the same start state through the
+    backend's two engine calls a cycle, ``set_joint_speeds`` (the preset's motor mode) and
+    ``step_cycle`` (its drag and grip, one ``stepSimulation``): the physics with the chosen
+    settings and nothing of the environment (no delay, clamp, sensors, referee or observation)."""
     env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
     backend = env.sim.backend
-    sent: list[list[float]] = []
+    sent: list[np.ndarray] = []
     original = backend.set_joint_speeds
-    backend.set_joint_speeds = lambda speeds: (sent.append(list(speeds)), original(speeds))
+    backend.set_joint_speeds = lambda speeds: (sent.append(np.array(speeds)), original(speeds))
     for a in actions:
         env.step(a)
     backend.set_joint_speeds = original
     env.reset(seed=0)  # the same start, restored
-    import pybullet as pb
-
-    c, rid, joints, forces = backend._client, backend._robot, backend._joints, backend._forces
+    set_speeds, step = backend.set_joint_speeds, backend.step_cycle
     t0 = time.perf_counter()
     for speeds in sent[-cycles:]:
-        pb.setJointMotorControlArray(rid, joints, pb.VELOCITY_CONTROL, targetVelocities=speeds, forces=forces, physicsClientId=c)
-        pb.stepSimulation(physicsClientId=c)
+        set_speeds(speeds)
+        step()
     rate = cycles / (time.perf_counter() - t0)
     env.close()
     return rate
@@ -200,7 +213,7 @@ def soundness(settings: PybulletSettings) -> dict:
             "sound": bool(upright and worst_speed <= 1.05 and -lowest < 0.005 and not info["sim_failed"])}
 
 
-REPEATS = 3  # each speed is the median of this many runs, (a) and (b) interleaved: the machine is noisy
+REPEATS = 5  # each speed is the median of this many runs: the machine is noisy (+-10% run to run)
 
 
 def measure_preset(name: str, cycles: int) -> dict:
@@ -210,8 +223,11 @@ def measure_preset(name: str, cycles: int) -> dict:
         runs = [(bench_raw(settings, w, cycles), bench_env(settings, w, cycles)) for _ in range(REPEATS)]
         raw = float(np.median([r for r, _ in runs]))
         env = float(np.median([e for _, e in runs]))
+        # (a) and (b) run back to back: the ratio of each pair, then the median, so a slow
+        # spell of the machine slows both sides of a pair instead of one median
+        ratio = float(np.median([e / r for r, e in runs]))
         two = float(np.median([bench_two_workers(settings, w, cycles) for _ in range(REPEATS)]))
-        out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": env / raw,
+        out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": ratio,
                   "two_workers_cycles_per_s": two, "two_over_one": two / env}
     out["reset_ms"] = 1000 * bench_reset(settings)
     out["memory_mb_per_world"] = bench_memory(settings)

@@ -67,7 +67,7 @@ class RefereeConf:
 
 
 @dataclass
-class TaskConf:
+class GetUpTaskConf:
     name: str = MISSING
     fall: str = MISSING
     start: str = MISSING
@@ -83,7 +83,31 @@ class TaskConf:
 
 
 @dataclass
+class KickTaskConf:
+    name: str = MISSING
+    robot_position: list[float] = MISSING
+    field_size: list[float] = MISSING
+    kicking_foot: str = MISSING
+    ball_offset: list[float] = MISSING
+    ball_noise: float = MISSING
+    stance: str = MISSING
+    settle_time: float = MISSING
+    timeout: float = MISSING
+    stop_speed: float = MISSING
+    fall_height: float = MISSING
+    target_box: list[float] = MISSING
+    target: Optional[list[float]] = MISSING
+    foul_penalty: float = MISSING
+    fall_penalty: float = MISSING
+
+
+@dataclass
 class RewardConf:
+    name: str = MISSING
+
+
+@dataclass
+class GetUpRewardConf:
     name: str = MISSING
     gamma: float = MISSING
 
@@ -97,6 +121,7 @@ class BehaviourConf:
     search_radius: float = MISSING
     delta_min: float = MISSING
     delta_max: float = MISSING
+    search_all_joints: bool = MISSING
     file: Optional[str] = MISSING
 
 
@@ -125,6 +150,7 @@ class EvaluateConf:
     beam_noise_angle: float = MISSING
     noise_joint: float = MISSING
     noise_command: float = MISSING
+    target_grid: list[int] = MISSING
 
 
 @dataclass
@@ -152,8 +178,8 @@ class Config:
     sim: SimConf = MISSING
     server: ServerConf = MISSING
     referee: RefereeConf = MISSING
-    task: TaskConf = MISSING
-    reward: RewardConf = MISSING
+    task: Any = MISSING  # GetUpTaskConf | KickTaskConf, chosen by the task's file
+    reward: Any = MISSING  # RewardConf | GetUpRewardConf
     behaviour: BehaviourConf = MISSING
     optimiser: OptimiserConf = MISSING
     evaluate: EvaluateConf = field(default_factory=EvaluateConf)
@@ -173,7 +199,9 @@ def register() -> None:
     cs.store(group="schema", name="sim", node=SimConf)
     cs.store(group="schema", name="server", node=ServerConf)
     cs.store(group="schema", name="referee", node=RefereeConf)
-    cs.store(group="schema", name="task", node=TaskConf)
-    cs.store(group="schema", name="reward", node=RewardConf)
+    cs.store(group="schema", name="task", node=GetUpTaskConf)
+    cs.store(group="schema", name="task_kick", node=KickTaskConf)
+    cs.store(group="schema", name="reward", node=GetUpRewardConf)
+    cs.store(group="schema", name="reward_kick", node=RewardConf)
     cs.store(group="schema", name="behaviour", node=BehaviourConf)
     cs.store(group="schema", name="optimiser", node=OptimiserConf)

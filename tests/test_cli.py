@@ -32,7 +32,7 @@ def test_every_group_option_composes_and_instantiates(compose, group, option):
 @pytest.mark.parametrize("group, option", [(g, o) for g, opts in PLAIN_GROUPS.items() for o in opts])
 def test_every_other_option_composes(compose, group, option):
     cfg = compose(f"{group}={option}")
-    assert cfg.task.name == "getup" and cfg.optimiser.popsize >= 2
+    assert cfg.task.name in ("getup", "kick", "targeted_kick") and cfg.optimiser.popsize >= 2
 
 
 def test_every_key_has_a_comment():
@@ -75,6 +75,11 @@ def test_help_lists_the_groups(tmp_path):
     (["mode=evaluate"], "needs behaviour.file"),
     (["mode=evaluate", "behaviour.file=/nonexistent.xml"], "/nonexistent.xml: no such file"),
     (["resume=/nonexistent"], "no checkpoint.pkl"),
+    (["task=kick", "reward=getup_discounted", "mode=evaluate", "behaviour.file=x.xml"], "not a kick reward"),
+    (["reward=kick_distance", "mode=evaluate", "behaviour.file=x.xml"], "not a get-up reward"),
+    (["task=kick", "task.ball_offset=[0.05,0.0]"], "puts the ball inside the robot's"),
+    (["task=kick", "task.robot_position=[20.0,0.0]"], "is off the 30 x 20 m field"),
+    (["task=kick", "reward=target_distance"], "needs task=targeted_kick"),
 ])
 def test_user_mistakes_get_a_clear_error_and_no_traceback(tmp_path, args, words):
     out = _run(tmp_path, *args)
@@ -108,6 +113,23 @@ def test_the_getup_optimisation_runs_end_to_end_and_resumes(tmp_path):
     assert evaluation["trials"] == 3 and {"success_rate", "success_ci95", "duration_mean", "fouls_mean"} <= set(evaluation)
 
 
+KICK_TINY = ["task=kick", "optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2",
+             "optimiser.workers=1", "task.timeout=2.0", "sim=pybullet_fast", "behaviour.slots=2", "behaviour.symmetric=false"]
+
+
+def test_the_kick_optimisation_and_evaluation_run_end_to_end(tmp_path):
+    out = _run(tmp_path, *KICK_TINY)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert {"distance_mean", "lateral_mean", "fall_rate", "fouls_mean", "touch_slot_counts", "total_generations"} <= set(summary)
+    played = _run(tmp_path / "eval", "task=kick", "mode=evaluate", f"behaviour.file={tmp_path / 'best_fcp.xml'}",
+                  "evaluate.trials=2", "evaluate.workers=1", "sim=pybullet_fast", "task.timeout=2.0")
+    assert played.returncode == 0, played.stderr
+    evaluation = json.loads((tmp_path / "eval" / "evaluation.json").read_text())
+    assert evaluation["trials"] == 2 and {"distance_mean", "lateral_mean", "fall_rate", "fouls_mean"} <= set(evaluation)
+    assert "distance" in played.stdout + played.stderr
+
+
 def test_a_malformed_behaviour_file_is_one_line(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<behavior><slot delta='0.1'><move id='lleg4' angle='20'/></slot></behavior>")
@@ -136,3 +158,15 @@ def test_ctrl_c_checkpoints_and_the_run_resumes(tmp_path):
     more = _run(tmp_path / "again", *TINY[1:], f"optimiser.max_generations={done + 1}", f"resume={tmp_path}")
     assert more.returncode == 0, more.stderr
     assert json.loads((tmp_path / "summary.json").read_text())["total_generations"] == done + 1
+
+
+def test_the_targeted_kick_evaluates_over_a_grid_of_targets(tmp_path):
+    kick = tmp_path / "kick.xml"
+    kick.write_text('<behavior name="k" type="SlotBehavior"><slot name="a" delta="0.2"><move id="rleg3" angle="40"/>'
+                    '</slot></behavior>')
+    out = _run(tmp_path, "task=targeted_kick", "mode=evaluate", f"behaviour.file={kick}", "evaluate.trials=4",
+               "evaluate.target_grid=[2,2]", "evaluate.workers=1", "sim=pybullet_fast", "task.timeout=1.0")
+    assert out.returncode == 0, out.stderr
+    evaluation = json.loads((tmp_path / "evaluation.json").read_text())
+    assert evaluation["trials"] == 4 and evaluation["error_median"] > 3.0  # the targets are 3.75 m and more away
+    assert "target error" in out.stdout + out.stderr

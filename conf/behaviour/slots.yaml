@@ -1,11 +1,12 @@
 # Slot behaviours (key frames): what is searched, how it is played, and which file to read.
 defaults:
   - /schema/behaviour@_here_
-slots: 5                # slots searched when starting from scratch (an init_file fixes its own count)
+slots: 5                # slots searched; with an init_file at least its count (more: copies of its last slot appended)
 symmetric: true         # search the 10 left joints + delta per slot, mirrored to the right (roll/yaw flip)
 profile: sinusoidal     # interpolation: sinusoidal (the dissertation) | linear (FC Portugal's engine)
 init_file: null         # XML of an initial solution (either format); null: search the joint ranges
 search_radius: 45.0     # deg around init_file's angles (eq. 6.5)
 delta_min: 0.06         # s, the shortest slot (a floor against slots that only slam the joints)
 delta_max: 1.0          # s, the longest slot
+search_all_joints: false  # with init_file: also search the joints a slot does not list (centred on the target they carry)
 file: null              # XML played by mode=evaluate (either format)

@@ -161,8 +161,10 @@ class NaoEnv(gym.Env):
         # start by holding the pose the episode starts in (held joints included)
         self._targets = np.radians(p.q) if self.action_mode != "speeds" else np.zeros(len(p.q))
         self._fouls = 0
+        self.reset_options = dict(options or {})  # for the task (a targeted kick's target, say)
         if self.task is not None:
             self.task.on_reset(self, p)
+            p = self.sim.last  # the task may have changed the world (placed the ball)
         self.hooks.on_reset(p)
         return self._observe(p), self._info(p, {})
 

@@ -37,7 +37,8 @@ from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
 from nao_lab.robot.model import RobotModel
-from nao_lab.tasks.getup import GetUpOutcome
+from nao_lab import tasks
+from nao_lab.tasks.getup import GetUpSettings
 
 log = logging.getLogger("nao_lab")
 CSV_FIELDS = ["generation", "evaluations", "best", "mean", "median", "std", "sem_best", "success_rate", "fouls", "wall_time"]
@@ -65,37 +66,28 @@ class CmaSettings:
 
 @dataclass(frozen=True)
 class RunSummary:
-    """The dissertation's Table 5.1 row for a run (plus what we measure beside it).
-
-    success_rate: share of ``summary_trials`` fresh trials (noise on) of the best behaviour that
-    stood; success_ci95: its 95% Wilson interval; duration_mean: mean time to stand over the
-    successful trials (s); first_success_generation: first generation with a candidate that
-    stood in a trial (None: never); best_generation: where the best mean fitness was found;
-    total_generations; fouls_mean: fouls per summary trial; best_fitness; wall_time (s);
-    stop: why the run stopped.
+    """What a run leaves in ``summary.json``: the task's figures over ``summary_trials`` fresh
+    trials (noise on) of the best behaviour (get-up: Table 5.1's success rate with its 95%
+    Wilson interval, mean time to stand, fouls; kick: distance, straightness, falls, fouls),
+    beside the run's own: first_success_generation (first generation with a successful trial;
+    None: never), best_generation (where the best mean fitness was found), total_generations,
+    evaluations, best_fitness, wall_time (s), stop (why it stopped).
     """
 
-    success_rate: float
-    success_ci95: tuple[float, float]
-    duration_mean: float | None
+    figures: dict
     first_success_generation: int | None
     best_generation: int | None
     total_generations: int
     evaluations: int
-    fouls_mean: float
     best_fitness: float
     wall_time: float
     stop: str
 
-
-def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
-    """95% Wilson score interval of a success proportion."""
-    if n == 0:
-        return (0.0, 1.0)
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    def record(self) -> dict:
+        """The flat record written to summary.json (the task's figures first)."""
+        out = dict(self.figures)
+        out.update({k: v for k, v in asdict(self).items() if k != "figures"})
+        return out
 
 
 def trial_seed(run_seed: int, generation: int, candidate: int, trial: int) -> int:
@@ -119,8 +111,11 @@ class _State:
 class CmaRun:
     def __init__(self, encoding: SlotEncoding, evaluator: Evaluator, settings: CmaSettings, out_dir: Path,
                  robot: RobotModel, deterministic: bool, config_yaml: str = "",
-                 summary_evaluator=None) -> None:
+                 summary_evaluator=None, task_settings=None, skill: str = "get-up") -> None:
         self.encoding, self.evaluator, self.settings = encoding, evaluator, settings
+        # the task's settings choose its summary figures (None: the get-up's defaults)
+        self.task_settings = task_settings if task_settings is not None else GetUpSettings()
+        self.skill = skill
         # the summary's fresh trials run with evaluation noise on: a callable building that evaluator
         self.summary_evaluator = summary_evaluator
         self.out, self.robot, self.config_yaml = Path(out_dir), robot, config_yaml
@@ -214,7 +209,7 @@ class CmaRun:
         state.generation = g
         state.evaluations += len(jobs)
         state.wall_time = time.time() - started
-        stood = [o.stood for o in outs]
+        stood = [o.success for o in outs]
         state.last_success_rate = float(np.mean(stood))
         if any(stood) and state.first_success_generation is None:
             state.first_success_generation = g
@@ -230,7 +225,7 @@ class CmaRun:
             csv.DictWriter(fh, CSV_FIELDS).writerow(row)
 
     def _write_best(self, behaviour: SlotBehaviour) -> None:
-        named = SlotBehaviour(behaviour.slots, name="best", description="nao-lab CMA-ES get-up")
+        named = SlotBehaviour(behaviour.slots, name="best", description=f"nao-lab CMA-ES {self.skill}")
         xml_io.save(named, self.out / "best.xml", self.robot, "dissertation")
         xml_io.save(named, self.out / "best_fcp.xml", self.robot, "fcp")
 
@@ -253,7 +248,7 @@ class CmaRun:
 
     def _summarise(self, state: _State, stop: str) -> RunSummary:
         best = self.encoding.decode(np.array(state.best_x)) if state.best_x is not None else None
-        outs: list[GetUpOutcome] = []
+        outs: list = []
         if best is not None and self.settings.summary_trials > 0:
             evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
             try:
@@ -261,28 +256,24 @@ class CmaRun:
             finally:
                 if evaluator is not self.evaluator:
                     evaluator.close()
-        summary = summarise_trials(outs, state, stop)
-        (self.out / "summary.json").write_text(json.dumps(asdict(summary), indent=2))
+        summary = summarise_trials(self.task_settings, outs, state, stop)
+        (self.out / "summary.json").write_text(json.dumps(summary.record(), indent=2))
         return summary
 
 
-def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int) -> list[GetUpOutcome]:
+def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int) -> list:
     jobs = [EvalJob(behaviour, trial_seed(seed, 0, 0, t)) for t in range(trials)]
     return evaluator.evaluate(jobs)
 
 
-def summarise_trials(outs: list[GetUpOutcome], state: _State | None = None, stop: str = "") -> RunSummary:
+def summarise_trials(task_settings, outs: list, state: _State | None = None, stop: str = "") -> RunSummary:
     n = len(outs)
-    wins = [o for o in outs if o.stood]
     return RunSummary(
-        success_rate=len(wins) / n if n else 0.0,
-        success_ci95=wilson_interval(len(wins), n),
-        duration_mean=float(np.mean([o.dt for o in wins])) if wins else None,
+        figures=tasks.summarise(task_settings, outs),
         first_success_generation=state.first_success_generation if state else None,
         best_generation=state.best_generation if state else None,
         total_generations=state.generation if state else 0,
         evaluations=state.evaluations if state else n,
-        fouls_mean=float(np.mean([o.fouls for o in outs])) if n else 0.0,
         best_fitness=state.best_fitness if state else float(np.nanmean([o.fitness for o in outs])) if n else float("nan"),
         wall_time=state.wall_time if state else 0.0,
         stop=stop,

@@ -7,7 +7,10 @@ bounds, so CMA-ES works on a unit box with one sigma for all (as pycma's ScaleCo
 would): the joint's range, or with an initial solution ``init`` the interval of
 ``search_radius`` degrees around its value (eq. 6.5) within the range; deltas between
 ``delta_min`` and ``delta_max``. With ``init``, a slot searches only the joints that the init
-lists in that slot (an unlisted joint keeps its previous target, in execution and search).
+lists in that slot (an unlisted joint keeps its previous target, in execution and search);
+with ``search_all`` it searches every controlled joint, an unlisted one centred on the target
+it carries (the previous slot's, or ``start``'s for the first slot). ``slots`` beyond the
+init's count are appended as copies of its last slot's targets (they start as a hold).
 """
 
 from __future__ import annotations
@@ -28,11 +31,29 @@ class Param:
     upper: float
 
 
+def _carried(init: SlotBehaviour, slots: int, start: dict[str, float] | None, delta: float,
+             fill: bool) -> SlotBehaviour:
+    """The init padded to ``slots`` (extra slots hold the last targets for ``delta`` s); with
+    ``fill``, every slot lists every joint it carries (from ``start`` and the slots before)."""
+    carried = dict(start or {})
+    out = []
+    for k in range(slots):
+        src = init.slots[k] if k < len(init.slots) else Slot(delta, {})
+        carried = {**carried, **src.targets}
+        out.append(Slot(src.delta, dict(carried) if fill or k >= len(init.slots) else dict(src.targets)))
+    return SlotBehaviour(tuple(out), name=init.name, description=init.description)
+
+
 class SlotEncoding:
     def __init__(self, robot: RobotModel, slots: int, symmetric: bool = False, init: SlotBehaviour | None = None,
-                 search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0) -> None:
+                 search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0,
+                 search_all: bool = False, start: dict[str, float] | None = None) -> None:
         if init is not None:
+            init = _carried(init, max(slots, len(init.slots)), start if search_all else None,
+                            (delta_min + delta_max) / 2, fill=search_all)
             slots = len(init.slots)
+        if search_all and init is not None and start is None:
+            raise ValueError("behaviour.search_all_joints needs the pose the behaviour starts from")
         if slots < 1:
             raise ValueError(f"behaviour.slots={slots} must be >= 1")
         if not 0 < delta_min <= delta_max:

@@ -1,7 +1,7 @@
-"""Evaluators: run get-up episodes for an optimiser, serially or in worker processes.
+"""Evaluators: run a task's episodes for an optimiser, serially or in worker processes.
 
 The optimiser never sees a simulator: it hands over ``EvalJob``s (a behaviour and the seed of
-one trial) and gets ``GetUpOutcome`` records back, in order. A job's outcome depends only on
+one trial) and gets the task's outcome records back, in order. A job's outcome depends only on
 the job (each world restores its start snapshot, the seed drives all noise), so results do
 not depend on the worker count or on which worker ran what. ``ProcessEvaluator`` keeps one
 world per worker process; a worker that dies is replaced and its jobs re-run (a job that
@@ -23,7 +23,9 @@ from nao_lab.robot.model import build_robot
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
-from nao_lab.tasks.getup import GetUpOutcome, GetUpSettings, GetUpTask
+from nao_lab import tasks
+from nao_lab.tasks.getup import GetUpSettings
+from nao_lab.tasks.kick import KickSettings
 
 log = logging.getLogger("nao_lab")
 
@@ -36,25 +38,32 @@ class WorldSpec:
     sim: PybulletSettings
     referee: RefereeSettings
     server: ServerSettings
-    task: GetUpSettings
+    task: GetUpSettings | KickSettings
 
 
 @dataclass(frozen=True)
 class EvalJob:
     behaviour: SlotBehaviour
     seed: int
+    target: tuple[float, float] | None = None  # targeted kick: this trial's target (None: the task's own)
+
+
+def _run_job(task, job: EvalJob):
+    if job.target is not None:
+        return task.run(job.behaviour, job.seed, target=job.target)
+    return task.run(job.behaviour, job.seed)
 
 
 class Evaluator(Protocol):
-    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]: ...
+    def evaluate(self, jobs: list[EvalJob]) -> list: ...
 
     def close(self) -> None: ...
 
 
-def build_task(spec: WorldSpec) -> GetUpTask:
+def build_task(spec: WorldSpec):
     env = NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
-                 start_pose=spec.task.start_pose, action_mode="targets_all")
-    return GetUpTask(env, spec.task)
+                 start_pose=spec.task.start_pose, action_mode="targets_all", ball=tasks.needs_ball(spec.task))
+    return tasks.make_task(env, spec.task)
 
 
 class SerialEvaluator:
@@ -63,14 +72,14 @@ class SerialEvaluator:
     def __init__(self, spec: WorldSpec) -> None:
         self.task = build_task(spec)
 
-    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]:
-        return [self.task.run(j.behaviour, j.seed) for j in jobs]
+    def evaluate(self, jobs: list[EvalJob]) -> list:
+        return [_run_job(self.task, j) for j in jobs]
 
     def close(self) -> None:
         self.task.env.close()
 
 
-_TASK: GetUpTask | None = None
+_TASK = None  # this worker's task (one world)
 
 
 def _init_worker(spec: WorldSpec) -> None:
@@ -97,12 +106,9 @@ def _watch_parent() -> None:
     threading.Thread(target=watch, daemon=True).start()
 
 
-def _run(job: EvalJob) -> GetUpOutcome:
+def _run(job: EvalJob):
     assert _TASK is not None
-    return _TASK.run(job.behaviour, job.seed)
-
-
-FAILED = GetUpOutcome(float("nan"), float("nan"), False, float("nan"), float("nan"), 0, 0.0, 0, True)
+    return _run_job(_TASK, job)
 
 
 class ProcessEvaluator:
@@ -119,8 +125,8 @@ class ProcessEvaluator:
         return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
                                    initializer=_init_worker, initargs=(self.spec,))
 
-    def evaluate(self, jobs: list[EvalJob]) -> list[GetUpOutcome]:
-        results: list[GetUpOutcome | None] = [None] * len(jobs)
+    def evaluate(self, jobs: list[EvalJob]) -> list:
+        results: list = [None] * len(jobs)
         tries = [0] * len(jobs)
         pending = set(range(len(jobs)))
         while pending:
@@ -141,7 +147,7 @@ class ProcessEvaluator:
                     tries[i] += 1
                     if tries[i] >= self.max_retries:
                         log.error("a candidate crashed a worker %d times; scored as failed", tries[i])
-                        results[i] = FAILED
+                        results[i] = tasks.failed_outcome(self.spec.task)
                         pending.discard(i)
                 else:
                     raise err

@@ -86,4 +86,7 @@ class PhysicsBackend(Protocol):
 
     def state(self) -> RawState: ...
 
+    def ball_contacts(self) -> tuple[str, ...]:
+        """Names of the robot's bodies touching the ball now (() without a ball)."""
+
     def close(self) -> None: ...

@@ -89,6 +89,10 @@ def _urdf_file(robot: RobotModel) -> str:
 class PybulletBackend:
     """One pybullet world holding ground, the NAO and (optionally) the ball."""
 
+    # Out of play, the ball rests on the ground far away: below the plane, Bullet's contact
+    # would throw it up under the robot (it lifted a standing robot 10 cm).
+    _PARKED = (100.0, 100.0, F.BALL_RADIUS)
+
     def __init__(self, robot: RobotModel, settings: PybulletSettings, ball: bool = False) -> None:
         self.robot, self.settings = robot, settings
         self.cycle = settings.cycle
@@ -106,6 +110,7 @@ class PybulletBackend:
         n = pb.getNumJoints(self._robot, physicsClientId=c)
         link_of = {pb.getJointInfo(self._robot, i, physicsClientId=c)[12].decode(): i for i in range(n)}
         link_of[robot.bodies[0].name] = -1
+        self._link_name = {i: name for name, i in link_of.items()}
         joint_of = {pb.getJointInfo(self._robot, i, physicsClientId=c)[1].decode(): i for i in range(n)}
         self._joints = [joint_of[name] for name in robot.joint_names]  # model order -> pybullet index
         self._forces = [j.max_torque / self._substeps for j in robot.joints]  # see module docstring
@@ -138,7 +143,7 @@ class PybulletBackend:
         self._ball = None
         if ball:
             shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
-            self._ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=[0, 0, -10], physicsClientId=c)
+            self._ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=self._PARKED, physicsClientId=c)
             pb.changeDynamics(self._ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
                               lateralFriction=settings.lateral_friction, rollingFriction=settings.ball_rolling_friction,
                               physicsClientId=c)
@@ -166,7 +171,7 @@ class PybulletBackend:
         if self._ball is None:
             raise ValueError("this world has no ball: build it with ball=True")
         c = self._client
-        pb.resetBasePositionAndOrientation(self._ball, pos if pos is not None else (0, 0, -10), (0, 0, 0, 1), physicsClientId=c)
+        pb.resetBasePositionAndOrientation(self._ball, pos if pos is not None else self._PARKED, (0, 0, 0, 1), physicsClientId=c)
         pb.resetBaseVelocity(self._ball, [0, 0, 0], [0, 0, 0], physicsClientId=c)
         self._state = None
 
@@ -269,6 +274,13 @@ class PybulletBackend:
             pb.applyExternalForce(rid, link, force.tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=c)
 
     # -- reading ---------------------------------------------------------------------------
+    def ball_contacts(self) -> tuple[str, ...]:
+        """Names of the robot's bodies touching the ball now (a query: ask only when needed)."""
+        if self._ball is None:
+            return ()
+        cps = pb.getContactPoints(self._ball, self._robot, physicsClientId=self._client)
+        return tuple(sorted({self._link_name[cp[4]] for cp in cps}))
+
     def _contacts(self):
         if self._contact_cache is None:
             self._contact_cache = pb.getContactPoints(self._robot, self._plane, physicsClientId=self._client)

@@ -133,6 +133,11 @@ class Simulator:
         self.last = self._perceive(raw, [], rng)
         return self.last
 
+    def refresh(self) -> Perception:
+        """Sense again without stepping, after the world was changed between cycles (a ball placed)."""
+        self.last = self._perceive(self.backend.state(), [], None)
+        return self.last
+
     def _build(self, pose: StartPose) -> None:
         """Place the robot for ``pose`` and let it settle (a real fall for the fall poses)."""
         q = named_joint_angles(self.robot, pose.joints)

@@ -22,6 +22,7 @@ from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.rewards.getup import REWARDS, GetUpTrace
 from nao_lab.sim.poses import named_joint_angles
+from nao_lab.stats import wilson_interval
 
 FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
          ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down"}
@@ -70,6 +71,24 @@ class GetUpOutcome:
     airborne: float
     cycles: int
     sim_failed: bool
+
+    @property
+    def success(self) -> bool:
+        return self.stood
+
+
+def summarise(outs: list[GetUpOutcome]) -> dict:
+    """Table 5.1's figures over trials: success rate (95% Wilson interval), mean time to stand
+    over the successful trials, fouls per trial."""
+    n = len(outs)
+    wins = [o for o in outs if o.stood]
+    return {
+        "trials": n,
+        "success_rate": len(wins) / n if n else 0.0,
+        "success_ci95": list(wilson_interval(len(wins), n)),
+        "duration_mean": float(np.mean([o.dt for o in wins])) if wins else None,
+        "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
+    }
 
 
 def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:

@@ -7,7 +7,8 @@ import csv
 import numpy as np
 
 from nao_lab.bench import preset
-from nao_lab.optimisers.cma_es import CmaRun, CmaSettings, wilson_interval
+from nao_lab.optimisers.cma_es import CmaRun, CmaSettings
+from nao_lab.stats import wilson_interval
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
 from nao_lab.robot import build_robot

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.robot import build_robot
 from tests.conftest import shared_file
@@ -40,8 +41,8 @@ def test_encode_decode_round_trip():
 
 def test_init_file_bounds_are_the_search_radius_within_the_range():
     init = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", "Kick_Motion.xml"), R)
-    enc = SlotEncoding(R, 99, init=init, search_radius=45.0)
-    assert enc.slots == 2  # the init's own count
+    enc = SlotEncoding(R, 1, init=init, search_radius=45.0)
+    assert enc.slots == 2  # at least the init's own count
     # unlisted joints are not searched: slot 0 lists 7 joints, slot 1 six (+ one delta each)
     assert enc.dimension == 7 + 1 + 6 + 1
     k = enc.names.index("s0.llj3")
@@ -56,3 +57,23 @@ def test_init_file_bounds_are_the_search_radius_within_the_range():
 def test_bad_bounds_are_refused():
     with pytest.raises(ValueError, match="delta bounds"):
         SlotEncoding(R, 2, delta_min=0.5, delta_max=0.1)
+
+
+def test_search_all_joints_pads_slots_and_centres_unlisted_joints_on_what_they_carry():
+    robot = build_robot(0)
+    init = SlotBehaviour((Slot(0.2, {"rlj3": 40.0}), Slot(0.1, {"rlj4": -10.0})))
+    start = {j: 0.0 for j in robot.joint_names} | {"llj3": 30.0, "rlj3": 30.0}
+    enc = SlotEncoding(robot, 3, init=init, search_radius=45.0, delta_min=0.04, delta_max=0.5,
+                       search_all=True, start=start)
+    assert enc.slots == 3 and enc.dimension == 3 * 21  # 20 joints + delta per slot
+    b = enc.decode(enc.initial())
+    assert b.slots[0].targets["rlj3"] == pytest.approx(40.0)
+    assert b.slots[0].targets["llj3"] == pytest.approx(30.0)  # from the stance
+    assert b.slots[1].targets["rlj3"] == pytest.approx(40.0)  # carried from slot 1
+    assert b.slots[1].targets["rlj4"] == pytest.approx(-10.0)
+    assert b.slots[2].targets["rlj4"] == pytest.approx(-10.0)  # the added slot starts as a hold
+    assert b.slots[2].delta == pytest.approx(0.27)  # the middle of the delta bounds
+    i = enc.names.index("s1.llj3")  # an unlisted joint is searched within 45 deg of what it carries
+    assert (enc.lower[i], enc.upper[i]) == pytest.approx((-15.0, 75.0))
+    listed_only = SlotEncoding(robot, 2, init=init, search_radius=45.0)
+    assert listed_only.dimension == 2 * 2  # one joint + delta per slot

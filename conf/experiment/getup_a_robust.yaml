@@ -1,0 +1,25 @@
+# @package _global_
+# Getup A, second stage: CMA-ES around the first stage's pycma mean, judged under the full
+# evaluation noise with more trials, so the search pays for every fall (the first stage's
+# 2 trials let lucky candidates through: 63-81% success over 200 noisy trials).
+defaults:
+  - override /task: getup
+  - override /reward: getup_discounted
+  - override /optimiser: cma
+behaviour:
+  init_file: experiments/getup/run_getup_a/favourite.xml   # stage one's result (5 slots)
+  search_radius: 15.0   # deg around it: a refinement, not a new search
+  symmetric: true       # as stage one: 10 joints + delta per slot
+  delta_max: 0.5        # s per slot, as stage one
+task:
+  still_time: 0.5       # s lying still after the behaviour ends a failed episode (saves simulation)
+optimiser:
+  sigma0: 0.08              # in the +-15 deg box: about 2.4 deg (6 deg dropped success to 10-20%)
+  max_generations: 100000   # run on wall time
+  max_wall_time: 3600.0     # s: 60 minutes
+  trials: 8                 # noisy trials per candidate: a 1-in-8 fall costs the mean ~0.3
+server:                     # the evaluation's noise (conf/config.yaml evaluate.*), during the search
+  beam_noise_xy: 0.01      # m, start position noise
+  beam_noise_angle: 2.0     # deg, start heading noise
+  noise_command: 0.05       # rad/s on every realised speed command
+  noise_joint: 0.2          # deg of joint-sensor noise

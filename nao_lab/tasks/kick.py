@@ -1,0 +1,433 @@
+"""The kick and the targeted kick (dissertation chapters 6 and 7).
+
+Scene (``KickScene``): a 30 x 20 m field; the robot stands at ``robot_position`` (field
+coordinates, facing +x) in ``stance``; the ball lies on the ground at ``ball_offset`` from
+the kicking foot's centre, in the robot's frame (x forward, y left), plus ``ball_noise``
+(Gaussian, per axis) standing in for the imprecision of walking up to it: the dissertation
+walked there with its team's walking controller, nao-lab places the robot. A placement off
+the field or inside the robot is refused with a one-line error; a noisy draw that would put
+the ball inside the foot is drawn again.
+
+Episode (``KickTask.run``): hold the stance ``settle_time`` seconds with the ball in place,
+play the behaviour, hold the stance again until the ball is slower than ``stop_speed`` (or,
+never touched, half a second after the behaviour) or ``timeout`` seconds after the behaviour
+began. Recorded: the ball's displacement dx, dy in the robot's initial frame, the first
+foot-ball contact and the slot active then, whether the torso dropped below ``fall_height``
+(the server's not-standing height), fouls. The targeted kick adds a target drawn uniformly in
+``target_box`` (relative to the robot, eq. 7.1) or fixed by ``target``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import body_poses
+from nao_lab.robot.model import RobotModel
+from nao_lab.rewards.kick import REWARDS, SENSE, KickTrace, target_distance
+from nao_lab.sim.poses import named_joint_angles
+from nao_lab.sim.simulator import Perception
+
+STANCES = {"bent_knees": "standing_bent_knees", "zero": "standing_zero"}
+
+
+@dataclass(frozen=True)
+class KickSettings:
+    """Knobs of the kick tasks and their fitness (``conf/task/kick.yaml``, ``targeted_kick.yaml``)."""
+
+    targeted: bool = False  # the targeted kick: a target per episode
+    robot_position: tuple[float, float] = (-12.0, 0.0)  # m, field coordinates of the robot's torso
+    field_size: tuple[float, float] = (30.0, 20.0)  # m, length x width, centred on the field's origin
+    kicking_foot: str = "rfoot"  # the foot the ball lies in front of
+    ball_offset: tuple[float, float] = (0.168, -0.053)  # m, ball centre from the foot's centre, robot frame
+    ball_noise: float = 0.0  # m, std of the ball offset per axis
+    stance: str = "bent_knees"  # pose held before and after the behaviour: bent_knees | zero
+    settle_time: float = 0.5  # s holding the stance with the ball in place
+    timeout: float = 15.0  # s after the behaviour starts
+    stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
+    fall_height: float = 0.25  # m, torso centre height below which the robot has fallen
+    target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
+    target: tuple[float, float] | None = None  # m, a fixed target (grid evaluations); None: drawn
+    reward: str = "kick_slot_gated"
+    foul_penalty: float = 1.0  # fitness lost per self-collision foul
+    fall_penalty: float = 0.5  # fitness lost when the robot falls
+    profile: str = "linear"  # slot interpolation: sinusoidal | linear (FC Portugal's kicks)
+
+    def __post_init__(self) -> None:
+        if self.reward not in REWARDS:
+            raise ValueError(f"reward {self.reward!r} is not a kick reward: choose one of {', '.join(REWARDS)}")
+        if self.reward == "target_distance" and not self.targeted:
+            raise ValueError("reward=target_distance needs task=targeted_kick (it measures the distance to a target)")
+        if self.stance not in STANCES:
+            raise ValueError(f"task.stance={self.stance!r}: choose one of {', '.join(STANCES)}")
+        x0, x1, y0, y1 = self.target_box
+        if not (x0 <= x1 and y0 <= y1):
+            raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
+        if self.ball_noise < 0 or self.settle_time < 0 or self.timeout <= 0:
+            raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
+
+    @property
+    def start_pose(self) -> str:
+        return STANCES[self.stance]
+
+    @property
+    def ball(self) -> bool:
+        return True
+
+
+@dataclass(frozen=True)
+class KickOutcome:
+    """One kick episode's result: plain numbers, picklable, what evaluators hand back."""
+
+    fitness: float
+    reward: float
+    dx: float  # m, along the robot's initial heading
+    dy: float  # m, across (left positive)
+    touch_slot: int  # s_b (see nao_lab.rewards.kick)
+    fell: bool
+    fouls: int
+    cycles: int
+    sim_failed: bool
+    target: tuple[float, float] | None = None
+    error: float = float("nan")  # m, final ball to target (targeted kick)
+    out_of_field: bool = False
+    touched_by: str = ""  # the body that touched the ball first
+
+    @property
+    def success(self) -> bool:
+        """A clean kick: the ball touched by a foot, sent forward, no fall and no foul."""
+        return self.touch_slot > 0 and self.dx > 0 and not self.fell and self.fouls == 0
+
+
+def _inside_box(p: np.ndarray, centre: np.ndarray, rot: np.ndarray, half: np.ndarray, radius: float) -> bool:
+    local = rot.T @ (p - centre)
+    nearest = np.clip(local, -half, half)
+    return float(np.linalg.norm(local - nearest)) < radius
+
+
+def check_placement(robot: RobotModel, s: KickSettings) -> None:
+    """Refuse a scene that cannot be set up: robot or ball off the field, ball inside the robot.
+
+    Geometric, from the stance's kinematics (the feet flat on the ground), so it runs before
+    any world is built."""
+    L, W = s.field_size
+    rx, ry = s.robot_position
+    if not (abs(rx) <= L / 2 and abs(ry) <= W / 2):
+        raise ValueError(f"task.robot_position={[rx, ry]} is off the {L:g} x {W:g} m field")
+    names = [b.name for b in robot.bodies if b.collider and b.shape == "box"]
+    if s.kicking_foot not in names:
+        raise ValueError(f"task.kicking_foot={s.kicking_foot!r}: choose one of {', '.join(robot.feet)}")
+    poses = body_poses(robot, named_joint_angles(robot, s.stance))
+    size = {b.name: np.asarray(b.size) / 2 for b in robot.bodies if b.name in names}
+    ground = min(float(poses[n][0][2] - np.abs(poses[n][1][2]) @ size[n]) for n in names)  # lowest corner
+    foot, torso = poses[s.kicking_foot][0], poses[robot.bodies[0].name][0]
+    ball = np.array([foot[0] + s.ball_offset[0], foot[1] + s.ball_offset[1], ground + F.BALL_RADIUS])
+    bx, by = rx + ball[0] - torso[0], ry + ball[1] - torso[1]
+    if not (abs(bx) <= L / 2 and abs(by) <= W / 2):
+        raise ValueError(f"the ball at field ({bx:.2f}, {by:.2f}) m is off the {L:g} x {W:g} m field")
+    for n in names:
+        if _inside_box(ball, poses[n][0], poses[n][1], size[n], F.BALL_RADIUS):
+            raise ValueError(f"task.ball_offset={list(s.ball_offset)} puts the ball inside the robot's {n}")
+
+
+@dataclass
+class KickScene:
+    """The ball (and target) placed for one episode, and the robot's start frame."""
+
+    origin: np.ndarray  # m, torso xy at the start, world
+    yaw: float  # rad, the robot's initial heading
+    ball_start: np.ndarray  # m, ball xyz, world
+    target: tuple[float, float] | None  # m, relative to the robot's start, its frame
+
+    def relative(self, world_xy: np.ndarray) -> np.ndarray:
+        """World xy -> the robot's start frame (x forward, y left), relative to its start torso."""
+        d = np.asarray(world_xy[:2], float) - self.origin
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+
+    @staticmethod
+    def place(env: NaoEnv, s: KickSettings, rng: np.random.Generator) -> "KickScene":
+        sim = env.sim
+        raw = sim.backend.state()
+        yaw = math.atan2(raw.torso_rot[1, 0], raw.torso_rot[0, 0])
+        names = sim.backend.box_names
+        foot = raw.box_pos[names.index(s.kicking_foot)]
+        c, sn = math.cos(yaw), math.sin(yaw)
+        half = {b.name: np.asarray(b.size) / 2 for b in env.robot.bodies if b.name in names}
+        for _ in range(20):  # a noisy draw inside the foot is drawn again
+            off = np.asarray(s.ball_offset, float)
+            if s.ball_noise > 0:
+                off = off + rng.normal(0.0, s.ball_noise, 2)
+            ball = np.array([foot[0] + c * off[0] - sn * off[1], foot[1] + sn * off[0] + c * off[1], F.BALL_RADIUS])
+            if not any(_inside_box(ball, raw.box_pos[i], raw.box_rot[i], half[n], F.BALL_RADIUS)
+                       for i, n in enumerate(names)):
+                break
+        else:
+            raise ValueError(f"task.ball_noise={s.ball_noise} keeps putting the ball inside the robot")
+        sim.backend.place_ball(tuple(ball))
+        sim.refresh()
+        target = None
+        if s.targeted:
+            if s.target is not None:
+                target = (float(s.target[0]), float(s.target[1]))
+            else:
+                x0, x1, y0, y1 = s.target_box
+                target = (float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1)))
+        return KickScene(raw.torso_pos[:2].copy(), yaw, ball, target)
+
+
+def score(trace: KickTrace, s: KickSettings) -> tuple[float, float]:
+    """(fitness, reward): the reward (its sign per ``SENSE``) minus the penalties. Maximised."""
+    reward = REWARDS[s.reward](trace)
+    fitness = SENSE[s.reward] * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
+    return fitness, reward
+
+
+class KickTask:
+    """Runs kick episodes of slot behaviours in one environment (one world with a ball)."""
+
+    def __init__(self, env: NaoEnv, settings: KickSettings) -> None:
+        if env.action_mode != "targets_all":
+            raise ValueError("the kick task drives every joint: build its NaoEnv with action_mode='targets_all'")
+        check_placement(env.robot, settings)
+        self.env, self.settings = env, settings
+        self.cycle = env.sim.cycle
+        self._stance = np.degrees(named_joint_angles(env.robot, settings.stance))
+        self._lo, self._hi = env.action_space.low, env.action_space.high
+        self._feet = set(env.robot.feet)
+
+    def _hold(self, targets: np.ndarray):
+        return self.env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
+
+    def run(self, behaviour: SlotBehaviour, seed: int, target: tuple[float, float] | None = None) -> KickOutcome:
+        """One episode; ``target`` fixes the targeted kick's target for it (a grid evaluation)."""
+        s, env, cycle = self.settings, self.env, self.cycle
+        if target is not None:
+            if not s.targeted:
+                raise ValueError("a target is for task=targeted_kick")
+            s = replace(s, target=(float(target[0]), float(target[1])))
+        env.reset(seed=seed)
+        sim, backend = env.sim, env.sim.backend
+        scene = KickScene.place(env, s, env.np_random)
+        info: dict = {"fouls": 0, "sim_failed": False}
+        lowest = float(sim.last.torso_pos[2])
+        failed = False
+        for _ in range(round(s.settle_time / cycle)):
+            _, _, terminated, _, info = self._hold(self._stance)
+            lowest = min(lowest, float(sim.last.torso_pos[2]))
+            if terminated:
+                failed = True
+                break
+        ball_start = backend.state().ball_pos.copy()  # where it lies when the kick begins
+        player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
+        player.start(np.radians(sim.last.q))
+        n_slots = len(behaviour.slots)
+        touch_slot, touched_by = 0, ""
+        done_at = None
+        k = 0
+        for k in range(1, round(s.timeout / cycle) + 1):
+            if failed:
+                break
+            active = player.slot_index
+            targets = np.degrees(player.targets()) if not player.done else self._stance
+            _, _, terminated, _, info = self._hold(targets)
+            p = sim.last
+            lowest = min(lowest, float(p.torso_pos[2]))
+            if terminated:
+                failed = bool(info["sim_failed"])
+                break
+            if touch_slot == 0:
+                hit = [b for b in backend.ball_contacts() if b in self._feet]
+                if hit:
+                    touch_slot, touched_by = active + 1, hit[0]  # after the behaviour: S + 1
+            if player.done:
+                done_at = k if done_at is None else done_at
+                speed = float(np.linalg.norm(p.raw.ball_vel))
+                waited = (k - done_at) * cycle
+                if speed < s.stop_speed and (touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
+                    break
+        ball = backend.state().ball_pos
+        d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
+        final = scene.relative(ball[:2])
+        trace = KickTrace(float(d[0]), float(d[1]), touch_slot, n_slots, (float(final[0]), float(final[1])),
+                          scene.target, lowest < s.fall_height, int(info["fouls"]))
+        fitness, reward = score(trace, s)
+        L, W = s.field_size
+        field_xy = np.asarray(s.robot_position) + ball[:2] - scene.origin  # the start torso is at robot_position
+        error = float(math.hypot(final[0] - scene.target[0], final[1] - scene.target[1])) if scene.target else float("nan")
+        if failed or not math.isfinite(fitness):
+            fitness, reward = float("nan"), float("nan")
+        return KickOutcome(fitness, reward, trace.dx, trace.dy, touch_slot, trace.fell, trace.fouls, k, failed,
+                           scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2), touched_by)
+
+
+def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
+    """Targets at the centres of an nx x ny grid of cells over ``box`` (x_min, x_max, y_min, y_max)."""
+    x0, x1, y0, y1 = box
+    xs = [x0 + (x1 - x0) * (i + 0.5) / nx for i in range(nx)]
+    ys = [y0 + (y1 - y0) * (j + 0.5) / ny for j in range(ny)]
+    return [(x, y) for x in xs for y in ys]
+
+
+class _Term:
+    """An observation term: a name, bounds and a function of the environment."""
+
+    def __init__(self, name: str, low, high, fn) -> None:
+        self.name, self.low, self.high, self._fn = name, np.asarray(low, float), np.asarray(high, float), fn
+
+    def __call__(self, p: Perception) -> np.ndarray:
+        return self._fn(p)
+
+
+class KickEnvTask:
+    """The kick scene as a ``NaoEnv`` task, for neural behaviours (the PPO path).
+
+    Observation terms (after the base environment's): the head height h (m); the ball relative
+    to the torso, in the torso's heading frame (x forward, y left, z up; m); with ``targeted``,
+    the target relative to the torso in the same frame (m). ``reset(options={"target": (x, y)})``
+    fixes the target (relative to the robot's start); otherwise it is drawn in ``target_box``.
+    Reward: sparse, at the episode's end: eq. 6.4 for the kick, minus eq. 7.2's distance for the
+    targeted kick, less the fall and foul penalties. The episode ends once the ball was touched
+    and has stopped, or the robot fell; ``info`` then carries ``dx``, ``dy`` and
+    ``target_error``.
+    """
+
+    def __init__(self, settings: KickSettings) -> None:
+        self.settings = settings
+        self.scene: KickScene | None = None
+        self.env: NaoEnv | None = None
+        big = 40.0
+        self.observation_terms = [
+            _Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
+            _Term("ball", [-big, -big, -1.0], [big, big, 2.0], self._ball),
+        ]
+        if settings.targeted:
+            self.observation_terms.append(_Term("target", [-big, -big], [big, big], self._target))
+        self._touched = self._done = False
+        self._ball_start = np.zeros(3)
+
+    def _frame(self, p: Perception) -> tuple[np.ndarray, float]:
+        rot = p.raw.torso_rot
+        return p.torso_pos, math.atan2(rot[1, 0], rot[0, 0])
+
+    def _to_torso(self, p: Perception, xy: np.ndarray) -> np.ndarray:
+        pos, yaw = self._frame(p)
+        d = np.asarray(xy[:2], float) - pos[:2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+
+    def _ball(self, p: Perception) -> np.ndarray:
+        if p.ball_pos is None:
+            return np.zeros(3)
+        return np.append(self._to_torso(p, p.ball_pos), p.ball_pos[2] - p.torso_pos[2])
+
+    def _target(self, p: Perception) -> np.ndarray:
+        if self.scene is None or self.scene.target is None:
+            return np.zeros(2)
+        sc = self.scene
+        c, s = math.cos(sc.yaw), math.sin(sc.yaw)
+        tx, ty = sc.target
+        world = sc.origin + np.array([c * tx - s * ty, s * tx + c * ty])
+        return self._to_torso(p, world)
+
+    def on_reset(self, env: NaoEnv, perception: Perception) -> None:
+        s = self.settings
+        target = env.reset_options.get("target")
+        if target is not None:
+            s = replace(s, target=(float(target[0]), float(target[1])))
+        self.env = env
+        self.scene = KickScene.place(env, s, env.np_random)
+        self._ball_start = self.scene.ball_start.copy()
+        self._touched = self._done = False
+
+    def _outcome(self, p: Perception) -> tuple[bool, dict[str, float]]:
+        s, sc = self.settings, self.scene
+        if not self._touched and any(b in self.env.robot.feet for b in self.env.sim.backend.ball_contacts()):
+            self._touched = True
+        fell = float(p.torso_pos[2]) < s.fall_height
+        stopped = self._touched and float(np.linalg.norm(p.raw.ball_vel)) < s.stop_speed
+        if not (fell or stopped):
+            return False, {}
+        d = sc.relative(p.ball_pos[:2]) - sc.relative(self._ball_start[:2])
+        final = sc.relative(p.ball_pos[:2])
+        trace = KickTrace(float(d[0]), float(d[1]), 1 if self._touched else 0, 1, (float(final[0]), float(final[1])),
+                          sc.target, fell, self.env._fouls)
+        terms = {"dx": trace.dx, "dy": trace.dy}
+        if sc.target is not None:
+            terms["target_error"] = target_distance(trace)
+        return True, terms
+
+    def reward(self, p: Perception) -> tuple[float, dict[str, float]]:
+        done, terms = self._outcome(p)
+        self._done = done
+        if not done:
+            return 0.0, {}
+        s = self.settings
+        d2 = terms["dx"] ** 2 - terms["dy"] ** 2
+        value = -terms["target_error"] if "target_error" in terms else d2 / 256.0  # eq. 7.2 / eq. 6.4
+        fell = float(p.torso_pos[2]) < s.fall_height
+        return value - s.fall_penalty * fell - s.foul_penalty * self.env._fouls, terms
+
+    def terminated(self, p: Perception) -> bool:
+        return self._done
+
+
+def evaluate_target_grid(env: NaoEnv, policy, nx: int = 4, ny: int = 3, seed: int = 0,
+                         max_steps: int = 500) -> dict:
+    """Mean and median error of ``policy`` (observation -> action) over a fixed grid of targets:
+    the neural path's targeted-kick figure. ``env`` carries a targeted ``KickEnvTask``."""
+    task = env.task
+    if not isinstance(task, KickEnvTask) or not task.settings.targeted:
+        raise ValueError("evaluate_target_grid needs a NaoEnv with a targeted KickEnvTask")
+    errors = []
+    for k, target in enumerate(target_grid(task.settings.target_box, nx, ny)):
+        obs, _ = env.reset(seed=seed + k, options={"target": target})
+        error = float("nan")
+        for _ in range(max_steps):
+            obs, _, terminated, truncated, info = env.step(policy(obs))
+            if terminated or truncated:
+                error = info.get("reward_target_error", error)
+                break
+        else:  # never ended: the ball's distance from the target now
+            sc, p = task.scene, env.sim.last
+            final = sc.relative(p.ball_pos[:2])
+            error = math.hypot(final[0] - target[0], final[1] - target[1])
+        errors.append(error)
+    arr = np.array(errors)
+    return {"targets": target_grid(task.settings.target_box, nx, ny), "errors": errors,
+            "error_mean": float(np.nanmean(arr)), "error_median": float(np.nanmedian(arr))}
+
+
+def summarise(outs: list[KickOutcome]) -> dict:
+    """The kick's figures over trials (Table 6.1's columns; the grid's error for targeted kicks)."""
+    n = len(outs)
+    ok = [o for o in outs if not o.sim_failed]
+    dx = np.array([o.dx for o in ok]) if ok else np.zeros(0)
+    dy = np.array([o.dy for o in ok]) if ok else np.zeros(0)
+    slots: dict[str, int] = {}
+    for o in ok:
+        key = str(o.touch_slot)
+        slots[key] = slots.get(key, 0) + 1
+    out = {
+        "trials": n,
+        "distance_mean": float(dx.mean()) if len(dx) else None,
+        "distance_best": float(dx.max()) if len(dx) else None,
+        "distance_sem": float(dx.std(ddof=1) / math.sqrt(len(dx))) if len(dx) > 1 else 0.0,
+        "lateral_mean": float(np.abs(dy).mean()) if len(dy) else None,
+        "direction_mean_deg": float(np.degrees(np.arctan2(dy, dx)).mean()) if len(dx) else None,
+        "travel_mean": float(np.hypot(dx, dy).mean()) if len(dx) else None,
+        "fall_rate": float(np.mean([o.fell for o in ok])) if ok else None,
+        "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
+        "clean_rate": float(np.mean([o.success for o in outs])) if n else 0.0,
+        "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched)
+        "sim_failed": n - len(ok),
+    }
+    errors = np.array([o.error for o in ok if o.target is not None])
+    if len(errors):
+        out.update(error_mean=float(errors.mean()), error_median=float(np.median(errors)))
+    return out

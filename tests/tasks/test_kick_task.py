@@ -1,0 +1,114 @@
+"""The kick task: the scene is checked, a swing through the ball sends it forward, the record
+holds the touch slot, falls, fouls; targets for the targeted kick."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.bench import preset
+from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+from nao_lab.rewards.kick import KickTrace
+from nao_lab.robot import build_robot
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks import summarise
+from nao_lab.tasks.kick import KickSettings, check_placement, score
+
+# A crude right-leg kick from the bent-knee stance: lift the knee back, then swing the leg
+# through with the hip (hip pitch positive = thigh forward) while the knee straightens.
+SWING = SlotBehaviour((
+    Slot(0.2, {"rlj3": 40.0, "rlj4": -110.0, "rlj5": 45.0, "llj2": 8.0, "rlj2": 8.0, "llj6": -8.0, "rlj6": -8.0}),
+    Slot(0.1, {"rlj3": 75.0, "rlj4": -10.0, "rlj5": 0.0}),
+))
+
+
+def _evaluator(**task):
+    spec = WorldSpec(0, preset("pybullet_fast"), RefereeSettings(penalty="record"), ServerSettings(), KickSettings(**task))
+    return SerialEvaluator(spec)
+
+
+def test_a_swing_through_the_ball_sends_it_forward():
+    ev = _evaluator(ball_offset=(0.13, 0.0), timeout=6.0)
+    out = ev.task.run(SWING, seed=0)
+    ball = ev.task.env.sim.backend.state().ball_pos
+    ev.close()
+    assert out.touch_slot in (1, 2, 3) and out.touched_by == "rfoot"
+    assert out.dx > 0.3  # forward, well beyond a push
+    assert math.isfinite(out.fitness) and not out.sim_failed
+    assert np.hypot(*ball[:2]) > 0.3  # the ball really moved in the world
+
+
+def test_doing_nothing_leaves_the_ball_and_ends_early():
+    ev = _evaluator()
+    out = ev.task.run(SlotBehaviour((Slot(0.1, {}),)), seed=0)
+    ev.close()
+    assert out.touch_slot == 0 and abs(out.dx) < 1e-3 and abs(out.dy) < 1e-3
+    assert not out.fell and out.fouls == 0
+    assert out.cycles < 60  # half a second after the behaviour, not the 15 s timeout
+    assert out.fitness == pytest.approx(0.0)  # eq. 6.3 with s_b = 0
+
+
+def test_scene_refuses_bad_placements():
+    robot = build_robot(0)
+    check_placement(robot, KickSettings())  # the default is fine
+    with pytest.raises(ValueError, match="puts the ball inside the robot's"):
+        check_placement(robot, KickSettings(ball_offset=(0.05, 0.0)))
+    with pytest.raises(ValueError, match="off the 30 x 20 m field"):
+        check_placement(robot, KickSettings(robot_position=(16.0, 0.0)))
+    with pytest.raises(ValueError, match="ball at field"):
+        check_placement(robot, KickSettings(robot_position=(14.9, 0.0)))
+    with pytest.raises(ValueError, match="not a kick reward"):
+        KickSettings(reward="getup_discounted")
+    with pytest.raises(ValueError, match="targeted_kick"):
+        KickSettings(reward="target_distance")
+
+
+def test_fall_and_foul_penalties():
+    s = KickSettings(foul_penalty=1.0, fall_penalty=0.5)
+    fitness, reward = score(KickTrace(16.0, 0.0, 2, 2, fell=True, fouls=1), s)
+    assert reward == pytest.approx(2.0) and fitness == pytest.approx(0.5)
+
+
+def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
+    ev = _evaluator(targeted=True, reward="target_distance", target_box=(2.0, 3.0, 4.0, 5.0))
+    nothing = SlotBehaviour((Slot(0.1, {}),))
+    drawn = [ev.task.run(nothing, seed=k) for k in range(3)]
+    fixed = ev.task.run(nothing, seed=0, target=(6.0, -1.0))
+    ev.close()
+    for o in drawn:
+        assert 2.0 <= o.target[0] <= 3.0 and 4.0 <= o.target[1] <= 5.0
+        # the ball did not move: the error is the target's distance from where the ball lies
+        assert o.error == pytest.approx(math.hypot(o.target[0] - 0.2, o.target[1] + 0.108), abs=0.01)
+        assert o.fitness == pytest.approx(-o.error)  # minimised: fitness is the negative distance
+    assert len({o.target for o in drawn}) == 3
+    assert fixed.target == (6.0, -1.0)
+    figures = summarise(KickSettings(targeted=True), drawn)
+    assert figures["error_median"] == pytest.approx(float(np.median([o.error for o in drawn])))
+
+
+def test_targeted_kick_environment_observes_ball_and_target_and_evaluates_a_grid():
+    from gymnasium.utils.env_checker import check_env
+
+    from nao_lab.envs.nao_env import NaoEnv
+    from nao_lab.tasks.kick import KickEnvTask, evaluate_target_grid, target_grid
+
+    s = KickSettings(targeted=True, reward="target_distance")
+    env = NaoEnv(sim=preset("pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s))
+    obs, _ = env.reset(seed=0, options={"target": (10.0, 5.0)})
+    n = len(env.robot.joints) + 6
+    assert obs.shape == (n + 1 + 3 + 2,)
+    assert obs[n] == pytest.approx(0.50, abs=0.03)  # head height in the bent-knee stance
+    assert obs[n + 1:n + 3] == pytest.approx([0.20, -0.108], abs=0.01)  # the ball before the right foot
+    assert obs[n + 4:n + 6] == pytest.approx([10.0, 5.0], abs=0.02)  # the target, as the robot sees it
+    assert target_grid((0, 15, 0, 10), 3, 2) == [(2.5, 2.5), (2.5, 7.5), (7.5, 2.5), (7.5, 7.5), (12.5, 2.5), (12.5, 7.5)]
+    hold = env.sim.last.q[env._action_idx].copy()  # a policy holding the start pose: the ball stays put
+    result = evaluate_target_grid(env, lambda o: hold, nx=2, ny=1, max_steps=20)
+    for (tx, ty), err in zip(result["targets"], result["errors"]):
+        assert err == pytest.approx(math.hypot(tx - 0.2, ty + 0.108), abs=0.02)
+    assert result["error_median"] == pytest.approx(float(np.median(result["errors"])))
+    check_env(env, skip_render_check=True)
+    env.close()
