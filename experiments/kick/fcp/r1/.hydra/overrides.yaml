@@ -1,0 +1,8 @@
+- mode=evaluate
+- task=kick
+- robot=nao1
+- behaviour.file=/work/shared/fcp/behaviors/slot/r1/Kick_Motion.xml
+- behaviour.profile=linear
+- task.ball_offset=[0.1757,-0.055]
+- task.settle_time=0.6
+- evaluate.trials=20

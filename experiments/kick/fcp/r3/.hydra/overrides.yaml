@@ -1,0 +1,8 @@
+- mode=evaluate
+- task=kick
+- robot=nao3
+- behaviour.file=/work/shared/fcp/behaviors/slot/r3/Kick_Motion.xml
+- behaviour.profile=linear
+- task.ball_offset=[0.1732,-0.0445]
+- task.settle_time=0.6
+- evaluate.trials=20

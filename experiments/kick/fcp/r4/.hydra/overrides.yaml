@@ -1,0 +1,8 @@
+- mode=evaluate
+- task=kick
+- robot=nao4
+- behaviour.file=/work/shared/fcp/behaviors/slot/r4/Kick_Motion.xml
+- behaviour.profile=linear
+- task.ball_offset=[0.1909,-0.02]
+- task.settle_time=0.6
+- evaluate.trials=20
