@@ -95,6 +95,8 @@ class KickTaskConf:
     timeout: float = MISSING
     stop_speed: float = MISSING
     fall_height: float = MISSING
+    fall_watch: float = MISSING
+    rollout_distance: float = MISSING
     target_box: list[float] = MISSING
     target: Optional[list[float]] = MISSING
     foul_penalty: float = MISSING

@@ -12,6 +12,8 @@ settle_time: 0.5        # s holding the stance with the ball in place before the
 timeout: 15.0           # s after the behaviour starts (a 20 m kick rolls for about 7 s)
 stop_speed: 0.01        # m/s: the ball counts as stopped below this
 fall_height: 0.25       # m, torso centre height below which the robot has fallen (the server's not-standing rule)
+fall_watch: 1.0         # s after the behaviour during which the robot is watched for a fall
+rollout_distance: 1.0   # m: a ball this far from the torso, touching nothing, rolls on alone (same physics, no robot cost; 0 = never)
 target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] targets are drawn in, relative to the robot (eq. 7.1)
 target: null            # m, [x, y] a fixed target (null: drawn in target_box each episode)
 foul_penalty: 1.0       # fitness lost per self-collision foul

@@ -89,4 +89,8 @@ class PhysicsBackend(Protocol):
     def ball_contacts(self) -> tuple[str, ...]:
         """Names of the robot's bodies touching the ball now (() without a ball)."""
 
+    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+        """Continue the ball alone (out of the robot's reach) until slower than ``stop_speed``:
+        (final position, cycles rolled). The robot's world is left as it is."""
+
     def close(self) -> None: ...

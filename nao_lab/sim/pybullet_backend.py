@@ -19,6 +19,8 @@ Choices, each measured (README "Physics choices" and ``make bench`` / ``make fid
 
 from __future__ import annotations
 
+import math
+
 import os
 import tempfile
 from dataclasses import dataclass
@@ -97,14 +99,7 @@ class PybulletBackend:
         self.robot, self.settings = robot, settings
         self.cycle = settings.cycle
         self._substeps = settings.substeps
-        with quiet_stdout():  # flushes pybullet's C banner (buffered since import) into /dev/null
-            c = self._client = pb.connect(pb.DIRECT)
-        pb.setGravity(0, 0, -F.GRAVITY, physicsClientId=c)
-        pb.setPhysicsEngineParameter(
-            fixedTimeStep=settings.cycle, numSubSteps=self._substeps,
-            numSolverIterations=settings.solver_iterations, contactERP=settings.contact_erp,
-            deterministicOverlappingPairs=1, physicsClientId=c,
-        )
+        c = self._client = self._new_world()
         self._plane = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
         self._robot = pb.loadURDF(_urdf_file(robot), [0, 0, 1], flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
         n = pb.getNumJoints(self._robot, physicsClientId=c)
@@ -140,13 +135,29 @@ class PybulletBackend:
         self._hold_gains = [settings.hold_gain] * n
         self._unit_gains = [1.0] * n
         self._reference = np.zeros(n)
-        self._ball = None
-        if ball:
-            shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
-            self._ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=self._PARKED, physicsClientId=c)
-            pb.changeDynamics(self._ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
-                              lateralFriction=settings.lateral_friction, rollingFriction=settings.ball_rolling_friction,
-                              physicsClientId=c)
+        self._ball = self._new_ball(c) if ball else None
+        self._contact = contact
+        self._roll: tuple[int, int] | None = None  # (client, ball) of the ball-only world, built on first use
+
+    def _new_world(self) -> int:
+        """A pybullet client with this preset's gravity, time step, substeps and solver."""
+        s = self.settings
+        with quiet_stdout():  # flushes pybullet's C banner (buffered since import) into /dev/null
+            c = pb.connect(pb.DIRECT)
+        pb.setGravity(0, 0, -F.GRAVITY, physicsClientId=c)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=s.cycle, numSubSteps=self._substeps, numSolverIterations=s.solver_iterations,
+            contactERP=s.contact_erp, deterministicOverlappingPairs=1, physicsClientId=c,
+        )
+        return c
+
+    def _new_ball(self, c: int) -> int:
+        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
+        ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=self._PARKED, physicsClientId=c)
+        pb.changeDynamics(ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
+                          lateralFriction=self.settings.lateral_friction,
+                          rollingFriction=self.settings.ball_rolling_friction, physicsClientId=c)
+        return ball
 
     # -- placing ---------------------------------------------------------------------------
     def place(self, start: StartState) -> None:
@@ -273,6 +284,39 @@ class PybulletBackend:
             force = -min(self.settings.grip, cap) * v
             pb.applyExternalForce(rid, link, force.tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=c)
 
+    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+        """Continue the ball alone, from its state now, until slower than ``stop_speed`` (m/s) or
+        ``max_cycles``; returns its final position and the cycles rolled. The robot's world is
+        left as it is. For a ball out of the robot's reach, which only the ground and its drag
+        still act on: the same engine, settings, contact and drag in a world of the ground and
+        the ball (Bullet solves separate islands independently), at a fraction of the cost.
+        """
+        if self._ball is None:
+            raise ValueError("this world has no ball: build it with ball=True")
+        c0 = self._client
+        if self._roll is None:
+            c = self._new_world()
+            plane = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
+            pb.changeDynamics(plane, -1, physicsClientId=c, **self._contact)
+            self._roll = (c, self._new_ball(c))
+        c, ball = self._roll
+        pos, quat = pb.getBasePositionAndOrientation(self._ball, physicsClientId=c0)
+        lin, ang = pb.getBaseVelocity(self._ball, physicsClientId=c0)
+        pb.resetBasePositionAndOrientation(ball, pos, quat, physicsClientId=c)
+        pb.resetBaseVelocity(ball, lin, ang, physicsClientId=c)
+        kl, ka = F.BALL_DRAG_LINEAR, F.BALL_DRAG_ANGULAR
+        k = 0
+        for k in range(1, max_cycles + 1):
+            if self.settings.drag != "off":  # as _apply_drag: from the cycle's start velocities
+                pos, _ = pb.getBasePositionAndOrientation(ball, physicsClientId=c)
+                pb.applyExternalForce(ball, -1, [-kl * v for v in lin], pos, pb.WORLD_FRAME, physicsClientId=c)
+                pb.applyExternalTorque(ball, -1, [-ka * w for w in ang], pb.WORLD_FRAME, physicsClientId=c)
+            pb.stepSimulation(physicsClientId=c)
+            lin, ang = pb.getBaseVelocity(ball, physicsClientId=c)
+            if math.sqrt(lin[0] ** 2 + lin[1] ** 2 + lin[2] ** 2) < stop_speed:
+                break
+        return np.array(pb.getBasePositionAndOrientation(ball, physicsClientId=c)[0]), k
+
     # -- reading ---------------------------------------------------------------------------
     def ball_contacts(self) -> tuple[str, ...]:
         """Names of the robot's bodies touching the ball now (a query: ask only when needed)."""
@@ -349,9 +393,10 @@ class PybulletBackend:
         return rot.T @ (p_world - link_pos), rot.T @ f_world
 
     def close(self) -> None:
-        if self._client is not None and pb.isConnected(self._client):
-            pb.disconnect(self._client)
-        self._client = None
+        for c in (self._client, self._roll[0] if getattr(self, "_roll", None) else None):
+            if c is not None and pb.isConnected(c):
+                pb.disconnect(c)
+        self._client, self._roll = None, None
 
     def __del__(self) -> None:  # worlds are cheap to forget; never leak a client
         try:

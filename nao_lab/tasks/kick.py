@@ -13,7 +13,10 @@ play the behaviour, hold the stance again until the ball is slower than ``stop_s
 never touched, half a second after the behaviour) or ``timeout`` seconds after the behaviour
 began. Recorded: the ball's displacement dx, dy in the robot's initial frame, the first
 foot-ball contact and the slot active then, whether the torso dropped below ``fall_height``
-(the server's not-standing height), fouls. The targeted kick adds a target drawn uniformly in
+(the server's not-standing height) up to ``fall_watch`` seconds after the behaviour, fouls.
+Once the robot has been watched that long and the ball is ``rollout_distance`` from the
+torso and touches nothing of the robot, the ball rolls on alone (``PhysicsBackend.roll_ball``:
+the same engine and settings, without the robot's cost: a 20 m kick rolls for about 7 s). The targeted kick adds a target drawn uniformly in
 ``target_box`` (relative to the robot, eq. 7.1) or fixed by ``target``.
 """
 
@@ -51,6 +54,8 @@ class KickSettings:
     timeout: float = 15.0  # s after the behaviour starts
     stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
     fall_height: float = 0.25  # m, torso centre height below which the robot has fallen
+    fall_watch: float = 1.0  # s after the behaviour during which the robot is watched for a fall
+    rollout_distance: float = 1.0  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
     target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
     target: tuple[float, float] | None = None  # m, a fixed target (grid evaluations); None: drawn
     reward: str = "kick_slot_gated"
@@ -229,8 +234,10 @@ class KickTask:
         n_slots = len(behaviour.slots)
         touch_slot, touched_by = 0, ""
         done_at = None
+        rolled_to = None
+        limit = round(s.timeout / cycle)
         k = 0
-        for k in range(1, round(s.timeout / cycle) + 1):
+        for k in range(1, limit + 1):
             if failed:
                 break
             active = player.slot_index
@@ -251,7 +258,13 @@ class KickTask:
                 waited = (k - done_at) * cycle
                 if speed < s.stop_speed and (touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
                     break
-        ball = backend.state().ball_pos
+                if (s.rollout_distance > 0 and touch_slot > 0 and waited >= s.fall_watch
+                        and math.dist(p.raw.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance
+                        and not backend.ball_contacts()):
+                    rolled_to, rolled = backend.roll_ball(s.stop_speed, limit - k)
+                    k += rolled
+                    break
+        ball = backend.state().ball_pos if rolled_to is None else rolled_to
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
         trace = KickTrace(float(d[0]), float(d[1]), touch_slot, n_slots, (float(final[0]), float(final[1])),

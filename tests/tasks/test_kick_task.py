@@ -112,3 +112,13 @@ def test_targeted_kick_environment_observes_ball_and_target_and_evaluates_a_grid
     assert result["error_median"] == pytest.approx(float(np.median(result["errors"])))
     check_env(env, skip_render_check=True)
     env.close()
+
+
+def test_the_ball_rolling_on_alone_ends_where_the_whole_world_takes_it():
+    full = _evaluator(ball_offset=(0.13, 0.0), rollout_distance=0.0)
+    alone = _evaluator(ball_offset=(0.13, 0.0), rollout_distance=0.6)
+    a, b = full.task.run(SWING, seed=0), alone.task.run(SWING, seed=0)
+    full.close(), alone.close()
+    assert a.touch_slot == b.touch_slot and a.fell == b.fell and a.fouls == b.fouls
+    assert b.dx == pytest.approx(a.dx, abs=0.02) and b.dy == pytest.approx(a.dy, abs=0.02)
+    assert a.dx > 1.0  # it really rolled
