@@ -99,9 +99,11 @@ def optimise_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
         raise SystemExit(130) from None
     finally:
         evaluator.close()
-    log.info("%s; first success at generation %s, best at %s of %d", _figures_line(summary.figures),
-             summary.first_success_generation, summary.best_generation, summary.total_generations)
-    log.info("results in %s (generations.csv, best.xml, best_fcp.xml, summary.json, checkpoint.pkl)", out_dir)
+    log.info("result (%s): %s; first success at generation %s, best at %s of %d", summary.figures.get("result"),
+             _figures_line(summary.figures), summary.first_success_generation, summary.best_generation,
+             summary.total_generations)
+    log.info("results in %s (result.xml, best.xml, favourite.xml (each also _fcp), generations.csv, summary.json, "
+             "checkpoint.pkl)", out_dir)
     return summary.best_fitness
 
 

@@ -102,6 +102,10 @@ def test_the_getup_optimisation_runs_end_to_end_and_resumes(tmp_path):
                 "total_generations", "fouls_mean", "wall_time"):
         assert key in summary
     assert summary["total_generations"] == 2
+    # the result is whichever of the best candidate and pycma's mean did better over the fresh trials
+    assert summary["result"] in ("best", "favourite") and (tmp_path / "result.xml").exists()
+    other = "favourite" if summary["result"] == "best" else "best"
+    assert summary[f"{other}_figures"]["fitness_mean"] <= summary["result_fitness_mean"]
     more = _run(tmp_path / "again", *TINY[1:], "optimiser.max_generations=3", f"resume={tmp_path}")
     assert more.returncode == 0, more.stderr
     assert json.loads((tmp_path / "summary.json").read_text())["total_generations"] == 3

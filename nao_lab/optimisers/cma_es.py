@@ -7,7 +7,9 @@ and tells pycma the negated mean fitness (pycma minimises; a NaN, from a failed 
 is scored below the generation's worst and logged). A run directory receives
 ``generations.csv`` (one row a generation), ``best.xml`` / ``best_fcp.xml`` (the best mean
 fitness so far, kept current), ``checkpoint.pkl`` (atomic, every ``checkpoint_every``
-generations, on Ctrl-C and at the end) and, at the end, ``summary.json`` (``RunSummary``).
+generations, on Ctrl-C and at the end) and, at the end, ``favourite.xml`` (pycma's mean),
+``result.xml`` (whichever of best and favourite scored higher over the summary's fresh
+trials) and ``summary.json`` (``RunSummary``), all XML in both formats.
 A checkpoint bundles pycma's whole state, numpy's global random state (pycma samples from
 it), the counters and the best so far, so ``resume`` continues to exactly the result of an
 uninterrupted run.
@@ -23,7 +25,7 @@ import os
 import pickle
 import time
 import warnings
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -178,7 +180,7 @@ class CmaRun:
             raise
         self._checkpoint(es, state)
         log.info("stopped after generation %d: %s", state.generation, stop)
-        return self._summarise(state, stop)
+        return self._summarise(state, stop, es)
 
     def _stop_reason(self, es, state: _State, started: float) -> str:
         s = self.settings
@@ -216,18 +218,13 @@ class CmaRun:
         k = int(np.argmax(means))
         if means[k] > state.best_fitness:
             state.best_fitness, state.best_x, state.best_generation = float(means[k]), [float(v) for v in X[k]], g
-            self._write_best(self.encoding.decode(X[k]))
+            self._write_xml(self.encoding.decode(X[k]), "best", "the best candidate sampled")
         row = dict(generation=g, evaluations=state.evaluations, best=float(means.max()), mean=float(means.mean()),
                    median=float(np.median(means)), std=float(means.std()), sem_best=float(sems[k]),
                    success_rate=float(np.mean(stood)), fouls=int(sum(o.fouls for o in outs)),
                    wall_time=round(state.wall_time, 2))
         with (self.out / "generations.csv").open("a", newline="") as fh:
             csv.DictWriter(fh, CSV_FIELDS).writerow(row)
-
-    def _write_best(self, behaviour: SlotBehaviour) -> None:
-        named = SlotBehaviour(behaviour.slots, name="best", description=f"nao-lab CMA-ES {self.skill}")
-        xml_io.save(named, self.out / "best.xml", self.robot, "dissertation")
-        xml_io.save(named, self.out / "best_fcp.xml", self.robot, "fcp")
 
     def _write_csv_header(self) -> None:
         with (self.out / "generations.csv").open("w", newline="") as fh:
@@ -246,19 +243,45 @@ class CmaRun:
             w.writeheader()
             w.writerows(rows)
 
-    def _summarise(self, state: _State, stop: str) -> RunSummary:
-        best = self.encoding.decode(np.array(state.best_x)) if state.best_x is not None else None
-        outs: list = []
-        if best is not None and self.settings.summary_trials > 0:
+    def _summarise(self, state: _State, stop: str, es=None) -> RunSummary:
+        """Fresh trials of the best candidate and of pycma's mean (its "favourite": on a noisy
+        problem the luckiest candidate's mean over a few trials flatters it); the one with the
+        higher mean fitness over ``summary_trials`` is the run's result, written to
+        ``result.xml`` / ``result_fcp.xml`` (``best.xml`` stays the best candidate sampled)."""
+        if state.best_x is None:
+            summary = summarise_trials(self.task_settings, [], state, stop)
+            (self.out / "summary.json").write_text(json.dumps(summary.record(), indent=2))
+            return summary
+        shapes = {"best": self.encoding.decode(np.array(state.best_x))}
+        if es is not None:
+            shapes["favourite"] = self.encoding.decode(es.result.xfavorite)
+            self._write_xml(shapes["favourite"], "favourite", "pycma's mean")
+        outs: dict[str, list] = {k: [] for k in shapes}
+        if self.settings.summary_trials > 0:
             evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
             try:
-                outs = evaluate_behaviour(evaluator, best, self.settings.summary_trials, self.settings.seed + 10_000)
+                for name, behaviour in shapes.items():
+                    outs[name] = evaluate_behaviour(evaluator, behaviour, self.settings.summary_trials,
+                                                    self.settings.seed + 10_000)
             finally:
                 if evaluator is not self.evaluator:
                     evaluator.close()
-        summary = summarise_trials(self.task_settings, outs, state, stop)
+        mean = {k: float(np.nanmean([o.fitness for o in v])) if v else -math.inf for k, v in outs.items()}
+        chosen = max(shapes, key=lambda k: mean[k])
+        self._write_xml(shapes[chosen], "result", f"the run's result ({chosen})")
+        summary = summarise_trials(self.task_settings, outs[chosen], state, stop)
+        figures = dict(summary.figures, result=chosen, result_fitness_mean=mean[chosen])
+        for name in shapes:
+            if name != chosen:
+                figures[f"{name}_figures"] = dict(tasks.summarise(self.task_settings, outs[name]), fitness_mean=mean[name])
+        summary = replace(summary, figures=figures)
         (self.out / "summary.json").write_text(json.dumps(summary.record(), indent=2))
         return summary
+
+    def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
+        named = SlotBehaviour(behaviour.slots, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}")
+        xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
+        xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
 
 
 def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int) -> list:
