@@ -100,12 +100,8 @@ def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
     return env, [np.clip(_targets(workload, k, base, phase, gain), lo, hi) for k in range(cycles)]
 
 
-def bench_raw(settings: PybulletSettings, workload: str, cycles: int) -> float:
-    """(a) Cycles/s of the bare engine replaying the same motion: the speed commands the
-    environment sent for this workload, replayed from the same start state through the
-    backend's two engine calls a cycle, ``set_joint_speeds`` (the preset's motor mode) and
-    ``step_cycle`` (its drag and grip, one ``stepSimulation``): the physics with the chosen
-    settings and nothing of the environment (no delay, clamp, sensors, referee or observation)."""
+def _recorded_speeds(settings: PybulletSettings, workload: str, cycles: int) -> list[np.ndarray]:
+    """The speed commands the environment sends the backend for this workload, from reset."""
     env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
     backend = env.sim.backend
@@ -114,20 +110,54 @@ def bench_raw(settings: PybulletSettings, workload: str, cycles: int) -> float:
     backend.set_joint_speeds = lambda speeds: (sent.append(np.array(speeds)), original(speeds))
     for a in actions:
         env.step(a)
-    backend.set_joint_speeds = original
-    env.reset(seed=0)  # the same start, restored
-    set_speeds, step = backend.set_joint_speeds, backend.step_cycle
-    t0 = time.perf_counter()
-    for speeds in sent[-cycles:]:
-        set_speeds(speeds)
-        step()
-    rate = cycles / (time.perf_counter() - t0)
     env.close()
-    return rate
+    return sent[-cycles:]
+
+
+def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, chunk: int = 50) -> tuple[float, float]:
+    """(a) and (b), measured in alternating chunks of ``chunk`` cycles in two worlds of this
+    process, so that the machine's slow spells (seconds long, +-10%) fall on both alike.
+
+    (a) raw: the bare engine replaying the environment's speed commands for this workload from
+    the same start, through the backend's two engine calls a cycle, ``set_joint_speeds`` (the
+    preset's motor mode) and ``step_cycle`` (its drag and grip, one ``stepSimulation``): the
+    physics with the chosen settings and nothing of the environment (no delay, clamp, sensors,
+    referee or observation). (b) env: ``NaoEnv.step`` on the same workload with the referee
+    judging every cycle (freeze penalty); a fall resets the episode (logged)."""
+    sent = _recorded_speeds(settings, workload, cycles)
+    raw_env, _ = _env_and_actions(settings, workload, 1)
+    raw_env.reset(seed=0)
+    backend = raw_env.sim.backend
+    set_speeds, step = backend.set_joint_speeds, backend.step_cycle
+    env, actions = _env_and_actions(settings, workload, cycles)
+    env.reset(seed=0)
+    t_raw = t_env = 0.0
+    falls, start = 0, 0
+    for c0 in range(0, cycles, chunk):
+        c1 = min(cycles, c0 + chunk)
+        t0 = time.perf_counter()
+        for speeds in sent[c0:c1]:
+            set_speeds(speeds)
+            step()
+        t1 = time.perf_counter()
+        for k in range(c0, c1):
+            _, _, terminated, _, info = env.step(actions[k - start])
+            if terminated or info["head_height"] < 0.3:
+                falls += 1
+                start = k + 1  # the motion starts over with the episode
+                env.reset(seed=0)
+        t2 = time.perf_counter()
+        t_raw += t1 - t0
+        t_env += t2 - t1
+    raw_env.close()
+    env.close()
+    if falls:
+        log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
+    return cycles / t_raw, cycles / t_env
 
 
 def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
-    """(b) Cycles/s through ``NaoEnv.step`` with the referee judging every cycle (freeze penalty)."""
+    """(b) alone: cycles/s through ``NaoEnv.step`` with the referee on (two workers, the sweep)."""
     env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
     falls, start = 0, 0
@@ -136,7 +166,7 @@ def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
         _, _, terminated, _, info = env.step(actions[k - start])
         if terminated or info["head_height"] < 0.3:
             falls += 1
-            start = k + 1  # the motion starts over with the episode
+            start = k + 1
             env.reset(seed=0)
     rate = cycles / (time.perf_counter() - t0)
     env.close()
@@ -220,12 +250,10 @@ def measure_preset(name: str, cycles: int) -> dict:
     settings = preset(name)
     out = {"preset": name, "settings": asdict(settings)}
     for w in WORKLOADS:
-        runs = [(bench_raw(settings, w, cycles), bench_env(settings, w, cycles)) for _ in range(REPEATS)]
+        runs = [bench_raw_and_env(settings, w, cycles) for _ in range(REPEATS)]
         raw = float(np.median([r for r, _ in runs]))
         env = float(np.median([e for _, e in runs]))
-        # (a) and (b) run back to back: the ratio of each pair, then the median, so a slow
-        # spell of the machine slows both sides of a pair instead of one median
-        ratio = float(np.median([e / r for r, e in runs]))
+        ratio = float(np.median([e / r for r, e in runs]))  # each run's (a) and (b) share its time window
         two = float(np.median([bench_two_workers(settings, w, cycles) for _ in range(REPEATS)]))
         out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": ratio,
                   "two_workers_cycles_per_s": two, "two_over_one": two / env}
