@@ -154,9 +154,12 @@ class PybulletBackend:
     def _new_ball(self, c: int) -> int:
         shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=F.BALL_RADIUS, physicsClientId=c)
         ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=self._PARKED, physicsClientId=c)
+        # maxJointVelocity: Bullet caps a multibody's coordinate speeds at 100 rad/s, which for
+        # a rolling ball of 4.2 cm is 4.2 m/s: a kick could not send it faster. Lifted.
         pb.changeDynamics(ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
                           lateralFriction=self.settings.lateral_friction,
-                          rollingFriction=self.settings.ball_rolling_friction, physicsClientId=c)
+                          rollingFriction=self.settings.ball_rolling_friction, maxJointVelocity=10000.0,
+                          physicsClientId=c)
         return ball
 
     # -- placing ---------------------------------------------------------------------------

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import yaml
@@ -158,3 +160,25 @@ def test_compiled_chain_matches_pybullets_link_states():
         assert st.max_link_speed == pytest.approx(max(fastest, np.linalg.norm(st.torso_lin_vel)), rel=1e-4)
     finally:
         b.close()
+
+
+def test_a_fast_ball_rolls_as_its_drag_says():
+    """Bullet caps a multibody's coordinate speeds at 100 rad/s (4.2 m/s for the rolling ball)
+    unless lifted; with the server's drag alone a rolling ball's speed decays as
+    exp(-k t), k = (c_lin + c_ang / r^2) / (m + I / r^2), so it stops after about v0 / k."""
+    import pybullet as pb
+
+    from nao_lab.robot import facts as F
+    from nao_lab.robot import build_robot
+    from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+
+    b = PybulletBackend(build_robot(0), PybulletSettings(), ball=True)
+    r, m = F.BALL_RADIUS, F.BALL_MASS
+    k = (F.BALL_DRAG_LINEAR + F.BALL_DRAG_ANGULAR / r**2) / (m + 0.4 * m)
+    v0 = 10.0
+    b.place_ball((0.0, 5.0, r))
+    pb.resetBaseVelocity(b._ball, [v0, 0, 0], [0, v0 / r, 0], physicsClientId=b._client)
+    pos, cycles = b.roll_ball(0.01, 1000)
+    b.close()
+    assert pos[0] == pytest.approx(v0 / k, rel=0.03)  # 9.5 m, not the 4 m of a capped ball
+    assert cycles * 0.02 == pytest.approx(math.log(v0 / 0.01) / k, rel=0.05)

@@ -57,6 +57,8 @@ task:
   timeout: 15.0
   stop_speed: 0.01
   fall_height: 0.25
+  fall_watch: 1.0
+  rollout_distance: 1.0
   target_box:
   - 0.0
   - 15.0
