@@ -80,6 +80,7 @@ class GetUpTaskConf:
     still_time: float = MISSING
     foul_penalty: float = MISSING
     airborne_penalty: float = MISSING
+    time_floor: float = MISSING
 
 
 @dataclass

@@ -13,3 +13,4 @@ after_pose: zero        # pose held once the behaviour is over: zero | bent_knee
 still_time: 1.0         # s: a robot lying still this long after the behaviour ends the episode early
 foul_penalty: 0.5       # fitness lost per self-collision foul (so the optimum is collision-free)
 airborne_penalty: 2.0   # fitness lost per second with no body part on the ground (hops that exploit the contacts)
+time_floor: 0.0         # s: rewards see max(dt, time_floor), so faster stands earn no more (0 = off: the dissertation's equations)

@@ -14,7 +14,7 @@ with no ground contact (hops that exploit the contact model) and nothing else.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -45,6 +45,7 @@ class GetUpSettings:
     gamma: float = 0.98  # eq. 5.7's discount
     foul_penalty: float = 0.5  # fitness lost per self-collision foul
     airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
+    time_floor: float = 0.0  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
     profile: str = "sinusoidal"  # slot interpolation: sinusoidal | linear
 
     def __post_init__(self) -> None:
@@ -92,8 +93,15 @@ def summarise(outs: list[GetUpOutcome]) -> dict:
 
 
 def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
-    """(fitness, reward): the configured reward minus the penalties. Maximised."""
+    """(fitness, reward): the configured reward minus the penalties. Maximised.
+
+    With ``time_floor`` > 0 the reward sees the stand's time as at least that: once a get-up is
+    fast enough, only standing more often raises the fitness (a shaping of ours, beyond the
+    dissertation's equations: with eq. 5.7 alone, 9 points of success rate are worth what
+    0.1 s of speed is, and a noisy search buys speed)."""
     fn = REWARDS[s.reward]
+    if s.time_floor > 0 and trace.dt < s.time_floor:
+        trace = replace(trace, dt=s.time_floor)
     kwargs: dict = {"standing": s.standing_height}
     if s.reward != "getup_final_height":
         kwargs["tolerance"] = s.stand_tolerance

@@ -57,3 +57,12 @@ def test_settings_refuse_unknown_values():
         GetUpSettings(fall="sideways")
     with pytest.raises(ValueError, match="not a get-up reward"):
         GetUpSettings(reward="kick_distance")
+
+
+def test_a_time_floor_stops_rewarding_speed():
+    fast = GetUpTrace((0.06, 0.54), 0.54, True, 0.9)
+    slow = GetUpTrace((0.06, 0.54), 0.54, True, 1.5)
+    floor = GetUpSettings(time_floor=1.3)
+    assert score(fast, floor)[0] == pytest.approx(2 + 3 / 1.3)  # as fast as the floor, no faster
+    assert score(slow, floor)[0] == pytest.approx(2 + 3 / 1.5)  # slower than the floor: unchanged
+    assert score(fast, GetUpSettings())[0] == pytest.approx(2 + 3 / 0.9)  # off by default

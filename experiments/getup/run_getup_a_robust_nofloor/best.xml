@@ -1,0 +1,113 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="best" type="SlotBehavior">
+    <slot delta="0.41486432599853496">
+        <move id="lleg1" angle="-11.360763917378293"/>
+        <move id="rleg1" angle="-11.360763917378293"/>
+        <move id="lleg2" angle="9.446739861293693"/>
+        <move id="rleg2" angle="-9.446739861293693"/>
+        <move id="lleg3" angle="69.86969482502701"/>
+        <move id="rleg3" angle="69.86969482502701"/>
+        <move id="lleg4" angle="0.7494477763864502"/>
+        <move id="rleg4" angle="0.7494477763864502"/>
+        <move id="lleg5" angle="74.526492154288"/>
+        <move id="rleg5" angle="74.526492154288"/>
+        <move id="lleg6" angle="-30.15717038080421"/>
+        <move id="rleg6" angle="30.15717038080421"/>
+        <move id="larm1" angle="44.48819993601314"/>
+        <move id="rarm1" angle="44.48819993601314"/>
+        <move id="larm2" angle="76.70104521905292"/>
+        <move id="rarm2" angle="-76.70104521905292"/>
+        <move id="larm3" angle="25.950421641156733"/>
+        <move id="rarm3" angle="-25.950421641156733"/>
+        <move id="larm4" angle="-27.871740169808383"/>
+        <move id="rarm4" angle="27.871740169808383"/>
+    </slot>
+    <slot delta="0.10689501646671393">
+        <move id="lleg1" angle="-57.03474491341768"/>
+        <move id="rleg1" angle="-57.03474491341768"/>
+        <move id="lleg2" angle="40.67453396269893"/>
+        <move id="rleg2" angle="-40.67453396269893"/>
+        <move id="lleg3" angle="52.42309182083178"/>
+        <move id="rleg3" angle="52.42309182083178"/>
+        <move id="lleg4" angle="-22.096080367635718"/>
+        <move id="rleg4" angle="-22.096080367635718"/>
+        <move id="lleg5" angle="-3.238440097440183"/>
+        <move id="rleg5" angle="-3.238440097440183"/>
+        <move id="lleg6" angle="-10.252853123034793"/>
+        <move id="rleg6" angle="10.252853123034793"/>
+        <move id="larm1" angle="-14.659717441538877"/>
+        <move id="rarm1" angle="-14.659717441538877"/>
+        <move id="larm2" angle="36.1512915528066"/>
+        <move id="rarm2" angle="-36.1512915528066"/>
+        <move id="larm3" angle="-48.85215689554659"/>
+        <move id="rarm3" angle="48.85215689554659"/>
+        <move id="larm4" angle="-83.44082474895406"/>
+        <move id="rarm4" angle="83.44082474895406"/>
+    </slot>
+    <slot delta="0.09760528875976486">
+        <move id="lleg1" angle="-89.72425115688245"/>
+        <move id="rleg1" angle="-89.72425115688245"/>
+        <move id="lleg2" angle="34.322503404231654"/>
+        <move id="rleg2" angle="-34.322503404231654"/>
+        <move id="lleg3" angle="83.10005893111106"/>
+        <move id="rleg3" angle="83.10005893111106"/>
+        <move id="lleg4" angle="-129.66235477803485"/>
+        <move id="rleg4" angle="-129.66235477803485"/>
+        <move id="lleg5" angle="-3.4101834591622673"/>
+        <move id="rleg5" angle="-3.4101834591622673"/>
+        <move id="lleg6" angle="-2.477232736636653"/>
+        <move id="rleg6" angle="2.477232736636653"/>
+        <move id="larm1" angle="72.27136238405906"/>
+        <move id="rarm1" angle="72.27136238405906"/>
+        <move id="larm2" angle="6.829370371624438"/>
+        <move id="rarm2" angle="-6.829370371624438"/>
+        <move id="larm3" angle="-12.31205598915766"/>
+        <move id="rarm3" angle="12.31205598915766"/>
+        <move id="larm4" angle="0.9515084391688315"/>
+        <move id="rarm4" angle="-0.9515084391688315"/>
+    </slot>
+    <slot delta="0.07606994132049863">
+        <move id="lleg1" angle="-70.2284847491274"/>
+        <move id="rleg1" angle="-70.2284847491274"/>
+        <move id="lleg2" angle="42.36012240830067"/>
+        <move id="rleg2" angle="-42.36012240830067"/>
+        <move id="lleg3" angle="24.06960439435484"/>
+        <move id="rleg3" angle="24.06960439435484"/>
+        <move id="lleg4" angle="-63.8095326236218"/>
+        <move id="rleg4" angle="-63.8095326236218"/>
+        <move id="lleg5" angle="-7.234941889616302"/>
+        <move id="rleg5" angle="-7.234941889616302"/>
+        <move id="lleg6" angle="-34.47545712523261"/>
+        <move id="rleg6" angle="34.47545712523261"/>
+        <move id="larm1" angle="119.65015228260313"/>
+        <move id="rarm1" angle="119.65015228260313"/>
+        <move id="larm2" angle="81.44959248632318"/>
+        <move id="rarm2" angle="-81.44959248632318"/>
+        <move id="larm3" angle="105.33502538885749"/>
+        <move id="rarm3" angle="-105.33502538885749"/>
+        <move id="larm4" angle="-22.56047391124487"/>
+        <move id="rarm4" angle="22.56047391124487"/>
+    </slot>
+    <slot delta="0.07238351825858795">
+        <move id="lleg1" angle="-50.773710927058744"/>
+        <move id="rleg1" angle="-50.773710927058744"/>
+        <move id="lleg2" angle="20.468211183972148"/>
+        <move id="rleg2" angle="-20.468211183972148"/>
+        <move id="lleg3" angle="17.029706948756058"/>
+        <move id="rleg3" angle="17.029706948756058"/>
+        <move id="lleg4" angle="-28.590570089909573"/>
+        <move id="rleg4" angle="-28.590570089909573"/>
+        <move id="lleg5" angle="-1.3032209399953665"/>
+        <move id="rleg5" angle="-1.3032209399953665"/>
+        <move id="lleg6" angle="-18.612916299110257"/>
+        <move id="rleg6" angle="18.612916299110257"/>
+        <move id="larm1" angle="13.826047077073461"/>
+        <move id="rarm1" angle="13.826047077073461"/>
+        <move id="larm2" angle="74.2431851826022"/>
+        <move id="rarm2" angle="-74.2431851826022"/>
+        <move id="larm3" angle="-24.201403569676543"/>
+        <move id="rarm3" angle="24.201403569676543"/>
+        <move id="larm4" angle="-66.91736781317123"/>
+        <move id="rarm4" angle="66.91736781317123"/>
+    </slot>
+</behavior>

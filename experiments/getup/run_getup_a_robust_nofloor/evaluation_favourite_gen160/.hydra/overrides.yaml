@@ -1,0 +1,4 @@
+- mode=evaluate
+- behaviour.file=/tmp/fav/fav.xml
+- evaluate.trials=100
+- evaluate.workers=1
