@@ -182,14 +182,20 @@ def _worker(args) -> float:
     return bench_env(settings, workload, cycles)
 
 
-def bench_two_workers(settings: PybulletSettings, workload: str, cycles: int) -> float:
-    """(c) Total cycles/s of two processes each running (b) at the same time."""
+def bench_workers(settings: PybulletSettings, workload: str, cycles: int, workers: int) -> float:
+    """Total cycles/s of ``workers`` processes each running (b) at the same time."""
     ctx = mp.get_context("spawn")
     with ctx.Manager() as manager:
-        barrier = manager.Barrier(2)
-        with ctx.Pool(2) as pool:
-            rates = pool.map(_worker, [(settings, workload, cycles, barrier)] * 2)
+        barrier = manager.Barrier(workers)
+        with ctx.Pool(workers) as pool:
+            rates = pool.map(_worker, [(settings, workload, cycles, barrier)] * workers)
     return float(sum(rates))
+
+
+def bench_two_workers(settings: PybulletSettings, workload: str, cycles: int) -> tuple[float, float]:
+    """(c): (one worker process, two at once) total cycles/s, measured back to back the same
+    way (a spawned process, warmed up), so their ratio compares like with like."""
+    return bench_workers(settings, workload, cycles, 1), bench_workers(settings, workload, cycles, 2)
 
 
 def bench_reset(settings: PybulletSettings, resets: int = 200) -> float:
@@ -254,9 +260,11 @@ def measure_preset(name: str, cycles: int) -> dict:
         raw = float(np.median([r for r, _ in runs]))
         env = float(np.median([e for _, e in runs]))
         ratio = float(np.median([e / r for r, e in runs]))  # each run's (a) and (b) share its time window
-        two = float(np.median([bench_two_workers(settings, w, cycles) for _ in range(REPEATS)]))
+        pairs = [bench_two_workers(settings, w, cycles) for _ in range(REPEATS)]
+        two = float(np.median([t for _, t in pairs]))
+        scaling = float(np.median([t / o for o, t in pairs]))
         out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": ratio,
-                  "two_workers_cycles_per_s": two, "two_over_one": two / env}
+                  "two_workers_cycles_per_s": two, "two_over_one": scaling}
     out["reset_ms"] = 1000 * bench_reset(settings)
     out["memory_mb_per_world"] = bench_memory(settings)
     out.update(soundness(settings))
