@@ -2,7 +2,8 @@
 
     .venv/bin/python experiments/getup/report.py
 
-Reads run_getup_a/ (generations.csv, summary.json), evaluation_best_getup_a/evaluation.json and
+Reads run_getup_a/ and run_getup_a_robust/ (generations.csv, summary.json),
+evaluation_best_getup_a_stage1/ and evaluation_best_getup_a/ (evaluation.json) and
 fcp/r<N>_<file>/evaluation.json; the league server's outcomes come from
 ../shared/reference/simspark_traces/summary.json when it is there.
 """
@@ -24,7 +25,7 @@ def _json(path: Path) -> dict | None:
 def table_5_1() -> str:
     run = HERE / "run_getup_a"
     s = _json(run / "summary.json")
-    ev = _json(HERE / "evaluation_best_getup_a" / "evaluation.json")
+    ev = _json(HERE / "evaluation_best_getup_a_stage1" / "evaluation.json")
     if s is None:
         return "(run_getup_a/summary.json is missing)"
     with (run / "generations.csv").open() as fh:
@@ -41,8 +42,25 @@ def table_5_1() -> str:
     if ev:
         lo, hi = ev["success_ci95"]
         dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
-        lines.append(f"| best_getup_a.xml, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
+        lines.append(f"| stage 1 best (best_getup_a_stage1.xml), mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
                      f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.2f} | |")
+    r = _json(HERE / "run_getup_a_robust" / "summary.json")
+    if r:
+        for label, f in ((f"getup_a_robust result ({r['result']}), summary", r),
+                         ("getup_a_robust best candidate, summary", r.get("best_figures"))):
+            if not f:
+                continue
+            lo, hi = f["success_ci95"]
+            dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"
+            lines.append(f"| {label} ({f['trials']} trials) | 5 | {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) "
+                         f"| {dur} | {r['first_success_generation']} | {r['best_generation']} | {r['total_generations']} "
+                         f"| {f['fouls_mean']:.3f} | {r['wall_time'] / 60:.0f} min |")
+    ev = _json(HERE / "evaluation_best_getup_a" / "evaluation.json")
+    if ev:
+        lo, hi = ev["success_ci95"]
+        dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
+        lines.append(f"| best_getup_a.xml (= that result), mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
+                     f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.3f} | |")
     return "\n".join(lines)
 
 

@@ -52,6 +52,7 @@ task:
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
+  time_floor: 0.0
 reward:
   name: getup_discounted
   gamma: 0.98
@@ -63,6 +64,7 @@ behaviour:
   search_radius: 45.0
   delta_min: 0.06
   delta_max: 1.0
+  search_all_joints: false
   file: experiments/getup/best_getup_a.xml
 optimiser:
   name: cma
@@ -80,11 +82,14 @@ optimiser:
 evaluate:
   trials: 200
   seed: 7
-  workers: 0
+  workers: 1
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2
   noise_command: 0.05
+  target_grid:
+  - 4
+  - 3
 resume: null
 env:
   start_pose: standing_bent_knees

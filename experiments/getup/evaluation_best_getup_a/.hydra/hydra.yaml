@@ -112,10 +112,11 @@ hydra:
     - mode=evaluate
     - behaviour.file=experiments/getup/best_getup_a.xml
     - evaluate.trials=200
+    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,evaluate.workers=1,mode=evaluate
     id: ???
     num: ???
     config_name: config
@@ -145,12 +146,12 @@ hydra:
       experiment: null
       optimiser: cma
       behaviour: slots
-      reward: getup_discounted
       task: getup
       referee: penetration
       server: league
       sim: pybullet
       robot: nao0
+      reward: getup
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default

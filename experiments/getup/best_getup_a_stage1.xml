@@ -1,0 +1,113 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="best" type="SlotBehavior">
+    <slot delta="0.4533171578948179">
+        <move id="lleg1" angle="-17.89218289105264"/>
+        <move id="rleg1" angle="-17.89218289105264"/>
+        <move id="lleg2" angle="10.251809911741816"/>
+        <move id="rleg2" angle="-10.251809911741816"/>
+        <move id="lleg3" angle="68.3984583609457"/>
+        <move id="rleg3" angle="68.3984583609457"/>
+        <move id="lleg4" angle="0.8309289461106744"/>
+        <move id="rleg4" angle="0.8309289461106744"/>
+        <move id="lleg5" angle="62.761313959376565"/>
+        <move id="rleg5" angle="62.761313959376565"/>
+        <move id="lleg6" angle="-26.863808635083682"/>
+        <move id="rleg6" angle="26.863808635083682"/>
+        <move id="larm1" angle="36.81531131560699"/>
+        <move id="rarm1" angle="36.81531131560699"/>
+        <move id="larm2" angle="68.61857089204634"/>
+        <move id="rarm2" angle="-68.61857089204634"/>
+        <move id="larm3" angle="28.927897656773283"/>
+        <move id="rarm3" angle="-28.927897656773283"/>
+        <move id="larm4" angle="-50.24513976515602"/>
+        <move id="rarm4" angle="50.24513976515602"/>
+    </slot>
+    <slot delta="0.1359676228936359">
+        <move id="lleg1" angle="-64.57372513369448"/>
+        <move id="rleg1" angle="-64.57372513369448"/>
+        <move id="lleg2" angle="44.127641052509205"/>
+        <move id="rleg2" angle="-44.127641052509205"/>
+        <move id="lleg3" angle="60.867252972077296"/>
+        <move id="rleg3" angle="60.867252972077296"/>
+        <move id="lleg4" angle="-22.307150602742652"/>
+        <move id="rleg4" angle="-22.307150602742652"/>
+        <move id="lleg5" angle="4.192982116162646"/>
+        <move id="rleg5" angle="4.192982116162646"/>
+        <move id="lleg6" angle="-16.431523705719833"/>
+        <move id="rleg6" angle="16.431523705719833"/>
+        <move id="larm1" angle="7.396765428882901"/>
+        <move id="rarm1" angle="7.396765428882901"/>
+        <move id="larm2" angle="41.242811999036235"/>
+        <move id="rarm2" angle="-41.242811999036235"/>
+        <move id="larm3" angle="-36.99510331906967"/>
+        <move id="rarm3" angle="36.99510331906967"/>
+        <move id="larm4" angle="-87.30951338766072"/>
+        <move id="rarm4" angle="87.30951338766072"/>
+    </slot>
+    <slot delta="0.06204295781199316">
+        <move id="lleg1" angle="-89.99957331675205"/>
+        <move id="rleg1" angle="-89.99957331675205"/>
+        <move id="lleg2" angle="30.785931193538303"/>
+        <move id="rleg2" angle="-30.785931193538303"/>
+        <move id="lleg3" angle="73.49878766652097"/>
+        <move id="rleg3" angle="73.49878766652097"/>
+        <move id="lleg4" angle="-118.05788265895902"/>
+        <move id="rleg4" angle="-118.05788265895902"/>
+        <move id="lleg5" angle="-7.532295788596329"/>
+        <move id="rleg5" angle="-7.532295788596329"/>
+        <move id="lleg6" angle="-9.363091829729541"/>
+        <move id="rleg6" angle="9.363091829729541"/>
+        <move id="larm1" angle="98.79421449286083"/>
+        <move id="rarm1" angle="98.79421449286083"/>
+        <move id="larm2" angle="17.762975741687516"/>
+        <move id="rarm2" angle="-17.762975741687516"/>
+        <move id="larm3" angle="-20.25793480319348"/>
+        <move id="rarm3" angle="20.25793480319348"/>
+        <move id="larm4" angle="-1.1796942081602992"/>
+        <move id="rarm4" angle="1.1796942081602992"/>
+    </slot>
+    <slot delta="0.0634540932611339">
+        <move id="lleg1" angle="-65.1832037527787"/>
+        <move id="rleg1" angle="-65.1832037527787"/>
+        <move id="lleg2" angle="39.355567657570504"/>
+        <move id="rleg2" angle="-39.355567657570504"/>
+        <move id="lleg3" angle="40.49537850081296"/>
+        <move id="rleg3" angle="40.49537850081296"/>
+        <move id="lleg4" angle="-71.75272407682232"/>
+        <move id="rleg4" angle="-71.75272407682232"/>
+        <move id="lleg5" angle="-17.62542144223856"/>
+        <move id="rleg5" angle="-17.62542144223856"/>
+        <move id="lleg6" angle="-41.48723045046006"/>
+        <move id="rleg6" angle="41.48723045046006"/>
+        <move id="larm1" angle="111.63674313904586"/>
+        <move id="rarm1" angle="111.63674313904586"/>
+        <move id="larm2" angle="78.3834297648542"/>
+        <move id="rarm2" angle="-78.3834297648542"/>
+        <move id="larm3" angle="103.32453768081548"/>
+        <move id="rarm3" angle="-103.32453768081548"/>
+        <move id="larm4" angle="-24.11275575205744"/>
+        <move id="rarm4" angle="24.11275575205744"/>
+    </slot>
+    <slot delta="0.3522885328124128">
+        <move id="lleg1" angle="-22.763057074199125"/>
+        <move id="rleg1" angle="-22.763057074199125"/>
+        <move id="lleg2" angle="11.984550524560525"/>
+        <move id="rleg2" angle="-11.984550524560525"/>
+        <move id="lleg3" angle="14.080528504278085"/>
+        <move id="rleg3" angle="14.080528504278085"/>
+        <move id="lleg4" angle="-37.616763397937476"/>
+        <move id="rleg4" angle="-37.616763397937476"/>
+        <move id="lleg5" angle="3.757635908880836"/>
+        <move id="rleg5" angle="3.757635908880836"/>
+        <move id="lleg6" angle="-15.320531248589624"/>
+        <move id="rleg6" angle="15.320531248589624"/>
+        <move id="larm1" angle="9.653046720149476"/>
+        <move id="rarm1" angle="9.653046720149476"/>
+        <move id="larm2" angle="63.83865116842806"/>
+        <move id="rarm2" angle="-63.83865116842806"/>
+        <move id="larm3" angle="-72.49358666387909"/>
+        <move id="rarm3" angle="72.49358666387909"/>
+        <move id="larm4" angle="-76.98811744841389"/>
+        <move id="rarm4" angle="76.98811744841389"/>
+    </slot>
+</behavior>
