@@ -29,7 +29,7 @@ def table_6_1() -> str:
     s = _json(run / "summary.json")
     lines = ["| | slots | distance dx, m | lateral abs(dy), m | direction, deg | falls | fouls/trial | first touch: slot -> trials | generations, wall time |",
              "|---|---|---|---|---|---|---|---|---|",
-             "| dissertation (Table 6.1) | 3 (2 used) | > 18 | straight | | | 0 | slot 2 of 3 | 1488 gens, 10 trials each |"]
+             "| dissertation (Table 6.1) | 3 (2 used) | > 18 | straight | | | 0 | 2 of the 3 slots used (pull back, swing) | 1488 gens, 10 trials each |"]
     if s is None:
         return "\n".join(lines + ["| (run_kick_cma/summary.json is missing) | | | | | | | | |"])
     with (run / "generations.csv").open() as fh:
