@@ -182,3 +182,17 @@ def test_a_fast_ball_rolls_as_its_drag_says():
     b.close()
     assert pos[0] == pytest.approx(v0 / k, rel=0.03)  # 9.5 m, not the 4 m of a capped ball
     assert cycles * 0.02 == pytest.approx(math.log(v0 / 0.01) / k, rel=0.05)
+
+
+def test_a_parked_ball_leaves_the_robot_alone():
+    """Out of play the ball rests far away on the ground; parked under the plane, Bullet threw it up
+    under the robot while the start pose settled (it lifted a standing robot by 10 cm)."""
+    from nao_lab.envs.nao_env import NaoEnv
+
+    heights = []
+    for ball in (False, True):
+        env = NaoEnv(start_pose="standing_bent_knees", ball=ball)
+        env.reset(seed=0)
+        heights.append(float(env.sim.backend.state().torso_pos[2]))
+        env.close()
+    assert heights[1] == pytest.approx(heights[0], abs=1e-4)
