@@ -1,0 +1,8 @@
+- experiment=getup_a_robust
+- behaviour.init_file=experiments/getup/run_getup_a_robust/result.xml
+- behaviour.search_radius=10.0
+- optimiser.sigma0=0.06
+- optimiser.trials=12
+- task.foul_penalty=1.0
+- +optimiser.options.tolfunhist=0
+- optimiser.max_wall_time=1440

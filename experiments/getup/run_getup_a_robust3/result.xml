@@ -1,0 +1,113 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="result" type="SlotBehavior">
+    <slot delta="0.49978578680422875">
+        <move id="lleg1" angle="-11.99340243779444"/>
+        <move id="rleg1" angle="-11.99340243779444"/>
+        <move id="lleg2" angle="10.564901135348617"/>
+        <move id="rleg2" angle="-10.564901135348617"/>
+        <move id="lleg3" angle="62.262563002585956"/>
+        <move id="rleg3" angle="62.262563002585956"/>
+        <move id="lleg4" angle="-4.2045181246525605"/>
+        <move id="rleg4" angle="-4.2045181246525605"/>
+        <move id="lleg5" angle="74.43231907527559"/>
+        <move id="rleg5" angle="74.43231907527559"/>
+        <move id="lleg6" angle="-25.52573119550733"/>
+        <move id="rleg6" angle="25.52573119550733"/>
+        <move id="larm1" angle="39.23637138168237"/>
+        <move id="rarm1" angle="39.23637138168237"/>
+        <move id="larm2" angle="87.71061350334774"/>
+        <move id="rarm2" angle="-87.71061350334774"/>
+        <move id="larm3" angle="11.992528053091151"/>
+        <move id="rarm3" angle="-11.992528053091151"/>
+        <move id="larm4" angle="-19.81455638420898"/>
+        <move id="rarm4" angle="19.81455638420898"/>
+    </slot>
+    <slot delta="0.21104889150431624">
+        <move id="lleg1" angle="-65.01630372435191"/>
+        <move id="rleg1" angle="-65.01630372435191"/>
+        <move id="lleg2" angle="44.999856383770975"/>
+        <move id="rleg2" angle="-44.999856383770975"/>
+        <move id="lleg3" angle="59.884524855538906"/>
+        <move id="rleg3" angle="59.884524855538906"/>
+        <move id="lleg4" angle="-24.06198664813695"/>
+        <move id="rleg4" angle="-24.06198664813695"/>
+        <move id="lleg5" angle="-12.951964370587259"/>
+        <move id="rleg5" angle="-12.951964370587259"/>
+        <move id="lleg6" angle="-5.912858241506635"/>
+        <move id="rleg6" angle="5.912858241506635"/>
+        <move id="larm1" angle="-14.72956788359122"/>
+        <move id="rarm1" angle="-14.72956788359122"/>
+        <move id="larm2" angle="43.951946446980934"/>
+        <move id="rarm2" angle="-43.951946446980934"/>
+        <move id="larm3" angle="-39.685566394253115"/>
+        <move id="rarm3" angle="39.685566394253115"/>
+        <move id="larm4" angle="-88.46427623057323"/>
+        <move id="rarm4" angle="88.46427623057323"/>
+    </slot>
+    <slot delta="0.15048705412717883">
+        <move id="lleg1" angle="-83.38171876878701"/>
+        <move id="rleg1" angle="-83.38171876878701"/>
+        <move id="lleg2" angle="43.921325496746576"/>
+        <move id="rleg2" angle="-43.921325496746576"/>
+        <move id="lleg3" angle="85.82795083723401"/>
+        <move id="rleg3" angle="85.82795083723401"/>
+        <move id="lleg4" angle="-129.53859605797885"/>
+        <move id="rleg4" angle="-129.53859605797885"/>
+        <move id="lleg5" angle="7.290349888417525"/>
+        <move id="rleg5" angle="7.290349888417525"/>
+        <move id="lleg6" angle="-2.558906184104311"/>
+        <move id="rleg6" angle="2.558906184104311"/>
+        <move id="larm1" angle="77.18183931421711"/>
+        <move id="rarm1" angle="77.18183931421711"/>
+        <move id="larm2" angle="0.3033053511191668"/>
+        <move id="rarm2" angle="-0.3033053511191668"/>
+        <move id="larm3" angle="-4.348690341445256"/>
+        <move id="rarm3" angle="4.348690341445256"/>
+        <move id="larm4" angle="-7.75347789546335"/>
+        <move id="rarm4" angle="7.75347789546335"/>
+    </slot>
+    <slot delta="0.06009676602195689">
+        <move id="lleg1" angle="-73.00266894126885"/>
+        <move id="rleg1" angle="-73.00266894126885"/>
+        <move id="lleg2" angle="44.98415206853781"/>
+        <move id="rleg2" angle="-44.98415206853781"/>
+        <move id="lleg3" angle="40.02746601202321"/>
+        <move id="rleg3" angle="40.02746601202321"/>
+        <move id="lleg4" angle="-72.1802233058279"/>
+        <move id="rleg4" angle="-72.1802233058279"/>
+        <move id="lleg5" angle="-21.629855390422257"/>
+        <move id="rleg5" angle="-21.629855390422257"/>
+        <move id="lleg6" angle="-41.69225951887119"/>
+        <move id="rleg6" angle="41.69225951887119"/>
+        <move id="larm1" angle="117.56504934600075"/>
+        <move id="rarm1" angle="117.56504934600075"/>
+        <move id="larm2" angle="55.86040115254281"/>
+        <move id="rarm2" angle="-55.86040115254281"/>
+        <move id="larm3" angle="106.16102175006031"/>
+        <move id="rarm3" angle="-106.16102175006031"/>
+        <move id="larm4" angle="-10.892254603375926"/>
+        <move id="rarm4" angle="10.892254603375926"/>
+    </slot>
+    <slot delta="0.13677467447637">
+        <move id="lleg1" angle="-22.613374113118425"/>
+        <move id="rleg1" angle="-22.613374113118425"/>
+        <move id="lleg2" angle="16.237685897006106"/>
+        <move id="rleg2" angle="-16.237685897006106"/>
+        <move id="lleg3" angle="13.013704391621332"/>
+        <move id="rleg3" angle="13.013704391621332"/>
+        <move id="lleg4" angle="-20.665994523372476"/>
+        <move id="rleg4" angle="-20.665994523372476"/>
+        <move id="lleg5" angle="-7.5709041018567875"/>
+        <move id="rleg5" angle="-7.5709041018567875"/>
+        <move id="lleg6" angle="-43.80179066579032"/>
+        <move id="rleg6" angle="43.80179066579032"/>
+        <move id="larm1" angle="9.883349461155241"/>
+        <move id="rarm1" angle="9.883349461155241"/>
+        <move id="larm2" angle="63.449776597472024"/>
+        <move id="rarm2" angle="-63.449776597472024"/>
+        <move id="larm3" angle="8.267821359178143"/>
+        <move id="rarm3" angle="-8.267821359178143"/>
+        <move id="larm4" angle="-80.59286712805897"/>
+        <move id="rarm4" angle="80.59286712805897"/>
+    </slot>
+</behavior>
