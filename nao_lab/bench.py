@@ -114,6 +114,29 @@ def _recorded_speeds(settings: PybulletSettings, workload: str, cycles: int) -> 
     return sent[-cycles:]
 
 
+class _Workload:
+    """Steps an environment through a workload's actions; a fall resets the episode and the
+    motion starts over (counted, logged by the caller)."""
+
+    def __init__(self, env, actions) -> None:
+        self.env, self.actions, self.falls, self._start = env, actions, 0, 0
+        env.reset(seed=0)
+
+    def steps(self, k0: int, k1: int) -> None:
+        env = self.env
+        for k in range(k0, k1):
+            _, _, terminated, _, info = env.step(self.actions[k - self._start])
+            if terminated or info["head_height"] < 0.3:
+                self.falls += 1
+                self._start = k + 1
+                env.reset(seed=0)
+
+
+def _log_falls(workload: str, falls: int) -> None:
+    if falls:
+        log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
+
+
 def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, chunk: int = 50) -> tuple[float, float]:
     """(a) and (b), measured in alternating chunks of ``chunk`` cycles in two worlds of this
     process, so that the machine's slow spells (seconds long, +-10%) fall on both alike.
@@ -129,10 +152,8 @@ def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, ch
     raw_env.reset(seed=0)
     backend = raw_env.sim.backend
     set_speeds, step = backend.set_joint_speeds, backend.step_cycle
-    env, actions = _env_and_actions(settings, workload, cycles)
-    env.reset(seed=0)
+    run = _Workload(*_env_and_actions(settings, workload, cycles))
     t_raw = t_env = 0.0
-    falls, start = 0, 0
     for c0 in range(0, cycles, chunk):
         c1 = min(cycles, c0 + chunk)
         t0 = time.perf_counter()
@@ -140,38 +161,24 @@ def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, ch
             set_speeds(speeds)
             step()
         t1 = time.perf_counter()
-        for k in range(c0, c1):
-            _, _, terminated, _, info = env.step(actions[k - start])
-            if terminated or info["head_height"] < 0.3:
-                falls += 1
-                start = k + 1  # the motion starts over with the episode
-                env.reset(seed=0)
+        run.steps(c0, c1)
         t2 = time.perf_counter()
         t_raw += t1 - t0
         t_env += t2 - t1
     raw_env.close()
-    env.close()
-    if falls:
-        log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
+    run.env.close()
+    _log_falls(workload, run.falls)
     return cycles / t_raw, cycles / t_env
 
 
 def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
     """(b) alone: cycles/s through ``NaoEnv.step`` with the referee on (two workers, the sweep)."""
-    env, actions = _env_and_actions(settings, workload, cycles)
-    env.reset(seed=0)
-    falls, start = 0, 0
+    run = _Workload(*_env_and_actions(settings, workload, cycles))
     t0 = time.perf_counter()
-    for k in range(cycles):
-        _, _, terminated, _, info = env.step(actions[k - start])
-        if terminated or info["head_height"] < 0.3:
-            falls += 1
-            start = k + 1
-            env.reset(seed=0)
+    run.steps(0, cycles)
     rate = cycles / (time.perf_counter() - t0)
-    env.close()
-    if falls:
-        log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
+    run.env.close()
+    _log_falls(workload, run.falls)
     return rate
 
 

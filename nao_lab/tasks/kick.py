@@ -140,6 +140,18 @@ def check_placement(robot: RobotModel, s: KickSettings) -> None:
             raise ValueError(f"task.ball_offset={list(s.ball_offset)} puts the ball inside the robot's {n}")
 
 
+def yaw_of(rot: np.ndarray) -> float:
+    """Heading (rad) of a torso -> world rotation matrix."""
+    return math.atan2(rot[1, 0], rot[0, 0])
+
+
+def to_frame(world_xy, origin, yaw: float) -> np.ndarray:
+    """World xy -> the frame at ``origin`` turned by ``yaw`` (x forward, y left)."""
+    d = np.asarray(world_xy[:2], float) - np.asarray(origin[:2], float)
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+
+
 @dataclass
 class KickScene:
     """The ball (and target) placed for one episode, and the robot's start frame."""
@@ -151,15 +163,13 @@ class KickScene:
 
     def relative(self, world_xy: np.ndarray) -> np.ndarray:
         """World xy -> the robot's start frame (x forward, y left), relative to its start torso."""
-        d = np.asarray(world_xy[:2], float) - self.origin
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+        return to_frame(world_xy, self.origin, self.yaw)
 
     @staticmethod
     def place(env: NaoEnv, s: KickSettings, rng: np.random.Generator) -> "KickScene":
         sim = env.sim
         raw = sim.backend.state()
-        yaw = math.atan2(raw.torso_rot[1, 0], raw.torso_rot[0, 0])
+        yaw = yaw_of(raw.torso_rot)
         names = sim.backend.box_names
         foot = raw.box_pos[names.index(s.kicking_foot)]
         c, sn = math.cos(yaw), math.sin(yaw)
@@ -324,15 +334,8 @@ class KickEnvTask:
         self._touched = self._done = False
         self._ball_start = np.zeros(3)
 
-    def _frame(self, p: Perception) -> tuple[np.ndarray, float]:
-        rot = p.raw.torso_rot
-        return p.torso_pos, math.atan2(rot[1, 0], rot[0, 0])
-
     def _to_torso(self, p: Perception, xy: np.ndarray) -> np.ndarray:
-        pos, yaw = self._frame(p)
-        d = np.asarray(xy[:2], float) - pos[:2]
-        c, s = math.cos(yaw), math.sin(yaw)
-        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+        return to_frame(xy, p.torso_pos, yaw_of(p.raw.torso_rot))
 
     def _ball(self, p: Perception) -> np.ndarray:
         if p.ball_pos is None:
