@@ -81,6 +81,9 @@ class GetUpTaskConf:
     foul_penalty: float = MISSING
     airborne_penalty: float = MISSING
     time_floor: float = MISSING
+    near_foul_depth: float = MISSING
+    near_foul_penalty: float = MISSING
+    sway_penalty: float = MISSING
 
 
 @dataclass

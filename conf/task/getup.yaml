@@ -14,3 +14,6 @@ still_time: 1.0         # s: a robot lying still this long after the behaviour e
 foul_penalty: 0.5       # fitness lost per self-collision foul (so the optimum is collision-free)
 airborne_penalty: 2.0   # fitness lost per second with no body part on the ground (hops that exploit the contacts)
 time_floor: 0.0         # s: rewards see max(dt, time_floor), so faster stands earn no more (0 = off: the dissertation's equations)
+near_foul_depth: 0.0     # m of self-penetration beyond a pair's resting overlap still free of near_foul_penalty (the rule fouls at 0.004)
+near_foul_penalty: 0.0   # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
+sway_penalty: 0.0        # fitness lost per radian of the torso's largest tilt while held standing: prefers stands that settle (0 = off)

@@ -24,6 +24,8 @@ class GetUpTrace:
     dt: float  # s: time until standing if stood, else the motion's duration
     fouls: int = 0
     airborne: float = 0.0  # s with no body part on the ground
+    deepest: float = -1.0  # m: the deepest self-penetration beyond the pair's resting overlap (negative: a gap)
+    sway: float = 0.0  # rad: the torso's largest tilt from vertical while it was held standing
 
 
 def _stands(t: GetUpTrace, standing: float, tolerance: float) -> bool:

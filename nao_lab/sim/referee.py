@@ -150,6 +150,7 @@ class SelfCollisionReferee:
     def reset(self) -> None:
         self.fouls: list[Foul] = []
         self.colliding_cycles = 0
+        self.deepest = -np.inf  # m: the episode's deepest penetration beyond the pair's allowance (a foul's margin)
         self._was_colliding = np.zeros(len(self.pair_names), bool)
         self._any_was_colliding = False
         self._last_thaw = -np.inf
@@ -177,6 +178,9 @@ class SelfCollisionReferee:
         if self.settings.penalty == "off":
             return []
         depth, colliding = self._judge(pos, rot)
+        excess = float((depth - self.allowance).max())
+        if excess > self.deepest:
+            self.deepest = excess
         if not colliding.any():  # the usual cycle: nothing to record or freeze
             if self._any_was_colliding:
                 self._was_colliding[:] = False

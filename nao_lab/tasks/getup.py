@@ -46,6 +46,9 @@ class GetUpSettings:
     foul_penalty: float = 0.5  # fitness lost per self-collision foul
     airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
     time_floor: float = 0.0  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
+    near_foul_depth: float = 0.0  # m of self-penetration (beyond resting overlap) that is still free of near_foul_penalty
+    near_foul_penalty: float = 0.0  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
+    sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
     profile: str = "sinusoidal"  # slot interpolation: sinusoidal | linear
 
     def __post_init__(self) -> None:
@@ -72,6 +75,8 @@ class GetUpOutcome:
     airborne: float
     cycles: int
     sim_failed: bool
+    deepest: float = -1.0  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
+    sway: float = 0.0  # rad, the torso's largest tilt while held standing
 
     @property
     def success(self) -> bool:
@@ -89,6 +94,8 @@ def summarise(outs: list[GetUpOutcome]) -> dict:
         "success_ci95": list(wilson_interval(len(wins), n)),
         "duration_mean": float(np.mean([o.dt for o in wins])) if wins else None,
         "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
+        # how close the trials came to a foul: the 2019 rule fouls beyond 4 mm
+        "penetration_max_mm": round(1000 * max(o.deepest for o in outs), 2) if n else None,
     }
 
 
@@ -98,7 +105,10 @@ def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
     With ``time_floor`` > 0 the reward sees the stand's time as at least that: once a get-up is
     fast enough, only standing more often raises the fitness (a shaping of ours, beyond the
     dissertation's equations: with eq. 5.7 alone, 9 points of success rate are worth what
-    0.1 s of speed is, and a noisy search buys speed)."""
+    0.1 s of speed is, and a noisy search buys speed). ``near_foul_penalty`` and ``sway_penalty``
+    are margins of ours too: a get-up that comes within a millimetre of a foul, or stands
+    wobbling, falls or fouls in some noisy trials, and the count of those is too coarse a
+    signal for the search once most trials succeed."""
     fn = REWARDS[s.reward]
     if s.time_floor > 0 and trace.dt < s.time_floor:
         trace = replace(trace, dt=s.time_floor)
@@ -108,7 +118,9 @@ def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
     if s.reward == "getup_discounted":
         kwargs["gamma"] = s.gamma
     reward = fn(trace, **kwargs)
-    fitness = reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
+    near = max(0.0, trace.deepest - s.near_foul_depth) * 1000.0  # mm
+    fitness = (reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
+               - s.near_foul_penalty * near - s.sway_penalty * trace.sway)
     return fitness, reward
 
 
@@ -134,6 +146,7 @@ class GetUpTask:
         still_cycles = round(s.still_time / cycle)
         threshold = s.standing_height - s.stand_tolerance
         up_run = still_run = airborne = 0
+        tilt_max = sway = 0.0
         still_from = -1.0
         stood_at = None
         info = {"fouls": 0, "sim_failed": False, "head_height": float(sim.last.head_pos[2])}
@@ -153,10 +166,14 @@ class GetUpTask:
                 break
             # upright: the torso's axis within 30 degrees of vertical (ground truth; the accelerometer
             # jitters under noise and would delay the stand it is meant to confirm)
-            upright = p.raw.torso_rot[2, 2] > 0.866
-            up_run = up_run + 1 if (h >= threshold and upright) else 0
+            cos_tilt = p.raw.torso_rot[2, 2]
+            if h >= threshold and cos_tilt > 0.866:
+                up_run += 1
+                tilt_max = max(tilt_max, math.acos(min(1.0, cos_tilt)))
+            else:
+                up_run, tilt_max = 0, 0.0
             if up_run >= stand_cycles:
-                stood_at = (k - up_run + 1) * cycle
+                stood_at, sway = (k - up_run + 1) * cycle, tilt_max
                 break
             if player.done:  # lying still: the head stays within 1 cm (gyros jitter under noise)
                 if h < threshold and abs(h - still_from) < 0.01:
@@ -168,9 +185,10 @@ class GetUpTask:
         stood = stood_at is not None
         dt = stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
-                           int(info["fouls"]), airborne * cycle)
+                           int(info["fouls"]), airborne * cycle, max(float(sim.referee.deepest), -1.0), sway)
         fitness, reward = score(trace, s)
         failed = bool(info["sim_failed"])
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")
-        return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k, failed)
+        return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k, failed,
+                            trace.deepest, sway)

@@ -55,6 +55,31 @@ def test_resting_overlap_is_allowed_but_not_more():
     assert sum(a > 0 for a in ref.allowance) == 2  # only the two thigh-forearm pairs
 
 
+def test_the_deepest_penetration_is_kept_as_the_foul_margin():
+    """``deepest``: the episode's worst penetration beyond each pair's allowance; a foul is
+    deepest > 4 mm, so a search can keep a margin to it. In the zero pose no boxes meet (nothing
+    to report); FC Portugal's Zero sits at its allowance (0 beyond it); crossed legs go cm deep;
+    a later, shallower cycle does not lower it."""
+    ref = SelfCollisionReferee(ROBOT, BOXES, RefereeSettings(penalty="record"))
+
+    def judge(q, t):
+        poses = body_poses(ROBOT, q)
+        ref.judge(t, np.array([poses[b][0] for b in BOXES]), np.array([poses[b][1] for b in BOXES]))
+
+    judge(named_joint_angles(ROBOT, "zero"), 0.02)
+    assert ref.deepest == -np.inf
+    judge(named_joint_angles(ROBOT, "fcp_zero"), 0.03)
+    assert ref.deepest == pytest.approx(0.0, abs=1e-9)  # thigh-forearm exactly at its allowance
+    crossed = _pose(**LEGS_CROSSED)
+    judge(crossed, 0.04)
+    deep = penetration_depth(ROBOT, crossed, "lshank", "rshank")
+    assert ref.deepest >= deep > 0.004
+    judge(named_joint_angles(ROBOT, "zero"), 0.06)
+    assert ref.deepest >= deep
+    ref.reset()
+    assert ref.deepest == -np.inf
+
+
 def test_pure_roll_crossing_escapes_the_server_test():
     """The server's un-normalised edge axes vanish for parallel edges: a pure hip-roll crossing
     (legs overlapping by cm) is never flagged there, but it is a penetration foul."""

@@ -33,6 +33,8 @@ def test_fc_portugals_back_get_up_stands_as_on_the_server():
     assert out.stood and out.fouls == 0
     assert 0.8 < out.dt < 2.0  # its 0.84 s of slots, then the stance
     assert out.fitness > 2.0  # eq. 5.7: > 2 means it stood
+    assert 0.0 < out.sway < 0.52  # the stand's largest torso tilt, under the 30 deg of "upright"
+    assert -1.0 < out.deepest < 0.05  # measured, not the "never judged" default
 
 
 def test_a_behaviour_that_does_nothing_stays_down_and_ends_early():
@@ -50,6 +52,17 @@ def test_penalties_lower_the_fitness():
     s = GetUpSettings(foul_penalty=0.5, airborne_penalty=2.0)
     fitness, reward = score(trace, s)
     assert reward == pytest.approx(4.0) and fitness == pytest.approx(4.0 - 1.0 - 0.2)
+
+
+def test_margin_penalties_cost_per_mm_and_per_radian():
+    """Hand-worked: 3.5 mm deep with 2 mm free costs 1.5 mm x 0.2 = 0.3; 0.2 rad of sway x 1.0
+    = 0.2; both off by default; a gap (negative depth) costs nothing."""
+    trace = GetUpTrace((0.06, 0.54), 0.54, True, 1.5, deepest=0.0035, sway=0.2)
+    s = GetUpSettings(near_foul_depth=0.002, near_foul_penalty=0.2, sway_penalty=1.0)
+    assert score(trace, s)[0] == pytest.approx(4.0 - 0.3 - 0.2)
+    assert score(trace, GetUpSettings())[0] == pytest.approx(4.0)
+    gap = GetUpTrace((0.06, 0.54), 0.54, True, 1.5, deepest=-0.01)
+    assert score(gap, s)[0] == pytest.approx(4.0)
 
 
 def test_settings_refuse_unknown_values():
