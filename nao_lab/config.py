@@ -37,6 +37,7 @@ class SimConf:
     grip: float = MISSING
     grip_cap: float = MISSING
     ball_rolling_friction: float = MISSING
+    ball_robot_bounce: float = MISSING
     hold_gain: float = MISSING
     hold_window: float = MISSING
 

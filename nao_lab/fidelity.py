@@ -188,6 +188,19 @@ def fidelity_getup(sim: Simulator, trace: Trace) -> dict:
     return out
 
 
+def ball_decay_time(ball: np.ndarray, cycle: float = 0.02) -> float:
+    """Time constant (s) of a rolling ball's speed, v ~ exp(-t / tau): a log-linear fit over
+    the cycles after its fastest, while it is slower than 80% of that and faster than 0.2 m/s
+    (the contact's start and the last creep left out). NaN if it never rolled."""
+    v = np.linalg.norm(np.diff(ball[:, :2], axis=0), axis=1) / cycle
+    k = int(np.argmax(v))
+    t = np.nonzero((v[k:] < 0.8 * v[k]) & (v[k:] > 0.2))[0]
+    if v[k] < 0.5 or len(t) < 10:
+        return float("nan")
+    slope = np.polyfit(t * cycle, np.log(v[k:][t]), 1)[0]
+    return float(-1.0 / slope)
+
+
 def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
     # the trainer's ball appears a few rows into "ball_placed": start just before the kick
     first = trace.phase("kick_slot")[0] - 5
@@ -201,7 +214,9 @@ def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
 
     server = dist_dir(trace.ball[end])
     mine = dist_dir(ours["ball"][-1])
-    return {"server_distance_m": server[0], "server_direction_deg": server[1],
+    return {"server_ball_decay_s": ball_decay_time(trace.ball[first + 5:]),
+            "ours_ball_decay_s": ball_decay_time(ours["ball"][5:]),
+            "server_distance_m": server[0], "server_direction_deg": server[1],
             "ours_distance_m": mine[0], "ours_direction_deg": mine[1],
             "distance_ratio": mine[0] / server[0] if server[0] > 0 else float("nan"),
             "server_fell": bool(trace.head[end, 2] < 0.3), "ours_fell": bool(ours["head"][-1, 2] < 0.3)}
@@ -245,7 +260,8 @@ def table(results: dict) -> str:
         lines.append("kick from ZBK (distance m, direction deg; ours / server):")
         for k, v in results["kick"].items():
             lines.append(f"  {k}: {v['ours_distance_m']:.2f} / {v['server_distance_m']:.2f} m (ratio {v['distance_ratio']:.2f}), "
-                         f"{v['ours_direction_deg']:+.0f} / {v['server_direction_deg']:+.0f} deg, fell {v['ours_fell']}/{v['server_fell']}")
+                         f"{v['ours_direction_deg']:+.0f} / {v['server_direction_deg']:+.0f} deg, fell {v['ours_fell']}/{v['server_fell']}, "
+                         f"rolling decay {v['ours_ball_decay_s']:.2f} / {v['server_ball_decay_s']:.2f} s")
     return "\n".join(lines)
 
 

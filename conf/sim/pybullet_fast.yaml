@@ -4,7 +4,7 @@ defaults:
 cycle: 0.02             # s, the league's agent cycle (50 Hz)
 time_step: 0.01         # s per physics substep (2 per cycle): half the cost of the faithful preset
 solver_iterations: 30   # Bullet's iterative solver iterations per substep (fewer: faster, more penetration; make bench sweeps it)
-lateral_friction: 10.0  # Coulomb mu of robot, ball and ground, as the faithful preset
+lateral_friction: 5.0   # Coulomb mu of robot and ball on the ground, as the faithful preset
 spinning_friction: 0.0  # torsional friction
 rolling_friction: 0.0   # rolling resistance
 contact_stiffness: 0.0  # N/m of soft contacts; 0 = rigid contacts with contact_erp
@@ -16,3 +16,4 @@ grip_cap: 1.0           # unused while grip is 0
 hold_gain: 0.1          # creep-free motors: share of the position error (vs the commanded speeds' integral) corrected per substep; 0 = plain velocity motors that creep under load
 hold_window: 0.035      # rad the motor's reference may lead a stalled joint (bounds the push against the ground)
 ball_rolling_friction: 0.0  # rolling resistance of the ball; the server's soft ball contact (CFM 0.05) slows a rolling ball
+ball_robot_bounce: 0.0      # restitution of ball on robot, as the faithful preset

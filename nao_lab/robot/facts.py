@@ -110,7 +110,8 @@ BALL_RADIUS = 0.042
 BALL_MASS = 0.026
 BALL_DRAG_LINEAR = 0.01
 BALL_DRAG_ANGULAR = 5.0e-5
-BALL_BOUNCE = 0.8
+BALL_BOUNCE = 0.8  # restitution of the ball's contacts (ground and robot alike: ODE takes the surface that enables bounce)
+BALL_MIN_BOUNCE_SPEED = 0.8  # m/s: slower impacts do not bounce (ball.rsg min_bounce_vel)
 FIELD_LENGTH = 30.0
 FIELD_WIDTH = 20.0
 

@@ -38,6 +38,13 @@ from nao_lab.robot.model import RobotModel  # noqa: E402
 from nao_lab.sim.backend import RawState, StartState
 from nao_lab.sim.urdf import robot_urdf
 
+# The server's ball bounces (0.8) off the ground and off the robot alike, and nothing else bounces:
+# ODE takes the restitution of whichever surface enables it. Bullet multiplies the two bodies'
+# restitutions, so the ball carries 0.8 x this scale, the ground 1 / scale and the robot
+# ball_robot_bounce / 0.8 / scale: ball-ground 0.8, ball-robot ball_robot_bounce, robot-ground
+# below 1e-4 (nothing). Before (ground and robot 0) the ball never bounced at all.
+_BOUNCE_SCALE = 100.0
+
 
 @dataclass(frozen=True)
 class PybulletSettings:
@@ -56,6 +63,7 @@ class PybulletSettings:
     grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
     grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
     ball_rolling_friction: float = 0.0  # rolling resistance of the ball (the server's soft ball contact slows it)
+    ball_robot_bounce: float = F.BALL_BOUNCE  # restitution between ball and robot (the ground's is the fact sheet's)
     hold_gain: float = 0.0  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
     hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
 
@@ -65,6 +73,8 @@ class PybulletSettings:
             raise ValueError(f"sim.drag={self.drag!r}: choose one of bodies, lumped, off")
         if self.solver_iterations < 1:
             raise ValueError(f"sim.solver_iterations={self.solver_iterations} must be >= 1")
+        if not 0.0 <= self.ball_robot_bounce <= 1.0:
+            raise ValueError(f"sim.ball_robot_bounce={self.ball_robot_bounce} must be within [0, 1]")
 
     @property
     def substeps(self) -> int:
@@ -109,16 +119,26 @@ class PybulletBackend:
         joint_of = {pb.getJointInfo(self._robot, i, physicsClientId=c)[1].decode(): i for i in range(n)}
         self._joints = [joint_of[name] for name in robot.joint_names]  # model order -> pybullet index
         self._forces = [j.max_torque / self._substeps for j in robot.joints]  # see module docstring
+        # Bullet multiplies the two bodies' friction coefficients (capped at 10) and takes a rolling
+        # or spinning coefficient times the other body's friction: the ground carries friction 1
+        # and no rolling or spinning friction, so a contact's coefficients are the robot's (or the
+        # ball's) settings as they are.
         contact = dict(lateralFriction=settings.lateral_friction, spinningFriction=settings.spinning_friction,
-                       rollingFriction=settings.rolling_friction, restitution=0.0)
+                       rollingFriction=settings.rolling_friction,
+                       restitution=settings.ball_robot_bounce / F.BALL_BOUNCE / _BOUNCE_SCALE)
+        ground = dict(contact, lateralFriction=1.0, spinningFriction=0.0, rollingFriction=0.0, restitution=1.0 / _BOUNCE_SCALE)
         if settings.contact_stiffness > 0:
             contact.update(contactStiffness=settings.contact_stiffness, contactDamping=settings.contact_damping)
-        for link in range(-1, n):
-            # maxJointVelocity: Bullet clamps joint speeds at 100 rad/s by default; the server does
-            # not clamp (its speed limit is on the command), so lift it out of the way.
-            pb.changeDynamics(self._robot, link, linearDamping=0, angularDamping=0, jointDamping=0,
-                              maxJointVelocity=1000.0, physicsClientId=c, **contact)
-        pb.changeDynamics(self._plane, -1, physicsClientId=c, **contact)
+        # Damping and the speed clamp belong to the whole multibody and are set on its base; a
+        # link's call that names them changes nothing at all (pybullet rejects it silently), so
+        # the links' contact settings go in calls of their own (tested: the links' friction).
+        # maxJointVelocity: Bullet clamps joint speeds at 100 rad/s by default; the server does
+        # not clamp (its speed limit is on the command), so lift it out of the way.
+        pb.changeDynamics(self._robot, -1, linearDamping=0, angularDamping=0, maxJointVelocity=1000.0,
+                          physicsClientId=c, **contact)
+        for link in range(n):
+            pb.changeDynamics(self._robot, link, jointDamping=0, physicsClientId=c, **contact)
+        pb.changeDynamics(self._plane, -1, physicsClientId=c, **ground)
         # Default motors: pybullet creates velocity motors with its own force; replace them by ours.
         pb.setJointMotorControlArray(self._robot, self._joints, pb.VELOCITY_CONTROL,
                                      targetVelocities=[0.0] * n, forces=self._forces, physicsClientId=c)
@@ -136,7 +156,7 @@ class PybulletBackend:
         self._unit_gains = [1.0] * n
         self._reference = np.zeros(n)
         self._ball = self._new_ball(c) if ball else None
-        self._contact = contact
+        self._ground = ground
         self._roll: tuple[int, int] | None = None  # (client, ball) of the ball-only world, built on first use
 
     def _new_world(self) -> int:
@@ -147,7 +167,8 @@ class PybulletBackend:
         pb.setGravity(0, 0, -F.GRAVITY, physicsClientId=c)
         pb.setPhysicsEngineParameter(
             fixedTimeStep=s.cycle, numSubSteps=self._substeps, numSolverIterations=s.solver_iterations,
-            contactERP=s.contact_erp, deterministicOverlappingPairs=1, physicsClientId=c,
+            contactERP=s.contact_erp, deterministicOverlappingPairs=1,
+            restitutionVelocityThreshold=F.BALL_MIN_BOUNCE_SPEED, physicsClientId=c,
         )
         return c
 
@@ -156,7 +177,7 @@ class PybulletBackend:
         ball = pb.createMultiBody(F.BALL_MASS, shape, basePosition=self._PARKED, physicsClientId=c)
         # maxJointVelocity: Bullet caps a multibody's coordinate speeds at 100 rad/s, which for
         # a rolling ball of 4.2 cm is 4.2 m/s: a kick could not send it faster. Lifted.
-        pb.changeDynamics(ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE,
+        pb.changeDynamics(ball, -1, linearDamping=0, angularDamping=0, restitution=F.BALL_BOUNCE * _BOUNCE_SCALE,
                           lateralFriction=self.settings.lateral_friction,
                           rollingFriction=self.settings.ball_rolling_friction, maxJointVelocity=10000.0,
                           physicsClientId=c)
@@ -300,7 +321,7 @@ class PybulletBackend:
         if self._roll is None:
             c = self._new_world()
             plane = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
-            pb.changeDynamics(plane, -1, physicsClientId=c, **self._contact)
+            pb.changeDynamics(plane, -1, physicsClientId=c, **self._ground)
             self._roll = (c, self._new_ball(c))
         c, ball = self._roll
         pos, quat = pb.getBasePositionAndOrientation(self._ball, physicsClientId=c0)

@@ -184,6 +184,52 @@ def test_a_fast_ball_rolls_as_its_drag_says():
     assert cycles * 0.02 == pytest.approx(math.log(v0 / 0.01) / k, rel=0.05)
 
 
+def test_every_link_carries_the_presets_contact_settings():
+    """A link's changeDynamics call that also names damping or the speed clamp (multibody-wide,
+    base only) changes nothing: the links kept URDF's mu 0.5 until each got a call of its own."""
+    import pybullet as pb
+
+    from nao_lab.robot import build_robot
+    from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+
+    b = PybulletBackend(build_robot(0), PybulletSettings(lateral_friction=7.0), ball=True)
+    c = b._client
+    links = range(-1, pb.getNumJoints(b._robot, physicsClientId=c))
+    friction = {pb.getDynamicsInfo(b._robot, i, physicsClientId=c)[1] for i in links}
+    ground = pb.getDynamicsInfo(b._plane, -1, physicsClientId=c)[1]
+    ball = pb.getDynamicsInfo(b._ball, -1, physicsClientId=c)[1]
+    b.close()
+    assert friction == {7.0} and ball == 7.0 and ground == 1.0  # Bullet multiplies: contacts get 7
+
+
+@pytest.mark.parametrize("drop, bounces", [(0.5, True), (0.02, False)])
+def test_the_ball_bounces_as_the_server_says(drop, bounces):
+    """Restitution 0.8 for impacts faster than 0.8 m/s (ball.rsg), as the server's ODE takes it
+    from the surface that enables bounce. Bullet multiplies restitutions, and with the ground
+    at 0 the ball never bounced. A 0.46 m fall lands at 3 m/s and rebounds to about
+    0.8^2 of its drop; a 2 cm fall lands at 0.63 m/s and stays down."""
+    import pybullet as pb
+
+    from nao_lab.robot import facts as F
+    from nao_lab.robot import build_robot
+    from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+
+    b = PybulletBackend(build_robot(0), PybulletSettings(), ball=True)
+    r = F.BALL_RADIUS
+    b.place_ball((0.0, 5.0, r + drop))
+    heights = []
+    for _ in range(60):
+        b.step_cycle()
+        heights.append(pb.getBasePositionAndOrientation(b._ball, physicsClientId=b._client)[0][2] - r)
+    b.close()
+    landed = next(i for i, h in enumerate(heights) if h < 0.01)
+    rebound = max(heights[landed:])
+    if bounces:
+        assert rebound == pytest.approx(F.BALL_BOUNCE**2 * drop, rel=0.2)
+    else:
+        assert rebound < 0.002
+
+
 def test_a_parked_ball_leaves_the_robot_alone():
     """Out of play the ball rests far away on the ground; parked under the plane, Bullet threw it up
     under the robot while the start pose settled (it lifted a standing robot by 10 cm)."""
