@@ -6,7 +6,7 @@ sim:
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
-  lateral_friction: 10.0
+  lateral_friction: 5.0
   spinning_friction: 0.0
   rolling_friction: 0.0
   contact_stiffness: 0.0
@@ -16,6 +16,7 @@ sim:
   grip: 0.0
   grip_cap: 1.0
   ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
   hold_gain: 0.1
   hold_window: 0.035
 server:
@@ -52,6 +53,10 @@ task:
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
+  time_floor: 0.0
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: getup_discounted
   gamma: 0.98
@@ -63,7 +68,8 @@ behaviour:
   search_radius: 45.0
   delta_min: 0.06
   delta_max: 1.0
-  file: experiments/getup/best_getup_a.xml
+  search_all_joints: false
+  file: experiments/getup/best_getup_a_stage1.xml
 optimiser:
   name: cma
   popsize: 16
@@ -85,6 +91,9 @@ evaluate:
   beam_noise_angle: 2.0
   noise_joint: 0.2
   noise_command: 0.05
+  target_grid:
+  - 4
+  - 3
 resume: null
 env:
   start_pose: standing_bent_knees

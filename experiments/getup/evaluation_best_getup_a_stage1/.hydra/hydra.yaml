@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: experiments/getup/evaluation_best_getup_a
+    dir: experiments/getup/evaluation_best_getup_a_stage1
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,16 +106,16 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=experiments/getup/evaluation_best_getup_a
+    - hydra.run.dir=experiments/getup/evaluation_best_getup_a_stage1
     - hydra.mode=RUN
     task:
     - mode=evaluate
-    - behaviour.file=experiments/getup/best_getup_a.xml
+    - behaviour.file=experiments/getup/best_getup_a_stage1.xml
     - evaluate.trials=200
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/best_getup_a_stage1.xml,evaluate.trials=200,mode=evaluate
     id: ???
     num: ???
     config_name: config
@@ -140,17 +140,17 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/getup/evaluation_best_getup_a
+    output_dir: /work/main/experiments/getup/evaluation_best_getup_a_stage1
     choices:
       experiment: null
       optimiser: cma
       behaviour: slots
-      reward: getup_discounted
       task: getup
       referee: penetration
       server: league
       sim: pybullet
       robot: nao0
+      reward: getup
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default

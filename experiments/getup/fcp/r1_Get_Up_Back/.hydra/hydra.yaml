@@ -148,12 +148,12 @@ hydra:
       experiment: fcp_getup
       optimiser: cma
       behaviour: slots
-      reward: getup_discounted
       task: getup
       referee: simspark
       server: league
       sim: pybullet
       robot: nao1
+      reward: getup
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default

@@ -6,7 +6,7 @@ sim:
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
-  lateral_friction: 10.0
+  lateral_friction: 5.0
   spinning_friction: 0.0
   rolling_friction: 0.0
   contact_stiffness: 0.0
@@ -16,6 +16,7 @@ sim:
   grip: 0.0
   grip_cap: 1.0
   ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
   hold_gain: 0.1
   hold_window: 0.035
 server:
@@ -50,6 +51,10 @@ task:
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
+  time_floor: 0.0
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: getup_discounted
   gamma: 0.98
@@ -61,6 +66,7 @@ behaviour:
   search_radius: 45.0
   delta_min: 0.06
   delta_max: 1.0
+  search_all_joints: false
   file: ../shared/fcp/behaviors/slot/r2/Get_Up_Back.xml
 optimiser:
   name: cma
@@ -83,6 +89,9 @@ evaluate:
   beam_noise_angle: 2.0
   noise_joint: 0.2
   noise_command: 0.05
+  target_grid:
+  - 4
+  - 3
 resume: null
 env:
   start_pose: standing_bent_knees
