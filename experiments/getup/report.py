@@ -2,8 +2,8 @@
 
     .venv/bin/python experiments/getup/report.py
 
-Reads run_getup_a/ and run_getup_a_robust/ (generations.csv, summary.json),
-evaluation_best_getup_a_stage1/ and evaluation_best_getup_a/ (evaluation.json) and
+Reads run_getup_a/ and the later stages' runs (generations.csv, summary.json), the
+evaluation_*/ folders of the committed get-ups (evaluation.json) and
 fcp/r<N>_<file>/evaluation.json; the league server's outcomes come from
 ../shared/reference/simspark_traces/summary.json when it is there.
 """
@@ -20,6 +20,13 @@ SERVER = HERE.parent.parent.parent / "shared" / "reference" / "simspark_traces" 
 
 def _json(path: Path) -> dict | None:
     return json.loads(path.read_text()) if path.exists() else None
+
+
+# later stages: (run directory, experiment); then the committed files' evaluations
+STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"))
+EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
+               ("evaluation_best_getup_a", "best_getup_a.xml (the committed get-up)"),
+               ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0"))
 
 
 def table_5_1() -> str:
@@ -44,10 +51,12 @@ def table_5_1() -> str:
         dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
         lines.append(f"| stage 1 best (best_getup_a_stage1.xml), mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
                      f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.2f} | |")
-    r = _json(HERE / "run_getup_a_robust" / "summary.json")
-    if r:
-        for label, f in ((f"getup_a_robust result ({r['result']}), summary", r),
-                         ("getup_a_robust best candidate, summary", r.get("best_figures"))):
+    for run_name, experiment in STAGES:
+        r = _json(HERE / run_name / "summary.json")
+        if not r:
+            continue
+        for label, f in ((f"{experiment} result ({r['result']}), summary", r),
+                         (f"{experiment} best candidate, summary", r.get("best_figures"))):
             if not f:
                 continue
             lo, hi = f["success_ci95"]
@@ -55,12 +64,13 @@ def table_5_1() -> str:
             lines.append(f"| {label} ({f['trials']} trials) | 5 | {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) "
                          f"| {dur} | {r['first_success_generation']} | {r['best_generation']} | {r['total_generations']} "
                          f"| {f['fouls_mean']:.3f} | {r['wall_time'] / 60:.0f} min |")
-    ev = _json(HERE / "evaluation_best_getup_a" / "evaluation.json")
-    if ev:
-        lo, hi = ev["success_ci95"]
-        dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
-        lines.append(f"| best_getup_a.xml (= that result), mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
-                     f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.3f} | |")
+    for folder, label in EVALUATIONS:
+        ev = _json(HERE / folder / "evaluation.json")
+        if ev:
+            lo, hi = ev["success_ci95"]
+            dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
+            lines.append(f"| {label}, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
+                         f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.3f} | |")
     return "\n".join(lines)
 
 
