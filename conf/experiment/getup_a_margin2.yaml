@@ -12,6 +12,6 @@ task:
   near_foul_depth: 0.001  # m: penetration beyond 1 mm costs...
   near_foul_penalty: 0.5  # ...0.5 per mm (a 4 mm foul 1.5 on top of foul_penalty)
 optimiser:
-  sigma0: 0.06            # in the +-10 deg box: about 1.2 deg
+  sigma0: 0.035           # in the +-10 deg box: about 0.7 deg, where the third stage ended (1.2 deg dropped the population to 75%)
   max_wall_time: 2700.0   # s: 45 minutes
   trials: 12              # noisy trials per candidate

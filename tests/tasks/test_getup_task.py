@@ -11,7 +11,7 @@ from nao_lab.robot import build_robot
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
-from nao_lab.tasks.getup import GetUpSettings, score
+from nao_lab.tasks.getup import GetUpOutcome, GetUpSettings, score, summarise
 from nao_lab.rewards.getup import GetUpTrace
 from tests.conftest import ROOT, shared_file
 from nao_lab.bench import preset
@@ -63,6 +63,18 @@ def test_margin_penalties_cost_per_mm_and_per_radian():
     assert score(trace, GetUpSettings())[0] == pytest.approx(4.0)
     gap = GetUpTrace((0.06, 0.54), 0.54, True, 1.5, deepest=-0.01)
     assert score(gap, s)[0] == pytest.approx(4.0)
+
+
+def test_the_summary_gives_table_5_1_and_the_closest_call():
+    """3 trials, 2 stood (1.2 s, 1.6 s), one foul; the deepest penetration 3.5 mm over the three."""
+    def out(stood, dt, fouls, deepest):
+        return GetUpOutcome(0.0, 0.0, stood, dt, 0.5, fouls, 0.0, 100, False, deepest, 0.0)
+
+    f = summarise([out(True, 1.2, 0, 0.001), out(True, 1.6, 0, 0.0035), out(False, 2.0, 1, -1.0)])
+    assert f["success_rate"] == pytest.approx(2 / 3) and f["duration_mean"] == pytest.approx(1.4)
+    assert f["fouls_mean"] == pytest.approx(1 / 3) and f["penetration_max_mm"] == pytest.approx(3.5)
+    lo, hi = f["success_ci95"]
+    assert lo < 2 / 3 < hi
 
 
 def test_settings_refuse_unknown_values():
