@@ -23,10 +23,14 @@ def _json(path: Path) -> dict | None:
 
 
 # later stages: (run directory, experiment); then the committed files' evaluations
-STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"))
+STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"),
+          ("run_getup_a_margin2", "getup_a_margin2"))
 EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
-               ("evaluation_best_getup_a", "best_getup_a.xml (the committed get-up)"),
-               ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0"))
+               ("evaluation_best_getup_a_margin", "best_getup_a_margin.xml (stage three)"),
+               ("evaluation_best_getup_a_margin_hold1", "best_getup_a_margin.xml, task.stand_hold=1.0, seed 1001"),
+               ("evaluation_best_getup_a", "best_getup_a.xml (stage four, committed)"),
+               ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
+               ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"))
 
 
 def table_5_1() -> str:

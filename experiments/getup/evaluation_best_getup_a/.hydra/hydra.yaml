@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: experiments/getup/evaluation_best_getup_a
+    dir: /tmp/diag/m2_e7
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,16 +106,16 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=experiments/getup/evaluation_best_getup_a
+    - hydra.run.dir=/tmp/diag/m2_e7
     - hydra.mode=RUN
     task:
     - mode=evaluate
-    - behaviour.file=experiments/getup/best_getup_a.xml
+    - behaviour.file=experiments/getup/run_getup_a_margin2/result.xml
     - evaluate.trials=200
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/run_getup_a_margin2/result.xml,evaluate.trials=200,mode=evaluate
     id: ???
     num: ???
     config_name: config
@@ -140,7 +140,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/getup/evaluation_best_getup_a
+    output_dir: /tmp/diag/m2_e7
     choices:
       experiment: null
       optimiser: cma

@@ -73,7 +73,7 @@ behaviour:
 optimiser:
   name: cma
   popsize: 16
-  sigma0: 0.06
+  sigma0: 0.035
   seed: 1
   max_generations: 100000
   max_wall_time: 2700.0

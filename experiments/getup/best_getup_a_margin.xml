@@ -1,0 +1,113 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="result" type="SlotBehavior">
+    <slot delta="0.4844938678707484">
+        <move id="lleg1" angle="-22.755219301408616"/>
+        <move id="rleg1" angle="-22.755219301408616"/>
+        <move id="lleg2" angle="6.594413259699984"/>
+        <move id="rleg2" angle="-6.594413259699984"/>
+        <move id="lleg3" angle="47.02267199179559"/>
+        <move id="rleg3" angle="47.02267199179559"/>
+        <move id="lleg4" angle="0.34638296396544277"/>
+        <move id="rleg4" angle="0.34638296396544277"/>
+        <move id="lleg5" angle="71.94945364732618"/>
+        <move id="rleg5" angle="71.94945364732618"/>
+        <move id="lleg6" angle="-25.215363113899436"/>
+        <move id="rleg6" angle="25.215363113899436"/>
+        <move id="larm1" angle="40.21174694847688"/>
+        <move id="rarm1" angle="40.21174694847688"/>
+        <move id="larm2" angle="86.66541568633544"/>
+        <move id="rarm2" angle="-86.66541568633544"/>
+        <move id="larm3" angle="24.68128156763793"/>
+        <move id="rarm3" angle="-24.68128156763793"/>
+        <move id="larm4" angle="-41.425421562027296"/>
+        <move id="rarm4" angle="41.425421562027296"/>
+    </slot>
+    <slot delta="0.4778492711891846">
+        <move id="lleg1" angle="-64.25154816294048"/>
+        <move id="rleg1" angle="-64.25154816294048"/>
+        <move id="lleg2" angle="39.51927504007051"/>
+        <move id="rleg2" angle="-39.51927504007051"/>
+        <move id="lleg3" angle="63.792469537435686"/>
+        <move id="rleg3" angle="63.792469537435686"/>
+        <move id="lleg4" angle="-27.39013576742894"/>
+        <move id="rleg4" angle="-27.39013576742894"/>
+        <move id="lleg5" angle="0.5809044922965434"/>
+        <move id="rleg5" angle="0.5809044922965434"/>
+        <move id="lleg6" angle="-2.8631659290885736"/>
+        <move id="rleg6" angle="2.8631659290885736"/>
+        <move id="larm1" angle="3.5196698778777957"/>
+        <move id="rarm1" angle="3.5196698778777957"/>
+        <move id="larm2" angle="24.880019058646266"/>
+        <move id="rarm2" angle="-24.880019058646266"/>
+        <move id="larm3" angle="-37.08790326674345"/>
+        <move id="rarm3" angle="37.08790326674345"/>
+        <move id="larm4" angle="-86.33779802721641"/>
+        <move id="rarm4" angle="86.33779802721641"/>
+    </slot>
+    <slot delta="0.15203312233523297">
+        <move id="lleg1" angle="-89.99141415572748"/>
+        <move id="rleg1" angle="-89.99141415572748"/>
+        <move id="lleg2" angle="44.08514420002521"/>
+        <move id="rleg2" angle="-44.08514420002521"/>
+        <move id="lleg3" angle="85.01537770038705"/>
+        <move id="rleg3" angle="85.01537770038705"/>
+        <move id="lleg4" angle="-127.22494894361434"/>
+        <move id="rleg4" angle="-127.22494894361434"/>
+        <move id="lleg5" angle="7.228887291521541"/>
+        <move id="rleg5" angle="7.228887291521541"/>
+        <move id="lleg6" angle="-5.809844425097403"/>
+        <move id="rleg6" angle="5.809844425097403"/>
+        <move id="larm1" angle="53.73449320308638"/>
+        <move id="rarm1" angle="53.73449320308638"/>
+        <move id="larm2" angle="3.5553972112071675"/>
+        <move id="rarm2" angle="-3.5553972112071675"/>
+        <move id="larm3" angle="-5.336179452501298"/>
+        <move id="rarm3" angle="5.336179452501298"/>
+        <move id="larm4" angle="-1.199366043071013"/>
+        <move id="rarm4" angle="1.199366043071013"/>
+    </slot>
+    <slot delta="0.06083111664317266">
+        <move id="lleg1" angle="-71.35613383556756"/>
+        <move id="rleg1" angle="-71.35613383556756"/>
+        <move id="lleg2" angle="43.743411111859146"/>
+        <move id="rleg2" angle="-43.743411111859146"/>
+        <move id="lleg3" angle="52.44237470104418"/>
+        <move id="rleg3" angle="52.44237470104418"/>
+        <move id="lleg4" angle="-91.38499298789128"/>
+        <move id="rleg4" angle="-91.38499298789128"/>
+        <move id="lleg5" angle="-15.761640814504155"/>
+        <move id="rleg5" angle="-15.761640814504155"/>
+        <move id="lleg6" angle="-44.85500376210051"/>
+        <move id="rleg6" angle="44.85500376210051"/>
+        <move id="larm1" angle="119.88273083408725"/>
+        <move id="rarm1" angle="119.88273083408725"/>
+        <move id="larm2" angle="64.5043200371642"/>
+        <move id="rarm2" angle="-64.5043200371642"/>
+        <move id="larm3" angle="90.80248637398611"/>
+        <move id="rarm3" angle="-90.80248637398611"/>
+        <move id="larm4" angle="-11.89911286024531"/>
+        <move id="rarm4" angle="11.89911286024531"/>
+    </slot>
+    <slot delta="0.10704157326853775">
+        <move id="lleg1" angle="-28.985630723555715"/>
+        <move id="rleg1" angle="-28.985630723555715"/>
+        <move id="lleg2" angle="21.317294428473527"/>
+        <move id="rleg2" angle="-21.317294428473527"/>
+        <move id="lleg3" angle="9.50826234349512"/>
+        <move id="rleg3" angle="9.50826234349512"/>
+        <move id="lleg4" angle="-37.013368321451644"/>
+        <move id="rleg4" angle="-37.013368321451644"/>
+        <move id="lleg5" angle="-5.263139887089224"/>
+        <move id="rleg5" angle="-5.263139887089224"/>
+        <move id="lleg6" angle="-44.965593208572436"/>
+        <move id="rleg6" angle="44.965593208572436"/>
+        <move id="larm1" angle="14.312998445817456"/>
+        <move id="rarm1" angle="14.312998445817456"/>
+        <move id="larm2" angle="50.56165600775142"/>
+        <move id="rarm2" angle="-50.56165600775142"/>
+        <move id="larm3" angle="21.613767195813956"/>
+        <move id="rarm3" angle="-21.613767195813956"/>
+        <move id="larm4" angle="-76.85084022164547"/>
+        <move id="rarm4" angle="76.85084022164547"/>
+    </slot>
+</behavior>
