@@ -13,13 +13,15 @@ from numba import njit
 
 @njit(cache=True, fastmath=False)
 def judge_pairs(pos, rot, half, ia, ib, tolerance, normalise, allowance, depth, colliding):
-    """Fill ``depth`` (exact penetration, -inf if the bounding boxes do not meet) and ``colliding``.
+    """Fill ``depth`` (exact penetration, -inf if the bounding boxes do not meet) and ``colliding``;
+    return the largest depth beyond ``allowance`` over the pairs (-inf if no boxes meet).
 
     pos (n,3), rot (n,3,3) with box axes as columns, half (n,3); pairs ia[k], ib[k].
     normalise=True: colliding when depth > tolerance + allowance[k]; False: the server's test
     (separated on an axis L when |T.L| + tolerance > projected half extents; L not normalised).
     """
     axes = np.empty((15, 3))
+    deepest = -np.inf
     for k in range(ia.shape[0]):
         a, b = ia[k], ib[k]
         T0 = pos[b, 0] - pos[a, 0]
@@ -68,7 +70,10 @@ def judge_pairs(pos, rot, half, ia, ib, tolerance, normalise, allowance, depth, 
                 if overlap < best:
                     best = overlap
         depth[k] = best
+        if best - allowance[k] > deepest:
+            deepest = best - allowance[k]
         if normalise:
             colliding[k] = best > tolerance + allowance[k]
         else:
             colliding[k] = not separated
+    return deepest

@@ -122,6 +122,7 @@ class SelfCollisionReferee:
         self._half = np.ascontiguousarray(half)
         self._depth = np.empty(len(pairs))
         self._colliding = np.zeros(len(pairs), bool)
+        self._excess = -np.inf  # the last judged cycle's largest depth beyond allowance
         self.pair_names = [(box_names[i], box_names[k]) for i, k in pairs]
         # Joints each box freezes: every joint of its limb (the torso lists none).
         limb_joints = {}
@@ -165,8 +166,8 @@ class SelfCollisionReferee:
         simspark = s.mode == "simspark"
         tol = s.tolerance
         if not all_pairs:
-            judge_pairs(pos, rot, self._half, self._ia, self._ib, tol, not simspark, self.allowance,
-                        self._depth, self._colliding)
+            self._excess = judge_pairs(pos, rot, self._half, self._ia, self._ib, tol, not simspark, self.allowance,
+                                       self._depth, self._colliding)
             return self._depth, self._colliding
         T = pos[self._ib] - pos[self._ia]
         depth, hit = sat_depth(T, rot[self._ia], self._ha, rot[self._ib], self._hb,
@@ -178,9 +179,8 @@ class SelfCollisionReferee:
         if self.settings.penalty == "off":
             return []
         depth, colliding = self._judge(pos, rot)
-        excess = float((depth - self.allowance).max())
-        if excess > self.deepest:
-            self.deepest = excess
+        if self._excess > self.deepest:  # the kernel's largest depth beyond allowance this cycle
+            self.deepest = self._excess
         if not colliding.any():  # the usual cycle: nothing to record or freeze
             if self._any_was_colliding:
                 self._was_colliding[:] = False

@@ -164,10 +164,13 @@ def test_compiled_kernel_agrees_with_the_reference(mode):
         pos = np.array([poses[b][0] for b in BOXES])
         rot = np.array([poses[b][1] for b in BOXES])
         fast_depth, fast_hit = (x.copy() for x in ref._judge(pos, rot))
+        excess = ref._excess
         slow_depth, slow_hit = ref._judge(pos, rot, all_pairs=True)
         assert np.array_equal(fast_hit, slow_hit)
         met = np.isfinite(fast_depth)
         assert fast_depth[met] == pytest.approx(slow_depth[met], abs=1e-12)
         assert np.all(slow_depth[~met] < 0)
+        beyond = fast_depth[met] - ref.allowance[met]
+        assert excess == (beyond.max() if met.any() else -np.inf)  # the foul margin, from the same loop
         hits += fast_hit.sum()
     assert hits > (10 if mode == "penetration" else 0)  # random poses do collide now and then
