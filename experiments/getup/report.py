@@ -24,7 +24,7 @@ def _json(path: Path) -> dict | None:
 
 # later stages: (run directory, experiment); then the committed files' evaluations
 STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"),
-          ("run_getup_a_margin2", "getup_a_margin2"))
+          ("run_getup_a_margin2", "getup_a_margin2"), ("run_getup_a_margin3", "getup_a_margin3"))
 EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
                ("evaluation_best_getup_a_margin", "best_getup_a_margin.xml (stage three)"),
                ("evaluation_best_getup_a_margin_hold1", "best_getup_a_margin.xml, task.stand_hold=1.0, seed 1001"),
