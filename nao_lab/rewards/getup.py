@@ -14,6 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 
+NO_BOXES_MET = -1.0  # m: the deepest-penetration record of an episode in which no collider boxes came near
+
+
 @dataclass(frozen=True)
 class GetUpTrace:
     """What a get-up episode leaves for its fitness."""
@@ -24,7 +27,7 @@ class GetUpTrace:
     dt: float  # s: time until standing if stood, else the motion's duration
     fouls: int = 0
     airborne: float = 0.0  # s with no body part on the ground
-    deepest: float = -1.0  # m: the deepest self-penetration beyond the pair's resting overlap (negative: a gap)
+    deepest: float = NO_BOXES_MET  # m: the deepest self-penetration beyond the pair's resting overlap (negative: a gap)
     sway: float = 0.0  # rad: the torso's largest tilt from vertical while it was held standing
 
 

@@ -20,7 +20,7 @@ import numpy as np
 
 from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.rewards.getup import REWARDS, GetUpTrace
+from nao_lab.rewards.getup import NO_BOXES_MET, REWARDS, GetUpTrace
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.stats import wilson_interval
 
@@ -75,7 +75,7 @@ class GetUpOutcome:
     airborne: float
     cycles: int
     sim_failed: bool
-    deepest: float = -1.0  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
+    deepest: float = NO_BOXES_MET  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
     sway: float = 0.0  # rad, the torso's largest tilt while held standing
 
     @property
@@ -185,7 +185,7 @@ class GetUpTask:
         stood = stood_at is not None
         dt = stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
-                           int(info["fouls"]), airborne * cycle, max(float(sim.referee.deepest), -1.0), sway)
+                           int(info["fouls"]), airborne * cycle, max(float(sim.referee.deepest), NO_BOXES_MET), sway)
         fitness, reward = score(trace, s)
         failed = bool(info["sim_failed"])
         if failed or not math.isfinite(fitness):
