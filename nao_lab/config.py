@@ -106,6 +106,9 @@ class KickTaskConf:
     target: Optional[list[float]] = MISSING
     foul_penalty: float = MISSING
     fall_penalty: float = MISSING
+    near_foul_depth: float = MISSING
+    near_foul_penalty: float = MISSING
+    sway_penalty: float = MISSING
 
 
 @dataclass

@@ -146,7 +146,8 @@ def _figures_line(f: dict) -> str:
         return f"no trial finished ({f['trials']} trials)"
     line = (f"distance {f['distance_mean']:.2f} m (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}), "
             f"lateral {f['lateral_mean']:.2f} m, direction {f['direction_mean_deg']:+.1f} deg, falls {100 * f['fall_rate']:.0f}%, "
-            f"fouls {f['fouls_mean']:.2f} per trial, first touch in slot {f['touch_slot_counts']} over {f['trials']} trials")
+            f"fouls {f['fouls_mean']:.2f} per trial (deepest {f['penetration_max_mm']:.1f} mm), mean largest tilt "
+            f"{f['sway_mean_deg']:.0f} deg, first touch in slot {f['touch_slot_counts']} over {f['trials']} trials")
     if "error_mean" in f:
         line += f"; target error mean {f['error_mean']:.2f} m, median {f['error_median']:.2f} m"
     return line

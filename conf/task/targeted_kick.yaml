@@ -18,3 +18,6 @@ target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] targets ar
 target: null            # m, [x, y] a fixed target (null: drawn in target_box each episode)
 foul_penalty: 1.0       # fitness lost per self-collision foul
 fall_penalty: 0.5       # fitness lost when the robot falls (eq. 6.3 units: 0.5 = 128 m^2, 18 -> 14 m)
+near_foul_depth: 0.0    # m of self-penetration beyond a pair's resting overlap still free of near_foul_penalty (the rule fouls at 0.004)
+near_foul_penalty: 0.0  # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
+sway_penalty: 0.0       # fitness lost per radian of the torso's largest tilt during the kick and the fall watch (0 = off)

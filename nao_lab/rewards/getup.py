@@ -13,8 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-NO_BOXES_MET = -1.0  # m: the deepest-penetration record of an episode in which no collider boxes came near
+from nao_lab.rewards.margins import NO_BOXES_MET
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from nao_lab.rewards.margins import NO_BOXES_MET
+
 
 @dataclass(frozen=True)
 class KickTrace:
@@ -26,6 +28,8 @@ class KickTrace:
     target: tuple[float, float] | None = None  # m, the targeted kick's target in the same frame
     fell: bool = False
     fouls: int = 0
+    deepest: float = NO_BOXES_MET  # m: the deepest self-penetration beyond the pair's resting overlap (negative: a gap)
+    sway: float = 0.0  # rad: the torso's largest tilt from vertical from the kick's start to the end of the fall watch
 
 
 def kick_distance(t: KickTrace) -> float:

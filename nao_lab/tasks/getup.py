@@ -20,7 +20,8 @@ import numpy as np
 
 from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.rewards.getup import NO_BOXES_MET, REWARDS, GetUpTrace
+from nao_lab.rewards.getup import REWARDS, GetUpTrace
+from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.stats import wilson_interval
 
@@ -118,7 +119,7 @@ def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
     if s.reward == "getup_discounted":
         kwargs["gamma"] = s.gamma
     reward = fn(trace, **kwargs)
-    near = max(0.0, trace.deepest - s.near_foul_depth) * 1000.0  # mm
+    near = near_foul_mm(trace.deepest, s.near_foul_depth)
     fitness = (reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
                - s.near_foul_penalty * near - s.sway_penalty * trace.sway)
     return fitness, reward

@@ -33,6 +33,7 @@ from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import REWARDS, SENSE, KickTrace, target_distance
+from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
 
@@ -61,6 +62,9 @@ class KickSettings:
     reward: str = "kick_slot_gated"
     foul_penalty: float = 1.0  # fitness lost per self-collision foul
     fall_penalty: float = 0.5  # fitness lost when the robot falls
+    near_foul_depth: float = 0.0  # m of self-penetration beyond resting overlap free of near_foul_penalty
+    near_foul_penalty: float = 0.0  # fitness lost per mm beyond near_foul_depth (0: off)
+    sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt (0: off)
     profile: str = "linear"  # slot interpolation: sinusoidal | linear (FC Portugal's kicks)
 
     def __post_init__(self) -> None:
@@ -75,6 +79,8 @@ class KickSettings:
             raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
         if self.ball_noise < 0 or self.settle_time < 0 or self.timeout <= 0:
             raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
+        if min(self.near_foul_depth, self.near_foul_penalty, self.sway_penalty) < 0:
+            raise ValueError("task.near_foul_depth, task.near_foul_penalty and task.sway_penalty must be >= 0")
 
     @property
     def start_pose(self) -> str:
@@ -102,6 +108,8 @@ class KickOutcome:
     error: float = float("nan")  # m, final ball to target (targeted kick)
     out_of_field: bool = False
     touched_by: str = ""  # the body that touched the ball first
+    deepest: float = NO_BOXES_MET  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
+    sway: float = 0.0  # rad, the torso's largest tilt from the kick's start to the end of the fall watch
 
     @property
     def success(self) -> bool:
@@ -197,9 +205,14 @@ class KickScene:
 
 
 def score(trace: KickTrace, s: KickSettings) -> tuple[float, float]:
-    """(fitness, reward): the reward (its sign per ``SENSE``) minus the penalties. Maximised."""
+    """(fitness, reward): the reward (its sign per ``SENSE``) minus the penalties. Maximised.
+
+    ``near_foul_penalty`` and ``sway_penalty`` are margins of ours, as the get-up's: a kick's
+    fouls come in the trials where it falls, and a fall is the end of a tilt that the search
+    can see in every trial, not only in the few that fall."""
     reward = REWARDS[s.reward](trace)
-    fitness = SENSE[s.reward] * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
+    fitness = (SENSE[s.reward] * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
+               - s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth) - s.sway_penalty * trace.sway)
     return fitness, reward
 
 
@@ -246,6 +259,8 @@ class KickTask:
         done_at = None
         rolled_to = None
         limit = round(s.timeout / cycle)
+        watch = behaviour.cycles(cycle) + round(s.fall_watch / cycle)  # cycles in which the tilt counts
+        sway = 0.0
         k = 0
         for k in range(1, limit + 1):
             if failed:
@@ -255,6 +270,8 @@ class KickTask:
             _, _, terminated, _, info = self._hold(targets)
             p = sim.last
             lowest = min(lowest, float(p.torso_pos[2]))
+            if k <= watch:
+                sway = max(sway, math.acos(min(1.0, float(p.raw.torso_rot[2, 2]))))
             if terminated:
                 failed = bool(info["sim_failed"])
                 break
@@ -278,7 +295,8 @@ class KickTask:
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
         trace = KickTrace(float(d[0]), float(d[1]), touch_slot, n_slots, (float(final[0]), float(final[1])),
-                          scene.target, lowest < s.fall_height, int(info["fouls"]))
+                          scene.target, lowest < s.fall_height, int(info["fouls"]),
+                          max(float(sim.referee.deepest), NO_BOXES_MET), sway)
         fitness, reward = score(trace, s)
         L, W = s.field_size
         field_xy = np.asarray(s.robot_position) + ball[:2] - scene.origin  # the start torso is at robot_position
@@ -286,7 +304,8 @@ class KickTask:
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")
         return KickOutcome(fitness, reward, trace.dx, trace.dy, touch_slot, trace.fell, trace.fouls, k, failed,
-                           scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2), touched_by)
+                           scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2), touched_by,
+                           trace.deepest, sway)
 
 
 def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
@@ -441,6 +460,9 @@ def summarise(outs: list[KickOutcome]) -> dict:
         "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
         "clean_rate": float(np.mean([o.success for o in outs])) if n else 0.0,
         "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched)
+        # how close the trials came to a foul (the 2019 rule fouls beyond 4 mm) and to a fall
+        "penetration_max_mm": round(1000 * max(o.deepest for o in ok), 2) if ok else None,
+        "sway_mean_deg": float(np.degrees(np.mean([o.sway for o in ok]))) if ok else None,
         "sim_failed": n - len(ok),
     }
     errors = np.array([o.error for o in ok if o.target is not None])

@@ -40,6 +40,9 @@ def test_a_swing_through_the_ball_sends_it_forward():
     assert out.dx > 0.3  # forward, well beyond a push
     assert math.isfinite(out.fitness) and not out.sim_failed
     assert np.hypot(*ball[:2]) > 0.3  # the ball really moved in the world
+    # the crude swing throws the robot over: the torso's largest tilt shows it
+    assert out.sway > 0.01 and out.fell == (out.sway > math.radians(60))
+    assert out.deepest > -1.0  # the referee saw boxes meet (the margin is recorded)
 
 
 def test_doing_nothing_leaves_the_ball_and_ends_early():
@@ -71,6 +74,27 @@ def test_fall_and_foul_penalties():
     s = KickSettings(foul_penalty=1.0, fall_penalty=0.5)
     fitness, reward = score(KickTrace(16.0, 0.0, 2, 2, fell=True, fouls=1), s)
     assert reward == pytest.approx(2.0) and fitness == pytest.approx(0.5)
+
+
+def test_margin_penalties_cost_per_mm_and_per_radian():
+    """Hand-worked: a 16 m straight kick (eq. 6.3: 2.0) 3 mm beyond resting overlap with 1 mm
+    free costs 2 mm x 0.5 = 1.0, 0.3 rad of tilt x 2.0 = 0.6; both off by default."""
+    trace = KickTrace(16.0, 0.0, 2, 2, deepest=0.003, sway=0.3)
+    s = KickSettings(near_foul_depth=0.001, near_foul_penalty=0.5, sway_penalty=2.0)
+    assert score(trace, s)[0] == pytest.approx(2.0 - 1.0 - 0.6)
+    assert score(trace, KickSettings())[0] == pytest.approx(2.0)
+    with pytest.raises(ValueError, match="sway_penalty"):
+        KickSettings(sway_penalty=-1.0)
+
+
+def test_the_summary_gives_the_closest_calls():
+    """Two kicks: 2 and 4 m, tilts 0.1 and 0.3 rad, deepest 1.5 mm and a gap."""
+    from nao_lab.tasks.kick import KickOutcome
+    outs = [KickOutcome(1.0, 1.0, 2.0, 0.0, 3, False, 0, 100, False, deepest=0.0015, sway=0.1),
+            KickOutcome(1.0, 1.0, 4.0, 0.0, 3, False, 0, 100, False, deepest=-0.02, sway=0.3)]
+    f = summarise(KickSettings(), outs)
+    assert f["distance_mean"] == pytest.approx(3.0) and f["penetration_max_mm"] == pytest.approx(1.5)
+    assert f["sway_mean_deg"] == pytest.approx(math.degrees(0.2))
 
 
 def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
