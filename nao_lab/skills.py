@@ -140,7 +140,8 @@ def _figures_line(f: dict) -> str:
         lo, hi = f["success_ci95"]
         dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"
         return (f"success {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) over {f['trials']} trials, "
-                f"mean time to stand {dur}, fouls {f['fouls_mean']:.2f} per trial, "
+                f"mean time to stand {dur}, fouls {f['fouls_mean']:.3f} per trial "
+                f"({f['fouls_mean_stood'] or 0:.3f} in the trials that stood), "
                 f"deepest self-penetration {f['penetration_max_mm']:.1f} mm beyond resting overlap")
     if f.get("distance_mean") is None:
         return f"no trial finished ({f['trials']} trials)"

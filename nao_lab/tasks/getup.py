@@ -95,6 +95,8 @@ def summarise(outs: list[GetUpOutcome]) -> dict:
         "success_ci95": list(wilson_interval(len(wins), n)),
         "duration_mean": float(np.mean([o.dt for o in wins])) if wins else None,
         "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
+        # fouls of the get-up itself: a robot that fell back fouls as the after pose folds it on the ground
+        "fouls_mean_stood": float(np.mean([o.fouls for o in wins])) if wins else None,
         # how close the trials came to a foul: the 2019 rule fouls beyond 4 mm
         "penetration_max_mm": round(1000 * max(o.deepest for o in outs), 2) if n else None,
     }

@@ -73,6 +73,7 @@ def test_the_summary_gives_table_5_1_and_the_closest_call():
     f = summarise([out(True, 1.2, 0, 0.001), out(True, 1.6, 0, 0.0035), out(False, 2.0, 1, -1.0)])
     assert f["success_rate"] == pytest.approx(2 / 3) and f["duration_mean"] == pytest.approx(1.4)
     assert f["fouls_mean"] == pytest.approx(1 / 3) and f["penetration_max_mm"] == pytest.approx(3.5)
+    assert f["fouls_mean_stood"] == 0.0  # the foul came in the trial that did not stand
     lo, hi = f["success_ci95"]
     assert lo < 2 / 3 < hi
 
