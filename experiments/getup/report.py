@@ -24,13 +24,21 @@ def _json(path: Path) -> dict | None:
 
 # later stages: (run directory, experiment); then the committed files' evaluations
 STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"),
-          ("run_getup_a_margin2", "getup_a_margin2"), ("run_getup_a_margin3", "getup_a_margin3"))
+          ("run_getup_a_margin2", "getup_a_margin2"), ("run_getup_a_margin3", "getup_a_margin3"),
+          ("run_getup_a_margin4", "getup_a_margin4"))
 EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
                ("evaluation_best_getup_a_margin", "best_getup_a_margin.xml (stage three)"),
                ("evaluation_best_getup_a_margin_hold1", "best_getup_a_margin.xml, task.stand_hold=1.0, seed 1001"),
                ("evaluation_best_getup_a", "best_getup_a.xml (stage four, committed)"),
                ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
                ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"))
+
+
+def _fouls(f: dict) -> str:
+    """Fouls per trial, and per trial that stood where the record has it (newer records)."""
+    if f.get("fouls_mean_stood") is None:
+        return f"{f['fouls_mean']:.3f}"
+    return f"{f['fouls_mean']:.3f} ({f['fouls_mean_stood']:.3f} when stood)"
 
 
 def table_5_1() -> str:
@@ -67,14 +75,14 @@ def table_5_1() -> str:
             dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"
             lines.append(f"| {label} ({f['trials']} trials) | 5 | {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) "
                          f"| {dur} | {r['first_success_generation']} | {r['best_generation']} | {r['total_generations']} "
-                         f"| {f['fouls_mean']:.3f} | {r['wall_time'] / 60:.0f} min |")
+                         f"| {_fouls(f)} | {r['wall_time'] / 60:.0f} min |")
     for folder, label in EVALUATIONS:
         ev = _json(HERE / folder / "evaluation.json")
         if ev:
             lo, hi = ev["success_ci95"]
             dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
             lines.append(f"| {label}, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
-                         f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {ev['fouls_mean']:.3f} | |")
+                         f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {_fouls(ev)} | |")
     return "\n".join(lines)
 
 
