@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /tmp/diag/m2_e7
+    dir: experiments/getup/evaluation_best_getup_a
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,16 +106,16 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/tmp/diag/m2_e7
+    - hydra.run.dir=experiments/getup/evaluation_best_getup_a
     - hydra.mode=RUN
     task:
     - mode=evaluate
-    - behaviour.file=experiments/getup/run_getup_a_margin2/result.xml
+    - behaviour.file=experiments/getup/best_getup_a.xml
     - evaluate.trials=200
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/run_getup_a_margin2/result.xml,evaluate.trials=200,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,mode=evaluate
     id: ???
     num: ???
     config_name: config
@@ -140,7 +140,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /tmp/diag/m2_e7
+    output_dir: /work/main/experiments/getup/evaluation_best_getup_a
     choices:
       experiment: null
       optimiser: cma

@@ -1,3 +1,3 @@
 - mode=evaluate
-- behaviour.file=experiments/getup/run_getup_a_margin2/result.xml
+- behaviour.file=experiments/getup/best_getup_a.xml
 - evaluate.trials=200

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /tmp/diag/m2_e1001
+    dir: experiments/getup/evaluation_best_getup_a_hold1
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,18 +106,18 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/tmp/diag/m2_e1001
+    - hydra.run.dir=experiments/getup/evaluation_best_getup_a_hold1
     - hydra.mode=RUN
     task:
     - mode=evaluate
-    - behaviour.file=experiments/getup/run_getup_a_margin2/result.xml
+    - behaviour.file=experiments/getup/best_getup_a.xml
     - evaluate.trials=400
     - evaluate.seed=1001
     - task.stand_hold=1.0
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/run_getup_a_margin2/result.xml,evaluate.seed=1001,evaluate.trials=400,mode=evaluate,task.stand_hold=1.0
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.seed=1001,evaluate.trials=400,mode=evaluate,task.stand_hold=1.0
     id: ???
     num: ???
     config_name: config
@@ -142,7 +142,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /tmp/diag/m2_e1001
+    output_dir: /work/main/experiments/getup/evaluation_best_getup_a_hold1
     choices:
       experiment: null
       optimiser: cma
