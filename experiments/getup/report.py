@@ -29,9 +29,14 @@ STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getu
 EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
                ("evaluation_best_getup_a_margin", "best_getup_a_margin.xml (stage three)"),
                ("evaluation_best_getup_a_margin_hold1", "best_getup_a_margin.xml, task.stand_hold=1.0, seed 1001"),
-               ("evaluation_best_getup_a", "best_getup_a.xml (stage four, committed)"),
+               ("evaluation_best_getup_a_margin2", "best_getup_a_margin2.xml (stage four)"),
+               ("evaluation_best_getup_a_margin2_hold1", "best_getup_a_margin2.xml, task.stand_hold=1.0, seed 1001"),
+               ("evaluation_best_getup_a_margin2_1000", "best_getup_a_margin2.xml, seed 5000"),
+               ("evaluation_best_getup_a_margin2_1000_seed6000", "best_getup_a_margin2.xml, seed 6000"),
+               ("evaluation_best_getup_a", "best_getup_a.xml (stage six, committed)"),
                ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
-               ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"))
+               ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"),
+               ("evaluation_best_getup_a_1000_seed6000", "best_getup_a.xml, seed 6000"))
 
 
 def _fouls(f: dict) -> str:

@@ -86,7 +86,7 @@ optimiser:
 evaluate:
   trials: 200
   seed: 7
-  workers: 0
+  workers: 1
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2

@@ -69,7 +69,7 @@ behaviour:
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: experiments/getup/best_getup_a.xml
+  file: experiments/getup/run_getup_a_margin4/result.xml
 optimiser:
   name: cma
   popsize: 16
