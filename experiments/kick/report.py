@@ -2,7 +2,7 @@
 
     .venv/bin/python experiments/kick/report.py
 
-Reads run_kick_cma/ (generations.csv, summary.json) and evaluation_best_kick/evaluation.json.
+Reads the runs in RUNS (generations.csv, summary.json) and the evaluations in EVALUATIONS (evaluation.json).
 """
 
 from __future__ import annotations
@@ -24,26 +24,37 @@ def _row(label: str, f: dict, extra: str) -> str:
             f"{f['touch_slot_counts']} | {extra} |")
 
 
+# the runs (directory, experiment) and the committed kicks' evaluations (directory, label)
+RUNS = (("run_kick_cma", "kick_cma"), ("run_kick_cma_margin", "kick_cma_margin"))
+EVALUATIONS = (("evaluation_best_kick_cma", "best_kick_cma.xml (kick_cma)"),
+               ("evaluation_best_kick", "best_kick.xml (kick_cma_margin, committed)"),
+               ("evaluation_best_kick_bounce08", "best_kick.xml, sim.ball_robot_bounce=0.8"))
+
+
 def table_6_1() -> str:
-    run = HERE / "run_kick_cma"
-    s = _json(run / "summary.json")
     lines = ["| | slots | distance dx, m | lateral abs(dy), m | direction, deg | falls | fouls/trial | first touch: slot -> trials | generations, wall time |",
              "|---|---|---|---|---|---|---|---|---|",
              "| dissertation (Table 6.1) | 3 (2 used) | > 18 | straight | | | 0 | 2 of the 3 slots used (pull back, swing) | 1488 gens, 10 trials each |"]
-    if s is None:
-        return "\n".join(lines + ["| (run_kick_cma/summary.json is missing) | | | | | | | | |"])
-    with (run / "generations.csv").open() as fh:
-        rows = list(csv.DictReader(fh))
-    lines.append(_row(f"nao-lab kick_cma, summary ({s['result']}, {s['trials']} fresh trials)", s,
-                      f"{s['total_generations']} gens ({s['evaluations']} episodes), {s['wall_time'] / 60:.0f} min"))
-    ev = _json(HERE / "evaluation_best_kick" / "evaluation.json")
-    if ev:
-        lines.append(_row(f"best_kick.xml, mode=evaluate ({ev['trials']} trials)", ev, ""))
-    best = max(rows, key=lambda r: float(r["best"])) if rows else None
-    if best:
-        lines.append(f"\nBest generation mean fitness {float(best['best']):.3f} (eq. 6.3 minus penalties) at generation "
-                     f"{best['generation']} of {len(rows)}.")
-    return "\n".join(lines)
+    notes = []
+    for folder, experiment in RUNS:
+        run = HERE / folder
+        s = _json(run / "summary.json")
+        if s is None:
+            lines.append(f"| ({folder}/summary.json is missing) | | | | | | | | |")
+            continue
+        with (run / "generations.csv").open() as fh:
+            rows = list(csv.DictReader(fh))
+        lines.append(_row(f"nao-lab {experiment}, summary ({s['result']}, {s['trials']} fresh trials)", s,
+                          f"{s['total_generations']} gens ({s['evaluations']} episodes), {s['wall_time'] / 60:.0f} min"))
+        best = max(rows, key=lambda r: float(r["best"])) if rows else None
+        if best:
+            notes.append(f"{experiment}: best generation fitness {float(best['best']):.3f} (eq. 6.3 minus penalties) at "
+                         f"generation {best['generation']} of {len(rows)}.")
+    for folder, label in EVALUATIONS:
+        ev = _json(HERE / folder / "evaluation.json")
+        if ev:
+            lines.append(_row(f"{label}, mode=evaluate ({ev['trials']} trials)", ev, ""))
+    return "\n".join(lines + [""] + notes)
 
 
 if __name__ == "__main__":
