@@ -19,9 +19,12 @@ def _json(path: Path) -> dict | None:
 
 
 def _row(label: str, f: dict, extra: str) -> str:
+    margins = "| | |"
+    if f.get("sway_mean_deg") is not None:  # records from before the margins lack them
+        margins = f"| {f['penetration_max_mm']:.1f} | {f['sway_mean_deg']:.0f} |"
     return (f"| {label} | 3 | {f['distance_mean']:.2f} (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}) | "
-            f"{f['lateral_mean']:.2f} | {f['direction_mean_deg']:+.1f} | {100 * f['fall_rate']:.0f}% | {f['fouls_mean']:.2f} | "
-            f"{f['touch_slot_counts']} | {extra} |")
+            f"{f['lateral_mean']:.2f} | {f['direction_mean_deg']:+.1f} | {100 * f['fall_rate']:.0f}% | {f['fouls_mean']:.2f} "
+            f"{margins} {f['touch_slot_counts']} | {extra} |")
 
 
 # the runs (directory, experiment) and the committed kicks' evaluations (directory, label)
@@ -32,15 +35,17 @@ EVALUATIONS = (("evaluation_best_kick_cma", "best_kick_cma.xml (kick_cma)"),
 
 
 def table_6_1() -> str:
-    lines = ["| | slots | distance dx, m | lateral abs(dy), m | direction, deg | falls | fouls/trial | first touch: slot -> trials | generations, wall time |",
-             "|---|---|---|---|---|---|---|---|---|",
-             "| dissertation (Table 6.1) | 3 (2 used) | > 18 | straight | | | 0 | 2 of the 3 slots used (pull back, swing) | 1488 gens, 10 trials each |"]
+    lines = ["| | slots | distance dx, m | lateral abs(dy), m | direction, deg | falls | fouls/trial | deepest penetration, mm "
+             "| mean largest tilt, deg | first touch: slot -> trials | generations, wall time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|",
+             "| dissertation (Table 6.1) | 3 (2 used) | > 18 | straight | | | 0 | | | 2 of the 3 slots used (pull back, swing) "
+             "| 1488 gens, 10 trials each |"]
     notes = []
     for folder, experiment in RUNS:
         run = HERE / folder
         s = _json(run / "summary.json")
         if s is None:
-            lines.append(f"| ({folder}/summary.json is missing) | | | | | | | | |")
+            lines.append(f"| ({folder}/summary.json is missing) | | | | | | | | | | |")
             continue
         with (run / "generations.csv").open() as fh:
             rows = list(csv.DictReader(fh))
