@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
+import signal
+import threading
 from dataclasses import asdict, replace
 from pathlib import Path
 
@@ -65,6 +68,25 @@ def _noisy(server, task=None) -> bool:
                                                  "noise_acc", "noise_command"))
 
 
+@contextlib.contextmanager
+def _interrupts():
+    """SIGTERM (``kill``, a scheduler's stop) and SIGINT interrupt a run as Ctrl-C does: checkpoint,
+    then exit. SIGINT too, because a shell starts a background job with SIGINT ignored."""
+    if threading.current_thread() is not threading.main_thread():  # signals are the main thread's
+        yield
+        return
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    old = {sig: signal.signal(sig, interrupt) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+
+
 def optimise_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
     o = cfg.optimiser
     if o.name not in OPTIMISERS:
@@ -94,7 +116,8 @@ def optimise_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
         run = CmaRun(encoding, evaluator, settings, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
                      config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers),
                      task_settings=spec.task, skill=SKILL[cfg.task.name])
-        summary = run.run(checkpoint)
+        with _interrupts():
+            summary = run.run(checkpoint)
     except KeyboardInterrupt:  # the run has written its checkpoint and said how to resume
         raise SystemExit(130) from None
     finally:

@@ -143,17 +143,23 @@ def test_a_malformed_behaviour_file_is_one_line(tmp_path):
     assert "Traceback" not in out.stderr + out.stdout
 
 
-def test_ctrl_c_checkpoints_and_the_run_resumes(tmp_path):
+@pytest.mark.parametrize("sig, background", [("SIGINT", False), ("SIGTERM", False), ("SIGINT", True)],
+                         ids=["ctrl-c", "kill", "ctrl-c-to-a-background-job"])
+def test_ctrl_c_checkpoints_and_the_run_resumes(tmp_path, sig, background):
+    """Ctrl-C, a ``kill`` (SIGTERM) and SIGINT to a job that a shell started in the background
+    (which starts with SIGINT ignored) all checkpoint and exit."""
     import signal
     import time
 
+    ignore = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if background else None
     proc = subprocess.Popen([*NAO_LAB, f"hydra.run.dir={tmp_path}", *TINY, "optimiser.max_generations=50",
-                             "optimiser.checkpoint_every=100"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "optimiser.checkpoint_every=100"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, preexec_fn=ignore)
     csv_path = tmp_path / "generations.csv"
     deadline = time.time() + 120
     while time.time() < deadline and (not csv_path.exists() or len(csv_path.read_text().splitlines()) < 3):
         time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(getattr(signal, sig))
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err[-2000:]
     assert "interrupted: checkpoint of generation" in out + err and "Traceback" not in out + err
