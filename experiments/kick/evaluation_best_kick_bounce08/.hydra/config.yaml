@@ -16,7 +16,7 @@ sim:
   grip: 0.0
   grip_cap: 1.0
   ball_rolling_friction: 0.0
-  ball_robot_bounce: 0.0
+  ball_robot_bounce: 0.8
   hold_gain: 0.1
   hold_window: 0.035
 server:
@@ -68,6 +68,9 @@ task:
   target: null
   foul_penalty: 1.0
   fall_penalty: 0.5
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: kick_slot_gated
 behaviour:
