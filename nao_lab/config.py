@@ -78,6 +78,7 @@ class GetUpTaskConf:
     stand_tolerance: float = MISSING
     stand_hold: float = MISSING
     after_pose: str = MISSING
+    after_move: str = MISSING
     still_time: float = MISSING
     foul_penalty: float = MISSING
     airborne_penalty: float = MISSING
@@ -96,6 +97,7 @@ class KickTaskConf:
     ball_offset: list[float] = MISSING
     ball_noise: float = MISSING
     stance: str = MISSING
+    after_move: str = MISSING
     settle_time: float = MISSING
     timeout: float = MISSING
     stop_speed: float = MISSING

@@ -72,6 +72,7 @@ def test_help_lists_the_groups(tmp_path):
     (["sim.time_step=0.003"], "must divide the control cycle"),
     (["sim.bogus=1"], "Key 'bogus' not in"),
     (["task.fall=sideways"], "task.fall='sideways'"),
+    (["task.after_move=slowly", "mode=evaluate", "behaviour.file=x.xml"], "task.after_move='slowly'"),
     (["mode=evaluate"], "needs behaviour.file"),
     (["mode=evaluate", "behaviour.file=/nonexistent.xml"], "/nonexistent.xml: no such file"),
     (["resume=/nonexistent"], "no checkpoint.pkl"),

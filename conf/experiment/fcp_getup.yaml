@@ -5,7 +5,8 @@
 defaults:
   - override /referee: simspark
 task:
-  after_pose: bent_knees    # FC Portugal's get-up ends in its Zero_Bent_Knees
+  after_pose: bent_knees    # FC Portugal's get-up ends in its Zero_Bent_Knees...
+  after_move: direct        # ...sent at once, each joint at its top speed (harmonised, r0's back get-up stood in 24% of 50 trials, not 52%)
   standing_height: 0.507    # m, the head in Zero_Bent_Knees (server: 0.507 for type 0)
   stand_tolerance: 0.03     # m below it that still counts as standing
 behaviour:

@@ -10,6 +10,8 @@ lying_height: 0.06      # m, head height lying (for the record; the rewards norm
 stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
 stand_hold: 0.5         # s the head must stay up (torso upright) to count as a stable stand
 after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)
+after_move: harmonised  # how the joints reach it: harmonised (straight in joint space, each limb's joints arriving together,
+                        # as a key frame) | direct (each at its top speed: a fallen robot's feet cut through each other)
 still_time: 1.0         # s: a robot lying still this long after the behaviour ends the episode early
 foul_penalty: 0.5       # fitness lost per self-collision foul (so the optimum is collision-free)
 airborne_penalty: 2.0   # fitness lost per second with no body part on the ground (hops that exploit the contacts)

@@ -8,6 +8,8 @@ kicking_foot: rfoot     # the ball lies in front of this foot (FC Portugal's kic
 ball_offset: [0.168, -0.053]  # m, ball centre from the foot centre, robot frame: type 0's FC Portugal ball window
 ball_noise: 0.0         # m, std per axis of the ball offset (the walk's imprecision; nao-lab places the robot)
 stance: bent_knees      # pose held before and after the behaviour: bent_knees (Zero_Bent_Knees) | zero
+after_move: direct      # how the joints return to the stance after the behaviour: direct (each at top speed: kick_cma's kick
+                        # meets the ball in that return) | harmonised (each limb's joints arriving together, as task=getup)
 settle_time: 0.5        # s holding the stance with the ball in place before the behaviour
 timeout: 15.0           # s after the behaviour starts (a 20 m kick rolls for about 7 s)
 stop_speed: 0.01        # m/s: the ball counts as stopped below this

@@ -33,6 +33,10 @@ EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stag
                ("evaluation_best_getup_a_margin2_hold1", "best_getup_a_margin2.xml, task.stand_hold=1.0, seed 1001"),
                ("evaluation_best_getup_a_margin2_1000", "best_getup_a_margin2.xml, seed 5000"),
                ("evaluation_best_getup_a_margin2_1000_seed6000", "best_getup_a_margin2.xml, seed 6000"),
+               ("evaluation_best_getup_a_direct", "best_getup_a.xml (stage six, committed)"),
+               ("evaluation_best_getup_a_direct_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
+               ("evaluation_best_getup_a_direct_1000", "best_getup_a.xml, seed 5000"),
+               ("evaluation_best_getup_a_direct_1000_seed6000", "best_getup_a.xml, seed 6000"),
                ("evaluation_best_getup_a", "best_getup_a.xml (stage six, committed)"),
                ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
                ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"),
@@ -86,7 +90,8 @@ def table_5_1() -> str:
         if ev:
             lo, hi = ev["success_ci95"]
             dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
-            lines.append(f"| {label}, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
+            move = ev.get("task", {}).get("after_move", "direct")  # records before task.after_move moved directly
+            lines.append(f"| {label}, {move} after move, mode=evaluate ({ev['trials']} trials) | 5 | {100 * ev['success_rate']:.1f}% "
                          f"(95% CI {100 * lo:.1f}-{100 * hi:.1f}%) | {dur} | | | | {_fouls(ev)} | |")
     return "\n".join(lines)
 

@@ -138,3 +138,49 @@ class SlotPlayer:
             self._elapsed = 0.0
             self._begin_slot()
         return np.clip(out, self._lo, self._hi)
+
+
+AFTER_MOVES = ("harmonised", "direct")
+
+
+class PoseMove:
+    """Targets (degrees) that take the joints from where they are to a pose, once a behaviour is over.
+
+    ``direct`` sends the pose at once, so every joint runs to it at its own top speed and the
+    joints of a leg arrive one by one: folding the free legs of a robot that fell back, the hips
+    arrive before the ankles and the feet cut through each other (the get-up's only fouls).
+    ``harmonised`` moves each limb's joints along a straight line in joint space from the angles
+    sensed when the move begins, all arriving together at the pace of the limb's joint with the
+    farthest to go at its speed limit: a key frame per limb with the shortest delta the speed
+    limits allow (per limb, so the legs do not wait for a long swing of the arms)."""
+
+    def __init__(self, pose: np.ndarray, max_step: np.ndarray, limbs: list[str], mode: str) -> None:
+        if mode not in AFTER_MOVES:
+            raise ValueError(f"after_move={mode!r}: choose one of {', '.join(AFTER_MOVES)}")
+        self.pose, self.mode = np.asarray(pose, float), mode
+        self._step = np.asarray(max_step, float)  # degrees per cycle, per joint
+        names = sorted(set(limbs))
+        self._limb = np.array([names.index(n) for n in limbs])
+        self.reset()
+
+    @classmethod
+    def for_robot(cls, robot: RobotModel, pose_deg: np.ndarray, cycle: float, mode: str) -> "PoseMove":
+        return cls(pose_deg, np.degrees([j.max_speed for j in robot.joints]) * cycle, [j.limb for j in robot.joints], mode)
+
+    def reset(self) -> None:
+        self._start: np.ndarray | None = None
+        self._cycles = np.ones(len(self.pose))
+        self._k = 0
+
+    def targets(self, q: np.ndarray) -> np.ndarray:
+        """The coming cycle's targets; ``q`` (degrees) is read on the first call only."""
+        if self.mode == "direct":
+            return self.pose
+        if self._start is None:
+            self._start = np.asarray(q, float).copy()
+            need = np.abs(self.pose - self._start) / self._step  # cycles each joint needs at top speed
+            per_limb = np.zeros(self._limb.max() + 1)
+            np.maximum.at(per_limb, self._limb, need)
+            self._cycles = np.maximum(1, np.ceil(per_limb[self._limb] - 1e-9))
+        self._k += 1
+        return self._start + (self.pose - self._start) * np.minimum(1.0, self._k / self._cycles)

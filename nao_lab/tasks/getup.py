@@ -2,9 +2,11 @@
 
 An episode: the robot starts lying after a real fall from standing (``fall="back"`` or
 ``"front"``; ``start="placed"`` puts it down lying instead), plays the candidate behaviour
-through the league actuation, then holds ``after_pose`` (the zero pose; FC Portugal judges its
-own get-ups with its Zero_Bent_Knees). It ends once the robot stands stably (head within
-``stand_tolerance`` of ``standing_height`` for ``stand_hold`` seconds), at ``timeout`` seconds
+through the league actuation, then moves to ``after_pose`` and holds it (the zero pose; FC
+Portugal judges its own get-ups with its Zero_Bent_Knees), each limb's joints arriving
+together (``after_move``, ``nao_lab.behaviours.slots.PoseMove``). It ends once the robot stands
+stably (head within ``stand_tolerance`` of ``standing_height`` for ``stand_hold`` seconds), at
+``timeout`` seconds
 after the behaviour began, or early once the behaviour is over and the robot lies still.
 The head height is recorded every cycle (50 Hz). The outcome is a plain record; the fitness is
 ``reward`` of its trace (nao_lab.rewards.getup) minus the configured penalties for fouls, time
@@ -18,7 +20,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
+from nao_lab.behaviours.slots import AFTER_MOVES, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.rewards.getup import REWARDS, GetUpTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
@@ -41,6 +43,7 @@ class GetUpSettings:
     stand_tolerance: float = 0.02  # m below standing_height that still counts as standing
     stand_hold: float = 0.5  # s of standing (head high, torso upright) to count as a stable stand
     after_pose: str = "zero"  # pose held once the behaviour is over
+    after_move: str = "harmonised"  # how the joints reach it: harmonised (each limb's joints arrive together) | direct (each at top speed)
     still_time: float = 1.0  # s: a robot lying still this long after the behaviour ends the episode
     reward: str = "getup_discounted"
     gamma: float = 0.98  # eq. 5.7's discount
@@ -57,6 +60,8 @@ class GetUpSettings:
             raise ValueError(f"task.start={self.start!r}, task.fall={self.fall!r}: start is fall | placed, fall is back | front")
         if self.reward not in REWARDS:
             raise ValueError(f"reward {self.reward!r} is not a get-up reward: choose one of {', '.join(REWARDS)}")
+        if self.after_move not in AFTER_MOVES:
+            raise ValueError(f"task.after_move={self.after_move!r}: choose one of {', '.join(AFTER_MOVES)}")
 
     @property
     def start_pose(self) -> str:
@@ -135,7 +140,8 @@ class GetUpTask:
             raise ValueError("the get-up task drives every joint: build its NaoEnv with action_mode='targets_all'")
         self.env, self.settings = env, settings
         self.cycle = env.sim.cycle
-        self._after = np.degrees(named_joint_angles(env.robot, settings.after_pose))
+        self._after = PoseMove.for_robot(env.robot, np.degrees(named_joint_angles(env.robot, settings.after_pose)),
+                                         self.cycle, settings.after_move)
         self._lo, self._hi = env.action_space.low, env.action_space.high
 
     def run(self, behaviour: SlotBehaviour, seed: int) -> GetUpOutcome:
@@ -144,6 +150,7 @@ class GetUpTask:
         sim = env.sim
         player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
         player.start(np.radians(sim.last.q))
+        self._after.reset()
         heights: list[float] = []
         stand_cycles = round(s.stand_hold / cycle)
         still_cycles = round(s.still_time / cycle)
@@ -157,7 +164,7 @@ class GetUpTask:
         motion_cycles = behaviour.cycles(cycle)
         k = 0
         for k in range(1, limit + 1):
-            targets = np.degrees(player.targets()) if not player.done else self._after
+            targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q)
             _, _, terminated, _, info = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
             p = sim.last
             h = info["head_height"]

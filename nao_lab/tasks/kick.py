@@ -9,7 +9,8 @@ the field or inside the robot is refused with a one-line error; a noisy draw tha
 the ball inside the foot is drawn again.
 
 Episode (``KickTask.run``): hold the stance ``settle_time`` seconds with the ball in place,
-play the behaviour, hold the stance again until the ball is slower than ``stop_speed`` (or,
+play the behaviour, return to the stance (``after_move``: each joint at its top speed; a kick's
+swing may end in that return, as the committed kick's does) and hold it until the ball is slower than ``stop_speed`` (or,
 never touched, half a second after the behaviour) or ``timeout`` seconds after the behaviour
 began. Recorded: the ball's displacement dx, dy in the robot's initial frame, the first
 foot-ball contact and the slot active then, whether the torso dropped below ``fall_height``
@@ -27,7 +28,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from nao_lab.behaviours.slots import SlotBehaviour, SlotPlayer
+from nao_lab.behaviours.slots import AFTER_MOVES, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
@@ -51,6 +52,7 @@ class KickSettings:
     ball_offset: tuple[float, float] = (0.168, -0.053)  # m, ball centre from the foot's centre, robot frame
     ball_noise: float = 0.0  # m, std of the ball offset per axis
     stance: str = "bent_knees"  # pose held before and after the behaviour: bent_knees | zero
+    after_move: str = "direct"  # how the joints return to it: direct (each at top speed) | harmonised (each limb together)
     settle_time: float = 0.5  # s holding the stance with the ball in place
     timeout: float = 15.0  # s after the behaviour starts
     stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
@@ -74,6 +76,8 @@ class KickSettings:
             raise ValueError("reward=target_distance needs task=targeted_kick (it measures the distance to a target)")
         if self.stance not in STANCES:
             raise ValueError(f"task.stance={self.stance!r}: choose one of {', '.join(STANCES)}")
+        if self.after_move not in AFTER_MOVES:
+            raise ValueError(f"task.after_move={self.after_move!r}: choose one of {', '.join(AFTER_MOVES)}")
         x0, x1, y0, y1 = self.target_box
         if not (x0 <= x1 and y0 <= y1):
             raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
@@ -226,6 +230,7 @@ class KickTask:
         self.env, self.settings = env, settings
         self.cycle = env.sim.cycle
         self._stance = np.degrees(named_joint_angles(env.robot, settings.stance))
+        self._back = PoseMove.for_robot(env.robot, self._stance, self.cycle, settings.after_move)
         self._lo, self._hi = env.action_space.low, env.action_space.high
         self._feet = set(env.robot.feet)
 
@@ -254,6 +259,7 @@ class KickTask:
         ball_start = backend.state().ball_pos.copy()  # where it lies when the kick begins
         player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
         player.start(np.radians(sim.last.q))
+        self._back.reset()
         n_slots = len(behaviour.slots)
         touch_slot, touched_by = 0, ""
         done_at = None
@@ -266,7 +272,7 @@ class KickTask:
             if failed:
                 break
             active = player.slot_index
-            targets = np.degrees(player.targets()) if not player.done else self._stance
+            targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q)
             _, _, terminated, _, info = self._hold(targets)
             p = sim.last
             lowest = min(lowest, float(p.torso_pos[2]))

@@ -64,3 +64,31 @@ def test_unknown_profile_and_joint_are_refused():
         SlotPlayer(SlotBehaviour((Slot(0.1, {}),)), R, 0.02, "cubic")
     with pytest.raises(ValueError, match="llj7"):
         SlotPlayer(SlotBehaviour((Slot(0.1, {"llj7": 1.0}),)), R, 0.02)
+
+
+def _move(mode, q0, pose):
+    from nao_lab.behaviours.slots import PoseMove
+
+    m = PoseMove.for_robot(R, pose, 0.02, mode)
+    return np.array([m.targets(q0) for _ in range(12)])
+
+
+def test_a_harmonised_move_brings_each_limbs_joints_in_together():
+    step = math.degrees(R.joints[0].max_speed) * 0.02  # degrees per cycle at the speed limit (8.04)
+    q0, pose = np.zeros(len(R.joints)), np.zeros(len(R.joints))
+    q0[HIP], q0[KNEE] = 4 * step, -step  # left leg: the hip needs 4 cycles, the knee 1
+    q0[R.joint_names.index("laj1")] = -8 * step  # left arm: 8 cycles, not the legs' business
+    out = _move("harmonised", q0, pose)
+    assert out[:, HIP] == pytest.approx([3 * step, 2 * step, step] + [0] * 9)
+    assert out[:, KNEE] == pytest.approx([-0.75 * step, -0.5 * step, -0.25 * step] + [0] * 9)  # arrives with the hip
+    arm = out[:, R.joint_names.index("laj1")]
+    assert arm[7] == pytest.approx(0) and arm[6] == pytest.approx(-step)  # its own pace
+    assert np.abs(np.diff(out, axis=0)).max() <= step + 1e-9  # never faster than the speed limit
+
+
+def test_a_direct_move_sends_the_pose_at_once_and_bad_modes_are_refused():
+    q0 = np.full(len(R.joints), 20.0)
+    pose = np.zeros(len(R.joints))
+    assert (_move("direct", q0, pose) == 0).all()
+    with pytest.raises(ValueError, match="after_move='slow'"):
+        _move("slow", q0, pose)

@@ -16,12 +16,12 @@ from nao_lab.rewards.getup import GetUpTrace
 from tests.conftest import ROOT, shared_file
 from nao_lab.bench import preset
 
-FCP_JUDGED = dict(after_pose="bent_knees", standing_height=0.507, stand_tolerance=0.03, profile="linear")
+FCP_JUDGED = dict(after_pose="bent_knees", after_move="direct", standing_height=0.507, stand_tolerance=0.03,
+                  profile="linear")
 
 
-def _evaluator(**task):
-    spec = WorldSpec(0, preset("pybullet"), RefereeSettings(mode="simspark", tolerance=0.04), ServerSettings(),
-                     GetUpSettings(**task))
+def _evaluator(referee=RefereeSettings(mode="simspark", tolerance=0.04), **task):
+    spec = WorldSpec(0, preset("pybullet"), referee, ServerSettings(), GetUpSettings(**task))
     return SerialEvaluator(spec)
 
 
@@ -45,6 +45,25 @@ def test_a_behaviour_that_does_nothing_stays_down_and_ends_early():
     assert not out.stood and out.final_height < 0.1
     assert out.cycles < 300  # lying still for 1 s after the behaviour ends it, not the 10 s (500-cycle) timeout
     assert 1.0 < out.fitness < 1.2  # eq. 5.7's "did not stand" band, low
+
+
+# The last key frame of a get-up that fell back mid-rise: hips spread, ankles rolled, hip yaw-pitch
+# still on its way (best_getup_a.xml's failing trials, as sensed when its motion ended).
+FOLDED = {"llj1": -40, "rlj1": -40, "llj2": 26, "rlj2": -26, "llj3": 20, "rlj3": 20, "llj4": -39, "rlj4": -39,
+          "llj5": -2, "rlj5": -2, "llj6": -44, "rlj6": 44, "laj1": 13, "raj1": 13, "laj2": 50, "raj2": -50,
+          "laj3": 24, "raj3": -24, "laj4": -82, "raj4": 82}
+
+
+@pytest.mark.parametrize("move, fouls", [("direct", 1), ("harmonised", 0)])
+def test_the_after_pose_folds_a_fallen_robots_legs_without_a_foul_when_harmonised(move, fouls):
+    ev = _evaluator(RefereeSettings(), fall="back", after_move=move)  # the 2019 rule: 4 mm beyond resting overlap
+    out = ev.task.run(SlotBehaviour((Slot(0.4, FOLDED),)), seed=0)
+    referee = ev.task.env.sim.referee
+    ev.close()
+    assert not out.stood
+    # direct: the hips reach zero before the ankles and the yaw-pitch, and the feet cut through each other
+    assert out.fouls == fouls and [f.pair for f in referee.fouls] == [("lfoot", "rfoot")] * fouls
+    assert (out.deepest > 0.004) == (move == "direct")
 
 
 def test_penalties_lower_the_fitness():
@@ -83,6 +102,8 @@ def test_settings_refuse_unknown_values():
         GetUpSettings(fall="sideways")
     with pytest.raises(ValueError, match="not a get-up reward"):
         GetUpSettings(reward="kick_distance")
+    with pytest.raises(ValueError, match="task.after_move"):
+        GetUpSettings(after_move="slowly")
 
 
 def test_a_time_floor_stops_rewarding_speed():

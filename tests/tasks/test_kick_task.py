@@ -68,6 +68,8 @@ def test_scene_refuses_bad_placements():
         KickSettings(reward="getup_discounted")
     with pytest.raises(ValueError, match="targeted_kick"):
         KickSettings(reward="target_distance")
+    with pytest.raises(ValueError, match="task.after_move"):
+        KickSettings(after_move="gently")
 
 
 def test_fall_and_foul_penalties():

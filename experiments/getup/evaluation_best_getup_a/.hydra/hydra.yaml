@@ -112,11 +112,10 @@ hydra:
     - mode=evaluate
     - behaviour.file=experiments/getup/best_getup_a.xml
     - evaluate.trials=200
-    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,evaluate.workers=1,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.trials=200,mode=evaluate
     id: ???
     num: ???
     config_name: config

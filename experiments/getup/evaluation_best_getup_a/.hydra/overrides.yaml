@@ -1,4 +1,3 @@
 - mode=evaluate
 - behaviour.file=experiments/getup/best_getup_a.xml
 - evaluate.trials=200
-- evaluate.workers=1

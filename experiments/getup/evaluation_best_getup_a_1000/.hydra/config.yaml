@@ -50,6 +50,7 @@ task:
   stand_tolerance: 0.02
   stand_hold: 0.5
   after_pose: zero
+  after_move: harmonised
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
@@ -69,7 +70,7 @@ behaviour:
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: experiments/getup/run_getup_a_margin4/result.xml
+  file: experiments/getup/best_getup_a.xml
 optimiser:
   name: cma
   popsize: 16

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: experiments/getup/evaluation_margin4_1000_seed6000
+    dir: experiments/getup/evaluation_best_getup_a_1000_seed6000
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,18 +106,17 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=experiments/getup/evaluation_margin4_1000_seed6000
+    - hydra.run.dir=experiments/getup/evaluation_best_getup_a_1000_seed6000
     - hydra.mode=RUN
     task:
     - mode=evaluate
-    - behaviour.file=experiments/getup/run_getup_a_margin4/result.xml
+    - behaviour.file=experiments/getup/best_getup_a.xml
     - evaluate.trials=1000
     - evaluate.seed=6000
-    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/run_getup_a_margin4/result.xml,evaluate.seed=6000,evaluate.trials=1000,evaluate.workers=1,mode=evaluate
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.seed=6000,evaluate.trials=1000,mode=evaluate
     id: ???
     num: ???
     config_name: config
@@ -142,7 +141,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/getup/evaluation_margin4_1000_seed6000
+    output_dir: /work/main/experiments/getup/evaluation_best_getup_a_1000_seed6000
     choices:
       experiment: null
       optimiser: cma

@@ -1,5 +1,4 @@
 - mode=evaluate
-- behaviour.file=experiments/getup/run_getup_a_margin4/result.xml
+- behaviour.file=experiments/getup/best_getup_a.xml
 - evaluate.trials=1000
 - evaluate.seed=6000
-- evaluate.workers=1

@@ -50,6 +50,7 @@ task:
   stand_tolerance: 0.02
   stand_hold: 1.0
   after_pose: zero
+  after_move: harmonised
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
@@ -86,7 +87,7 @@ optimiser:
 evaluate:
   trials: 400
   seed: 1001
-  workers: 1
+  workers: 0
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2

@@ -114,11 +114,10 @@ hydra:
     - evaluate.trials=400
     - evaluate.seed=1001
     - task.stand_hold=1.0
-    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.seed=1001,evaluate.trials=400,evaluate.workers=1,mode=evaluate,task.stand_hold=1.0
+    override_dirname: behaviour.file=experiments/getup/best_getup_a.xml,evaluate.seed=1001,evaluate.trials=400,mode=evaluate,task.stand_hold=1.0
     id: ???
     num: ???
     config_name: config

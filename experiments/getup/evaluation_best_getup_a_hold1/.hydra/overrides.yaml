@@ -3,4 +3,3 @@
 - evaluate.trials=400
 - evaluate.seed=1001
 - task.stand_hold=1.0
-- evaluate.workers=1

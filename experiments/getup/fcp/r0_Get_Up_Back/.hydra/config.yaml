@@ -48,6 +48,7 @@ task:
   stand_tolerance: 0.03
   stand_hold: 0.5
   after_pose: bent_knees
+  after_move: direct
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0

@@ -1,0 +1,5 @@
+- mode=evaluate
+- behaviour.file=experiments/getup/run_getup_a_margin4/result.xml
+- evaluate.trials=1000
+- evaluate.seed=6000
+- evaluate.workers=1

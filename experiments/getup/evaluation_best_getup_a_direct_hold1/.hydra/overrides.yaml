@@ -1,0 +1,6 @@
+- mode=evaluate
+- behaviour.file=experiments/getup/best_getup_a.xml
+- evaluate.trials=400
+- evaluate.seed=1001
+- task.stand_hold=1.0
+- evaluate.workers=1
