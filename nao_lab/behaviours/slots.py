@@ -159,8 +159,7 @@ class PoseMove:
             raise ValueError(f"after_move={mode!r}: choose one of {', '.join(AFTER_MOVES)}")
         self.pose, self.mode = np.asarray(pose, float), mode
         self._step = np.asarray(max_step, float)  # degrees per cycle, per joint
-        names = sorted(set(limbs))
-        self._limb = np.array([names.index(n) for n in limbs])
+        self._limb = np.unique(limbs, return_inverse=True)[1]  # each joint's limb, as 0..L-1
         self.reset()
 
     @classmethod
@@ -168,8 +167,7 @@ class PoseMove:
         return cls(pose_deg, np.degrees([j.max_speed for j in robot.joints]) * cycle, [j.limb for j in robot.joints], mode)
 
     def reset(self) -> None:
-        self._start: np.ndarray | None = None
-        self._cycles = np.ones(len(self.pose))
+        self._start: np.ndarray | None = None  # the sensed angles when the move began
         self._k = 0
 
     def targets(self, q: np.ndarray) -> np.ndarray:
