@@ -8,7 +8,7 @@ defaults:
   - kick_cma              # everything as kick_cma (3 slots, all joints, eq. 6.3, noise), except:
   - _self_
 behaviour:
-  init_file: experiments/kick/best_kick.xml  # kick_cma's result (before the contact fix)
+  init_file: experiments/kick/best_kick_cma.xml  # kick_cma's result (before the contact fix)
   search_radius: 15.0     # deg around it: a refinement
 task:
   near_foul_depth: 0.001  # m: penetration beyond 1 mm past resting overlap costs...

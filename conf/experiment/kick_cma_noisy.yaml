@@ -3,7 +3,7 @@
 # beam's start noise (1 cm, 2 deg) to the search's, and kick_cma_margin's result, found
 # without it, judged worse than where it started (experiments/kick/README.md).
 defaults:
-  - kick_cma_margin       # everything as kick_cma_margin (margins, init best_kick.xml, 15 deg), except:
+  - kick_cma_margin       # everything as kick_cma_margin (margins, init best_kick_cma.xml, 15 deg), except:
   - _self_
 server:
   beam_noise_xy: 0.01     # m, start position noise per trial: as evaluate.beam_noise_xy

@@ -28,8 +28,12 @@ def _row(label: str, f: dict, extra: str) -> str:
 
 
 # the runs (directory, experiment) and the committed kicks' evaluations (directory, label)
-RUNS = (("run_kick_cma", "kick_cma"), ("run_kick_cma_margin", "kick_cma_margin"))
-EVALUATIONS = (("evaluation_best_kick", "best_kick.xml (kick_cma, committed)"),
+RUNS = (("run_kick_cma", "kick_cma"), ("run_kick_cma_margin", "kick_cma_margin"), ("run_kick_cma_noisy", "kick_cma_noisy"))
+EVALUATIONS = (("evaluation_best_kick_cma", "best_kick_cma.xml (kick_cma)"),
+               ("evaluation_best_kick_cma_1000", "best_kick_cma.xml, seed 5000"),
+               ("evaluation_best_kick_cma_bounce08", "best_kick_cma.xml, sim.ball_robot_bounce=0.8"),
+               ("evaluation_best_kick", "best_kick.xml (kick_cma_noisy, committed)"),
+               ("evaluation_best_kick_1000", "best_kick.xml, seed 5000"),
                ("evaluation_best_kick_bounce08", "best_kick.xml, sim.ball_robot_bounce=0.8"))
 
 

@@ -113,11 +113,12 @@ hydra:
     - task=kick
     - behaviour.file=experiments/kick/best_kick.xml
     - behaviour.profile=linear
+    - evaluate.workers=1
     - evaluate.trials=200
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.trials=200,mode=evaluate,task=kick
+    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.trials=200,evaluate.workers=1,mode=evaluate,task=kick
     id: ???
     num: ???
     config_name: config

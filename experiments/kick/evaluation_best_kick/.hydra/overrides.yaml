@@ -2,4 +2,5 @@
 - task=kick
 - behaviour.file=experiments/kick/best_kick.xml
 - behaviour.profile=linear
+- evaluate.workers=1
 - evaluate.trials=200

@@ -54,6 +54,7 @@ task:
   - -0.053
   ball_noise: 0.0
   stance: bent_knees
+  after_move: direct
   settle_time: 0.5
   timeout: 15.0
   stop_speed: 0.01
@@ -99,7 +100,7 @@ optimiser:
 evaluate:
   trials: 200
   seed: 7
-  workers: 0
+  workers: 1
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2

@@ -113,12 +113,13 @@ hydra:
     - task=kick
     - behaviour.file=experiments/kick/best_kick.xml
     - behaviour.profile=linear
+    - evaluate.workers=1
     - evaluate.trials=200
     - sim.ball_robot_bounce=0.8
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.trials=200,mode=evaluate,sim.ball_robot_bounce=0.8,task=kick
+    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.trials=200,evaluate.workers=1,mode=evaluate,sim.ball_robot_bounce=0.8,task=kick
     id: ???
     num: ???
     config_name: config

@@ -2,5 +2,6 @@
 - task=kick
 - behaviour.file=experiments/kick/best_kick.xml
 - behaviour.profile=linear
+- evaluate.workers=1
 - evaluate.trials=200
 - sim.ball_robot_bounce=0.8

@@ -6,7 +6,7 @@ sim:
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
-  lateral_friction: 10.0
+  lateral_friction: 5.0
   spinning_friction: 0.0
   rolling_friction: 0.0
   contact_stiffness: 0.0
@@ -16,6 +16,7 @@ sim:
   grip: 0.0
   grip_cap: 1.0
   ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
   hold_gain: 0.1
   hold_window: 0.035
 server:
@@ -53,6 +54,7 @@ task:
   - -0.053
   ball_noise: 0.0
   stance: bent_knees
+  after_move: direct
   settle_time: 0.5
   timeout: 15.0
   stop_speed: 0.01
@@ -67,6 +69,9 @@ task:
   target: null
   foul_penalty: 1.0
   fall_penalty: 0.5
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: target_distance
 behaviour:
@@ -95,7 +100,7 @@ optimiser:
 evaluate:
   trials: 12
   seed: 7
-  workers: 0
+  workers: 1
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2

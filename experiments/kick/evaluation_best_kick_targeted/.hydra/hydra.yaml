@@ -113,12 +113,13 @@ hydra:
     - task=targeted_kick
     - behaviour.file=experiments/kick/best_kick.xml
     - behaviour.profile=linear
+    - evaluate.workers=1
     - evaluate.trials=12
     - evaluate.target_grid=[4,3]
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.target_grid=[4,3],evaluate.trials=12,mode=evaluate,task=targeted_kick
+    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.target_grid=[4,3],evaluate.trials=12,evaluate.workers=1,mode=evaluate,task=targeted_kick
     id: ???
     num: ???
     config_name: config

@@ -2,5 +2,6 @@
 - task=targeted_kick
 - behaviour.file=experiments/kick/best_kick.xml
 - behaviour.profile=linear
+- evaluate.workers=1
 - evaluate.trials=12
 - evaluate.target_grid=[4,3]

@@ -1,0 +1,7 @@
+- mode=evaluate
+- task=kick
+- behaviour.file=experiments/kick/best_kick.xml
+- behaviour.profile=linear
+- evaluate.workers=1
+- evaluate.trials=1000
+- evaluate.seed=5000

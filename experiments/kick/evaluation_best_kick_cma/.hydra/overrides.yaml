@@ -1,0 +1,5 @@
+- mode=evaluate
+- task=kick
+- behaviour.file=experiments/kick/best_kick.xml
+- behaviour.profile=linear
+- evaluate.trials=200

@@ -1,0 +1,6 @@
+- mode=evaluate
+- task=kick
+- behaviour.file=experiments/kick/best_kick.xml
+- behaviour.profile=linear
+- evaluate.trials=200
+- sim.ball_robot_bounce=0.8

@@ -1,0 +1,6 @@
+- mode=evaluate
+- task=targeted_kick
+- behaviour.file=experiments/kick/best_kick.xml
+- behaviour.profile=linear
+- evaluate.trials=12
+- evaluate.target_grid=[4,3]
