@@ -6,8 +6,8 @@ through the league actuation, then moves to ``after_pose`` and holds it (the zer
 Portugal judges its own get-ups with its Zero_Bent_Knees), each limb's joints arriving
 together (``after_move``, ``nao_lab.behaviours.slots.PoseMove``). It ends once the robot stands
 stably (head within ``stand_tolerance`` of ``standing_height`` for ``stand_hold`` seconds), at
-``timeout`` seconds
-after the behaviour began, or early once the behaviour is over and the robot lies still.
+``timeout`` seconds after the behaviour began, or early once the behaviour is over and the
+robot lies still.
 The head height is recorded every cycle (50 Hz). The outcome is a plain record; the fitness is
 ``reward`` of its trace (nao_lab.rewards.getup) minus the configured penalties for fouls, time
 with no ground contact (hops that exploit the contact model) and nothing else.

@@ -10,10 +10,10 @@ the ball inside the foot is drawn again.
 
 Episode (``KickTask.run``): hold the stance ``settle_time`` seconds with the ball in place,
 play the behaviour, return to the stance (``after_move``: each joint at its top speed; a kick's
-swing may end in that return, as the committed kick's does) and hold it until the ball is slower than ``stop_speed`` (or,
-never touched, half a second after the behaviour) or ``timeout`` seconds after the behaviour
-began. Recorded: the ball's displacement dx, dy in the robot's initial frame, the first
-foot-ball contact and the slot active then, whether the torso dropped below ``fall_height``
+swing may end in that return, as the committed kick's does) and hold it until the ball is
+slower than ``stop_speed`` (or, never touched, half a second after the behaviour) or
+``timeout`` seconds after the behaviour began. Recorded: the ball's displacement dx, dy in the
+robot's initial frame, the first foot-ball contact and the slot active then, whether the torso dropped below ``fall_height``
 (the server's not-standing height) up to ``fall_watch`` seconds after the behaviour, fouls.
 Once the robot has been watched that long and the ball is ``rollout_distance`` from the
 torso and touches nothing of the robot, the ball rolls on alone (``PhysicsBackend.roll_ball``:
