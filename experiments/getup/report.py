@@ -25,7 +25,7 @@ def _json(path: Path) -> dict | None:
 # later stages: (run directory, experiment); then the committed files' evaluations
 STAGES = (("run_getup_a_robust", "getup_a_robust"), ("run_getup_a_margin", "getup_a_margin"),
           ("run_getup_a_margin2", "getup_a_margin2"), ("run_getup_a_margin3", "getup_a_margin3"),
-          ("run_getup_a_margin4", "getup_a_margin4"))
+          ("run_getup_a_margin4", "getup_a_margin4"), ("run_getup_a_margin5", "getup_a_margin5"))
 EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stage two)"),
                ("evaluation_best_getup_a_margin", "best_getup_a_margin.xml (stage three)"),
                ("evaluation_best_getup_a_margin_hold1", "best_getup_a_margin.xml, task.stand_hold=1.0, seed 1001"),
@@ -40,7 +40,9 @@ EVALUATIONS = (("evaluation_best_getup_a_robust", "best_getup_a_robust.xml (stag
                ("evaluation_best_getup_a", "best_getup_a.xml (stage six, committed)"),
                ("evaluation_best_getup_a_hold1", "best_getup_a.xml, task.stand_hold=1.0, seed 1001"),
                ("evaluation_best_getup_a_1000", "best_getup_a.xml, seed 5000"),
-               ("evaluation_best_getup_a_1000_seed6000", "best_getup_a.xml, seed 6000"))
+               ("evaluation_best_getup_a_1000_seed6000", "best_getup_a.xml, seed 6000"),
+               ("evaluation_stage7_1000", "run_getup_a_margin5/result.xml (stage seven, not committed), seed 5000"),
+               ("evaluation_stage7_1000_seed6000", "run_getup_a_margin5/result.xml, seed 6000"))
 
 
 def _fouls(f: dict) -> str:

@@ -1,0 +1,4 @@
+- mode=evaluate
+- behaviour.file=experiments/getup/run_getup_a_margin5/result.xml
+- evaluate.trials=1000
+- evaluate.seed=6000

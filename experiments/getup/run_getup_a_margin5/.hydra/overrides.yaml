@@ -1,0 +1,1 @@
+- experiment=getup_a_margin5

@@ -1,0 +1,113 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="result" type="SlotBehavior">
+    <slot delta="0.4906314030005121">
+        <move id="lleg1" angle="-20.072105289587398"/>
+        <move id="rleg1" angle="-20.072105289587398"/>
+        <move id="lleg2" angle="7.765712106838059"/>
+        <move id="rleg2" angle="-7.765712106838059"/>
+        <move id="lleg3" angle="47.857483876372626"/>
+        <move id="rleg3" angle="47.857483876372626"/>
+        <move id="lleg4" angle="0.8910595627145117"/>
+        <move id="rleg4" angle="0.8910595627145117"/>
+        <move id="lleg5" angle="74.6280899656038"/>
+        <move id="rleg5" angle="74.6280899656038"/>
+        <move id="lleg6" angle="-28.647257763770988"/>
+        <move id="rleg6" angle="28.647257763770988"/>
+        <move id="larm1" angle="41.7442540578282"/>
+        <move id="rarm1" angle="41.7442540578282"/>
+        <move id="larm2" angle="86.49912439529355"/>
+        <move id="rarm2" angle="-86.49912439529355"/>
+        <move id="larm3" angle="27.309411713040493"/>
+        <move id="rarm3" angle="-27.309411713040493"/>
+        <move id="larm4" angle="-37.22767382275473"/>
+        <move id="rarm4" angle="37.22767382275473"/>
+    </slot>
+    <slot delta="0.4931894334618384">
+        <move id="lleg1" angle="-67.5303061789618"/>
+        <move id="rleg1" angle="-67.5303061789618"/>
+        <move id="lleg2" angle="42.5970794725261"/>
+        <move id="rleg2" angle="-42.5970794725261"/>
+        <move id="lleg3" angle="63.193514251684086"/>
+        <move id="rleg3" angle="63.193514251684086"/>
+        <move id="lleg4" angle="-28.541721447090936"/>
+        <move id="rleg4" angle="-28.541721447090936"/>
+        <move id="lleg5" angle="-4.808826485456015"/>
+        <move id="rleg5" angle="-4.808826485456015"/>
+        <move id="lleg6" angle="-2.257304954527376"/>
+        <move id="rleg6" angle="2.257304954527376"/>
+        <move id="larm1" angle="5.228271416348205"/>
+        <move id="rarm1" angle="5.228271416348205"/>
+        <move id="larm2" angle="24.392666072020297"/>
+        <move id="rarm2" angle="-24.392666072020297"/>
+        <move id="larm3" angle="-34.81095634505887"/>
+        <move id="rarm3" angle="34.81095634505887"/>
+        <move id="larm4" angle="-85.11010903677118"/>
+        <move id="rarm4" angle="85.11010903677118"/>
+    </slot>
+    <slot delta="0.12111010110319545">
+        <move id="lleg1" angle="-89.98595835143597"/>
+        <move id="rleg1" angle="-89.98595835143597"/>
+        <move id="lleg2" angle="44.16516589637758"/>
+        <move id="rleg2" angle="-44.16516589637758"/>
+        <move id="lleg3" angle="84.58577558109155"/>
+        <move id="rleg3" angle="84.58577558109155"/>
+        <move id="lleg4" angle="-126.39875373325441"/>
+        <move id="rleg4" angle="-126.39875373325441"/>
+        <move id="lleg5" angle="7.949854549279953"/>
+        <move id="rleg5" angle="7.949854549279953"/>
+        <move id="lleg6" angle="-4.752318302338429"/>
+        <move id="rleg6" angle="4.752318302338429"/>
+        <move id="larm1" angle="54.88947736713792"/>
+        <move id="rarm1" angle="54.88947736713792"/>
+        <move id="larm2" angle="3.2491763029895306"/>
+        <move id="rarm2" angle="-3.2491763029895306"/>
+        <move id="larm3" angle="-9.010250932775733"/>
+        <move id="rarm3" angle="9.010250932775733"/>
+        <move id="larm4" angle="-1.0380076257455926"/>
+        <move id="rarm4" angle="1.0380076257455926"/>
+    </slot>
+    <slot delta="0.06541374849614014">
+        <move id="lleg1" angle="-71.8534901374882"/>
+        <move id="rleg1" angle="-71.8534901374882"/>
+        <move id="lleg2" angle="44.88887614751455"/>
+        <move id="rleg2" angle="-44.88887614751455"/>
+        <move id="lleg3" angle="49.09288195600495"/>
+        <move id="rleg3" angle="49.09288195600495"/>
+        <move id="lleg4" angle="-89.86507043668504"/>
+        <move id="rleg4" angle="-89.86507043668504"/>
+        <move id="lleg5" angle="-16.474969990924833"/>
+        <move id="rleg5" angle="-16.474969990924833"/>
+        <move id="lleg6" angle="-44.442602009562236"/>
+        <move id="rleg6" angle="44.442602009562236"/>
+        <move id="larm1" angle="119.49114437850201"/>
+        <move id="rarm1" angle="119.49114437850201"/>
+        <move id="larm2" angle="65.48833310896953"/>
+        <move id="rarm2" angle="-65.48833310896953"/>
+        <move id="larm3" angle="88.08075766319104"/>
+        <move id="rarm3" angle="-88.08075766319104"/>
+        <move id="larm4" angle="-13.387409664079566"/>
+        <move id="rarm4" angle="13.387409664079566"/>
+    </slot>
+    <slot delta="0.1210929218356682">
+        <move id="lleg1" angle="-29.105957729348766"/>
+        <move id="rleg1" angle="-29.105957729348766"/>
+        <move id="lleg2" angle="26.67044043879352"/>
+        <move id="rleg2" angle="-26.67044043879352"/>
+        <move id="lleg3" angle="3.6903078195622507"/>
+        <move id="rleg3" angle="3.6903078195622507"/>
+        <move id="lleg4" angle="-36.086840277456304"/>
+        <move id="rleg4" angle="-36.086840277456304"/>
+        <move id="lleg5" angle="-4.772214398331424"/>
+        <move id="rleg5" angle="-4.772214398331424"/>
+        <move id="lleg6" angle="-44.96898946886038"/>
+        <move id="rleg6" angle="44.96898946886038"/>
+        <move id="larm1" angle="14.869895026573804"/>
+        <move id="rarm1" angle="14.869895026573804"/>
+        <move id="larm2" angle="51.28377976879662"/>
+        <move id="rarm2" angle="-51.28377976879662"/>
+        <move id="larm3" angle="24.02694390240063"/>
+        <move id="rarm3" angle="-24.02694390240063"/>
+        <move id="larm4" angle="-85.85052940188403"/>
+        <move id="rarm4" angle="85.85052940188403"/>
+    </slot>
+</behavior>
