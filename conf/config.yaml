@@ -1,7 +1,7 @@
 # nao-lab's root config. Every group below has one file per choice in conf/<group>/;
 # any key can be overridden on the command line (nao-lab sim.time_step=0.01 robot=nao2).
 defaults:
-  - nao_lab_schema        # typed schema (nao_lab/config.py): typos and wrong types fail at compose time
+  - nao_lab_schema        # typed schema (nao_lab/config.py): typos, wrong types and unknown choices fail at compose time
   - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes); the league's heterogeneous types
   - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
@@ -27,9 +27,8 @@ evaluate:                 # mode=evaluate, and the fresh trials of a run's summa
   noise_command: 0.05     # rad/s, noise on each realised speed command
   target_grid: [4, 3]     # targeted kick: targets at the cells of an nx x ny grid over task.target_box, each played trials/(nx*ny) times
 
-env:
+env:                      # mode=check and mode=demo
   start_pose: standing_bent_knees  # standing_zero | standing_bent_knees | lying_face_up | lying_face_down | fall_back | fall_forward
-  action_mode: targets    # targets (20 joint angles, deg) | targets_all (22) | speeds (raw rad/s)
   ball: false             # put the ball (r 0.042 m, 0.026 kg) in the world
 
 demo:                     # mode=demo: wave the arms on sine targets while standing

@@ -25,8 +25,8 @@ from pathlib import Path
 
 import numpy as np
 import psutil
-import yaml
 
+from nao_lab.config import preset
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.robot import build_robot
 from nao_lab.sim.poses import named_joint_angles
@@ -73,13 +73,6 @@ def sine_phases(robot, names) -> tuple[np.ndarray, np.ndarray]:
             phase.append(0.9 * (1 + keys.index(key)))
             gain.append(side)
     return np.array(phase), np.array(gain)
-
-
-def preset(name: str) -> PybulletSettings:
-    """A sim preset from conf/sim/<name>.yaml, without Hydra (the bench is a plain script)."""
-    data = yaml.safe_load((ROOT / "conf" / "sim" / f"{name}.yaml").read_text())
-    fields = {k: v for k, v in data.items() if k not in ("defaults", "_target_")}
-    return PybulletSettings(**fields)
 
 
 def _targets(workload: str, k: int, base: np.ndarray, phase: np.ndarray, sign: np.ndarray) -> np.ndarray:
@@ -260,7 +253,7 @@ REPEATS = 5  # each speed is the median of this many runs: the machine is noisy 
 
 
 def measure_preset(name: str, cycles: int) -> dict:
-    settings = preset(name)
+    settings = preset("sim", name)
     out = {"preset": name, "settings": asdict(settings)}
     for w in WORKLOADS:
         runs = [bench_raw_and_env(settings, w, cycles) for _ in range(REPEATS)]
@@ -296,7 +289,7 @@ SWEEP = [
 def sweep(cycles: int) -> list[dict]:
     rows = []
     for change in SWEEP:
-        settings = replace(preset("pybullet"), **change)
+        settings = replace(preset("sim", "pybullet"), **change)
         rate = float(np.median([bench_env(settings, "sine", cycles) for _ in range(REPEATS)]))
         rows.append({**change, "contact_erp": settings.contact_erp, "env_sine_cycles_per_s": rate, **soundness(settings)})
     return rows

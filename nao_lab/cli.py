@@ -4,22 +4,20 @@ from __future__ import annotations
 
 import logging
 import sys
+import time
 from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig
 
-from nao_lab.config import register
+from nao_lab.config import CONF_DIR, register
 from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
 register()
-# conf/ sits at the top of the checkout (the design card); an absolute path makes Hydra read it
-# as files whether nao-lab runs from a clone or an editable install.
-CONF_DIR = str(Path(__file__).resolve().parent.parent / "conf")
 
 
-@hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
+@hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
 def _main(cfg: DictConfig) -> float | None:
     from nao_lab.experiment import run_experiment
 
@@ -30,7 +28,18 @@ def _main(cfg: DictConfig) -> float | None:
         sys.exit(2)
 
 
+def _resume_into_its_run(argv: list[str]) -> list[str]:
+    """``resume=<dir>`` runs in that directory: its log goes on in the run's own nao-lab.log, and
+    this invocation's config goes beside the run's (.hydra/resumed-<time>/), which it keeps."""
+    resume = [a.split("=", 1)[1] for a in argv if a.startswith("resume=")]
+    if not resume or not (Path(resume[-1]) / "checkpoint.pkl").is_file() or any(a in ("-m", "--multirun") for a in argv):
+        return argv  # nothing to resume there: run_experiment says so
+    kept = [a for a in argv if not a.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir="))]
+    return kept + [f"hydra.run.dir={resume[-1]}", f"hydra.output_subdir=.hydra/resumed-{time.strftime('%Y%m%d-%H%M%S')}"]
+
+
 def main() -> None:
+    sys.argv = [sys.argv[0], *_resume_into_its_run(sys.argv[1:])]
     _main()
 
 

@@ -1,219 +1,248 @@
-"""Typed config schemas, stored in Hydra's ConfigStore.
+"""The typed config: the runtime settings dataclasses, stored in Hydra's ConfigStore.
 
-``conf/config.yaml`` extends ``nao_lab_schema``, so a misspelt key or a wrong type fails
-at compose time with the key named. Every value lives in ``conf/`` with a comment (no
-defaults hidden here: fields are MISSING until a YAML file sets them). Each group's node
-carries a ``_target_`` that ``instantiate`` turns into a plain settings object; code past
-``build_*`` never sees a DictConfig.
+Each group's schema *is* the settings class the code runs on (``PybulletSettings``,
+``ServerSettings``, ``RefereeSettings``, ``GetUpSettings``, ``KickSettings``, the reward
+settings, ``BehaviourSettings``, ``CmaSettings``), defined once in its own module. The YAML
+files in ``conf/`` extend them (``defaults: [/schema/<group>/<name>@_here_]``) and comment
+every key; a misspelt key, a wrong type or an unknown choice (an Enum) fails at compose
+time, naming the key. ``settings(cfg.<group>)`` turns a composed node into its dataclass
+(whose ``__post_init__`` checks ranges); code past that never sees a DictConfig. A class's
+defaults are the YAML's of the group's default option (``tests/test_config.py`` compares).
 """
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
+from enum import StrEnum
+from pathlib import Path
 from typing import Any, Optional
+
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from nao_lab.behaviours.settings import BehaviourSettings
+from nao_lab.errors import NaoLabError
+from nao_lab.optimisers.cma_es import CmaSettings
+from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
+from nao_lab.rewards.kick import KickRewardSettings
+from nao_lab.robot.model import RobotSettings
+from nao_lab.settings import coerce_fields
+from nao_lab.sim.poses import StartPoseName
+from nao_lab.sim.pybullet_backend import PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.getup import GetUpSettings
+from nao_lab.tasks.kick import KickSettings
+
+# conf/ sits at the top of the checkout (the design card); an absolute path makes Hydra read it
+# as files whether nao-lab runs from a clone or an editable install.
+ROOT = Path(__file__).resolve().parent.parent
+CONF_DIR = ROOT / "conf"
+
+# the schema of each group option's file: /schema/<key>
+SCHEMAS: dict[str, type] = {
+    "robot": RobotSettings,
+    "sim/pybullet": PybulletSettings,
+    "server": ServerSettings,
+    "referee": RefereeSettings,
+    "task/getup": GetUpSettings,
+    "task/kick": KickSettings,
+    "reward/getup": GetUpRewardSettings,
+    "reward/kick": KickRewardSettings,
+    "behaviour": BehaviourSettings,
+    "optimiser/cma": CmaSettings,
+}
+
+
+class Mode(StrEnum):
+    run = "run"  # optimise (task + optimiser)
+    evaluate = "evaluate"  # play behaviour.file in noisy trials
+    check = "check"  # robot summary + a passive episode
+    demo = "demo"  # wave the arms
 
 
 @dataclass
-class RobotConf:
-    _target_: str = "nao_lab.robot.build_robot"
-    type_id: int = MISSING
+class EvaluateSettings:
+    """mode=evaluate and the fresh trials of a run's summary (``conf/config.yaml`` documents each)."""
+
+    trials: int = 200
+    seed: int = 7
+    workers: int = 0
+    beam_noise_xy: float = 0.01
+    beam_noise_angle: float = 2.0
+    noise_joint: float = 0.2
+    noise_command: float = 0.05
+    target_grid: tuple[int, int] = (4, 3)
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "evaluate")
+        if self.trials < 1 or self.workers < 0 or min(self.target_grid) < 1:
+            raise ValueError(f"evaluate.trials={self.trials} must be >= 1, evaluate.workers={self.workers} >= 0 and "
+                             f"evaluate.target_grid={list(self.target_grid)} two counts >= 1")
+        for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command"):
+            if not getattr(self, key) >= 0:
+                raise ValueError(f"evaluate.{key}={getattr(self, key)} must be >= 0")
 
 
 @dataclass
-class SimConf:
-    _target_: str = "nao_lab.sim.pybullet_backend.PybulletSettings"
-    cycle: float = MISSING
-    time_step: float = MISSING
-    solver_iterations: int = MISSING
-    lateral_friction: float = MISSING
-    spinning_friction: float = MISSING
-    rolling_friction: float = MISSING
-    contact_stiffness: float = MISSING
-    contact_damping: float = MISSING
-    contact_erp: float = MISSING
-    drag: str = MISSING
-    grip: float = MISSING
-    grip_cap: float = MISSING
-    ball_rolling_friction: float = MISSING
-    ball_robot_bounce: float = MISSING
-    hold_gain: float = MISSING
-    hold_window: float = MISSING
+class EnvSettings:
+    """The environment of mode=check and mode=demo."""
+
+    start_pose: StartPoseName = StartPoseName.standing_bent_knees
+    ball: bool = False
 
 
 @dataclass
-class ServerConf:
-    _target_: str = "nao_lab.sim.simulator.ServerSettings"
-    action_delay: int = MISSING
-    beam_noise_xy: float = MISSING
-    beam_noise_angle: float = MISSING
-    noise_joint: float = MISSING
-    noise_gyro: float = MISSING
-    noise_acc: float = MISSING
-    noise_frp: float = MISSING
-    noise_command: float = MISSING
-    blowup_speed: float = MISSING
+class DemoSettings:
+    seconds: float = 3.0
+    amplitude_deg: float = 40.0
+    frequency_hz: float = 0.5
 
 
 @dataclass
-class RefereeConf:
-    _target_: str = "nao_lab.sim.referee.RefereeSettings"
-    mode: str = MISSING
-    tolerance: float = MISSING
-    penalty: str = MISSING
-    frozen_time: float = MISSING
-    thaw_time: float = MISSING
-    allowance_poses: list[str] = MISSING
-
-
-@dataclass
-class GetUpTaskConf:
-    name: str = MISSING
-    fall: str = MISSING
-    start: str = MISSING
-    timeout: float = MISSING
-    standing_height: float = MISSING
-    lying_height: float = MISSING
-    stand_tolerance: float = MISSING
-    stand_hold: float = MISSING
-    after_pose: str = MISSING
-    after_move: str = MISSING
-    still_time: float = MISSING
-    foul_penalty: float = MISSING
-    airborne_penalty: float = MISSING
-    time_floor: float = MISSING
-    near_foul_depth: float = MISSING
-    near_foul_penalty: float = MISSING
-    sway_penalty: float = MISSING
-
-
-@dataclass
-class KickTaskConf:
-    name: str = MISSING
-    robot_position: list[float] = MISSING
-    field_size: list[float] = MISSING
-    kicking_foot: str = MISSING
-    ball_offset: list[float] = MISSING
-    ball_noise: float = MISSING
-    stance: str = MISSING
-    after_move: str = MISSING
-    settle_time: float = MISSING
-    timeout: float = MISSING
-    stop_speed: float = MISSING
-    fall_height: float = MISSING
-    fall_watch: float = MISSING
-    rollout_distance: float = MISSING
-    target_box: list[float] = MISSING
-    target: Optional[list[float]] = MISSING
-    foul_penalty: float = MISSING
-    fall_penalty: float = MISSING
-    near_foul_depth: float = MISSING
-    near_foul_penalty: float = MISSING
-    sway_penalty: float = MISSING
-
-
-@dataclass
-class RewardConf:
-    name: str = MISSING
-
-
-@dataclass
-class GetUpRewardConf:
-    name: str = MISSING
-    gamma: float = MISSING
-
-
-@dataclass
-class BehaviourConf:
-    slots: int = MISSING
-    symmetric: bool = MISSING
-    profile: str = MISSING
-    init_file: Optional[str] = MISSING
-    search_radius: float = MISSING
-    delta_min: float = MISSING
-    delta_max: float = MISSING
-    search_all_joints: bool = MISSING
-    file: Optional[str] = MISSING
-
-
-@dataclass
-class OptimiserConf:
-    name: str = MISSING
-    popsize: int = MISSING
-    sigma0: float = MISSING
-    seed: int = MISSING
-    max_generations: int = MISSING
-    max_wall_time: float = MISSING
-    target_fitness: Optional[float] = MISSING
-    trials: int = MISSING
-    workers: int = MISSING
-    checkpoint_every: int = MISSING
-    summary_trials: int = MISSING
-    options: dict[str, Any] = field(default_factory=dict)
-
-
-@dataclass
-class EvaluateConf:
-    trials: int = MISSING
-    seed: int = MISSING
-    workers: int = MISSING
-    beam_noise_xy: float = MISSING
-    beam_noise_angle: float = MISSING
-    noise_joint: float = MISSING
-    noise_command: float = MISSING
-    target_grid: list[int] = MISSING
-
-
-@dataclass
-class EnvConf:
-    start_pose: str = MISSING
-    action_mode: str = MISSING
-    ball: bool = MISSING
-
-
-@dataclass
-class DemoConf:
-    seconds: float = MISSING
-    amplitude_deg: float = MISSING
-    frequency_hz: float = MISSING
-
-
-@dataclass
-class CheckConf:
-    cycles: int = MISSING
+class CheckSettings:
+    cycles: int = 100
 
 
 @dataclass
 class Config:
-    robot: RobotConf = MISSING
-    sim: SimConf = MISSING
-    server: ServerConf = MISSING
-    referee: RefereeConf = MISSING
-    task: Any = MISSING  # GetUpTaskConf | KickTaskConf, chosen by the task's file
-    reward: Any = MISSING  # RewardConf | GetUpRewardConf
-    behaviour: BehaviourConf = MISSING
-    optimiser: OptimiserConf = MISSING
-    evaluate: EvaluateConf = field(default_factory=EvaluateConf)
-    resume: Optional[str] = MISSING
-    env: EnvConf = field(default_factory=EnvConf)
-    demo: DemoConf = field(default_factory=DemoConf)
-    check: CheckConf = field(default_factory=CheckConf)
-    mode: str = MISSING
-    seed: int = MISSING
+    """The root: one node per group, then the keys of ``conf/config.yaml``."""
+
+    robot: RobotSettings = field(default_factory=RobotSettings)
+    sim: Any = None  # an engine's settings (conf/sim/*.yaml)
+    server: ServerSettings = field(default_factory=ServerSettings)
+    referee: RefereeSettings = field(default_factory=RefereeSettings)
+    task: Any = None  # GetUpSettings | KickSettings, chosen by the task's file
+    reward: Any = None  # GetUpRewardSettings | KickRewardSettings, chosen by the reward's file
+    behaviour: BehaviourSettings = field(default_factory=BehaviourSettings)
+    optimiser: Any = None  # an optimiser's settings (conf/optimiser/*.yaml)
+    evaluate: EvaluateSettings = field(default_factory=EvaluateSettings)
+    env: EnvSettings = field(default_factory=EnvSettings)
+    demo: DemoSettings = field(default_factory=DemoSettings)
+    check: CheckSettings = field(default_factory=CheckSettings)
+    mode: Mode = Mode.run
+    seed: int = 0
+    resume: Optional[str] = None
 
 
 def register() -> None:
     cs = ConfigStore.instance()
-    cs.store(name="nao_lab_schema", node=Config)
+    cs.store(name="nao_lab_schema", node=_schema(Config))
     # Group schemas live in their own group, so `--help` and error messages list only real choices.
-    cs.store(group="schema", name="robot", node=RobotConf)
-    cs.store(group="schema", name="sim", node=SimConf)
-    cs.store(group="schema", name="server", node=ServerConf)
-    cs.store(group="schema", name="referee", node=RefereeConf)
-    cs.store(group="schema", name="task", node=GetUpTaskConf)
-    cs.store(group="schema", name="task_kick", node=KickTaskConf)
-    cs.store(group="schema", name="reward", node=GetUpRewardConf)
-    cs.store(group="schema", name="reward_kick", node=RewardConf)
-    cs.store(group="schema", name="behaviour", node=BehaviourConf)
-    cs.store(group="schema", name="optimiser", node=OptimiserConf)
+    for key, cls in SCHEMAS.items():
+        group, _, name = key.rpartition("/")
+        cs.store(group=f"schema/{group}" if group else "schema", name=name or key, node=_schema(cls))
+
+
+def _schema(cls: type) -> DictConfig:
+    """``cls`` as a schema the YAML can set: a frozen dataclass (the runtime objects are
+    immutable) would make OmegaConf's node read-only too."""
+    node = OmegaConf.structured(cls)
+    _writable(node)
+    return node
+
+
+def _writable(node) -> None:
+    node._set_flag("readonly", None)  # None: inherited (from the root: writable)
+    if isinstance(node, DictConfig):
+        for key in node.keys():
+            child = node._get_node(key)
+            if isinstance(child, DictConfig):
+                _writable(child)
+
+
+def _group_class(group: str, node: dict) -> type:
+    """The schema of a group's node, told by the key that names its choice."""
+    name = node.get("engine") if group == "sim" else node.get("name")
+    if group == "sim":
+        from nao_lab.sim.engines import settings_class
+
+        return settings_class(name)
+    if group == "task":
+        return GetUpSettings if name == "getup" else KickSettings
+    if group == "reward":
+        return GetUpRewardSettings if name in {r.value for r in GetUpReward} else KickRewardSettings
+    if name != "cma":
+        raise NaoLabError(f"optimiser.name={name!r} is not an optimiser: choose one of cma")
+    return CmaSettings
+
+
+def typed(cfg: DictConfig | dict) -> DictConfig:
+    """Any full config (composed, or a run's stored ``.hydra/config.yaml``) as the typed schema,
+    so that it is checked, and built into settings, the same way whatever it came from."""
+    data = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True) if isinstance(cfg, DictConfig) else dict(cfg)
+    data.pop("hydra", None)
+    base = _schema(Config)
+    try:
+        for group in ("sim", "task", "reward", "optimiser"):
+            base[group] = _schema(_group_class(group, data.get(group) or {}))
+        return OmegaConf.merge(base, data)
+    except OmegaConfBaseException as err:
+        raise NaoLabError(str(err).splitlines()[0] + f" (key {getattr(err, 'full_key', '?')})") from None
+
+
+def settings(node: DictConfig):
+    """A composed group node -> its settings dataclass; a range a class refuses is one line."""
+    try:
+        obj = OmegaConf.to_object(node)
+    except OmegaConfBaseException as err:  # a __post_init__'s ValueError, wrapped
+        raise NaoLabError(str(err.__cause__ or err).splitlines()[0]) from None
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
+    if isinstance(obj, dict):
+        raise NaoLabError(f"{node._key()}: not a typed node (its file must extend a /schema/ entry)")
+    return obj
+
+
+def preset(group: str, name: str):
+    """The settings of ``conf/<group>/<name>.yaml`` without Hydra (``NaoEnv``, the bench,
+    ``gymnasium.make``): its defaults list (schema, then files of the same group) and its keys."""
+    node = _load_preset(group, name)
+    try:
+        return OmegaConf.to_object(node)
+    except OmegaConfBaseException as err:
+        raise ValueError(str(err.__cause__ or err).splitlines()[0]) from None
+
+
+def _load_preset(group: str, name: str) -> DictConfig:
+    path = CONF_DIR / group / f"{name}.yaml"
+    if not path.is_file():
+        options = ", ".join(sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml")))
+        raise ValueError(f"{group}={name!r} is not a preset: choose one of {options}")
+    data = OmegaConf.load(path)
+    base = None
+    for entry in data.pop("defaults", []):
+        if isinstance(entry, str) and entry.startswith("/schema/"):
+            key = entry[len("/schema/"):].split("@")[0]
+            base = _schema(SCHEMAS[key]) if base is None else OmegaConf.merge(base, _schema(SCHEMAS[key]))
+        elif isinstance(entry, str) and entry != "_self_":
+            nested = _load_preset(group, entry)
+            base = nested if base is None else OmegaConf.merge(base, nested)
+    return OmegaConf.merge(base, data) if base is not None else data
+
+
+def project_path(path: str) -> Path:
+    """A file named in the config: as given (relative to where nao-lab runs), or, if there is
+    nothing there, relative to the checkout (``experiments/...`` from anywhere)."""
+    p = Path(path).expanduser()
+    if p.is_absolute() or p.exists() or not (ROOT / p).exists():
+        return p
+    return ROOT / p
+
+
+def to_attribute(value) -> str:
+    """A setting as an XML attribute value (``from_attribute`` reads it back)."""
+    if isinstance(value, StrEnum):
+        return value.value
+    if isinstance(value, (list, tuple)):
+        return json.dumps(list(value))
+    return str(value)
+
+
+def from_attribute(text: str):
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text

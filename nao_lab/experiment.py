@@ -7,43 +7,34 @@ import logging
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
-from hydra.errors import InstantiationException
-from hydra.utils import instantiate
 from omegaconf import DictConfig
 
+from nao_lab.config import Mode, settings, typed
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.errors import NaoLabError
 from nao_lab.robot.model import RobotModel
-from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 
 log = logging.getLogger("nao_lab")
-MODES = ("run", "evaluate", "check", "demo")
 
 
 @dataclass(frozen=True)
 class Parts:
-    """The config translated once into plain settings objects."""
+    """The world's settings, translated from the config once."""
 
     robot: RobotModel
-    sim: PybulletSettings
+    sim: Any  # the engine's settings (nao_lab.sim.engines)
     server: ServerSettings
     referee: RefereeSettings
 
 
 def build_parts(cfg: DictConfig) -> Parts:
-    try:
-        return Parts(
-            robot=instantiate(cfg.robot),
-            sim=instantiate(cfg.sim),
-            server=instantiate(cfg.server),
-            referee=instantiate(cfg.referee, _convert_="all"),
-        )
-    except InstantiationException as err:  # a bad value in conf/: say which, in one line
-        raise NaoLabError(str(err.__cause__ or err)) from None
+    return Parts(robot=settings(cfg.robot).build(), sim=settings(cfg.sim), server=settings(cfg.server),
+                 referee=settings(cfg.referee))
 
 
 def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:
@@ -52,19 +43,18 @@ def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: 
 
 
 def run_experiment(cfg: DictConfig) -> float | None:
-    if cfg.mode not in MODES:
-        raise NaoLabError(f"mode={cfg.mode!r} is not a mode: choose one of {', '.join(MODES)}")
-    parts = build_parts(cfg)
+    """Run ``cfg``'s mode. ``cfg`` is any full config: composed by Hydra, or a run's stored one."""
+    cfg = typed(cfg)
     out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
-    if cfg.mode == "check":
-        return _check(cfg, parts)
-    if cfg.mode == "demo":
-        return _demo(cfg, parts, out_dir)
+    if cfg.mode == Mode.check:
+        return _check(cfg, build_parts(cfg))
+    if cfg.mode == Mode.demo:
+        return _demo(cfg, build_parts(cfg), out_dir)
     from nao_lab.skills import evaluate_skill, optimise_skill
 
-    if cfg.mode == "evaluate":
-        return evaluate_skill(cfg, parts, out_dir)
-    return optimise_skill(cfg, parts, out_dir)
+    if cfg.mode == Mode.evaluate:
+        return evaluate_skill(cfg, out_dir)
+    return optimise_skill(cfg, out_dir)
 
 
 def _hydra_dir() -> str | None:

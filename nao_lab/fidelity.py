@@ -266,7 +266,7 @@ def table(results: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from nao_lab.bench import preset
+    from nao_lab.config import preset
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sim", default="pybullet", help="sim preset (conf/sim/<name>.yaml)")
@@ -278,7 +278,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     if not TRACES.exists():
         raise SystemExit(f"error: {TRACES} is absent; make fidelity needs the shared reference traces")
-    settings = preset(args.sim)
+    settings = preset("sim", args.sim)
     changes = {}
     for item in args.set:
         key, _, value = item.partition("=")

@@ -6,6 +6,7 @@ import contextlib
 import json
 import logging
 import os
+import shutil
 import signal
 import threading
 from dataclasses import asdict, replace
@@ -14,46 +15,36 @@ from pathlib import Path
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
+from nao_lab import tasks
 from nao_lab.behaviours import xml_io
+from nao_lab.config import project_path, settings, to_attribute
 from nao_lab.errors import NaoLabError
-from nao_lab.optimisers.cma_es import CmaRun, CmaSettings, evaluate_behaviour, summarise_trials, trial_seed
+from nao_lab.experiment import Parts, build_parts
+from nao_lab.optimisers.cma_es import CmaRun, evaluate_behaviour, summarise_trials, trial_seed
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, make_evaluator
+from nao_lab.replay import apply_recorded, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
-from nao_lab.tasks import TASKS
-from nao_lab.tasks.getup import GetUpSettings
-from nao_lab.tasks.kick import KickSettings, check_placement, target_grid
+from nao_lab.tasks.kick import target_grid
 
 log = logging.getLogger("nao_lab")
-OPTIMISERS = ("cma",)
 SKILL = {"getup": "get-up", "kick": "kick", "targeted_kick": "targeted kick"}
 
 
-def task_settings(cfg: DictConfig) -> GetUpSettings | KickSettings:
-    name = cfg.task.name
-    if name not in TASKS:
-        raise NaoLabError(f"task={name!r} is not a task: choose one of {', '.join(TASKS)}")
-    fields = {k: v for k, v in OmegaConf.to_container(cfg.task).items() if k != "name"}
-    if name == "getup":
-        if "gamma" not in cfg.reward:
-            raise NaoLabError(f"reward={cfg.reward.name} is not a get-up reward (conf/reward/getup_*.yaml)")
-        return GetUpSettings(**fields, reward=cfg.reward.name, gamma=cfg.reward.gamma, profile=cfg.behaviour.profile)
-    for key in ("robot_position", "field_size", "ball_offset", "target_box", "target"):
-        if fields.get(key) is not None:
-            fields[key] = tuple(fields[key])
-    return KickSettings(**fields, targeted=name == "targeted_kick", reward=cfg.reward.name, profile=cfg.behaviour.profile)
-
-
-def world_spec(cfg: DictConfig, parts, evaluation: bool = False) -> WorldSpec:
+def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False) -> WorldSpec:
+    """What every worker builds its world and task from; the config's mistakes are found here,
+    in one line, before any world is built."""
     server = parts.server
     if evaluation:  # the evaluation noise replaces the search's
-        e = cfg.evaluate
+        e = settings(cfg.evaluate)
         server = replace(server, beam_noise_xy=e.beam_noise_xy, beam_noise_angle=e.beam_noise_angle,
                          noise_joint=e.noise_joint, noise_command=e.noise_command)
-    task = task_settings(cfg)
-    if isinstance(task, KickSettings):
-        check_placement(parts.robot, task)  # before any world is built: one line, no traceback
-    return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task)
+    task, reward = settings(cfg.task), settings(cfg.reward)
+    try:
+        tasks.check(task, reward, parts.robot)
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
+    return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward)
 
 
 def _workers(n: int) -> int:
@@ -87,72 +78,100 @@ def _interrupts():
             signal.signal(sig, handler)
 
 
-def optimise_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
-    o = cfg.optimiser
-    if o.name not in OPTIMISERS:
-        raise NaoLabError(f"optimiser={o.name!r} is not available yet: choose one of {', '.join(OPTIMISERS)}")
+def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
+    checkpoint = None
+    if cfg.resume:  # the run's own config, the budget from this command line
+        out_dir = Path(cfg.resume)
+        checkpoint = CmaRun.load_checkpoint(out_dir)
+        cfg = restore_run_config(cfg, checkpoint.get("config", ""), cfg.resume, command_line())
+    o, b = settings(cfg.optimiser), settings(cfg.behaviour)
+    parts = build_parts(cfg)
     robot = parts.robot
-    b = cfg.behaviour
-    init = xml_io.load(b.init_file, robot) if b.init_file else None
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
+    init = None
+    if b.init_file:
+        # the run keeps the file it started from: a resume reads that copy, not a file since changed
+        kept = out_dir / "init.xml"
+        path = kept if checkpoint is not None and kept.exists() else project_path(b.init_file)
+        init = xml_io.load(path, robot)
+        if init.recorded.get("behaviour.profile", b.profile) != b.profile:
+            log.warning("%s was made with behaviour.profile=%s; searched with %s", b.init_file,
+                        init.recorded["behaviour.profile"], b.profile)
+        if checkpoint is None:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(path, kept)
     # the pose a behaviour starts from, where the task knows it (a kick's stance; not a fall)
     stance = getattr(spec.task, "stance", None)
     start = None if stance is None else dict(zip(robot.joint_names, np.degrees(named_joint_angles(robot, stance))))
-    encoding = SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
-                            search_all=b.search_all_joints, start=start)
-    settings = CmaSettings(popsize=o.popsize, sigma0=o.sigma0, seed=o.seed, max_generations=o.max_generations,
-                           max_wall_time=o.max_wall_time, target_fitness=o.target_fitness, trials=o.trials,
-                           checkpoint_every=o.checkpoint_every, summary_trials=o.summary_trials,
-                           options=OmegaConf.to_container(o.options))
-    checkpoint = None
-    if cfg.resume:
-        out_dir = Path(cfg.resume)
-        checkpoint = CmaRun.load_checkpoint(out_dir)
+    try:
+        encoding = SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
+                                search_all=b.search_all_joints, start=start, profile=b.profile)
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
     workers = _workers(o.workers)
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)
-    evaluator = make_evaluator(spec, workers)
+    run = CmaRun(encoding, None, o, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
+                 config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers),
+                 task_settings=spec.task, skill=SKILL[cfg.task.name], recorded=recorded_settings(cfg))
+    if checkpoint is not None:
+        run.check_checkpoint(checkpoint)
+        if getattr(checkpoint["state"], "finished", False):
+            stop = run.stop_reason(checkpoint)
+            if stop:  # its budget (or pycma) still says stop
+                summary = run.finished_summary(checkpoint)
+                log.info("resume=%s: the run finished (%s) after generation %d; nothing to run. Its results are in %s",
+                         out_dir, stop, summary.total_generations, out_dir)
+                return summary.best_fitness
+            log.info("resume=%s: the run had finished (%s); going on with the larger budget", out_dir,
+                     checkpoint["state"].stop)
+    run.evaluator = make_evaluator(spec, workers)
     try:
-        run = CmaRun(encoding, evaluator, settings, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
-                     config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers),
-                     task_settings=spec.task, skill=SKILL[cfg.task.name])
         with _interrupts():
             summary = run.run(checkpoint)
     except KeyboardInterrupt:  # the run has written its checkpoint and said how to resume
         raise SystemExit(130) from None
     finally:
-        evaluator.close()
+        run.evaluator.close()
     log.info("result (%s): %s; first success at generation %s, best at %s of %d", summary.figures.get("result"),
              _figures_line(summary.figures), summary.first_success_generation, summary.best_generation,
              summary.total_generations)
-    log.info("results in %s (result.xml, best.xml, favourite.xml (each also _fcp), generations.csv, summary.json, "
-             "checkpoint.pkl)", out_dir)
+    log.info("results in %s: the %s to use is %s (also %s); generations.csv, summary.json, best.xml, favourite.xml, "
+             "checkpoint.pkl", out_dir, SKILL[cfg.task.name], out_dir / "result.xml", out_dir / "result_fcp.xml")
     return summary.best_fitness
 
 
-def evaluate_skill(cfg: DictConfig, parts, out_dir: Path) -> float:
-    if not cfg.behaviour.file:
+def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
+    b = settings(cfg.behaviour)
+    if not b.file:
         raise NaoLabError("mode=evaluate needs behaviour.file=<xml> (either format)")
-    spec = world_spec(cfg, parts, evaluation=True)  # the config's mistakes first, then the file's
-    behaviour = xml_io.load(cfg.behaviour.file, parts.robot)
-    evaluator = make_evaluator(spec, _workers(cfg.evaluate.workers))
+    world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
+    path = project_path(b.file)
+    recorded = xml_io.recorded(path)
+    cfg = apply_recorded(cfg, recorded, str(b.file), command_line())
+    parts = build_parts(cfg)
+    spec = world_spec(cfg, parts, evaluation=True)
+    e = settings(cfg.evaluate)
+    behaviour = replace(xml_io.load(path, parts.robot), profile=settings(cfg.behaviour).profile)
+    evaluator = make_evaluator(spec, _workers(e.workers))
     try:
         if getattr(spec.task, "targeted", False):  # a fixed grid of targets, each as often
-            grid = target_grid(spec.task.target_box, *cfg.evaluate.target_grid)
-            reps = max(1, -(-cfg.evaluate.trials // len(grid)))
-            jobs = [EvalJob(behaviour, trial_seed(cfg.evaluate.seed, 0, 0, k), target=t)
-                    for k, t in enumerate(grid * reps)]
-            outs = evaluator.evaluate(jobs)
+            grid = target_grid(spec.task.target_box, *e.target_grid)
+            reps = max(1, -(-e.trials // len(grid)))
+            jobs = [EvalJob(behaviour, trial_seed(e.seed, 0, 0, k), target=t) for k, t in enumerate(grid * reps)]
+            outs = evaluator.evaluate(jobs, progress="trials")
         else:
-            outs = evaluate_behaviour(evaluator, behaviour, cfg.evaluate.trials, cfg.evaluate.seed)
+            outs = evaluate_behaviour(evaluator, behaviour, e.trials, e.seed)
     finally:
         evaluator.close()
     figures = summarise_trials(spec.task, outs).figures
-    result = {"behaviour": str(cfg.behaviour.file), "robot_type": parts.robot.type_id, **figures,
+    played = {k: to_attribute(OmegaConf.select(cfg, k)) for k in ("behaviour.profile", *recorded_settings(cfg))}
+    result = {"behaviour": str(b.file), "robot_type": parts.robot.type_id, **figures,
               "fitness_mean": float(np.nanmean([o.fitness for o in outs])) if outs else None,
-              "task": asdict(spec.task), "referee": asdict(spec.referee)}
+              "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
+              "referee": asdict(spec.referee), "server": asdict(spec.server)}
     (out_dir / "evaluation.json").write_text(json.dumps(result, indent=2))
-    log.info("%s: %s", cfg.behaviour.file, _figures_line(figures))
+    log.info("%s: %s", b.file, _figures_line(figures))
     log.info("results in %s", out_dir / "evaluation.json")
     return figures.get("success_rate", figures.get("distance_mean"))
 

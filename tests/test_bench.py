@@ -6,7 +6,7 @@ from nao_lab import bench
 
 
 def test_sine_workload_moves_every_joint_without_fouls_or_falls():
-    settings = bench.preset("pybullet_fast")
+    settings = bench.preset("sim", "pybullet_fast")
     env, actions = bench._env_and_actions(settings, "sine", 400)
     env.reset(seed=0)
     swing = np.ptp(np.array(actions), axis=0)

@@ -11,7 +11,7 @@ defaults:
   - override /reward: getup_discounted
   - override /optimiser: cma
 behaviour:
-  init_file: experiments/getup/best_getup_a.xml   # stage two's result (5 slots)
+  init_file: experiments/getup/best_getup_a_robust.xml   # stage two's result (5 slots; run_getup_a_robust/result.xml)
   search_radius: 20.0   # deg around it
   symmetric: true       # as before: 10 joints + delta per slot
   delta_max: 0.5        # s per slot

@@ -1,6 +1,6 @@
 # CMA-ES via pycma: ask, evaluate in parallel, tell.
 defaults:
-  - /schema/optimiser@_here_
+  - /schema/optimiser/cma@_here_
 name: cma               # the optimiser
 popsize: 16             # candidates per generation
 sigma0: 0.25            # initial step size in the encoding's unit box (1 = a parameter's whole range)

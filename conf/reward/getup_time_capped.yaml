@@ -1,5 +1,4 @@
 # Get-up fitness, dissertation eq. 5.6 (nao_lab/rewards/getup.py).
 defaults:
-  - /schema/reward@_here_
+  - /schema/reward/getup@_here_
 name: getup_time_capped   # the reward function
-gamma: 0.98            # eq. 5.7's discount (used by getup_discounted only)

@@ -1,6 +1,7 @@
 # pybullet, the faithful preset: the settings that best match the league server (make fidelity).
 defaults:
-  - /schema/sim@_here_
+  - /schema/sim/pybullet@_here_
+engine: pybullet        # the physics engine (nao_lab/sim/engines.py): pybullet
 cycle: 0.02             # s, the league's agent cycle (50 Hz); the server takes one ODE step per cycle
 time_step: 0.005        # s per physics substep; must divide the cycle (0.005 x 4: fidelity_notes.md)
 solver_iterations: 50   # Bullet's iterative solver; 10 breaks the replays, 200 changes little

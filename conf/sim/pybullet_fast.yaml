@@ -1,6 +1,7 @@
 # pybullet, the fast preset: the fastest settings that stay physically sound (make bench).
 defaults:
-  - /schema/sim@_here_
+  - /schema/sim/pybullet@_here_
+engine: pybullet        # the physics engine (nao_lab/sim/engines.py): pybullet
 cycle: 0.02             # s, the league's agent cycle (50 Hz)
 time_step: 0.01         # s per physics substep (2 per cycle): half the cost of the faithful preset
 solver_iterations: 30   # Bullet's iterative solver iterations per substep (fewer: faster, more penetration; make bench sweeps it)

@@ -1,12 +1,11 @@
 # The get-up (dissertation chapter 5): lying after a fall, play the behaviour, stand up.
 defaults:
-  - /schema/task@_here_
+  - /schema/task/getup@_here_
 name: getup             # the task
 fall: back              # back | front: which way the robot falls before getting up
 start: fall             # fall: a real fall from standing | placed: put down lying
 timeout: 10.0           # s after the behaviour starts; the dissertation's 10 s
 standing_height: 0.54   # m, head height standing (the zero pose)
-lying_height: 0.06      # m, head height lying (for the record; the rewards normalise by standing_height)
 stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
 stand_hold: 0.5         # s the head must stay up (torso upright) to count as a stable stand
 after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)

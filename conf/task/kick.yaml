@@ -1,6 +1,6 @@
 # The kick (dissertation chapter 6): standing behind the ball, play the behaviour, the ball rolls.
 defaults:
-  - /schema/task_kick@_here_
+  - /schema/task/kick@_here_
 name: kick              # the task
 robot_position: [-12.0, 0.0]  # m, field coordinates of the robot's torso, facing +x (room for a 27 m kick)
 field_size: [30.0, 20.0]      # m, the league field, centred on its origin
@@ -16,7 +16,7 @@ stop_speed: 0.01        # m/s: the ball counts as stopped below this
 fall_height: 0.25       # m, torso centre height below which the robot has fallen (the server's not-standing rule)
 fall_watch: 1.0         # s after the behaviour during which the robot is watched for a fall
 rollout_distance: 1.0   # m: a ball this far from the torso, touching nothing, rolls on alone (same physics, no robot cost; 0 = never)
-target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] of targets (targeted kick only)
+target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] of targets (targeted kick only: conf/task/targeted_kick.yaml)
 target: null            # m, [x, y] fixed target (targeted kick only; null: drawn in target_box)
 foul_penalty: 1.0       # fitness lost per self-collision foul
 fall_penalty: 0.5       # fitness lost when the robot falls (eq. 6.3 units: 0.5 = 128 m^2, 18 -> 14 m)

@@ -1,25 +1,7 @@
-# The targeted kick (dissertation chapter 7): the kick scene plus a target per episode (eq. 7.1).
+# The targeted kick (dissertation chapter 7): the kick scene (conf/task/kick.yaml) plus a target per episode (eq. 7.1).
 defaults:
-  - /schema/task_kick@_here_
+  - kick                # every key as task=kick, except:
+  - _self_
 name: targeted_kick     # the task
-robot_position: [-12.0, 0.0]  # m, field coordinates of the robot's torso, facing +x (room for a 27 m kick)
-field_size: [30.0, 20.0]      # m, the league field, centred on its origin
-kicking_foot: rfoot     # the ball lies in front of this foot (FC Portugal's kicks use the right)
-ball_offset: [0.168, -0.053]  # m, ball centre from the foot centre, robot frame: type 0's FC Portugal ball window
-ball_noise: 0.0         # m, std per axis of the ball offset (the walk's imprecision; nao-lab places the robot)
-stance: bent_knees      # pose held before and after the behaviour: bent_knees (Zero_Bent_Knees) | zero
-after_move: direct      # how the joints return to the stance after the behaviour: direct (each at top speed: kick_cma's kick
-                        # meets the ball in that return) | harmonised (each limb's joints arriving together, as task=getup)
-settle_time: 0.5        # s holding the stance with the ball in place before the behaviour
-timeout: 15.0           # s after the behaviour starts (a 20 m kick rolls for about 7 s)
-stop_speed: 0.01        # m/s: the ball counts as stopped below this
-fall_height: 0.25       # m, torso centre height below which the robot has fallen (the server's not-standing rule)
-fall_watch: 1.0         # s after the behaviour during which the robot is watched for a fall
-rollout_distance: 1.0   # m: a ball this far from the torso, touching nothing, rolls on alone (same physics, no robot cost; 0 = never)
 target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] targets are drawn in, relative to the robot (eq. 7.1)
 target: null            # m, [x, y] a fixed target (null: drawn in target_box each episode)
-foul_penalty: 1.0       # fitness lost per self-collision foul
-fall_penalty: 0.5       # fitness lost when the robot falls (eq. 6.3 units: 0.5 = 128 m^2, 18 -> 14 m)
-near_foul_depth: 0.0    # m of self-penetration beyond a pair's resting overlap still free of near_foul_penalty (the rule fouls at 0.004)
-near_foul_penalty: 0.0  # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
-sway_penalty: 0.0       # fitness lost per radian of the torso's largest tilt during the kick and the fall watch (0 = off)

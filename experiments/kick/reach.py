@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as pb
 
-from nao_lab.bench import preset
+from nao_lab.config import preset
 from nao_lab.fidelity import ball_decay_time, load_trace
 from nao_lab.robot import build_robot
 from nao_lab.robot.kinematics import body_poses
@@ -64,7 +64,7 @@ def foot_speed_bound(samples: int = 3000, seed: int = 0) -> float:
 
 
 def launches() -> list[tuple[float, int, float]]:
-    world = PybulletBackend(build_robot(0), preset("pybullet"), ball=True)
+    world = PybulletBackend(build_robot(0), preset("sim", "pybullet"), ball=True)
     out = []
     for v in (3.0, 5.0, 8.0, 12.0, 19.0):
         for deg in (0, 15, 30, 45):

@@ -20,12 +20,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
 from nao_lab.robot.model import RobotModel
 
-PROFILES = ("sinusoidal", "linear")
+class Profile(StrEnum):
+    """How a slot interpolates towards its targets."""
+
+    sinusoidal = "sinusoidal"  # the dissertation's
+    linear = "linear"  # FC Portugal's engine
+
+
+PROFILES = tuple(p.value for p in Profile)
 
 
 @dataclass(frozen=True)
@@ -39,12 +47,22 @@ class Slot:
 
 @dataclass(frozen=True)
 class SlotBehaviour:
-    """An ordered list of slots plus what the XML formats carry around them."""
+    """An ordered list of slots, the profile they are played with, and what the XML formats
+    carry around them. ``recorded`` is what a nao-lab file says of the episode it was made for
+    (config key -> value as written, e.g. ``task.after_move``: ``direct``; see ``xml_io``)."""
 
     slots: tuple[Slot, ...]
     name: str = "behaviour"
     description: str = ""
     auto_head: bool = False
+    profile: Profile = Profile.sinusoidal
+    recorded: dict[str, str] = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.profile, Profile):
+            if self.profile not in PROFILES:
+                raise ValueError(f"behaviour.profile={self.profile!r}: choose one of {', '.join(PROFILES)}")
+            object.__setattr__(self, "profile", Profile(self.profile))
 
     @property
     def duration(self) -> float:
@@ -63,12 +81,11 @@ class SlotBehaviour:
 
 @dataclass
 class SlotPlayer:
-    """Plays a behaviour one cycle at a time: ``targets(q)`` -> radians for every joint."""
+    """Plays a behaviour one cycle at a time, with its profile: ``targets(q)`` -> radians for every joint."""
 
     behaviour: SlotBehaviour
     robot: RobotModel
     cycle: float
-    profile: str = "sinusoidal"
     _slot: int = 0
     _elapsed: float = 0.0
     _start: np.ndarray | None = None  # unclamped targets at the current slot's start, rad
@@ -76,8 +93,7 @@ class SlotPlayer:
     _listed: np.ndarray = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
-        if self.profile not in PROFILES:
-            raise ValueError(f"behaviour.profile={self.profile!r}: choose one of {', '.join(PROFILES)}")
+        self._linear = self.behaviour.profile == Profile.linear
         names = self.robot.joint_names
         self._index = {n: i for i, n in enumerate(names)}
         self._lo = np.array([j.lower for j in self.robot.joints])
@@ -126,7 +142,7 @@ class SlotPlayer:
             return np.clip(self._start, self._lo, self._hi)
         delta = self.behaviour.slots[self._slot].delta
         t = min(self._elapsed + self.cycle, delta)
-        if self.profile == "linear":
+        if self._linear:
             progress = t / delta
         else:
             progress = (1.0 - math.cos(math.pi * t / delta)) / 2.0
@@ -140,7 +156,14 @@ class SlotPlayer:
         return np.clip(out, self._lo, self._hi)
 
 
-AFTER_MOVES = ("harmonised", "direct")
+class AfterMove(StrEnum):
+    """How the joints reach a pose once a behaviour is over (``PoseMove``)."""
+
+    harmonised = "harmonised"  # each limb's joints along a straight line, arriving together
+    direct = "direct"  # the pose sent at once, each joint at its top speed
+
+
+AFTER_MOVES = tuple(m.value for m in AfterMove)
 
 
 class PoseMove:

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.behaviours.slots import PROFILES, Profile, Slot, SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import RobotModel, build_robot
@@ -152,19 +152,38 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
         slots.append(Slot(delta, targets, el.attrs.get("name")))
     if not slots:
         raise BehaviourFileError(f"{where}:{root.line}: the behaviour has no slots")
+    rec = _recorded(root)
+    profile = rec.get("behaviour.profile", Profile.sinusoidal.value)
+    if profile not in PROFILES:
+        raise BehaviourFileError(f"{where}:{root.line}: behaviour.profile={profile!r}: choose one of {', '.join(PROFILES)}")
     return SlotBehaviour(tuple(slots), name=root.attrs.get("name", Path(where).stem if where != "<string>" else "behaviour"),
-                         description=root.attrs.get("description", ""), auto_head=root.attrs.get("auto_head", "0") == "1")
+                         description=root.attrs.get("description", ""), auto_head=root.attrs.get("auto_head", "0") == "1",
+                         profile=profile, recorded=rec)
 
 
-def load(path: str | Path, robot: RobotModel | None = None, fmt: str | None = None) -> SlotBehaviour:
-    path = Path(path)
+def _read(path: Path) -> str:
     try:
-        text = path.read_text()
+        return path.read_text()
     except FileNotFoundError:
         raise BehaviourFileError(f"{path}: no such file") from None
     except (OSError, UnicodeDecodeError) as err:
         raise BehaviourFileError(f"{path}: cannot be read ({err})") from None
-    return loads(text, robot, str(path), fmt)
+
+
+def load(path: str | Path, robot: RobotModel | None = None, fmt: str | None = None) -> SlotBehaviour:
+    path = Path(path)
+    return loads(_read(path), robot, str(path), fmt)
+
+
+def _recorded(root: _Element) -> dict[str, str]:
+    """The root's dotted attributes: the config keys the file records (``nao_lab.replay``)."""
+    return {k: v for k, v in root.attrs.items() if "." in k}
+
+
+def recorded(path: str | Path) -> dict[str, str]:
+    """What a nao-lab file records of how it is played ({} for FC Portugal's and older files)."""
+    path = Path(path)
+    return _recorded(_parse_tree(_read(path), str(path)))
 
 
 def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = "dissertation") -> str:
@@ -172,10 +191,13 @@ def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = 
     if fmt not in FORMATS:
         raise ValueError(f"behaviour format {fmt!r}: choose one of {', '.join(FORMATS)}")
     lines = ['<?xml version="1.0" encoding="utf-8"?>']
+    # how the file is played, as attributes both formats' readers pass over (nao_lab.replay)
+    played = {**behaviour.recorded, "behaviour.profile": behaviour.profile.value}
+    extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in played.items())
     if fmt == "fcp":
-        lines.append(f"<behavior description={quoteattr(behaviour.description or behaviour.name)} auto_head=\"{int(behaviour.auto_head)}\">")
+        lines.append(f"<behavior description={quoteattr(behaviour.description or behaviour.name)} auto_head=\"{int(behaviour.auto_head)}\"{extra}>")
     else:
-        lines.append(f"<behavior name={quoteattr(behaviour.name)} type=\"SlotBehavior\">")
+        lines.append(f"<behavior name={quoteattr(behaviour.name)} type=\"SlotBehavior\"{extra}>")
     order = {n: i for i, n in enumerate(robot.joint_names)}
     for s in behaviour.slots:
         name = f" name={quoteattr(s.name)}" if s.name is not None and fmt == "dissertation" else ""

@@ -1,12 +1,13 @@
-"""Gymnasium environments; importing this registers ``NaoLab/Nao-v0``."""
+"""Gymnasium environments: ``NaoLab/Nao-v0`` and the tasks' (registered by ``import nao_lab``)."""
 
-import gymnasium as gym
+from nao_lab.envs.registration import ENV_ID, ENV_IDS, register_envs
 
-from nao_lab.envs.nao_env import NaoEnv
+__all__ = ["ENV_ID", "ENV_IDS", "NaoEnv", "register_envs"]
 
-ENV_ID = "NaoLab/Nao-v0"
-if ENV_ID not in gym.registry:
-    # 500 cycles = 10 s at the league's 50 Hz.
-    gym.register(id=ENV_ID, entry_point="nao_lab.envs.nao_env:NaoEnv", max_episode_steps=500)
 
-__all__ = ["ENV_ID", "NaoEnv"]
+def __getattr__(name: str):
+    if name == "NaoEnv":  # imported on use, so registering the ids imports no simulator
+        from nao_lab.envs.nao_env import NaoEnv
+
+        return NaoEnv
+    raise AttributeError(name)

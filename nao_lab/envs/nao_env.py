@@ -59,9 +59,9 @@ the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s).
 | argument | default | meaning |
 |---|---|---|
 | robot | 0 | heterogeneous type 0..4, or a ``RobotModel`` |
-| sim | ``PybulletSettings()`` | physics settings |
-| referee | ``RefereeSettings()`` | self-collision rule (mode, tolerance, penalty) |
-| server | ``ServerSettings()`` | command delay, beam and sensor noise, blow-up speed |
+| sim | the faithful preset | physics: a settings object of any engine, or a preset name (``"pybullet_fast"``: ``conf/sim/``) |
+| referee | ``conf/referee/penetration.yaml`` | self-collision rule (mode, tolerance, penalty), or a preset name |
+| server | ``conf/server/league.yaml`` | command delay, beam and sensor noise, blow-up speed, or a preset name |
 | start_pose | "standing_zero" | see Starting State |
 | action_mode | "targets" | see Action Space |
 | ball | False | put a ball in the world (kick tasks) |
@@ -84,7 +84,7 @@ import numpy as np
 
 from nao_lab.recorders.hooks import EpisodeHooks
 from nao_lab.robot.model import RobotModel, build_robot
-from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.engines import make_backend
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import Perception, ServerSettings, Simulator
 
@@ -114,10 +114,14 @@ class EnvTask(Protocol):
 class NaoEnv(gym.Env):
     metadata = {"render_modes": []}
 
-    def __init__(self, robot: int | RobotModel = 0, sim: PybulletSettings | None = None,
-                 referee: RefereeSettings | None = None, server: ServerSettings | None = None,
-                 start_pose: str = "standing_zero", action_mode: str = "targets", ball: bool = False,
-                 task: EnvTask | None = None) -> None:
+    def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | str | None = None,
+                 server: ServerSettings | str | None = None, start_pose: str = "standing_zero",
+                 action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None) -> None:
+        from nao_lab.config import preset  # the presets are conf/'s files
+
+        sim = preset("sim", sim or "pybullet") if sim is None or isinstance(sim, str) else sim
+        referee = preset("referee", referee or "penetration") if referee is None or isinstance(referee, str) else referee
+        server = preset("server", server or "league") if server is None or isinstance(server, str) else server
         if action_mode not in ACTION_MODES:
             raise ValueError(f"env.action_mode={action_mode!r}: choose one of {', '.join(ACTION_MODES)}")
         self.robot = robot if isinstance(robot, RobotModel) else build_robot(int(robot))
@@ -125,8 +129,7 @@ class NaoEnv(gym.Env):
 
         check_pose(start_pose)
         self.start_pose, self.action_mode, self.task = start_pose, action_mode, task
-        self.sim = Simulator(self.robot, PybulletBackend(self.robot, sim or PybulletSettings(), ball=ball),
-                             referee or RefereeSettings(), server or ServerSettings())
+        self.sim = Simulator(self.robot, make_backend(self.robot, sim, ball=ball), referee, server)
         self.hooks = EpisodeHooks()
         self.sim.after_step.append(self.hooks.after_step)
         joints = self.robot.joints
@@ -153,6 +156,11 @@ class NaoEnv(gym.Env):
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._targets = np.zeros(len(joints))
         self._fouls = 0
+
+    @property
+    def fouls(self) -> int:
+        """Self-collision fouls so far in this episode."""
+        return self._fouls
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):

@@ -27,6 +27,7 @@ import time
 import warnings
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import Any, Optional
 
 import numpy as np
 
@@ -36,6 +37,7 @@ with warnings.catch_warnings():  # pycma warns that matplotlib (its plots) is ab
 
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import SlotBehaviour
+from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
 from nao_lab.robot.model import RobotModel
@@ -48,22 +50,31 @@ CSV_FIELDS = ["generation", "evaluations", "best", "mean", "median", "std", "sem
 
 @dataclass(frozen=True)
 class CmaSettings:
-    """``conf/optimiser/cma.yaml``."""
+    """The ``optimiser`` group's schema for ``optimiser=cma``, defaults as ``conf/optimiser/cma.yaml``
+    (which documents each; tests compare)."""
 
+    name: str = "cma"
     popsize: int = 16
-    sigma0: float = 0.3  # in the unit box of the encoding
+    sigma0: float = 0.25  # in the unit box of the encoding
     seed: int = 1
-    max_generations: int = 40
-    max_wall_time: float = 0.0  # s; 0 = no limit
-    target_fitness: float | None = None
-    trials: int = 1
+    max_generations: int = 30
+    max_wall_time: float = 240.0  # s; 0 = no limit
+    target_fitness: Optional[float] = None
+    trials: int = 2
+    workers: int = 0  # worker processes; 0 = all cores
     checkpoint_every: int = 5
     summary_trials: int = 200
-    options: dict = field(default_factory=dict)  # passed to pycma as they are
+    options: dict[str, Any] = field(default_factory=dict)  # passed to pycma as they are
 
     def __post_init__(self) -> None:
+        if self.name != "cma":
+            raise ValueError(f"optimiser.name={self.name!r}: these are CMA-ES's settings")
         if self.popsize < 2 or self.trials < 1 or self.checkpoint_every < 1:
             raise ValueError("optimiser: popsize >= 2, trials >= 1 and checkpoint_every >= 1 are required")
+        if not self.sigma0 > 0:
+            raise ValueError(f"optimiser.sigma0={self.sigma0} must be > 0")
+        if self.max_generations < 0 or self.max_wall_time < 0 or self.summary_trials < 0 or self.workers < 0:
+            raise ValueError("optimiser: max_generations, max_wall_time, summary_trials and workers must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -108,16 +119,20 @@ class _State:
     best_generation: int | None = None
     first_success_generation: int | None = None
     last_success_rate: float = 0.0
+    stop: str = ""  # why the search stopped ("" while it runs)
+    finished: bool = False  # the summary is written: nothing left to run
 
 
 class CmaRun:
     def __init__(self, encoding: SlotEncoding, evaluator: Evaluator, settings: CmaSettings, out_dir: Path,
                  robot: RobotModel, deterministic: bool, config_yaml: str = "",
-                 summary_evaluator=None, task_settings=None, skill: str = "get-up") -> None:
+                 summary_evaluator=None, task_settings=None, skill: str = "get-up",
+                 recorded: dict[str, str] | None = None) -> None:
         self.encoding, self.evaluator, self.settings = encoding, evaluator, settings
         # the task's settings choose its summary figures (None: the get-up's defaults)
         self.task_settings = task_settings if task_settings is not None else GetUpSettings()
         self.skill = skill
+        self.recorded = dict(recorded or {})  # what the XML files record of how they are played
         # the summary's fresh trials run with evaluation noise on: a callable building that evaluator
         self.summary_evaluator = summary_evaluator
         self.out, self.robot, self.config_yaml = Path(out_dir), robot, config_yaml
@@ -145,6 +160,30 @@ class CmaRun:
         with path.open("rb") as fh:
             return pickle.load(fh)
 
+    def check_checkpoint(self, checkpoint: dict) -> None:
+        """Refuse a checkpoint this run's search space or population cannot continue."""
+        es = checkpoint["es"]
+        if es.N != self.encoding.dimension:
+            raise NaoLabError(f"the checkpoint searches {es.N} parameters, this config {self.encoding.dimension}: "
+                              "resume it with the config it was made with")
+        if es.popsize != self.settings.popsize:
+            raise NaoLabError(f"the checkpoint's popsize is {es.popsize}, this config's {self.settings.popsize}")
+
+    def stop_reason(self, checkpoint: dict) -> str:
+        """Why the checkpoint's run would stop before another generation, under this budget ("": it would not)."""
+        state = checkpoint["state"]
+        return self._stop_reason(checkpoint["es"], state, time.time() - state.wall_time)
+
+    def finished_summary(self, checkpoint: dict) -> RunSummary:
+        """The summary of a run that finished (read back, nothing run)."""
+        state = checkpoint["state"]
+        path = self.out / "summary.json"
+        record = json.loads(path.read_text()) if path.exists() else {}
+        keys = {f for f in RunSummary.__dataclass_fields__ if f != "figures"}
+        return RunSummary({k: v for k, v in record.items() if k not in keys}, state.first_success_generation,
+                          state.best_generation, state.generation, state.evaluations, state.best_fitness,
+                          state.wall_time, getattr(state, "stop", "") or record.get("stop", ""))
+
     # -- the loop ----------------------------------------------------------------------------
     def run(self, resume: dict | None = None) -> RunSummary:
         s = self.settings
@@ -156,14 +195,15 @@ class CmaRun:
             self._write_csv_header()
         else:
             es, state = resume["es"], resume["state"]
+            state.finished, state.stop = False, ""  # an old checkpoint's state has neither; a finished one goes on
             np.random.set_state(resume["np_random"])
             self._truncate_csv(state.generation)
             log.info("resumed at generation %d (%d evaluations)", state.generation, state.evaluations)
         started = time.time() - state.wall_time
-        stop = ""
-        bar = _progress(s.max_generations, state.generation)
+        bar = _progress(s, state)
         last_good = pickle.dumps((es, state, np.random.get_state()))
         try:
+            stop = self._stop_reason(es, state, started)  # before any generation: a budget already spent runs none
             while not stop:
                 self._generation(es, state, started)
                 last_good = pickle.dumps((es, state, np.random.get_state()))
@@ -171,6 +211,7 @@ class CmaRun:
                 if state.generation % s.checkpoint_every == 0:
                     self._checkpoint(es, state)
                 stop = self._stop_reason(es, state, started)
+            bar(state, done=True)
         except KeyboardInterrupt:
             es, state, rng = pickle.loads(last_good)
             np.random.set_state(rng)
@@ -178,9 +219,13 @@ class CmaRun:
             log.warning("interrupted: checkpoint of generation %d written to %s; resume with resume=%s",
                         state.generation, self.out / "checkpoint.pkl", self.out)
             raise
+        state.stop = stop
         self._checkpoint(es, state)
         log.info("stopped after generation %d: %s", state.generation, stop)
-        return self._summarise(state, stop, es)
+        summary = self._summarise(state, stop, es)
+        state.finished = True
+        self._checkpoint(es, state)
+        return summary
 
     def _stop_reason(self, es, state: _State, started: float) -> str:
         s = self.settings
@@ -261,8 +306,10 @@ class CmaRun:
             evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
             try:
                 for name, behaviour in shapes.items():
+                    log.info("summary: %d fresh noisy trials of %s", self.settings.summary_trials,
+                             "the best candidate" if name == "best" else "pycma's mean (the favourite)")
                     outs[name] = evaluate_behaviour(evaluator, behaviour, self.settings.summary_trials,
-                                                    self.settings.seed + 10_000)
+                                                    self.settings.seed + 10_000, progress=f"summary, {name}")
             finally:
                 if evaluator is not self.evaluator:
                     evaluator.close()
@@ -279,14 +326,15 @@ class CmaRun:
         return summary
 
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
-        named = SlotBehaviour(behaviour.slots, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}")
+        named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
 
 
-def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int) -> list:
+def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int,
+                       progress: str | None = "trials") -> list:
     jobs = [EvalJob(behaviour, trial_seed(seed, 0, 0, t)) for t in range(trials)]
-    return evaluator.evaluate(jobs)
+    return evaluator.evaluate(jobs, progress=progress)
 
 
 def summarise_trials(task_settings, outs: list, state: _State | None = None, stop: str = "") -> RunSummary:
@@ -303,15 +351,28 @@ def summarise_trials(task_settings, outs: list, state: _State | None = None, sto
     )
 
 
-def _progress(total: int, start: int):
-    """A one-line progress bar (tqdm) showing generation, best fitness and success rate."""
+def _progress(s: CmaSettings, start: _State):
+    """A one-line progress bar (tqdm) over the budget: the share spent of whichever limit
+    (generations or wall time) is nearer, so its ETA is the run's; generation, best fitness and
+    success rate beside it."""
     from tqdm import tqdm
 
-    bar = tqdm(total=total, initial=start, unit="gen", dynamic_ncols=True, leave=True)
+    bar = tqdm(total=1000, unit="", dynamic_ncols=True, leave=True,
+               bar_format="{l_bar}{bar}| {elapsed}<{remaining} {postfix}")
 
-    def update(state: _State) -> None:
-        bar.update(state.generation - bar.n)
-        bar.set_postfix(best=f"{state.best_fitness:.3f}", success=f"{state.last_success_rate:.0%}",
+    def spent(state: _State) -> int:
+        share = state.generation / s.max_generations if s.max_generations else 1.0
+        if s.max_wall_time:
+            share = max(share, state.wall_time / s.max_wall_time)
+        return min(1000, round(1000 * share))
+
+    bar.update(spent(start))
+
+    def update(state: _State, done: bool = False) -> None:
+        bar.update((1000 if done else spent(state)) - bar.n)
+        bar.set_postfix(gen=state.generation, best=f"{state.best_fitness:.3f}", success=f"{state.last_success_rate:.0%}",
                         first_success=state.first_success_generation)
+        if done:
+            bar.close()
 
     return update

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.behaviours.slots import Profile, Slot, SlotBehaviour
 from nao_lab.robot.model import RobotModel
 
 
@@ -47,7 +47,9 @@ def _carried(init: SlotBehaviour, slots: int, start: dict[str, float] | None, de
 class SlotEncoding:
     def __init__(self, robot: RobotModel, slots: int, symmetric: bool = False, init: SlotBehaviour | None = None,
                  search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0,
-                 search_all: bool = False, start: dict[str, float] | None = None) -> None:
+                 search_all: bool = False, start: dict[str, float] | None = None,
+                 profile: Profile = Profile.sinusoidal) -> None:
+        self.profile = Profile(profile)  # how every decoded behaviour is played
         if init is not None:
             init = _carried(init, max(slots, len(init.slots)), start if search_all else None,
                             (delta_min + delta_max) / 2, fill=search_all)
@@ -106,7 +108,7 @@ class SlotEncoding:
                 other, sign = self.robot.mirror[p.joint]
                 if other != p.joint:
                     slots[p.slot][other] = float(sign * value) + 0.0
-        return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised")
+        return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised", profile=self.profile)
 
     def encode(self, behaviour: SlotBehaviour) -> np.ndarray:
         """Behaviour -> unit-box vector (joints it does not list take the middle of their bounds)."""

@@ -12,15 +12,14 @@ from __future__ import annotations
 
 import logging
 import multiprocessing as mp
-from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.robot.model import build_robot
-from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab import tasks
@@ -35,10 +34,11 @@ class WorldSpec:
     """Everything a worker needs to build its world and task: plain, picklable settings."""
 
     robot_type: int
-    sim: PybulletSettings
+    sim: Any  # an engine's settings (nao_lab.sim.engines)
     referee: RefereeSettings
     server: ServerSettings
     task: GetUpSettings | KickSettings
+    reward: Any = None  # the task's reward settings (None: the task's own default)
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,8 @@ def _run_job(task, job: EvalJob):
 
 
 class Evaluator(Protocol):
-    def evaluate(self, jobs: list[EvalJob]) -> list: ...
+    def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
+        """The outcomes of ``jobs``, in order; ``progress`` names the unit of a progress bar (None: none)."""
 
     def close(self) -> None: ...
 
@@ -63,7 +64,7 @@ class Evaluator(Protocol):
 def build_task(spec: WorldSpec):
     env = NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
                  start_pose=spec.task.start_pose, action_mode="targets_all", ball=tasks.needs_ball(spec.task))
-    return tasks.make_task(env, spec.task)
+    return tasks.make_task(env, spec.task, spec.reward)
 
 
 class SerialEvaluator:
@@ -72,8 +73,14 @@ class SerialEvaluator:
     def __init__(self, spec: WorldSpec) -> None:
         self.task = build_task(spec)
 
-    def evaluate(self, jobs: list[EvalJob]) -> list:
-        return [_run_job(self.task, j) for j in jobs]
+    def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
+        bar = _bar(len(jobs), progress)
+        out = []
+        for j in jobs:
+            out.append(_run_job(self.task, j))
+            bar.update(1)
+        bar.close()
+        return out
 
     def close(self) -> None:
         self.task.env.close()
@@ -125,13 +132,19 @@ class ProcessEvaluator:
         return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
                                    initializer=_init_worker, initargs=(self.spec,))
 
-    def evaluate(self, jobs: list[EvalJob]) -> list:
+    def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         results: list = [None] * len(jobs)
         tries = [0] * len(jobs)
         pending = set(range(len(jobs)))
+        bar = _bar(len(jobs), progress)
         while pending:
             futures = {self._pool.submit(_run, jobs[i]): i for i in sorted(pending)}
-            done, _ = wait(futures, return_when=FIRST_EXCEPTION)
+            waiting = set(futures)
+            while waiting:  # until all are done or one failed
+                done, waiting = wait(waiting, return_when=FIRST_COMPLETED)
+                bar.update(sum(1 for f in done if f.exception() is None))
+                if any(f.exception() is not None for f in done):
+                    break
             broken = False
             for fut in list(futures):
                 i = futures[fut]
@@ -156,10 +169,28 @@ class ProcessEvaluator:
                 log.warning("a worker died: replacing the workers and re-running %d evaluations", len(pending))
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = self._new_pool()
+        bar.close()
         return [r for r in results if r is not None]
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+class _NoBar:
+    def update(self, n: int) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def _bar(total: int, unit: str | None):
+    """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing."""
+    if unit is None:
+        return _NoBar()
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
 
 
 def make_evaluator(spec: WorldSpec, workers: int) -> Evaluator:

@@ -10,10 +10,12 @@ All are maximised. A robot counts as standing when its head is within ``toleranc
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
 from nao_lab.rewards.margins import NO_BOXES_MET
+from nao_lab.settings import coerce_fields
 
 
 @dataclass(frozen=True)
@@ -76,3 +78,34 @@ REWARDS = {
     "getup_time_capped": getup_time_capped,
     "getup_discounted": getup_discounted,
 }
+
+
+class GetUpReward(StrEnum):
+    getup_final_height = "getup_final_height"  # eq. 5.4
+    getup_time = "getup_time"  # eq. 5.5
+    getup_time_capped = "getup_time_capped"  # eq. 5.6
+    getup_discounted = "getup_discounted"  # eq. 5.7
+
+
+@dataclass(frozen=True)
+class GetUpRewardSettings:
+    """A get-up reward and its parameters: the ``reward`` group's schema for the get-up
+    rewards (``conf/reward/getup_*.yaml``)."""
+
+    name: GetUpReward = GetUpReward.getup_discounted
+    gamma: float = 0.98  # eq. 5.7's discount (getup_discounted only)
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "reward")
+        if not 0 < self.gamma <= 1:
+            raise ValueError(f"reward.gamma={self.gamma} must be within (0, 1]")
+
+    def score(self, trace: GetUpTrace, standing: float, tolerance: float, limit: float) -> float:
+        """The reward of ``trace``, each parameter passed to the equation that takes it."""
+        if self.name == GetUpReward.getup_final_height:
+            return getup_final_height(trace, standing=standing)
+        if self.name == GetUpReward.getup_time:
+            return getup_time(trace, standing=standing, tolerance=tolerance)
+        if self.name == GetUpReward.getup_time_capped:
+            return getup_time_capped(trace, standing=standing, tolerance=tolerance, limit=limit)
+        return getup_discounted(trace, standing=standing, tolerance=tolerance, limit=limit, gamma=self.gamma)

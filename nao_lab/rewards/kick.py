@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 from nao_lab.rewards.margins import NO_BOXES_MET
+from nao_lab.settings import coerce_fields
 
 
 @dataclass(frozen=True)
@@ -70,3 +72,29 @@ REWARDS = {
     "target_distance": target_distance,
 }
 SENSE = {"kick_distance": 1.0, "kick_slot_gated": 1.0, "kick_sparse": 1.0, "target_distance": -1.0}
+
+
+class KickReward(StrEnum):
+    kick_distance = "kick_distance"  # eq. 6.2
+    kick_slot_gated = "kick_slot_gated"  # eq. 6.3
+    kick_sparse = "kick_sparse"  # eq. 6.4
+    target_distance = "target_distance"  # eq. 7.2 (minimised)
+
+
+@dataclass(frozen=True)
+class KickRewardSettings:
+    """A kick reward: the ``reward`` group's schema for the kick rewards (``conf/reward/kick_*.yaml``,
+    ``target_distance.yaml``)."""
+
+    name: KickReward = KickReward.kick_slot_gated
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "reward")
+
+    def score(self, trace: KickTrace) -> float:
+        return REWARDS[self.name](trace)
+
+    @property
+    def sense(self) -> float:
+        """+1: maximised; -1: a distance, minimised (the fitness is its negative)."""
+        return SENSE[self.name]

@@ -180,6 +180,20 @@ def _fcp_id(perceptor: str) -> str:
     return f"{side}{'leg' if kind == 'l' else 'arm'}{num}"
 
 
+@dataclass(frozen=True)
+class RobotSettings:
+    """The ``robot`` group's schema: which heterogeneous type (``conf/robot/nao<N>.yaml``)."""
+
+    type_id: int = 0
+
+    def __post_init__(self) -> None:
+        if self.type_id not in F.HETERO_TYPES:
+            raise ValueError(f"robot.type_id={self.type_id}: the league has types 0..4")
+
+    def build(self) -> "RobotModel":
+        return build_robot(self.type_id)
+
+
 def build_robot(type_id: int = 0) -> RobotModel:
     """The NAO of heterogeneous type ``type_id`` (0..4), positions as the rsg files compute them."""
     if type_id not in F.HETERO_TYPES:

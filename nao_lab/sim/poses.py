@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
@@ -31,6 +32,13 @@ FCP_POSES: dict[str, dict[int, float]] = {
     # deep squat (for tests and the referee): thighs up, knees fully bent, arms down
     "squat": {14: -90, 15: -90, 18: 90, 19: 90, 6: 100, 7: 100, 8: -130, 9: -130, 10: 60, 11: 60},
 }
+
+
+# the named joint sets as a choice (a task's after pose, say): checked when the config is composed
+Pose = StrEnum("Pose", {name: name for name in FCP_POSES})
+# the start poses as a choice (``env.start_pose``)
+StartPoseName = StrEnum("StartPoseName", {name: name for name in (
+    "standing_zero", "standing_bent_knees", "lying_face_up", "lying_face_down", "fall_back", "fall_forward")})
 
 
 def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
@@ -74,6 +82,9 @@ START_POSES: dict[str, StartPose] = {
     "fall_back": StartPose("fall_back", "fcp_zero", settle_joints="fall_back", settle_time=1.0, until_still=True, max_time=4.0),
     "fall_forward": StartPose("fall_forward", "fcp_zero", settle_joints="fall_front", settle_time=1.0, until_still=True, max_time=4.0),
 }
+
+
+assert set(START_POSES) == {p.value for p in StartPoseName}
 
 
 def start_pose(name: str) -> StartPose:

@@ -24,6 +24,7 @@ import math
 import os
 import tempfile
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
@@ -35,8 +36,9 @@ with quiet_stdout():  # pybullet's C banner, buffered since import, is flushed i
 from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
-from nao_lab.sim.backend import RawState, StartState
-from nao_lab.sim.urdf import robot_urdf
+from nao_lab.sim.backend import RawState, StartState  # noqa: E402
+from nao_lab.settings import coerce_fields  # noqa: E402
+from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
 # The server's ball bounces (0.8) off the ground and off the robot alike, and nothing else bounces:
 # ODE takes the restitution of whichever surface enables it. Bullet multiplies the two bodies'
@@ -46,31 +48,42 @@ from nao_lab.sim.urdf import robot_urdf
 _BOUNCE_SCALE = 100.0
 
 
+class Drag(StrEnum):
+    """How the server's body drag is applied (see ``PybulletBackend._apply_drag``)."""
+
+    bodies = "bodies"
+    lumped = "lumped"
+    off = "off"
+
+
 @dataclass(frozen=True)
 class PybulletSettings:
-    """Physics knobs of one pybullet world (``conf/sim/*.yaml`` documents each)."""
+    """Physics knobs of one pybullet world: the ``sim`` group's schema. The defaults are the
+    faithful preset's (``conf/sim/pybullet.yaml``, which documents each; tests compare)."""
 
+    engine: str = "pybullet"  # the backend (nao_lab.sim.engines)
     cycle: float = 0.02
     time_step: float = 0.005
     solver_iterations: int = 50
-    lateral_friction: float = 1.0
+    lateral_friction: float = 5.0
     spinning_friction: float = 0.0
     rolling_friction: float = 0.0
     contact_stiffness: float = 0.0  # 0: rigid contacts (pybullet's ERP-based default)
     contact_damping: float = 0.0
     contact_erp: float = 0.2
-    drag: str = "bodies"  # bodies | lumped | off (see _apply_drag)
+    drag: Drag = Drag.bodies
     grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
     grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
-    ball_rolling_friction: float = 0.0  # rolling resistance of the ball (the server's soft ball contact slows it)
-    ball_robot_bounce: float = F.BALL_BOUNCE  # restitution between ball and robot (the ground's is the fact sheet's)
-    hold_gain: float = 0.0  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
+    hold_gain: float = 0.1  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
     hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
+    ball_rolling_friction: float = 0.0  # rolling resistance of the ball
+    ball_robot_bounce: float = 0.0  # restitution between ball and robot (the ground's is the fact sheet's)
 
     def __post_init__(self) -> None:
+        coerce_fields(self, "sim")
+        if self.engine != "pybullet":
+            raise ValueError(f"sim.engine={self.engine!r}: these are pybullet's settings")
         self.substeps  # noqa: B018  (validates the time step now, not in a worker later)
-        if self.drag not in ("bodies", "lumped", "off"):
-            raise ValueError(f"sim.drag={self.drag!r}: choose one of bodies, lumped, off")
         if self.solver_iterations < 1:
             raise ValueError(f"sim.solver_iterations={self.solver_iterations} must be >= 1")
         if not 0.0 <= self.ball_robot_bounce <= 1.0:
@@ -78,6 +91,8 @@ class PybulletSettings:
 
     @property
     def substeps(self) -> int:
+        if not (self.time_step > 0 and self.cycle > 0):
+            raise ValueError(f"sim.time_step={self.time_step} and sim.cycle={self.cycle} must be > 0")
         n = round(self.cycle / self.time_step)
         if n < 1 or abs(n * self.time_step - self.cycle) > 1e-9:
             raise ValueError(f"sim.time_step={self.time_step} must divide the control cycle {self.cycle} s evenly")

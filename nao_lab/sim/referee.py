@@ -24,6 +24,7 @@ collide the cycle before); ``Foul`` records time, pair and depth.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 from itertools import combinations
 
 import numpy as np
@@ -31,29 +32,34 @@ import numpy as np
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
+from nao_lab.settings import coerce_fields
 from nao_lab.sim._sat_kernel import judge_pairs
 
-MODES = ("penetration", "simspark")
-PENALTIES = ("freeze", "record", "off")
+class RefereeMode(StrEnum):
+    penetration = "penetration"  # the 2019 rule: true depth beyond the resting overlap
+    simspark = "simspark"  # the server's own box test
+
+
+class Penalty(StrEnum):
+    freeze = "freeze"  # as the server: the involved limbs held
+    record = "record"  # fouls counted, nothing frozen
+    off = "off"  # no checks
 
 
 @dataclass(frozen=True)
 class RefereeSettings:
-    """Knobs of the self-collision referee (``conf/referee/*.yaml``)."""
+    """Knobs of the self-collision referee: the ``referee`` group's schema, defaults as
+    ``conf/referee/penetration.yaml`` (which documents each)."""
 
-    mode: str = "penetration"
+    mode: RefereeMode = RefereeMode.penetration
     tolerance: float = 0.004  # m; simspark mode uses the server's 0.04
-    penalty: str = "freeze"
+    penalty: Penalty = Penalty.freeze
     frozen_time: float = F.SELF_COLLISION_FROZEN_TIME
     thaw_time: float = F.SELF_COLLISION_THAW_TIME
     allowance_poses: tuple[str, ...] = ("zero", "fcp_zero")
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "allowance_poses", tuple(self.allowance_poses))  # lists from YAML
-        if self.mode not in MODES:
-            raise ValueError(f"referee.mode={self.mode!r}: choose one of {', '.join(MODES)}")
-        if self.penalty not in PENALTIES:
-            raise ValueError(f"referee.penalty={self.penalty!r}: choose one of {', '.join(PENALTIES)}")
+        coerce_fields(self, "referee")
         if self.tolerance < 0:
             raise ValueError(f"referee.tolerance={self.tolerance} must be >= 0")
 

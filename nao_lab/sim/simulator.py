@@ -32,7 +32,8 @@ _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF
 
 @dataclass(frozen=True)
 class ServerSettings:
-    """League-server behaviour around the physics (``conf/server/*.yaml``)."""
+    """League-server behaviour around the physics: the ``server`` group's schema, defaults as
+    ``conf/server/league.yaml`` (which documents each)."""
 
     action_delay: int = 1  # cycles between sending a command and its effect (the server's: 1)
     beam_noise_xy: float = 0.0  # m, std of the start position noise
@@ -43,6 +44,16 @@ class ServerSettings:
     noise_frp: float = 0.0  # N
     noise_command: float = 0.0  # rad/s, std of noise on every realised speed command (the agent's imprecision)
     blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
+
+    def __post_init__(self) -> None:
+        for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp",
+                    "noise_command"):
+            if not getattr(self, key) >= 0:
+                raise ValueError(f"server.{key}={getattr(self, key)} must be >= 0")
+        if not self.blowup_speed > 0:
+            raise ValueError(f"server.blowup_speed={self.blowup_speed} must be > 0 m/s")
+        if self.action_delay < 0:
+            raise ValueError(f"server.action_delay={self.action_delay} must be >= 0 cycles")
 
 
 @dataclass
@@ -64,6 +75,29 @@ class Perception:
     raw: RawState | None = None  # the backend's state, SI units (valid until the next step)
     _frp: Callable[[], dict] | dict | None = None
 
+    # What the raw state holds that tasks read, in the world frame (valid until the next step).
+    @property
+    def torso_rot(self) -> np.ndarray:
+        """(3, 3) torso -> world rotation (x forward, y left, z up)."""
+        return self.raw.torso_rot
+
+    @property
+    def ball_vel(self) -> np.ndarray | None:
+        return self.raw.ball_vel
+
+    @property
+    def box_pos(self) -> np.ndarray:
+        """(n_boxes, 3) centres of the collider boxes, ``Simulator.box_names`` order."""
+        return self.raw.box_pos
+
+    @property
+    def box_rot(self) -> np.ndarray:
+        return self.raw.box_rot
+
+    def touching(self) -> bool:
+        """Does any body part touch the ground (a query: ask only when needed)?"""
+        return self.raw.touching()
+
     @property
     def frp(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """Foot force sensors: foot -> (point m, force N) in the foot frame (x right, y forward),
@@ -80,6 +114,7 @@ class Simulator:
                  server: ServerSettings) -> None:
         self.robot, self.backend, self.server = robot, backend, server
         self.cycle = backend.cycle
+        self.box_names = backend.box_names
         self.referee = SelfCollisionReferee(robot, backend.box_names, referee)
         self.max_speed = np.array([j.max_speed for j in robot.joints])
         self.delay = CommandDelay(len(robot.joints), server.action_delay)
@@ -132,6 +167,25 @@ class Simulator:
         self._prev_vel = raw.torso_lin_vel.copy()
         self.last = self._perceive(raw, [], rng)
         return self.last
+
+    # -- the ball -----------------------------------------------------------------------
+    def place_ball(self, pos: tuple[float, float, float] | None) -> Perception:
+        """Put the ball at rest at ``pos`` (None: out of play) between cycles; senses again."""
+        self.backend.place_ball(pos)
+        return self.refresh()
+
+    def ball_contacts(self) -> tuple[str, ...]:
+        """Names of the robot's bodies touching the ball now."""
+        return self.backend.ball_contacts()
+
+    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+        """The ball, out of the robot's reach, rolled on alone (``PhysicsBackend.roll_ball``)."""
+        return self.backend.roll_ball(stop_speed, max_cycles)
+
+    @property
+    def deepest_penetration(self) -> float:
+        """m: this episode's deepest self-penetration beyond the pairs' resting overlap."""
+        return float(self.referee.deepest)
 
     def refresh(self) -> Perception:
         """Sense again without stepping, after the world was changed between cycles (a ball placed)."""

@@ -17,11 +17,21 @@ from nao_lab.tasks import getup, kick
 TASKS = ("getup", "kick", "targeted_kick")
 
 
-def make_task(env, settings):
-    """The task object that runs ``settings``' episodes in ``env``."""
+def make_task(env, settings, reward=None):
+    """The task object that runs ``settings``' episodes in ``env``, scored by ``reward``."""
     if isinstance(settings, getup.GetUpSettings):
-        return getup.GetUpTask(env, settings)
-    return kick.KickTask(env, settings)
+        return getup.GetUpTask(env, settings, reward)
+    return kick.KickTask(env, settings, reward)
+
+
+def check(settings, reward, robot) -> None:
+    """Refuse, in one line and before any world is built, a reward of another task or a kick
+    scene that cannot be set up."""
+    if isinstance(settings, getup.GetUpSettings):
+        getup.check_reward(reward)
+    else:
+        kick.check_reward(settings, reward)
+        kick.check_placement(robot, settings)
 
 
 def failed_outcome(settings):

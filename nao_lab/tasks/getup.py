@@ -17,15 +17,28 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from enum import StrEnum
+from typing import ClassVar
 
 import numpy as np
 
-from nao_lab.behaviours.slots import AFTER_MOVES, PoseMove, SlotBehaviour, SlotPlayer
+from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.rewards.getup import REWARDS, GetUpTrace
+from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings, GetUpTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
-from nao_lab.sim.poses import named_joint_angles
+from nao_lab.settings import choices, coerce_fields
+from nao_lab.sim.poses import Pose, named_joint_angles
 from nao_lab.stats import wilson_interval
+
+class Fall(StrEnum):
+    back = "back"
+    front = "front"
+
+
+class Start(StrEnum):
+    fall = "fall"  # a real fall from standing
+    placed = "placed"  # put down lying
+
 
 FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
          ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down"}
@@ -33,39 +46,49 @@ FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
 
 @dataclass(frozen=True)
 class GetUpSettings:
-    """Knobs of the get-up task and its fitness (``conf/task/getup.yaml``, ``conf/reward/*.yaml``)."""
+    """Knobs of the get-up task: the ``task`` group's schema for ``task=getup``, defaults as
+    ``conf/task/getup.yaml`` (which documents each; tests compare)."""
 
-    fall: str = "back"  # back | front
-    start: str = "fall"  # fall (a real fall from standing) | placed (put down lying)
+    name: str = "getup"  # the task (nao_lab.tasks.TASKS)
+    fall: Fall = Fall.back
+    start: Start = Start.fall
     timeout: float = 10.0  # s after the behaviour starts
     standing_height: float = 0.54  # m, head standing
-    lying_height: float = 0.06  # m, head lying (for the record: the rewards normalise by standing)
     stand_tolerance: float = 0.02  # m below standing_height that still counts as standing
     stand_hold: float = 0.5  # s of standing (head high, torso upright) to count as a stable stand
-    after_pose: str = "zero"  # pose held once the behaviour is over
-    after_move: str = "harmonised"  # how the joints reach it: harmonised (each limb's joints arrive together) | direct (each at top speed)
+    after_pose: Pose = Pose.zero  # pose held once the behaviour is over
+    after_move: AfterMove = AfterMove.harmonised  # how the joints reach it
     still_time: float = 1.0  # s: a robot lying still this long after the behaviour ends the episode
-    reward: str = "getup_discounted"
-    gamma: float = 0.98  # eq. 5.7's discount
     foul_penalty: float = 0.5  # fitness lost per self-collision foul
     airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
     time_floor: float = 0.0  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
     near_foul_depth: float = 0.0  # m of self-penetration (beyond resting overlap) that is still free of near_foul_penalty
     near_foul_penalty: float = 0.0  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
     sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
-    profile: str = "sinusoidal"  # slot interpolation: sinusoidal | linear
+
+    # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
+    RECORDED: ClassVar[tuple[str, ...]] = ("fall", "start", "after_pose", "after_move")
 
     def __post_init__(self) -> None:
-        if (self.start, self.fall) not in FALLS:
-            raise ValueError(f"task.start={self.start!r}, task.fall={self.fall!r}: start is fall | placed, fall is back | front")
-        if self.reward not in REWARDS:
-            raise ValueError(f"reward {self.reward!r} is not a get-up reward: choose one of {', '.join(REWARDS)}")
-        if self.after_move not in AFTER_MOVES:
-            raise ValueError(f"task.after_move={self.after_move!r}: choose one of {', '.join(AFTER_MOVES)}")
+        coerce_fields(self, "task")
+        if self.name != "getup":
+            raise ValueError(f"task.name={self.name!r}: these are the get-up's settings")
+        if not self.timeout > 0:
+            raise ValueError(f"task.timeout={self.timeout} must be > 0 s")
+        for key in ("stand_hold", "still_time", "stand_tolerance", "foul_penalty", "airborne_penalty", "time_floor",
+                    "near_foul_depth", "near_foul_penalty", "sway_penalty"):
+            if not getattr(self, key) >= 0:
+                raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
+        if not self.standing_height > 0:
+            raise ValueError(f"task.standing_height={self.standing_height} must be > 0 m")
 
     @property
     def start_pose(self) -> str:
         return FALLS[(self.start, self.fall)]
+
+    @property
+    def ball(self) -> bool:
+        return False
 
 
 @dataclass(frozen=True)
@@ -107,7 +130,7 @@ def summarise(outs: list[GetUpOutcome]) -> dict:
     }
 
 
-def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
+def score(trace: GetUpTrace, s: GetUpSettings, r: GetUpRewardSettings) -> tuple[float, float]:
     """(fitness, reward): the configured reward minus the penalties. Maximised.
 
     With ``time_floor`` > 0 the reward sees the stand's time as at least that: once a get-up is
@@ -117,25 +140,27 @@ def score(trace: GetUpTrace, s: GetUpSettings) -> tuple[float, float]:
     are margins of ours too: a get-up that comes within a millimetre of a foul, or stands
     wobbling, falls or fouls in some noisy trials, and the count of those is too coarse a
     signal for the search once most trials succeed."""
-    fn = REWARDS[s.reward]
     if s.time_floor > 0 and trace.dt < s.time_floor:
         trace = replace(trace, dt=s.time_floor)
-    kwargs: dict = {"standing": s.standing_height}
-    if s.reward != "getup_final_height":
-        kwargs["tolerance"] = s.stand_tolerance
-    if s.reward == "getup_discounted":
-        kwargs["gamma"] = s.gamma
-    reward = fn(trace, **kwargs)
+    reward = r.score(trace, standing=s.standing_height, tolerance=s.stand_tolerance, limit=s.timeout)
     near = near_foul_mm(trace.deepest, s.near_foul_depth)
     fitness = (reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
                - s.near_foul_penalty * near - s.sway_penalty * trace.sway)
     return fitness, reward
 
 
+def check_reward(r) -> GetUpRewardSettings:
+    """``r`` if it is a get-up reward; one line saying which are otherwise."""
+    if not isinstance(r, GetUpRewardSettings):
+        raise ValueError(f"reward={r.name} is not a get-up reward: choose one of {choices(GetUpReward)}")
+    return r
+
+
 class GetUpTask:
     """Runs get-up episodes of slot behaviours in one environment (one world)."""
 
-    def __init__(self, env: NaoEnv, settings: GetUpSettings) -> None:
+    def __init__(self, env: NaoEnv, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
+        self.reward = check_reward(GetUpRewardSettings() if reward is None else reward)
         if env.action_mode != "targets_all":
             raise ValueError("the get-up task drives every joint: build its NaoEnv with action_mode='targets_all'")
         self.env, self.settings = env, settings
@@ -148,7 +173,7 @@ class GetUpTask:
         s, env, cycle = self.settings, self.env, self.cycle
         env.reset(seed=seed)
         sim = env.sim
-        player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
+        player = SlotPlayer(behaviour, env.robot, cycle)
         player.start(np.radians(sim.last.q))
         self._after.reset()
         heights: list[float] = []
@@ -170,13 +195,13 @@ class GetUpTask:
             h = info["head_height"]
             if k <= motion_cycles:
                 heights.append(h)
-            if not p.raw.touching():
+            if not p.touching():
                 airborne += 1
             if terminated:
                 break
             # upright: the torso's axis within 30 degrees of vertical (ground truth; the accelerometer
             # jitters under noise and would delay the stand it is meant to confirm)
-            cos_tilt = p.raw.torso_rot[2, 2]
+            cos_tilt = p.torso_rot[2, 2]
             if h >= threshold and cos_tilt > 0.866:
                 up_run += 1
                 tilt_max = max(tilt_max, math.acos(min(1.0, cos_tilt)))
@@ -195,8 +220,8 @@ class GetUpTask:
         stood = stood_at is not None
         dt = stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
-                           int(info["fouls"]), airborne * cycle, max(float(sim.referee.deepest), NO_BOXES_MET), sway)
-        fitness, reward = score(trace, s)
+                           int(info["fouls"]), airborne * cycle, max(sim.deepest_penetration, NO_BOXES_MET), sway)
+        fitness, reward = score(trace, s, self.reward)
         failed = bool(info["sim_failed"])
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")

@@ -25,34 +25,53 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from enum import StrEnum
+from typing import ClassVar, Optional
 
 import numpy as np
 
-from nao_lab.behaviours.slots import AFTER_MOVES, PoseMove, SlotBehaviour, SlotPlayer
+from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
-from nao_lab.rewards.kick import REWARDS, SENSE, KickTrace, target_distance
+from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace, target_distance
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
+from nao_lab.settings import choices, coerce_fields
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
 
 STANCES = {"bent_knees": "standing_bent_knees", "zero": "standing_zero"}
 
 
+class KickName(StrEnum):
+    kick = "kick"
+    targeted_kick = "targeted_kick"  # the kick scene plus a target per episode
+
+
+class Stance(StrEnum):
+    bent_knees = "bent_knees"  # FC Portugal's Zero_Bent_Knees
+    zero = "zero"
+
+
+class Foot(StrEnum):
+    rfoot = "rfoot"
+    lfoot = "lfoot"
+
+
 @dataclass(frozen=True)
 class KickSettings:
-    """Knobs of the kick tasks and their fitness (``conf/task/kick.yaml``, ``targeted_kick.yaml``)."""
+    """Knobs of the kick tasks: the ``task`` group's schema for ``task=kick`` and
+    ``task=targeted_kick``, defaults as ``conf/task/kick.yaml`` (which documents each)."""
 
-    targeted: bool = False  # the targeted kick: a target per episode
+    name: KickName = KickName.kick  # kick | targeted_kick (a target per episode)
     robot_position: tuple[float, float] = (-12.0, 0.0)  # m, field coordinates of the robot's torso
     field_size: tuple[float, float] = (30.0, 20.0)  # m, length x width, centred on the field's origin
-    kicking_foot: str = "rfoot"  # the foot the ball lies in front of
+    kicking_foot: Foot = Foot.rfoot  # the foot the ball lies in front of
     ball_offset: tuple[float, float] = (0.168, -0.053)  # m, ball centre from the foot's centre, robot frame
     ball_noise: float = 0.0  # m, std of the ball offset per axis
-    stance: str = "bent_knees"  # pose held before and after the behaviour: bent_knees | zero
-    after_move: str = "direct"  # how the joints return to it: direct (each at top speed) | harmonised (each limb together)
+    stance: Stance = Stance.bent_knees  # pose held before and after the behaviour
+    after_move: AfterMove = AfterMove.direct  # how the joints return to it
     settle_time: float = 0.5  # s holding the stance with the ball in place
     timeout: float = 15.0  # s after the behaviour starts
     stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
@@ -60,31 +79,29 @@ class KickSettings:
     fall_watch: float = 1.0  # s after the behaviour during which the robot is watched for a fall
     rollout_distance: float = 1.0  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
     target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
-    target: tuple[float, float] | None = None  # m, a fixed target (grid evaluations); None: drawn
-    reward: str = "kick_slot_gated"
+    target: Optional[tuple[float, float]] = None  # m, a fixed target (grid evaluations); None: drawn
     foul_penalty: float = 1.0  # fitness lost per self-collision foul
     fall_penalty: float = 0.5  # fitness lost when the robot falls
     near_foul_depth: float = 0.0  # m of self-penetration beyond resting overlap free of near_foul_penalty
     near_foul_penalty: float = 0.0  # fitness lost per mm beyond near_foul_depth (0: off)
     sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt (0: off)
-    profile: str = "linear"  # slot interpolation: sinusoidal | linear (FC Portugal's kicks)
+
+    # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
+    RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time")
 
     def __post_init__(self) -> None:
-        if self.reward not in REWARDS:
-            raise ValueError(f"reward {self.reward!r} is not a kick reward: choose one of {', '.join(REWARDS)}")
-        if self.reward == "target_distance" and not self.targeted:
-            raise ValueError("reward=target_distance needs task=targeted_kick (it measures the distance to a target)")
-        if self.stance not in STANCES:
-            raise ValueError(f"task.stance={self.stance!r}: choose one of {', '.join(STANCES)}")
-        if self.after_move not in AFTER_MOVES:
-            raise ValueError(f"task.after_move={self.after_move!r}: choose one of {', '.join(AFTER_MOVES)}")
+        coerce_fields(self, "task")
         x0, x1, y0, y1 = self.target_box
         if not (x0 <= x1 and y0 <= y1):
             raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
-        if self.ball_noise < 0 or self.settle_time < 0 or self.timeout <= 0:
+        if self.ball_noise < 0 or self.settle_time < 0 or not self.timeout > 0:
             raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
         if min(self.near_foul_depth, self.near_foul_penalty, self.sway_penalty) < 0:
             raise ValueError("task.near_foul_depth, task.near_foul_penalty and task.sway_penalty must be >= 0")
+
+    @property
+    def targeted(self) -> bool:
+        return self.name == KickName.targeted_kick
 
     @property
     def start_pose(self) -> str:
@@ -180,10 +197,10 @@ class KickScene:
     @staticmethod
     def place(env: NaoEnv, s: KickSettings, rng: np.random.Generator) -> "KickScene":
         sim = env.sim
-        raw = sim.backend.state()
-        yaw = yaw_of(raw.torso_rot)
-        names = sim.backend.box_names
-        foot = raw.box_pos[names.index(s.kicking_foot)]
+        now = sim.last
+        yaw = yaw_of(now.torso_rot)
+        names = sim.box_names
+        foot = now.box_pos[names.index(s.kicking_foot)]
         c, sn = math.cos(yaw), math.sin(yaw)
         half = {b.name: np.asarray(b.size) / 2 for b in env.robot.bodies if b.name in names}
         for _ in range(20):  # a noisy draw inside the foot is drawn again
@@ -191,13 +208,13 @@ class KickScene:
             if s.ball_noise > 0:
                 off = off + rng.normal(0.0, s.ball_noise, 2)
             ball = np.array([foot[0] + c * off[0] - sn * off[1], foot[1] + sn * off[0] + c * off[1], F.BALL_RADIUS])
-            if not any(_inside_box(ball, raw.box_pos[i], raw.box_rot[i], half[n], F.BALL_RADIUS)
+            if not any(_inside_box(ball, now.box_pos[i], now.box_rot[i], half[n], F.BALL_RADIUS)
                        for i, n in enumerate(names)):
                 break
         else:
             raise ValueError(f"task.ball_noise={s.ball_noise} keeps putting the ball inside the robot")
-        sim.backend.place_ball(tuple(ball))
-        sim.refresh()
+        origin = now.torso_pos[:2].copy()
+        sim.place_ball(tuple(ball))
         target = None
         if s.targeted:
             if s.target is not None:
@@ -205,17 +222,26 @@ class KickScene:
             else:
                 x0, x1, y0, y1 = s.target_box
                 target = (float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1)))
-        return KickScene(raw.torso_pos[:2].copy(), yaw, ball, target)
+        return KickScene(origin, yaw, ball, target)
 
 
-def score(trace: KickTrace, s: KickSettings) -> tuple[float, float]:
+def check_reward(s: KickSettings, r) -> KickRewardSettings:
+    """``r`` if it is a reward this kick can be scored by; one line saying why not otherwise."""
+    if not isinstance(r, KickRewardSettings):
+        raise ValueError(f"reward={r.name} is not a kick reward: choose one of {choices(KickReward)}")
+    if r.name == KickReward.target_distance and not s.targeted:
+        raise ValueError("reward=target_distance needs task=targeted_kick (it measures the distance to a target)")
+    return r
+
+
+def score(trace: KickTrace, s: KickSettings, r: KickRewardSettings) -> tuple[float, float]:
     """(fitness, reward): the reward (its sign per ``SENSE``) minus the penalties. Maximised.
 
     ``near_foul_penalty`` and ``sway_penalty`` are margins of ours, as the get-up's: a kick's
     fouls come in the trials where it falls, and a fall is the end of a tilt that the search
     can see in every trial, not only in the few that fall."""
-    reward = REWARDS[s.reward](trace)
-    fitness = (SENSE[s.reward] * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
+    reward = r.score(trace)
+    fitness = (r.sense * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
                - s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth) - s.sway_penalty * trace.sway)
     return fitness, reward
 
@@ -223,7 +249,8 @@ def score(trace: KickTrace, s: KickSettings) -> tuple[float, float]:
 class KickTask:
     """Runs kick episodes of slot behaviours in one environment (one world with a ball)."""
 
-    def __init__(self, env: NaoEnv, settings: KickSettings) -> None:
+    def __init__(self, env: NaoEnv, settings: KickSettings, reward: KickRewardSettings | None = None) -> None:
+        self.reward = check_reward(settings, KickRewardSettings() if reward is None else reward)
         if env.action_mode != "targets_all":
             raise ValueError("the kick task drives every joint: build its NaoEnv with action_mode='targets_all'")
         check_placement(env.robot, settings)
@@ -245,7 +272,7 @@ class KickTask:
                 raise ValueError("a target is for task=targeted_kick")
             s = replace(s, target=(float(target[0]), float(target[1])))
         env.reset(seed=seed)
-        sim, backend = env.sim, env.sim.backend
+        sim = env.sim
         scene = KickScene.place(env, s, env.np_random)
         info: dict = {"fouls": 0, "sim_failed": False}
         lowest = float(sim.last.torso_pos[2])
@@ -256,8 +283,8 @@ class KickTask:
             if terminated:
                 failed = True
                 break
-        ball_start = backend.state().ball_pos.copy()  # where it lies when the kick begins
-        player = SlotPlayer(behaviour, env.robot, cycle, s.profile)
+        ball_start = sim.last.ball_pos.copy()  # where it lies when the kick begins
+        player = SlotPlayer(behaviour, env.robot, cycle)
         player.start(np.radians(sim.last.q))
         self._back.reset()
         n_slots = len(behaviour.slots)
@@ -277,33 +304,33 @@ class KickTask:
             p = sim.last
             lowest = min(lowest, float(p.torso_pos[2]))
             if k <= watch:
-                sway = max(sway, math.acos(min(1.0, float(p.raw.torso_rot[2, 2]))))
+                sway = max(sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
             if terminated:
                 failed = bool(info["sim_failed"])
                 break
             if touch_slot == 0:
-                hit = [b for b in backend.ball_contacts() if b in self._feet]
+                hit = [b for b in sim.ball_contacts() if b in self._feet]
                 if hit:
                     touch_slot, touched_by = active + 1, hit[0]  # after the behaviour: S + 1
             if player.done:
                 done_at = k if done_at is None else done_at
-                speed = float(np.linalg.norm(p.raw.ball_vel))
+                speed = float(np.linalg.norm(p.ball_vel))
                 waited = (k - done_at) * cycle
                 if speed < s.stop_speed and (touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
                     break
                 if (s.rollout_distance > 0 and touch_slot > 0 and waited >= s.fall_watch
-                        and math.dist(p.raw.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance
-                        and not backend.ball_contacts()):
-                    rolled_to, rolled = backend.roll_ball(s.stop_speed, limit - k)
+                        and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance
+                        and not sim.ball_contacts()):
+                    rolled_to, rolled = sim.roll_ball(s.stop_speed, limit - k)
                     k += rolled
                     break
-        ball = backend.state().ball_pos if rolled_to is None else rolled_to
+        ball = sim.last.ball_pos if rolled_to is None else rolled_to
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
         trace = KickTrace(float(d[0]), float(d[1]), touch_slot, n_slots, (float(final[0]), float(final[1])),
                           scene.target, lowest < s.fall_height, int(info["fouls"]),
-                          max(float(sim.referee.deepest), NO_BOXES_MET), sway)
-        fitness, reward = score(trace, s)
+                          max(sim.deepest_penetration, NO_BOXES_MET), sway)
+        fitness, reward = score(trace, s, self.reward)
         L, W = s.field_size
         field_xy = np.asarray(s.robot_position) + ball[:2] - scene.origin  # the start torso is at robot_position
         error = float(math.hypot(final[0] - scene.target[0], final[1] - scene.target[1])) if scene.target else float("nan")
@@ -360,7 +387,7 @@ class KickEnvTask:
         self._ball_start = np.zeros(3)
 
     def _to_torso(self, p: Perception, xy: np.ndarray) -> np.ndarray:
-        return to_frame(xy, p.torso_pos, yaw_of(p.raw.torso_rot))
+        return to_frame(xy, p.torso_pos, yaw_of(p.torso_rot))
 
     def _ball(self, p: Perception) -> np.ndarray:
         if p.ball_pos is None:
@@ -388,16 +415,16 @@ class KickEnvTask:
 
     def _outcome(self, p: Perception) -> tuple[bool, dict[str, float]]:
         s, sc = self.settings, self.scene
-        if not self._touched and any(b in self.env.robot.feet for b in self.env.sim.backend.ball_contacts()):
+        if not self._touched and any(b in self.env.robot.feet for b in self.env.sim.ball_contacts()):
             self._touched = True
         fell = float(p.torso_pos[2]) < s.fall_height
-        stopped = self._touched and float(np.linalg.norm(p.raw.ball_vel)) < s.stop_speed
+        stopped = self._touched and float(np.linalg.norm(p.ball_vel)) < s.stop_speed
         if not (fell or stopped):
             return False, {}
         d = sc.relative(p.ball_pos[:2]) - sc.relative(self._ball_start[:2])
         final = sc.relative(p.ball_pos[:2])
         trace = KickTrace(float(d[0]), float(d[1]), 1 if self._touched else 0, 1, (float(final[0]), float(final[1])),
-                          sc.target, fell, self.env._fouls)
+                          sc.target, fell, self.env.fouls)
         terms = {"dx": trace.dx, "dy": trace.dy}
         if sc.target is not None:
             terms["target_error"] = target_distance(trace)
@@ -412,7 +439,7 @@ class KickEnvTask:
         d2 = terms["dx"] ** 2 - terms["dy"] ** 2
         value = -terms["target_error"] if "target_error" in terms else d2 / 256.0  # eq. 7.2 / eq. 6.4
         fell = float(p.torso_pos[2]) < s.fall_height
-        return value - s.fall_penalty * fell - s.foul_penalty * self.env._fouls, terms
+        return value - s.fall_penalty * fell - s.foul_penalty * self.env.fouls, terms
 
     def terminated(self, p: Perception) -> bool:
         return self._done

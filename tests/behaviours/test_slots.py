@@ -16,7 +16,9 @@ HIP = R.joint_names.index("llj3")
 
 
 def _play(behaviour, profile, cycles):
-    p = SlotPlayer(behaviour, R, 0.02, profile)
+    from dataclasses import replace
+
+    p = SlotPlayer(replace(behaviour, profile=profile), R, 0.02)
     p.start(np.zeros(len(R.joints)))
     return np.degrees([p.targets() for _ in range(cycles)]), p
 
@@ -61,7 +63,7 @@ def test_clamped_when_sent_but_interpolated_from_the_unclamped_target():
 
 def test_unknown_profile_and_joint_are_refused():
     with pytest.raises(ValueError, match="behaviour.profile"):
-        SlotPlayer(SlotBehaviour((Slot(0.1, {}),)), R, 0.02, "cubic")
+        SlotBehaviour((Slot(0.1, {}),), profile="cubic")
     with pytest.raises(ValueError, match="llj7"):
         SlotPlayer(SlotBehaviour((Slot(0.1, {"llj7": 1.0}),)), R, 0.02)
 

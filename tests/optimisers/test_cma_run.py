@@ -6,7 +6,7 @@ import csv
 
 import numpy as np
 
-from nao_lab.bench import preset
+from nao_lab.config import preset
 from nao_lab.optimisers.cma_es import CmaRun, CmaSettings
 from nao_lab.stats import wilson_interval
 from nao_lab.optimisers.encoding import SlotEncoding
@@ -17,7 +17,7 @@ from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks.getup import GetUpSettings
 
 R = build_robot(0)
-SPEC = WorldSpec(0, preset("pybullet_fast"), RefereeSettings(), ServerSettings(noise_command=0.05),
+SPEC = WorldSpec(0, preset("sim", "pybullet_fast"), RefereeSettings(), ServerSettings(noise_command=0.05),
                  GetUpSettings(fall="back", timeout=1.5, still_time=0.3))
 
 

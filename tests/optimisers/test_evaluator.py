@@ -8,13 +8,13 @@ import threading
 import time
 
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
-from nao_lab.bench import preset
+from nao_lab.config import preset
 from nao_lab.optimisers.evaluator import EvalJob, ProcessEvaluator, SerialEvaluator, WorldSpec
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks.getup import GetUpSettings
 
-SPEC = WorldSpec(0, preset("pybullet_fast"), RefereeSettings(), ServerSettings(noise_command=0.05),
+SPEC = WorldSpec(0, preset("sim", "pybullet_fast"), RefereeSettings(), ServerSettings(noise_command=0.05),
                  GetUpSettings(fall="back", timeout=2.0, still_time=0.3))
 JOBS = [EvalJob(SlotBehaviour((Slot(0.2 + 0.05 * k, {"llj3": 10.0 * k, "rlj3": 10.0 * k}),)), seed=k) for k in range(6)]
 

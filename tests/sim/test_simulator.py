@@ -13,9 +13,9 @@ from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings, Simulator
 
 
-def _sim(type_id=0, delay=1, **server):
+def _sim(type_id=0, delay=1, physics=None, **server):
     r = build_robot(type_id)
-    return Simulator(r, PybulletBackend(r, PybulletSettings()), RefereeSettings(penalty="record"),
+    return Simulator(r, PybulletBackend(r, physics or PybulletSettings()), RefereeSettings(penalty="record"),
                      ServerSettings(action_delay=delay, **server))
 
 
@@ -35,18 +35,23 @@ def test_tracker_subtracts_the_command_in_flight_and_caps():
     assert speeds == pytest.approx([(0.1 - 0.04) / 0.02, 6.0])
 
 
-def test_speed_is_clamped_to_the_joint_limit_and_the_delay_is_one_cycle():
-    sim = _sim()
-    sim.reset("standing_zero")
+@pytest.mark.parametrize("hold_gain", [0.0, 0.1], ids=["plain-motors", "creep-free-motors"])
+def test_speed_is_clamped_to_the_joint_limit_and_the_delay_is_one_cycle(hold_gain):
+    sim = _sim(physics=PybulletSettings(hold_gain=hold_gain))
+    before = sim.reset("standing_zero").q
     idx = sim.robot.joint_names.index("laj1")  # shoulder pitch: moves freely standing
     cmd = np.zeros(len(sim.robot.joints))
     cmd[idx] = 20.0  # far above the 6.1395 rad/s cap
-    q = [sim.step(cmd).q[idx]]
-    q += [sim.step(cmd).q[idx] for _ in range(4)]
+    q = [sim.step(cmd).q[idx] for _ in range(8)]
     sim.close()
-    assert abs(q[0] - q[1 - 1]) < 0.05  # first cycle: the command is still in flight
+    limit = np.degrees(6.1395)
+    assert abs(q[0] - before[idx]) < 0.05  # first cycle: the command is still in flight
+    assert abs(q[1] - q[0]) > 0.9 * limit * 0.02  # second: it acts
     speeds = np.diff(q) / 0.02  # deg/s
-    assert max(speeds) == pytest.approx(np.degrees(6.1395), rel=0.03)
+    # plain motors run at the cap; the creep-free ones track the cap's integral, catching up the
+    # first cycle's start-up (a few percent over the cap at first, none on average)
+    assert max(speeds) == pytest.approx(limit, rel=0.01 if hold_gain == 0 else 0.04)
+    assert (q[-1] - q[1]) / (6 * 0.02) == pytest.approx(limit, rel=0.012)
 
 
 @pytest.mark.parametrize("pose, head_max", [("lying_face_up", 0.1), ("lying_face_down", 0.1),
@@ -72,10 +77,15 @@ def test_fall_back_travels_like_the_server():
 
 
 def test_sensors_standing_still():
-    sim = _sim()
+    # plain motors: the faithful preset's creep-free motors (hold_gain 0.1) keep a robot standing in
+    # the bent-knee stance jittering (gyro up to ~16 deg/s, accelerometer +-1 m/s^2), a known
+    # shortcoming of that preset (README "Not yet"), which would hide the sensor conventions here
+    sim = _sim(physics=PybulletSettings(hold_gain=0.0))
     target = np.radians(sim.reset("standing_bent_knees").q)
+    accs = []
     for _ in range(50):
         p = sim.step_targets(target)
+        accs.append(p.acc.copy())
     frp = p.frp
     stale = sim.step_targets(target)
     sim.step_targets(target)

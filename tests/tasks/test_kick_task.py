@@ -9,32 +9,37 @@ import numpy as np
 import pytest
 
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
-from nao_lab.bench import preset
+from nao_lab.config import preset
 from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
 from nao_lab.rewards.kick import KickTrace
 from nao_lab.robot import build_robot
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import summarise
-from nao_lab.tasks.kick import KickSettings, check_placement, score
+from nao_lab.tasks.kick import KickSettings, check_placement, check_reward, score
+from nao_lab.rewards.getup import GetUpRewardSettings
+from nao_lab.rewards.kick import KickRewardSettings
+
+R6 = KickRewardSettings()  # eq. 6.3, the kick's own
 
 # A crude right-leg kick from the bent-knee stance: lift the knee back, then swing the leg
 # through with the hip (hip pitch positive = thigh forward) while the knee straightens.
 SWING = SlotBehaviour((
     Slot(0.2, {"rlj3": 40.0, "rlj4": -110.0, "rlj5": 45.0, "llj2": 8.0, "rlj2": 8.0, "llj6": -8.0, "rlj6": -8.0}),
     Slot(0.1, {"rlj3": 75.0, "rlj4": -10.0, "rlj5": 0.0}),
-))
+), profile="linear")
 
 
-def _evaluator(**task):
-    spec = WorldSpec(0, preset("pybullet_fast"), RefereeSettings(penalty="record"), ServerSettings(), KickSettings(**task))
+def _evaluator(reward=None, **task):
+    spec = WorldSpec(0, preset("sim", "pybullet_fast"), RefereeSettings(penalty="record"), ServerSettings(),
+                     KickSettings(**task), KickRewardSettings(reward) if reward else None)
     return SerialEvaluator(spec)
 
 
 def test_a_swing_through_the_ball_sends_it_forward():
     ev = _evaluator(ball_offset=(0.13, 0.0), timeout=6.0)
     out = ev.task.run(SWING, seed=0)
-    ball = ev.task.env.sim.backend.state().ball_pos
+    ball = ev.task.env.sim.last.ball_pos
     ev.close()
     assert out.touch_slot in (1, 2, 3) and out.touched_by == "rfoot"
     assert out.dx > 0.3  # forward, well beyond a push
@@ -65,16 +70,18 @@ def test_scene_refuses_bad_placements():
     with pytest.raises(ValueError, match="ball at field"):
         check_placement(robot, KickSettings(robot_position=(14.9, 0.0)))
     with pytest.raises(ValueError, match="not a kick reward"):
-        KickSettings(reward="getup_discounted")
+        check_reward(KickSettings(), GetUpRewardSettings())
     with pytest.raises(ValueError, match="targeted_kick"):
-        KickSettings(reward="target_distance")
-    with pytest.raises(ValueError, match="task.after_move"):
+        check_reward(KickSettings(), KickRewardSettings("target_distance"))
+    with pytest.raises(ValueError, match="task.after_move='gently'"):
         KickSettings(after_move="gently")
+    with pytest.raises(ValueError, match="task.ball_offset=.* must have 2 values"):
+        KickSettings(ball_offset=(0.1, 0.0, 0.0))
 
 
 def test_fall_and_foul_penalties():
     s = KickSettings(foul_penalty=1.0, fall_penalty=0.5)
-    fitness, reward = score(KickTrace(16.0, 0.0, 2, 2, fell=True, fouls=1), s)
+    fitness, reward = score(KickTrace(16.0, 0.0, 2, 2, fell=True, fouls=1), s, R6)
     assert reward == pytest.approx(2.0) and fitness == pytest.approx(0.5)
 
 
@@ -83,8 +90,8 @@ def test_margin_penalties_cost_per_mm_and_per_radian():
     free costs 2 mm x 0.5 = 1.0, 0.3 rad of tilt x 2.0 = 0.6; both off by default."""
     trace = KickTrace(16.0, 0.0, 2, 2, deepest=0.003, sway=0.3)
     s = KickSettings(near_foul_depth=0.001, near_foul_penalty=0.5, sway_penalty=2.0)
-    assert score(trace, s)[0] == pytest.approx(2.0 - 1.0 - 0.6)
-    assert score(trace, KickSettings())[0] == pytest.approx(2.0)
+    assert score(trace, s, R6)[0] == pytest.approx(2.0 - 1.0 - 0.6)
+    assert score(trace, KickSettings(), R6)[0] == pytest.approx(2.0)
     with pytest.raises(ValueError, match="sway_penalty"):
         KickSettings(sway_penalty=-1.0)
 
@@ -100,7 +107,7 @@ def test_the_summary_gives_the_closest_calls():
 
 
 def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
-    ev = _evaluator(targeted=True, reward="target_distance", target_box=(2.0, 3.0, 4.0, 5.0))
+    ev = _evaluator(name="targeted_kick", reward="target_distance", target_box=(2.0, 3.0, 4.0, 5.0))
     nothing = SlotBehaviour((Slot(0.1, {}),))
     drawn = [ev.task.run(nothing, seed=k) for k in range(3)]
     fixed = ev.task.run(nothing, seed=0, target=(6.0, -1.0))
@@ -112,7 +119,7 @@ def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
         assert o.fitness == pytest.approx(-o.error)  # minimised: fitness is the negative distance
     assert len({o.target for o in drawn}) == 3
     assert fixed.target == (6.0, -1.0)
-    figures = summarise(KickSettings(targeted=True), drawn)
+    figures = summarise(KickSettings(name="targeted_kick"), drawn)
     assert figures["error_median"] == pytest.approx(float(np.median([o.error for o in drawn])))
 
 
@@ -122,8 +129,8 @@ def test_targeted_kick_environment_observes_ball_and_target_and_evaluates_a_grid
     from nao_lab.envs.nao_env import NaoEnv
     from nao_lab.tasks.kick import KickEnvTask, evaluate_target_grid, target_grid
 
-    s = KickSettings(targeted=True, reward="target_distance")
-    env = NaoEnv(sim=preset("pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s))
+    s = KickSettings(name="targeted_kick")
+    env = NaoEnv(sim=preset("sim", "pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s))
     obs, _ = env.reset(seed=0, options={"target": (10.0, 5.0)})
     n = len(env.robot.joints) + 6
     assert obs.shape == (n + 1 + 3 + 2,)

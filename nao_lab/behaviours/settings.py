@@ -1,0 +1,33 @@
+"""The ``behaviour`` group's schema: which slots are searched, how they are played, which file."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+from nao_lab.behaviours.slots import Profile
+from nao_lab.settings import coerce_fields
+
+
+@dataclass(frozen=True)
+class BehaviourSettings:
+    """Defaults as ``conf/behaviour/slots.yaml`` (which documents each; tests compare)."""
+
+    slots: int = 5
+    symmetric: bool = True
+    profile: Profile = Profile.sinusoidal
+    init_file: Optional[str] = None
+    search_radius: float = 45.0
+    delta_min: float = 0.06
+    delta_max: float = 1.0
+    search_all_joints: bool = False
+    file: Optional[str] = None
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "behaviour")
+        if self.slots < 1:
+            raise ValueError(f"behaviour.slots={self.slots} must be >= 1")
+        if not 0 < self.delta_min <= self.delta_max:
+            raise ValueError(f"behaviour.delta_min={self.delta_min}, delta_max={self.delta_max}: need 0 < min <= max")
+        if not self.search_radius > 0:
+            raise ValueError(f"behaviour.search_radius={self.search_radius} must be > 0 deg")

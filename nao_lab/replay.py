@@ -1,0 +1,139 @@
+"""Artefacts replay as they were made: what a behaviour file records, and what a resumed run restores.
+
+A behaviour file written by nao-lab carries, as attributes of its root element, the config keys
+that decide how its episode is played (``behaviour.profile``, ``robot.type_id``, ``task.name``
+and the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall, after pose
+and after move). ``mode=evaluate`` plays the file with them unless the command line sets a key
+itself (then the command line wins, and a differing value is logged). ``task.name`` and
+``robot.type_id`` are the file's identity: a mismatch that the command line did not ask for is
+one line saying how to ask. Files without them (FC Portugal's, older ones) play with the config.
+
+A resumed run (``resume=<dir>``) runs the config stored in its checkpoint. The command line may
+change only the budget (``BUDGET_KEYS``: a run that stopped on its budget goes on with a larger
+one); any other key it sets to a value other than the run's is refused in one line naming the key.
+"""
+
+from __future__ import annotations
+
+import copy
+import logging
+
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from nao_lab.config import from_attribute, settings, to_attribute, typed
+from nao_lab.errors import NaoLabError
+
+log = logging.getLogger("nao_lab")
+IDENTITY = {"task.name": "task", "robot.type_id": "robot"}  # key -> the group that chooses it
+BUDGET_KEYS = ("optimiser.max_generations", "optimiser.max_wall_time", "optimiser.workers", "evaluate.workers")
+
+
+def command_line() -> list[str]:
+    """The overrides this process was started with (none outside a Hydra run)."""
+    try:
+        from hydra.core.hydra_config import HydraConfig
+
+        return list(HydraConfig.get().overrides.task)
+    except ValueError:  # HydraConfig is not set: a test calling run_experiment directly
+        return []
+
+
+def override_keys(overrides: list[str]) -> set[str]:
+    """``+task.x=1`` -> ``task.x``; a group choice ``task=kick`` -> ``task``."""
+    keys = set()
+    for item in overrides:
+        key = item.split("=", 1)[0].lstrip("+~")
+        keys.add(key.split("@")[0])
+    return keys
+
+
+def _set_by(key: str, keys: set[str]) -> bool:
+    """Does the command line set ``key`` (itself, or a group or node above it)?"""
+    parts = key.split(".")
+    return any(".".join(parts[:n]) in keys for n in range(1, len(parts) + 1))
+
+
+# -- behaviour files ------------------------------------------------------------------------
+def recorded_settings(cfg: DictConfig) -> dict[str, str]:
+    """What a behaviour file written by this run records of how it is played."""
+    task = settings(cfg.task)
+    out = {"robot.type_id": to_attribute(cfg.robot.type_id), "task.name": to_attribute(task.name)}
+    out.update({f"task.{k}": to_attribute(getattr(task, k)) for k in type(task).RECORDED})
+    return out
+
+
+def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overrides: list[str]) -> DictConfig:
+    """``cfg`` with the file's recorded settings, except where the command line sets them."""
+    if not recorded:
+        return cfg
+    keys = override_keys(overrides)
+    cfg = copy.deepcopy(cfg)
+    for key, text in recorded.items():
+        value = from_attribute(text)
+        if OmegaConf.select(cfg, key, default="<absent>") == "<absent>":
+            log.info("%s records %s=%s, which this version does not know: ignored", where, key, text)
+            continue
+        current = OmegaConf.select(cfg, key)
+        same = to_attribute(current) == to_attribute(value)
+        if key in IDENTITY:
+            if same:
+                continue
+            if _set_by(key, keys) or IDENTITY[key] in keys:
+                log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text, current)
+                continue
+            group = IDENTITY[key]
+            hint = f"{group}={value}" if group == "task" else f"robot=nao{value}"
+            raise NaoLabError(f"{where} was made for {key}={text} (this run has {to_attribute(current)}): "
+                              f"add {hint}, or name {group}= on the command line to play it here anyway")
+        if _set_by(key, keys):
+            if not same:
+                log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text,
+                            to_attribute(current))
+            continue
+        if not same:
+            log.info("played as the file records: %s=%s", key, text)
+        try:
+            OmegaConf.update(cfg, key, value, merge=False)
+        except OmegaConfBaseException as err:
+            raise NaoLabError(f"{where}: recorded {key}={text} is not valid here ({str(err).splitlines()[0]})") from None
+    return cfg
+
+
+# -- resumed runs ---------------------------------------------------------------------------
+def _leaves(node, prefix: str = "") -> dict[str, object]:
+    out: dict[str, object] = {}
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out.update(_leaves(v, f"{prefix}{k}."))
+    else:
+        out[prefix[:-1]] = node
+    return out
+
+
+def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, overrides: list[str]) -> DictConfig:
+    """The run's stored config, with the budget the command line gives; one line for any other
+    key the command line sets to another value than the run's."""
+    if not stored_yaml:
+        raise NaoLabError(f"resume={run_dir}: the checkpoint holds no config (written by an older nao-lab)")
+    stored = OmegaConf.create(stored_yaml)
+    mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    theirs = OmegaConf.to_container(stored, resolve=True, enum_to_str=True)
+    keys = override_keys(overrides)
+    ignored = {"resume", "mode", "hydra", *BUDGET_KEYS}
+    a, b = _leaves(mine), _leaves(theirs)
+    for key in sorted(set(a) | set(b)):
+        if key in ignored or key.split(".")[0] in ignored or a.get(key) == b.get(key):
+            continue
+        # a key differs from the run's: refused if this command line asked for it (the key, its
+        # group, or an experiment, which sets keys without naming them)
+        if _set_by(key, keys) or "experiment" in keys:
+            raise NaoLabError(f"resume={run_dir}: {key}={a.get(key)} differs from the run's {b.get(key)}; a resumed "
+                              f"run keeps its config (only {', '.join(BUDGET_KEYS)} may change)")
+    restored = typed({**theirs, "resume": cfg.resume, "mode": mine["mode"]})
+    for key in BUDGET_KEYS:  # the run's budget, unless this command line gives another
+        if _set_by(key, keys):
+            OmegaConf.update(restored, key, OmegaConf.select(cfg, key), merge=False)
+    for key in sorted(k for k in set(a) & set(b) if a[k] != b[k] and k not in ignored and k.split(".")[0] not in ignored):
+        log.info("resume: %s=%s as the run has it (this command line's default: %s)", key, b[key], a[key])
+    return restored

@@ -1,0 +1,53 @@
+"""What every settings dataclass shares: its fields coerced to their declared types.
+
+The settings dataclasses (physics, server, referee, tasks, rewards, behaviour, optimiser) are
+both Hydra's schemas (``nao_lab.config`` stores them in the ConfigStore, the YAML files in
+``conf/`` extend them) and the runtime objects (``OmegaConf.to_object`` builds them). A
+choice is a ``StrEnum``: OmegaConf checks it at compose time, and a settings object built in
+code from a plain string (``RefereeSettings(mode="simspark")``, ``gymnasium.make`` kwargs) is
+checked here, in one line naming the key. OmegaConf hands sequences over as lists; a field
+declared as a tuple becomes one, of the declared length.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from enum import Enum
+
+
+def _unwrap_optional(tp):
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        if len(args) == 1:
+            return args[0]
+    return tp
+
+
+def coerce_fields(obj, key: str) -> None:
+    """Coerce ``obj``'s fields in place (it may be frozen): strings to their Enum, lists to tuples.
+
+    ``key`` names the config group in messages (``sim``, ``task``, ...)."""
+    hints = typing.get_type_hints(type(obj))
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if value is None:
+            continue
+        tp = _unwrap_optional(hints[f.name])
+        if isinstance(tp, type) and issubclass(tp, Enum):
+            if not isinstance(value, tp):
+                try:
+                    value = tp(value)
+                except ValueError:
+                    raise ValueError(f"{key}.{f.name}={value!r}: choose one of {', '.join(m.value for m in tp)}") from None
+        elif typing.get_origin(tp) is tuple:
+            args = typing.get_args(tp)
+            value = tuple(value)
+            if args and args[-1] is not Ellipsis and len(value) != len(args):
+                raise ValueError(f"{key}.{f.name}={list(value)} must have {len(args)} values")
+        object.__setattr__(obj, f.name, value)
+
+
+def choices(enum: type[Enum]) -> str:
+    return ", ".join(m.value for m in enum)
