@@ -19,7 +19,7 @@ run: $(STAMP)  ## the main job on the default config
 	$(BIN)/nao-lab mode=run
 
 test: $(STAMP)  ## the test suite (well under 10 minutes on 2 cores)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -rs
 
 bench: $(STAMP)  ## speed benchmarks -> bench/results.json
 	$(BIN)/python -m nao_lab.bench

@@ -10,6 +10,7 @@ defaults:
   - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_sparse (6.4) | target_distance (7.2)
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
+  - optional task_optimiser: ${task}_${optimiser}  # the pair's own tweaks, if it has a file (getup_cma: refine the committed get-up)
   - _self_
   - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma
 

@@ -169,11 +169,25 @@ def _group_class(group: str, node: dict) -> type:
     return CmaSettings
 
 
+# keys that older versions wrote into a run's config and that no longer exist (a resumed old run)
+REMOVED_KEYS = ("task.lying_height", "env.action_mode")
+
+
+def _drop_removed(data: dict) -> None:
+    for node in data.values():
+        if isinstance(node, dict):
+            node.pop("_target_", None)  # the groups were built by instantiate once
+    for key in REMOVED_KEYS:
+        group, _, name = key.partition(".")
+        (data.get(group) or {}).pop(name, None)
+
+
 def typed(cfg: DictConfig | dict) -> DictConfig:
     """Any full config (composed, or a run's stored ``.hydra/config.yaml``) as the typed schema,
     so that it is checked, and built into settings, the same way whatever it came from."""
     data = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True) if isinstance(cfg, DictConfig) else dict(cfg)
     data.pop("hydra", None)
+    _drop_removed(data)
     base = _schema(Config)
     try:
         for group in ("sim", "task", "reward", "optimiser"):

@@ -48,10 +48,11 @@ def override_keys(overrides: list[str]) -> set[str]:
     return keys
 
 
-def _set_by(key: str, keys: set[str]) -> bool:
-    """Does the command line set ``key`` (itself, or a group or node above it)?"""
+def _set_by(key: str, keys: set[str], groups: bool = True) -> bool:
+    """Does the command line set ``key``: itself, a node above it, or (``groups``) the choice of
+    its group (``task=kick`` sets every ``task.*``)?"""
     parts = key.split(".")
-    return any(".".join(parts[:n]) in keys for n in range(1, len(parts) + 1))
+    return any(".".join(parts[:n]) in keys for n in range(1 if groups else 2, len(parts) + 1))
 
 
 # -- behaviour files ------------------------------------------------------------------------
@@ -79,14 +80,14 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         if key in IDENTITY:
             if same:
                 continue
-            if _set_by(key, keys) or IDENTITY[key] in keys:
+            if _set_by(key, keys):
                 log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text, current)
                 continue
             group = IDENTITY[key]
             hint = f"{group}={value}" if group == "task" else f"robot=nao{value}"
             raise NaoLabError(f"{where} was made for {key}={text} (this run has {to_attribute(current)}): "
                               f"add {hint}, or name {group}= on the command line to play it here anyway")
-        if _set_by(key, keys):
+        if _set_by(key, keys, groups=False):  # a group's choice (task=kick) leaves the file's keys
             if not same:
                 log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text,
                             to_attribute(current))

@@ -47,6 +47,18 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False) -> World
     return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward)
 
 
+def make_encoding(b, robot, task, init) -> SlotEncoding:
+    """The search space of ``b`` (``BehaviourSettings``) for ``task``, around ``init`` if given."""
+    # the pose a behaviour starts from, where the task knows it (a kick's stance; not a fall)
+    stance = getattr(task, "stance", None)
+    start = None if stance is None else dict(zip(robot.joint_names, np.degrees(named_joint_angles(robot, stance))))
+    try:
+        return SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
+                            search_all=b.search_all_joints, start=start, profile=b.profile)
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
+
+
 def _workers(n: int) -> int:
     return n if n > 0 else (os.cpu_count() or 1)
 
@@ -100,14 +112,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
         if checkpoint is None:
             out_dir.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(path, kept)
-    # the pose a behaviour starts from, where the task knows it (a kick's stance; not a fall)
-    stance = getattr(spec.task, "stance", None)
-    start = None if stance is None else dict(zip(robot.joint_names, np.degrees(named_joint_angles(robot, stance))))
-    try:
-        encoding = SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
-                                search_all=b.search_all_joints, start=start, profile=b.profile)
-    except ValueError as err:
-        raise NaoLabError(str(err)) from None
+    encoding = make_encoding(b, robot, spec.task, init)
     workers = _workers(o.workers)
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)

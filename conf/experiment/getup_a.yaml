@@ -5,6 +5,7 @@ defaults:
   - override /reward: getup_discounted
   - override /optimiser: cma
 behaviour:
+  init_file: null       # from scratch (the default run refines the committed get-up: conf/task_optimiser)
   slots: 5              # Table 5.1: 5 slots
   symmetric: true       # 10 joints + delta per slot
   delta_max: 0.5        # s per slot: 5 slots stay under 2.5 s (the dissertation's best took 1.715 s)

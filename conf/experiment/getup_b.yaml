@@ -5,6 +5,7 @@ defaults:
   - override /reward: getup_discounted
   - override /optimiser: cma
 behaviour:
+  init_file: null       # from scratch (the default run refines the committed get-up: conf/task_optimiser)
   slots: 10             # Table 5.1: 10 slots
   symmetric: false      # 20 joints + delta per slot
   delta_max: 0.3        # s per slot: 10 slots stay under 3 s (the dissertation's best took 1.858 s)

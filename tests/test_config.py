@@ -1,0 +1,147 @@
+"""The typed config: one definition per setting, the YAML's defaults are the classes', every
+option and experiment builds its settings (and its search space), choices fail at compose time."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+from hydra.errors import ConfigCompositionException
+from omegaconf import OmegaConf
+
+from nao_lab.config import CONF_DIR, Config, preset, settings, typed
+from tests.conftest import ROOT
+
+GROUPS = ("robot", "sim", "server", "referee", "task", "reward", "behaviour", "optimiser")
+OPTIONS = [(g, p.stem) for g in GROUPS for p in sorted((CONF_DIR / g).glob("*.yaml"))]
+EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("group, option", OPTIONS, ids=[f"{g}={o}" for g, o in OPTIONS])
+def test_every_option_builds_its_settings(compose, group, option):
+    overrides = [f"{group}={option}"]
+    if group == "reward" and option.startswith(("kick", "target")):
+        overrides.append("task=targeted_kick")  # a kick reward needs a kick (target_distance a target)
+    if group == "reward" and option == "targeted_kick":
+        overrides = ["task=targeted_kick"]
+    obj = settings(compose(*overrides)[group])
+    assert type(obj).__module__.startswith("nao_lab.")  # a settings class, not a dict
+
+
+# (group, option) -> the class whose defaults that option's YAML must equal
+DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("server", "league"), ("referee", "penetration"),
+            ("task", "getup"), ("task", "kick"), ("reward", "getup_discounted"), ("behaviour", "slots"),
+            ("optimiser", "cma")]
+
+
+@pytest.mark.parametrize("group, option", DEFAULTS, ids=[f"{g}={o}" for g, o in DEFAULTS])
+def test_a_class_defaults_are_its_default_files(compose, group, option):
+    """One home per setting: the dataclass (what code builds without the config) equals the YAML."""
+    extra = ["reward=kick_slot_gated"] if option == "kick" else []
+    obj = settings(compose(f"{group}={option}", "~task_optimiser", *extra)[group])  # the file alone, no pair tweaks
+    assert obj == type(obj)(), f"conf/{group}/{option}.yaml and {type(obj).__name__}'s defaults differ"
+    assert obj == preset(group, option)  # the same file read without Hydra
+
+
+def test_the_kick_reward_default_and_the_root_keys_match_their_classes(compose):
+    cfg = compose("task=kick")
+    assert settings(cfg.reward) == type(settings(cfg.reward))()  # kick_slot_gated, eq. 6.3
+    root = OmegaConf.to_container(OmegaConf.structured(Config))
+    mine = OmegaConf.to_container(compose())
+    for key in ("evaluate", "env", "demo", "check", "mode", "seed", "resume"):
+        assert mine[key] == root[key], key
+
+
+def test_the_targeted_kick_is_the_kick_plus_its_target(compose):
+    kick, targeted = settings(compose("task=kick").task), settings(compose("task=targeted_kick").task)
+    assert targeted == replace(kick, name="targeted_kick") and targeted.targeted and not kick.targeted
+    text = (CONF_DIR / "task" / "targeted_kick.yaml").read_text()
+    assert "- kick" in text and "stance:" not in text  # only its differences
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENTS)
+def test_every_experiment_builds_its_world_task_and_search_space(compose, experiment):
+    from nao_lab.behaviours import xml_io
+    from nao_lab.config import project_path
+    from nao_lab.experiment import build_parts
+    from nao_lab.skills import make_encoding, world_spec
+
+    cfg = typed(compose(f"experiment={experiment}"))
+    parts = build_parts(cfg)
+    spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
+    assert eval_spec.server.beam_noise_xy == cfg.evaluate.beam_noise_xy
+    b, o = settings(cfg.behaviour), settings(cfg.optimiser)
+    init = None
+    if b.init_file:
+        path = project_path(b.init_file)
+        if not path.exists():
+            pytest.skip(f"{path} is absent: {experiment} starts from a file in ../shared beside the checkout")
+        init = xml_io.load(path, parts.robot)
+    encoding = make_encoding(b, parts.robot, spec.task, init)
+    assert encoding.dimension >= b.slots and o.popsize >= 2
+    behaviour = encoding.decode(encoding.initial())
+    assert behaviour.profile == b.profile and len(behaviour.slots) >= b.slots
+
+
+@pytest.mark.parametrize("override, key", [
+    ("sim.drag=sometimes", "drag"), ("task.fall=sideways", "fall"), ("referee.penalty=harsh", "penalty"),
+    ("behaviour.profile=cubic", "profile"), ("mode=dance", "mode"), ("env.start_pose=flying", "start_pose"),
+    ("task.after_pose=lotus", "after_pose"), ("reward.name=sparkle", "name"),
+])
+def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
+    with pytest.raises(ConfigCompositionException) as err:
+        compose(override)
+    assert key in str(err.value.__cause__ or err.value)
+
+
+def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
+    code = ("import gymnasium as gym, nao_lab; "
+            "print(gym.spec('NaoLab/Nao-v0').max_episode_steps, gym.spec('NaoLab/Kick-v0').max_episode_steps, "
+            "gym.spec('NaoLab/TargetedKick-v0').max_episode_steps)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    from nao_lab.envs.registration import CYCLE, KICK_TIMEOUT
+    from nao_lab.tasks.kick import KickSettings
+
+    assert KICK_TIMEOUT == KickSettings().timeout and CYCLE == preset("sim", "pybullet").cycle
+    assert out.stdout.split() == ["500", "750", "750"]  # 10 s; the kick's 15 s
+
+
+def test_gymnasium_make_gives_the_faithful_preset_unless_told():
+    import gymnasium as gym
+
+    import nao_lab  # noqa: F401
+
+    env = gym.make("NaoLab/Nao-v0")
+    fast = gym.make("NaoLab/Nao-v0", sim="pybullet_fast", referee="simspark")
+    kick = gym.make("NaoLab/TargetedKick-v0", sim=preset("sim", "pybullet_fast"))
+    try:
+        assert env.unwrapped.sim.backend.settings == preset("sim", "pybullet")
+        assert env.unwrapped.sim.backend.settings.hold_gain == 0.1  # not the creeping motors
+        assert fast.unwrapped.sim.backend.settings == preset("sim", "pybullet_fast")
+        assert fast.unwrapped.sim.referee.settings.mode == "simspark"
+        assert kick.unwrapped.task.settings.targeted
+        obs, _ = kick.reset(seed=0, options={"target": (5.0, 1.0)})
+        assert kick.observation_space.contains(obs)
+    finally:
+        env.close(), fast.close(), kick.close()
+    with pytest.raises(ValueError, match="is not a preset: choose one of pybullet, pybullet_fast"):
+        preset("sim", "bullet")
+
+
+def test_tasks_use_only_the_simulators_and_environments_public_interface():
+    """Nothing reaches into another layer's private fields (the seam a second engine uses)."""
+    for path in (ROOT / "nao_lab" / "tasks").glob("*.py"):
+        text = path.read_text()
+        for needle in (".backend.", ".raw.", "._fouls", "p.raw", "sim.referee"):
+            assert needle not in text, f"{path.relative_to(ROOT)} uses {needle}"
+
+
+def test_nao_env_builds_its_backend_from_the_engine_registry():
+    from nao_lab.envs import nao_env
+
+    text = Path(nao_env.__file__).read_text()
+    assert "PybulletBackend" not in text and "make_backend" in text
