@@ -145,3 +145,12 @@ def test_nao_env_builds_its_backend_from_the_engine_registry():
 
     text = Path(nao_env.__file__).read_text()
     assert "PybulletBackend" not in text and "make_backend" in text
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENTS)
+def test_the_default_runs_pair_tweaks_change_no_experiment(compose, experiment):
+    """conf/task_optimiser/getup_cma.yaml shapes the default run only: an experiment says what it
+    needs itself, so the pair's file cannot move its results."""
+    with_pair = OmegaConf.to_container(compose(f"experiment={experiment}"))
+    without = OmegaConf.to_container(compose(f"experiment={experiment}", "~task_optimiser"))
+    assert with_pair == without

@@ -9,5 +9,16 @@ task:
   after_move: direct        # ...sent at once, each joint at its top speed (harmonised, r0's back get-up stood in 24% of 50 trials, not 52%)
   standing_height: 0.507    # m, the head in Zero_Bent_Knees (server: 0.507 for type 0)
   stand_tolerance: 0.03     # m below it that still counts as standing
+  time_floor: 0.0           # eq. 5.7 as it is (the default run sets a floor: conf/task_optimiser)
 behaviour:
   profile: linear           # FC Portugal's slot engine
+  init_file: null           # (a search's start: none here)
+  search_radius: 45.0       # (likewise)
+  delta_max: 1.0            # (likewise)
+optimiser:
+  sigma0: 0.25              # (a search's step: none here)
+server:                     # (the search's noise; mode=evaluate plays with evaluate.*'s)
+  beam_noise_xy: 0.0        # m
+  beam_noise_angle: 0.0     # deg
+  noise_command: 0.0        # rad/s
+  noise_joint: 0.0          # deg
