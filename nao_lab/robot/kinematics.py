@@ -62,36 +62,6 @@ def lowest_point(robot: RobotModel, q: np.ndarray, torso_rot: np.ndarray) -> flo
     return float(low)
 
 
-def _quat_products_to_matrix() -> np.ndarray:
-    """The (16, 9) map from the products q_i q_j of a unit quaternion (x, y, z, w) to its rotation matrix."""
-    M = np.zeros((4, 4, 9))
-    x, y, z, w = range(4)
-
-    def put(entry, terms):
-        for coef, i, j in terms:
-            M[i, j, entry] += coef
-
-    put(0, [(1, w, w), (1, x, x), (-1, y, y), (-1, z, z)])
-    put(1, [(2, x, y), (-2, z, w)])
-    put(2, [(2, x, z), (2, y, w)])
-    put(3, [(2, x, y), (2, z, w)])
-    put(4, [(1, w, w), (-1, x, x), (1, y, y), (-1, z, z)])
-    put(5, [(2, y, z), (-2, x, w)])
-    put(6, [(2, x, z), (-2, y, w)])
-    put(7, [(2, y, z), (2, x, w)])
-    put(8, [(1, w, w), (-1, x, x), (-1, y, y), (1, z, z)])
-    return M.reshape(16, 9)
-
-
-_QUAT_MAP = _quat_products_to_matrix()
-
-
-def quats_to_matrices(q: np.ndarray) -> np.ndarray:
-    """(n, 4) unit quaternions x, y, z, w -> (n, 3, 3) rotation matrices (two numpy calls: hot path)."""
-    outer = (q[:, :, None] * q[:, None, :]).reshape(len(q), 16)
-    return (outer @ _QUAT_MAP).reshape(len(q), 3, 3)
-
-
 class ChainKernel:
     """Compiled forward kinematics and body velocities for one robot (the simulator's hot path).
 
