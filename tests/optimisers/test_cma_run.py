@@ -54,3 +54,29 @@ def test_wilson_interval():
     assert np.isclose(hi, 1.0) and 0.98 < lo < 0.99  # 200 of 200: at least ~98.1%
     lo, hi = wilson_interval(50, 100)
     assert np.isclose((lo + hi) / 2, 0.5) and 0.40 < lo < 0.41
+
+
+def test_a_checkpoint_of_another_search_space_or_population_is_refused(tmp_path):
+    import pytest
+
+    from nao_lab.errors import NaoLabError
+
+    _run(tmp_path / "r", 1)
+    checkpoint = CmaRun.load_checkpoint(tmp_path / "r")
+    settings = CmaSettings(popsize=4, sigma0=0.3, seed=3, max_generations=2, trials=2)
+    other = CmaRun(SlotEncoding(R, 2, symmetric=True), None, settings, tmp_path / "o", R, deterministic=False)
+    with pytest.raises(NaoLabError, match="the checkpoint searches 11 parameters, this config 22"):
+        other.check_checkpoint(checkpoint)
+    bigger = CmaRun(SlotEncoding(R, 1, symmetric=True), None, CmaSettings(popsize=8), tmp_path / "b", R, False)
+    with pytest.raises(NaoLabError, match="popsize is 4, this config's 8"):
+        bigger.check_checkpoint(checkpoint)
+
+
+def test_a_spent_budget_runs_no_generation_and_the_checkpoint_says_finished(tmp_path):
+    _run(tmp_path / "r", 2)
+    state = CmaRun.load_checkpoint(tmp_path / "r")["state"]
+    assert state.finished and state.stop == "max_generations=2" and state.generation == 2
+    again = _run(tmp_path / "r", 2, resume=CmaRun.load_checkpoint(tmp_path / "r"))  # killed in its summary, say
+    assert again.total_generations == 2 and len(_rows(tmp_path / "r" / "generations.csv")) == 2
+    none = _run(tmp_path / "zero", 0)
+    assert none.total_generations == 0 and _rows(tmp_path / "zero" / "generations.csv") == []
