@@ -28,9 +28,8 @@ import psutil
 
 from nao_lab.config import preset
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.robot import build_robot
 from nao_lab.sim.poses import named_joint_angles
-from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 
 log = logging.getLogger("nao_lab.bench")

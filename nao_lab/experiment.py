@@ -14,7 +14,6 @@ from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.errors import NaoLabError
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings

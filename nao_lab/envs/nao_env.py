@@ -53,7 +53,8 @@ episode's seed.
 ### Episode End
 ``terminated`` when the simulation fails (NaN state or a body faster than
 ``server.blowup_speed``; ``info["sim_failed"] = True``) or the task says so; truncation by
-the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s).
+the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s; ``NaoLab/Kick-v0`` and
+``NaoLab/TargetedKick-v0``: 750 cycles, the kick's 15 s; ``import nao_lab`` registers them).
 
 ### Arguments
 | argument | default | meaning |

@@ -10,13 +10,12 @@ from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
 from nao_lab.robot import build_robot
-from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks.getup import GetUpOutcome, GetUpSettings, check_reward, score, summarise
 from nao_lab.rewards.getup import GetUpRewardSettings, GetUpTrace
 from nao_lab.rewards.kick import KickRewardSettings
-from tests.conftest import ROOT, shared_file
+from tests.conftest import shared_file
 from nao_lab.config import preset
 
 FCP_JUDGED = dict(after_pose="bent_knees", after_move="direct", standing_height=0.507, stand_tolerance=0.03)
