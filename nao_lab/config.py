@@ -78,9 +78,12 @@ class EvaluateSettings:
 
     def __post_init__(self) -> None:
         coerce_fields(self, "evaluate")
-        if self.trials < 1 or self.workers < 0 or min(self.target_grid) < 1:
-            raise ValueError(f"evaluate.trials={self.trials} must be >= 1, evaluate.workers={self.workers} >= 0 and "
-                             f"evaluate.target_grid={list(self.target_grid)} two counts >= 1")
+        if self.trials < 1:
+            raise ValueError(f"evaluate.trials={self.trials} must be >= 1")
+        if self.workers < 0:
+            raise ValueError(f"evaluate.workers={self.workers} must be >= 0 (0: all cores)")
+        if min(self.target_grid) < 1:
+            raise ValueError(f"evaluate.target_grid={list(self.target_grid)} must be two counts >= 1")
         for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command"):
             if not getattr(self, key) >= 0:
                 raise ValueError(f"evaluate.{key}={getattr(self, key)} must be >= 0")
