@@ -145,12 +145,13 @@ hydra:
       experiment: null
       optimiser: cma
       behaviour: slots
-      reward: getup_discounted
       task: getup
       referee: penetration
       server: league
       sim: pybullet
       robot: nao0
+      task_optimiser: getup_cma
+      reward: getup
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default

@@ -1,12 +1,11 @@
 robot:
-  _target_: nao_lab.robot.build_robot
   type_id: 0
 sim:
-  _target_: nao_lab.sim.pybullet_backend.PybulletSettings
+  engine: pybullet
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
-  lateral_friction: 10.0
+  lateral_friction: 5.0
   spinning_friction: 0.0
   rolling_friction: 0.0
   contact_stiffness: 0.0
@@ -15,11 +14,11 @@ sim:
   drag: bodies
   grip: 0.0
   grip_cap: 1.0
-  ball_rolling_friction: 0.0
   hold_gain: 0.1
   hold_window: 0.035
+  ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
 server:
-  _target_: nao_lab.sim.simulator.ServerSettings
   action_delay: 1
   beam_noise_xy: 0.0
   beam_noise_angle: 0.0
@@ -30,7 +29,6 @@ server:
   noise_command: 0.0
   blowup_speed: 50.0
 referee:
-  _target_: nao_lab.sim.referee.RefereeSettings
   mode: penetration
   tolerance: 0.004
   penalty: freeze
@@ -53,6 +51,7 @@ task:
   - -0.053
   ball_noise: 0.0
   stance: bent_knees
+  after_move: direct
   settle_time: 0.5
   timeout: 15.0
   stop_speed: 0.01
@@ -67,18 +66,21 @@ task:
   target: null
   foul_penalty: 1.0
   fall_penalty: 0.5
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: target_distance
 behaviour:
   slots: 5
   symmetric: true
-  profile: linear
+  profile: sinusoidal
   init_file: null
   search_radius: 45.0
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: experiments/kick/best_kick.xml
+  file: experiments/kick/best_kick_cma.xml
 optimiser:
   name: cma
   popsize: 16
@@ -103,10 +105,8 @@ evaluate:
   target_grid:
   - 4
   - 3
-resume: null
 env:
   start_pose: standing_bent_knees
-  action_mode: targets
   ball: false
 demo:
   seconds: 3.0
@@ -116,3 +116,4 @@ check:
   cycles: 100
 mode: evaluate
 seed: 0
+resume: null

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: experiments/kick/evaluation_best_kick_targeted
+    dir: experiments/kick/evaluation_best_kick_cma_targeted
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -106,19 +106,18 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=experiments/kick/evaluation_best_kick_targeted
+    - hydra.run.dir=experiments/kick/evaluation_best_kick_cma_targeted
     - hydra.mode=RUN
     task:
     - mode=evaluate
     - task=targeted_kick
-    - behaviour.file=experiments/kick/best_kick.xml
-    - behaviour.profile=linear
+    - behaviour.file=experiments/kick/best_kick_cma.xml
     - evaluate.trials=12
     - evaluate.target_grid=[4,3]
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick.xml,behaviour.profile=linear,evaluate.target_grid=[4,3],evaluate.trials=12,mode=evaluate,task=targeted_kick
+    override_dirname: behaviour.file=experiments/kick/best_kick_cma.xml,evaluate.target_grid=[4,3],evaluate.trials=12,mode=evaluate,task=targeted_kick
     id: ???
     num: ???
     config_name: config
@@ -143,7 +142,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/evaluation_best_kick_targeted
+    output_dir: /work/main/experiments/kick/evaluation_best_kick_cma_targeted
     choices:
       experiment: null
       optimiser: cma
@@ -153,6 +152,7 @@ hydra:
       server: league
       sim: pybullet
       robot: nao0
+      task_optimiser: targeted_kick_cma
       reward: targeted_kick
       hydra/env: default
       hydra/callbacks: null

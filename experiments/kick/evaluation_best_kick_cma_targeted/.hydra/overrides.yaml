@@ -1,6 +1,5 @@
 - mode=evaluate
 - task=targeted_kick
-- behaviour.file=experiments/kick/best_kick.xml
-- behaviour.profile=linear
+- behaviour.file=experiments/kick/best_kick_cma.xml
 - evaluate.trials=12
 - evaluate.target_grid=[4,3]
