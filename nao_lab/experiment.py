@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import logging
 import time
 from dataclasses import asdict, dataclass
@@ -14,6 +13,7 @@ from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
 from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
@@ -125,7 +125,7 @@ def _demo(cfg: DictConfig, parts: Parts, out_dir: Path) -> float:
     summary = DemoSummary(parts.robot.type_id, cfg.env.start_pose, len(heights), info["sim_time"],
                           info["head_height"], float(min(heights)), info["fouls"], info["sim_failed"], rate)
     path = out_dir / "demo.json"
-    path.write_text(json.dumps(asdict(summary), indent=2))
+    write_json(path, asdict(summary))
     log.info("demo: %d cycles (%.1f s) from %s, head height %.3f m (min %.3f), fouls %d, %.0f cycles/s",
              summary.cycles, summary.sim_time, summary.start_pose, summary.head_height_final,
              summary.head_height_min, summary.fouls, rate)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import json
 import logging
 import os
 import shutil
@@ -23,6 +22,7 @@ from nao_lab.experiment import Parts, build_parts
 from nao_lab.optimisers.cma_es import CmaRun, evaluate_behaviour, summarise_trials, trial_seed
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, make_evaluator
+from nao_lab.records import write_json
 from nao_lab.replay import apply_recorded, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.tasks.kick import target_grid
@@ -175,7 +175,7 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
               "fitness_mean": float(np.nanmean([o.fitness for o in outs])) if outs else None,
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
               "referee": asdict(spec.referee), "server": asdict(spec.server)}
-    (out_dir / "evaluation.json").write_text(json.dumps(result, indent=2))
+    write_json(out_dir / "evaluation.json", result)
     log.info("%s: %s", b.file, _figures_line(figures))
     log.info("results in %s", out_dir / "evaluation.json")
     return figures.get("success_rate", figures.get("distance_mean"))

@@ -21,7 +21,6 @@ import csv
 import json
 import logging
 import math
-import os
 import pickle
 import time
 import warnings
@@ -38,8 +37,10 @@ with warnings.catch_warnings():  # pycma warns that matplotlib (its plots) is ab
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
+from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
+from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab import tasks
 from nao_lab.tasks.getup import GetUpSettings
@@ -138,27 +139,21 @@ class CmaRun:
         self.out, self.robot, self.config_yaml = Path(out_dir), robot, config_yaml
         # without noise every trial of a candidate is the same episode: run it once
         self.trials = 1 if deterministic else settings.trials
-        self.out.mkdir(parents=True, exist_ok=True)
+        try:
+            self.out.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise NaoLabError(f"{self.out}: the run directory cannot be made ({err.strerror})") from None
 
     # -- checkpoints -------------------------------------------------------------------------
     def _checkpoint(self, es, state: _State) -> None:
-        blob = {"es": es, "state": state, "np_random": np.random.get_state(), "config": self.config_yaml}
-        tmp = self.out / "checkpoint.pkl.tmp"
-        with tmp.open("wb") as fh:
-            pickle.dump(blob, fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        tmp.replace(self.out / "checkpoint.pkl")
+        blob = {"es": es, "state": state, "np_random": np.random.get_state(), "config": self.config_yaml,
+                "task": getattr(self.task_settings, "name", "")}
+        checkpoints.save(self.out / "checkpoint.pkl", blob)
 
     @staticmethod
     def load_checkpoint(run_dir: Path) -> dict:
-        path = Path(run_dir) / "checkpoint.pkl"
-        if not path.exists():
-            from nao_lab.errors import NaoLabError
-
-            raise NaoLabError(f"resume={run_dir}: no checkpoint.pkl there")
-        with path.open("rb") as fh:
-            return pickle.load(fh)
+        """The run's checkpoint, authenticated before it is unpickled (``checkpoints.load``)."""
+        return checkpoints.load(Path(run_dir) / "checkpoint.pkl", f"resume={run_dir}")
 
     def check_checkpoint(self, checkpoint: dict) -> None:
         """Refuse a checkpoint this run's search space or population cannot continue."""
@@ -268,8 +263,12 @@ class CmaRun:
                    median=float(np.median(means)), std=float(means.std()), sem_best=float(sems[k]),
                    success_rate=float(np.mean(stood)), fouls=int(sum(o.fouls for o in outs)),
                    wall_time=round(state.wall_time, 2))
-        with (self.out / "generations.csv").open("a", newline="") as fh:
-            csv.DictWriter(fh, CSV_FIELDS).writerow(row)
+        try:
+            with (self.out / "generations.csv").open("a", newline="") as fh:
+                csv.DictWriter(fh, CSV_FIELDS).writerow(row)
+        except OSError as err:  # a full disk, say: the last checkpoint is still there to resume from
+            raise NaoLabError(f"{self.out / 'generations.csv'}: cannot be written ({err.strerror}); resume with "
+                              f"resume={self.out} once there is room") from None
 
     def _write_csv_header(self) -> None:
         with (self.out / "generations.csv").open("w", newline="") as fh:
@@ -295,7 +294,7 @@ class CmaRun:
         ``result.xml`` / ``result_fcp.xml`` (``best.xml`` stays the best candidate sampled)."""
         if state.best_x is None:
             summary = summarise_trials(self.task_settings, [], state, stop)
-            (self.out / "summary.json").write_text(json.dumps(summary.record(), indent=2))
+            write_json(self.out / "summary.json", summary.record())
             return summary
         shapes = {"best": self.encoding.decode(np.array(state.best_x))}
         if es is not None:
@@ -322,7 +321,7 @@ class CmaRun:
             if name != chosen:
                 figures[f"{name}_figures"] = dict(tasks.summarise(self.task_settings, outs[name]), fitness_mean=mean[name])
         summary = replace(summary, figures=figures)
-        (self.out / "summary.json").write_text(json.dumps(summary.record(), indent=2))
+        write_json(self.out / "summary.json", summary.record())
         return summary
 
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:

@@ -1,0 +1,88 @@
+"""Checkpoints: signed before anything is unpickled, written atomically, every bad one one line."""
+
+from __future__ import annotations
+
+import os
+import pickle
+import stat
+from pathlib import Path
+
+import pytest
+
+from nao_lab.errors import NaoLabError
+from nao_lab.optimisers import checkpoints
+
+
+@pytest.fixture(autouse=True)
+def own_key(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+
+
+BLOB = {"es": 1, "state": 2, "np_random": 3, "config": "a: 1"}
+
+
+def test_a_checkpoint_round_trips_and_the_key_is_the_users_alone(tmp_path):
+    path = tmp_path / "checkpoint.pkl"
+    checkpoints.save(path, BLOB)
+    assert checkpoints.load(path, "resume=x") == BLOB
+    key = checkpoints.key_file()
+    assert stat.S_IMODE(key.stat().st_mode) == 0o600 and len(key.read_bytes()) == 32
+    assert not path.with_name("checkpoint.pkl.tmp").exists()
+
+
+class _Boom:
+    def __reduce__(self):
+        return (os.system, ("touch pwned",))
+
+
+@pytest.mark.parametrize("make, why", [
+    (lambda p: p.write_bytes(b""), "is not a nao-lab checkpoint"),
+    (lambda p: p.write_bytes(os.urandom(300)), "is not a nao-lab checkpoint"),
+    (lambda p: p.write_bytes(pickle.dumps([1, 2, 3])), "is not a nao-lab checkpoint"),
+    (lambda p: p.write_bytes(pickle.dumps(_Boom())), "is not a nao-lab checkpoint"),  # a crafted pickle: never run
+    (lambda p: (checkpoints.save(p, BLOB), p.write_bytes(p.read_bytes()[:-5])), "truncated, changed"),
+    (lambda p: (checkpoints.save(p, BLOB), p.write_bytes(p.read_bytes()[:-1] + b"X")), "truncated, changed"),
+    (lambda p: (checkpoints.save(p, [1, 2])), "does not hold a CMA-ES run's state"),
+    (lambda p: p.mkdir(), "is a directory"),
+], ids=["empty", "random-bytes", "a-pickled-list", "a-crafted-pickle", "truncated", "tampered", "wrong-content",
+        "a-directory"])
+def test_a_bad_checkpoint_is_refused_unread_in_one_line(tmp_path, make, why):
+    path = tmp_path / "checkpoint.pkl"
+    os.chdir(tmp_path)
+    make(path)
+    with pytest.raises(NaoLabError, match=why) as err:
+        checkpoints.load(path, "resume=x")
+    assert "\n" not in str(err.value) and not (tmp_path / "pwned").exists()
+
+
+def test_another_users_checkpoint_is_refused(tmp_path, monkeypatch):
+    path = tmp_path / "checkpoint.pkl"
+    checkpoints.save(path, BLOB)
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "someone_else"))
+    with pytest.raises(NaoLabError, match="signed by another user's key"):
+        checkpoints.load(path, "resume=x")
+
+
+def test_a_failed_write_keeps_the_last_good_checkpoint_and_no_temporary_file(tmp_path, monkeypatch):
+    path = tmp_path / "checkpoint.pkl"
+    checkpoints.save(path, BLOB)
+
+    def full(self, *args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(Path, "replace", full)
+    with pytest.raises(NaoLabError, match="No space left on device"):
+        checkpoints.save(path, {**BLOB, "es": 99})
+    monkeypatch.undo()
+    os.environ["XDG_CONFIG_HOME"] = str(tmp_path / "config")
+    assert checkpoints.load(path, "resume=x") == BLOB
+    assert not path.with_name("checkpoint.pkl.tmp").exists()
+
+
+def test_no_checkpoint_is_tracked_in_git():
+    import subprocess
+
+    from tests.conftest import ROOT
+
+    tracked = subprocess.run(["git", "ls-files", "*checkpoint.pkl"], capture_output=True, text=True, cwd=ROOT)
+    assert tracked.returncode != 0 or tracked.stdout.strip() == ""
