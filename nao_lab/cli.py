@@ -23,9 +23,12 @@ def _main(cfg: DictConfig) -> float | None:
 
     try:
         return run_experiment(cfg)
-    except (NaoLabError, ValueError) as err:  # a user's mistake: one line, no traceback
+    except NaoLabError as err:  # a user's mistake: one line, no traceback (anything else is ours: its traceback)
         log.error("%s", err)
         sys.exit(2)
+    except KeyboardInterrupt:
+        log.warning("interrupted")
+        sys.exit(130)
 
 
 def _resume_into_its_run(argv: list[str]) -> list[str]:
@@ -38,8 +41,45 @@ def _resume_into_its_run(argv: list[str]) -> list[str]:
     return kept + [f"hydra.run.dir={resume[-1]}", f"hydra.output_subdir=.hydra/resumed-{time.strftime('%Y%m%d-%H%M%S')}"]
 
 
+def _one_line(err: BaseException) -> str:
+    """A composition error as one line: the key, what is wrong, the valid options."""
+    cause = err.__cause__ or err
+    lines = [ln.strip() for ln in str(cause).splitlines() if ln.strip()]
+    key = getattr(cause, "full_key", None)
+    if "Available options" in str(cause):  # an unknown group option: name them all
+        head = lines[0].split(": ", 1)[-1]
+        at = next(i for i, ln in enumerate(lines) if ln.startswith("Available options"))
+        options = [ln for ln in lines[at + 1:] if not ln.startswith(("Config search path", "provider="))]
+        return f"{head}; {lines[at].rstrip(':').lower()}: {', '.join(options)}"
+    text = next((ln for ln in lines if not ln.startswith(("Error merging override", "Could not override", "To append"))),
+                lines[0] if lines else type(cause).__name__)
+    return f"{key}: {text}" if key else text
+
+
+def _check_composes(argv: list[str]) -> None:
+    """Hydra's own refusals (an unknown key, option or choice, a wrong type) as one line and exit
+    code 2, as every other bad input: the config is composed once here, before Hydra runs."""
+    if any(a.startswith("-") for a in argv):  # --help, --cfg, -m, --config-path: Hydra's own business
+        return
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            compose(config_name="config", overrides=[a for a in argv if not a.lstrip("+~").startswith("hydra.")])
+    except (HydraException, OmegaConfBaseException) as err:
+        print(f"error: {_one_line(err)}", file=sys.stderr)
+        sys.exit(2)
+    finally:
+        GlobalHydra.instance().clear()
+
+
 def main() -> None:
-    sys.argv = [sys.argv[0], *_resume_into_its_run(sys.argv[1:])]
+    argv = _resume_into_its_run(sys.argv[1:])
+    _check_composes(argv)
+    sys.argv = [sys.argv[0], *argv]
     _main()
 
 

@@ -103,10 +103,18 @@ class DemoSettings:
     amplitude_deg: float = 40.0
     frequency_hz: float = 0.5
 
+    def __post_init__(self) -> None:
+        if not self.seconds > 0:
+            raise ValueError(f"demo.seconds={self.seconds} must be > 0")
+
 
 @dataclass
 class CheckSettings:
     cycles: int = 100
+
+    def __post_init__(self) -> None:
+        if self.cycles < 1:
+            raise ValueError(f"check.cycles={self.cycles} must be >= 1")
 
 
 @dataclass

@@ -46,8 +46,10 @@ def run_experiment(cfg: DictConfig) -> float | None:
     cfg = typed(cfg)
     out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
     if cfg.mode == Mode.check:
+        settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
         return _check(cfg, build_parts(cfg))
     if cfg.mode == Mode.demo:
+        settings(cfg.demo), settings(cfg.env)
         return _demo(cfg, build_parts(cfg), out_dir)
     from nao_lab.skills import evaluate_skill, optimise_skill
 

@@ -130,14 +130,17 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
                 return summary.best_fitness
             log.info("resume=%s: the run had finished (%s); going on with the larger budget", out_dir,
                      checkpoint["state"].stop)
-    run.evaluator = make_evaluator(spec, workers)
     try:
-        with _interrupts():
-            summary = run.run(checkpoint)
+        with _interrupts():  # from the workers' start: a Ctrl-C or kill at any phase ends the run cleanly
+            run.evaluator = make_evaluator(spec, workers)
+            try:
+                summary = run.run(checkpoint)
+            finally:
+                run.evaluator.close()
     except KeyboardInterrupt:  # the run has written its checkpoint and said how to resume
+        if not (out_dir / "checkpoint.pkl").exists():
+            log.warning("interrupted before the first checkpoint: nothing to resume in %s", out_dir)
         raise SystemExit(130) from None
-    finally:
-        run.evaluator.close()
     log.info("result (%s): %s; first success at generation %s, best at %s of %d", summary.figures.get("result"),
              _figures_line(summary.figures), summary.first_success_generation, summary.best_generation,
              summary.total_generations)

@@ -52,11 +52,11 @@ def test_help_lists_the_groups(tmp_path):
 
 
 @pytest.mark.parametrize("args, words", [
-    (["robot=nao7"], "Could not find 'robot/nao7'"),
-    (["mode=dance"], "Invalid value 'dance', expected one of [run, evaluate, check, demo]"),
+    (["robot=nao7"], "Could not find 'robot/nao7'; available options in 'robot': nao0, nao1, nao2, nao3, nao4"),
+    (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo]"),
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
     (["sim.time_step=0.003"], "must divide the control cycle"),
-    (["sim.bogus=1"], "Key 'bogus' not in"),
+    (["sim.bogus=1"], "sim.bogus: Key 'bogus' not in 'PybulletSettings'"),
     (["task.fall=sideways"], "Invalid value 'sideways', expected one of [back, front]"),
     (["task.after_move=slowly", "mode=evaluate", "behaviour.file=x.xml"], "Invalid value 'slowly', expected one of [harmonised, direct]"),
     (["sim.drag=sometimes"], "Invalid value 'sometimes', expected one of [bodies, lumped, off]"),
@@ -65,6 +65,20 @@ def test_help_lists_the_groups(tmp_path):
     (["task.timeout=-1"], "task.timeout=-1.0 must be > 0 s"),
     (["server.blowup_speed=-1"], "server.blowup_speed=-1.0 must be > 0 m/s"),
     (["sim.time_step=0"], "sim.time_step=0.0 and sim.cycle=0.02 must be > 0"),
+    (["sim.time_step=abc"], "sim.time_step: Value 'abc' of type 'str' could not be converted to Float"),
+    (["experiment=nope"], "Could not find 'experiment/nope'; available options in 'experiment': fcp_getup"),
+    (["+optimiser.popsizee=4"], "Key 'popsizee' not in 'CmaSettings'"),
+    (["sim.lateral_friction=-5"], "sim.lateral_friction=-5.0 must be >= 0"),
+    (["optimiser.sigma0=-1"], "optimiser.sigma0=-1.0 must be > 0"),
+    (["optimiser.workers=-3"], "must be >= 0"),
+    (["optimiser.summary_trials=-1"], "must be >= 0"),
+    (["task.timeout=0"], "task.timeout=0.0 must be > 0 s"),
+    (["evaluate.trials=-5", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=-5 must be >= 1"),
+    (["evaluate.target_grid=[0,3]", "mode=evaluate", "behaviour.file=x.xml"], "must be two counts >= 1"),
+    (["evaluate.target_grid=[4]", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.target_grid=[4] must have 2 values"),
+    (["mode=check", "check.cycles=0"], "check.cycles=0 must be >= 1"),
+    (["mode=evaluate", "behaviour.file=/dev/zero"], "/dev/zero: not a regular file"),
+    (["mode=evaluate", "behaviour.file=/tmp"], "/tmp: not a regular file"),
     (["mode=evaluate"], "needs behaviour.file"),
     (["mode=evaluate", "behaviour.file=/nonexistent.xml"], "/nonexistent.xml: no such file"),
     (["resume=/nonexistent"], "no checkpoint.pkl"),
@@ -76,9 +90,11 @@ def test_help_lists_the_groups(tmp_path):
 ])
 def test_user_mistakes_get_a_clear_error_and_no_traceback(tmp_path, args, words):
     out = _run(tmp_path, *args)
-    assert out.returncode != 0
-    assert words in out.stderr + out.stdout
-    assert "Traceback" not in out.stderr + out.stdout
+    assert out.returncode == 2, out.stderr[-2000:]
+    text = out.stderr + out.stdout
+    errors = [ln for ln in text.splitlines() if "[ERROR]" in ln or ln.startswith("error:")]
+    assert len(errors) == 1 and words in errors[0], text
+    assert "Traceback" not in text
 
 
 TINY = ["optimiser.max_generations=2", "optimiser.popsize=4", "optimiser.summary_trials=3", "optimiser.workers=1",

@@ -30,6 +30,8 @@ Writing keeps every float's shortest exact repr, so a round trip in either forma
 from __future__ import annotations
 
 import math
+import re
+import stat
 import xml.parsers.expat
 from dataclasses import dataclass
 from pathlib import Path
@@ -86,11 +88,16 @@ def _parse_tree(text: str, where: str) -> _Element:
     return root[0]
 
 
+# a plain decimal number: Python's float() also takes "0_2", "inf", "nan" and " 1 "
+_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
+MAX_BYTES = 1_000_000  # a behaviour file is a few kB; a larger one is not one
+MAX_DELTA = 60.0  # s: a slot longer than any episode is a typo
+
+
 def _float(value: str | None, what: str, where: str, line: int) -> float:
-    try:
-        x = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not a number") from None
+    if value is None or not _NUMBER.fullmatch(value.strip()):
+        raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not a number")
+    x = float(value)
     if not math.isfinite(x):
         raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not finite")
     return x
@@ -127,12 +134,14 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
         if el.tag != "slot":
             raise BehaviourFileError(f"{where}:{el.line}: <{el.tag}> inside <behavior>, expected <slot>")
         delta = _float(el.attrs.get("delta"), "delta", where, el.line)
-        if delta <= 0:
-            raise BehaviourFileError(f"{where}:{el.line}: slot delta={delta} must be > 0 s")
+        if not 0 < delta <= MAX_DELTA:
+            raise BehaviourFileError(f"{where}:{el.line}: slot delta={delta} must be > 0 s and at most {MAX_DELTA:g} s")
         targets: dict[str, float] = {}
         for move in el.children:
             if move.tag != "move":
                 raise BehaviourFileError(f"{where}:{move.line}: <{move.tag}> inside <slot>, expected <move>")
+            if move.children:
+                raise BehaviourFileError(f"{where}:{move.children[0].line}: <{move.children[0].tag}> inside <move>")
             raw_id = move.attrs.get("id", "").strip().rstrip(";").strip()
             angle = _float(move.attrs.get("angle"), "angle", where, move.line)
             if fmt == "fcp":
@@ -148,6 +157,8 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
                 lo, hi = robot.joint[joint].range_deg
                 if not lo - 1e-9 <= angle <= hi + 1e-9:
                     raise BehaviourFileError(f"{where}:{move.line}: angle {angle} of {raw_id} is outside its range [{lo:g}, {hi:g}] deg")
+            if joint in targets:
+                raise BehaviourFileError(f"{where}:{move.line}: joint {raw_id} moves twice in one slot")
             targets[joint] = angle
         slots.append(Slot(delta, targets, el.attrs.get("name")))
     if not slots:
@@ -162,10 +173,19 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
 
 
 def _read(path: Path) -> str:
+    """The file's text: a regular file (not a device, a FIFO or a directory) under ``MAX_BYTES``."""
     try:
-        return path.read_text()
+        info = path.stat()
     except FileNotFoundError:
         raise BehaviourFileError(f"{path}: no such file") from None
+    except OSError as err:
+        raise BehaviourFileError(f"{path}: cannot be read ({err.strerror})") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise BehaviourFileError(f"{path}: not a regular file")
+    if info.st_size > MAX_BYTES:
+        raise BehaviourFileError(f"{path}: {info.st_size} bytes, larger than a behaviour file can be ({MAX_BYTES})")
+    try:
+        return path.read_text()
     except (OSError, UnicodeDecodeError) as err:
         raise BehaviourFileError(f"{path}: cannot be read ({err})") from None
 

@@ -217,7 +217,12 @@ class CmaRun:
         state.stop = stop
         self._checkpoint(es, state)
         log.info("stopped after generation %d: %s", state.generation, stop)
-        summary = self._summarise(state, stop, es)
+        try:
+            summary = self._summarise(state, stop, es)
+        except KeyboardInterrupt:
+            log.warning("interrupted during the summary: the search's checkpoint (generation %d) is in %s; resume "
+                        "with resume=%s to run the summary", state.generation, self.out / "checkpoint.pkl", self.out)
+            raise
         state.finished = True
         self._checkpoint(es, state)
         return summary
@@ -312,8 +317,10 @@ class CmaRun:
             finally:
                 if evaluator is not self.evaluator:
                     evaluator.close()
-        mean = {k: float(np.nanmean([o.fitness for o in v])) if v else -math.inf for k, v in outs.items()}
-        chosen = max(shapes, key=lambda k: mean[k])
+        mean = {k: _mean_fitness(v) for k, v in outs.items()}
+        if self.settings.summary_trials == 0:  # nothing judged them: the best candidate sampled is the result
+            log.info("optimiser.summary_trials=0: the result is the best candidate sampled, judged by no fresh trial")
+        chosen = max(shapes, key=lambda k: -math.inf if mean[k] is None else mean[k])
         self._write_xml(shapes[chosen], "result", f"the run's result ({chosen})")
         summary = summarise_trials(self.task_settings, outs[chosen], state, stop)
         figures = dict(summary.figures, result=chosen, result_fitness_mean=mean[chosen])
@@ -328,6 +335,12 @@ class CmaRun:
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
+
+
+def _mean_fitness(outs: list) -> float | None:
+    """Mean fitness over the trials that have one (None: no trial, or none finite)."""
+    finite = [o.fitness for o in outs if math.isfinite(o.fitness)]
+    return float(np.mean(finite)) if finite else None
 
 
 def evaluate_behaviour(evaluator: Evaluator, behaviour: SlotBehaviour, trials: int, seed: int,

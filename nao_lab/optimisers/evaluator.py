@@ -3,15 +3,29 @@
 The optimiser never sees a simulator: it hands over ``EvalJob``s (a behaviour and the seed of
 one trial) and gets the task's outcome records back, in order. A job's outcome depends only on
 the job (each world restores its start snapshot, the seed drives all noise), so results do
-not depend on the worker count or on which worker ran what. ``ProcessEvaluator`` keeps one
-world per worker process; a worker that dies is replaced and its jobs re-run (a job that
-kills workers ``max_retries`` times comes back as a failed, NaN-fitness outcome).
+not depend on the worker count or on which worker ran what.
+
+Failures belong to the job that failed. ``ProcessEvaluator`` keeps one single-process pool per
+worker, one world each, and gives each pool one job at a time, so a worker that dies (killed,
+out of memory, a crash in the engine) names its job: that job is re-run in a fresh worker, and
+after ``max_retries`` deaths it comes back as the task's failed outcome (NaN fitness, which
+CMA-ES scores below the generation's worst); the other jobs are not disturbed. A job that
+raises comes back as a failed outcome at once, its traceback in the log. Workers are capped at
+the machine's cores, ignore Ctrl-C (the run handles it, once) and exit within a second or two
+of their parent's death, whatever they were doing (Linux's parent-death signal, and a watch
+against the parent's pid as it was given to them).
 """
 
 from __future__ import annotations
 
 import logging
 import multiprocessing as mp
+import os
+import signal
+import threading
+import time
+import traceback
+from collections import deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
@@ -19,6 +33,7 @@ from typing import Any, Protocol
 
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.errors import NaoLabError
 from nao_lab.robot.model import build_robot
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
@@ -67,17 +82,28 @@ def build_task(spec: WorldSpec):
     return tasks.make_task(env, spec.task, spec.reward)
 
 
+def _raised(spec: WorldSpec, err: BaseException, what: str):
+    """A job that raised: its failed outcome, the traceback in the log (the worker's, if remote)."""
+    log.error("%s raised %s: scored as a failed trial\n%s", what, type(err).__name__,
+              "".join(traceback.format_exception(err)).rstrip())
+    return tasks.failed_outcome(spec.task)
+
+
 class SerialEvaluator:
     """One world in this process."""
 
     def __init__(self, spec: WorldSpec) -> None:
+        self.spec = spec
         self.task = build_task(spec)
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         bar = _bar(len(jobs), progress)
         out = []
         for j in jobs:
-            out.append(_run_job(self.task, j))
+            try:
+                out.append(_run_job(self.task, j))
+            except Exception as err:  # the job's own failure, not the run's
+                out.append(_raised(self.spec, err, f"the trial with seed {j.seed}"))
             bar.update(1)
         bar.close()
         return out
@@ -89,24 +115,28 @@ class SerialEvaluator:
 _TASK = None  # this worker's task (one world)
 
 
-def _init_worker(spec: WorldSpec) -> None:
+def _init_worker(spec: WorldSpec, parent: int) -> None:
     global _TASK
+    _die_with(parent)
     logging.getLogger().setLevel(logging.WARNING)
-    _watch_parent()
     _TASK = build_task(spec)
 
 
-def _watch_parent() -> None:
-    """Exit when the optimiser's process dies (killed, not shut down): no orphaned worlds."""
-    import os
-    import threading
-    import time
+def _die_with(parent: int) -> None:
+    """Exit when the run's process dies (killed, not shut down): no orphaned worlds. ``parent``
+    is the pid the run gave us: read now, our parent may already be gone (then it is 1)."""
+    try:  # Linux: the kernel kills us with our parent
+        import ctypes
 
-    parent = os.getppid()
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:
+        os._exit(0)
 
     def watch() -> None:
         while True:
-            time.sleep(1.0)
+            time.sleep(0.5)
             if os.getppid() != parent:
                 os._exit(0)
 
@@ -119,61 +149,79 @@ def _run(job: EvalJob):
 
 
 class ProcessEvaluator:
-    """``workers`` processes, one world each."""
+    """``workers`` processes (at most the machine's cores), one world each, one job each at a time."""
 
     def __init__(self, spec: WorldSpec, workers: int, max_retries: int = 3) -> None:
         if workers < 1:
             raise ValueError(f"optimiser.workers={workers} must be >= 1")
+        cores = os.cpu_count() or 1
+        if workers > cores:
+            log.warning("%d workers asked for, %d cores here: %d workers", workers, cores, cores)
+            workers = cores
         self.spec, self.workers, self.max_retries = spec, workers, max_retries
         self.replaced = 0
-        self._pool = self._new_pool()
+        self._pools = [self._new_pool() for _ in range(workers)]
 
     def _new_pool(self) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
-                                   initializer=_init_worker, initargs=(self.spec,))
+        return ProcessPoolExecutor(1, mp_context=mp.get_context("spawn"), initializer=_init_worker,
+                                   initargs=(self.spec, os.getpid()))
+
+    def _submit(self, k: int, job: EvalJob):
+        """Submit to pool ``k``; a worker it starts now starts with Ctrl-C ignored (the run handles it)."""
+        main = threading.current_thread() is threading.main_thread()
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            return self._pools[k].submit(_run, job)
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, old)
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         results: list = [None] * len(jobs)
         tries = [0] * len(jobs)
-        pending = set(range(len(jobs)))
+        queue = deque(range(len(jobs)))
+        running: dict = {}  # future -> (job, pool)
+        free = list(range(len(self._pools)))
         bar = _bar(len(jobs), progress)
-        while pending:
-            futures = {self._pool.submit(_run, jobs[i]): i for i in sorted(pending)}
-            waiting = set(futures)
-            while waiting:  # until all are done or one failed
-                done, waiting = wait(waiting, return_when=FIRST_COMPLETED)
-                bar.update(sum(1 for f in done if f.exception() is None))
-                if any(f.exception() is not None for f in done):
-                    break
-            broken = False
-            for fut in list(futures):
-                i = futures[fut]
-                if not fut.done():
-                    fut.cancel()
-                    continue
+        finished_any, deaths = False, 0
+        while queue or running:
+            while queue and free:
+                k, i = free.pop(), queue.popleft()
+                running[self._submit(k, jobs[i])] = (i, k)
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            for fut in done:
+                i, k = running.pop(fut)
+                free.append(k)
                 err = fut.exception()
                 if err is None:
-                    results[i] = fut.result()
-                    pending.discard(i)
-                elif isinstance(err, BrokenProcessPool):
-                    broken = True
+                    results[i], finished_any = fut.result(), True
+                elif isinstance(err, BrokenProcessPool):  # this worker died running this job
+                    deaths += 1
+                    self._pools[k].shutdown(wait=False, cancel_futures=True)
+                    self._pools[k] = self._new_pool()
+                    self.replaced += 1
                     tries[i] += 1
-                    if tries[i] >= self.max_retries:
-                        log.error("a candidate crashed a worker %d times; scored as failed", tries[i])
-                        results[i] = tasks.failed_outcome(self.spec.task)
-                        pending.discard(i)
-                else:
-                    raise err
-            if broken:
-                self.replaced += 1
-                log.warning("a worker died: replacing the workers and re-running %d evaluations", len(pending))
-                self._pool.shutdown(wait=False, cancel_futures=True)
-                self._pool = self._new_pool()
+                    if not finished_any and deaths >= self.max_retries * self.workers:
+                        self.close()
+                        raise NaoLabError(f"the workers die before finishing any trial ({deaths} deaths): "
+                                          "they cannot build their world (run with optimiser.workers=1 to see why)")
+                    if tries[i] < self.max_retries:
+                        log.warning("a worker died running the trial with seed %d (%d of %d): re-running it in a "
+                                    "new worker", jobs[i].seed, tries[i], self.max_retries)
+                        queue.appendleft(i)
+                        continue
+                    log.error("the trial with seed %d killed its worker %d times: scored as failed", jobs[i].seed,
+                              tries[i])
+                    results[i] = tasks.failed_outcome(self.spec.task)
+                else:  # the job raised in its worker
+                    results[i] = _raised(self.spec, err, f"the trial with seed {jobs[i].seed}")
+                bar.update(1)
         bar.close()
-        return [r for r in results if r is not None]
+        return results
 
     def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
+        for pool in self._pools:
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
 class _NoBar:

@@ -88,6 +88,15 @@ class PybulletSettings:
             raise ValueError(f"sim.solver_iterations={self.solver_iterations} must be >= 1")
         if not 0.0 <= self.ball_robot_bounce <= 1.0:
             raise ValueError(f"sim.ball_robot_bounce={self.ball_robot_bounce} must be within [0, 1]")
+        for key in ("lateral_friction", "spinning_friction", "rolling_friction", "contact_stiffness", "contact_damping",
+                    "grip", "hold_window", "ball_rolling_friction"):
+            if not getattr(self, key) >= 0:
+                raise ValueError(f"sim.{key}={getattr(self, key)} must be >= 0")
+        for key in ("contact_erp", "hold_gain"):
+            if not 0.0 <= getattr(self, key) <= 1.0:
+                raise ValueError(f"sim.{key}={getattr(self, key)} must be within [0, 1]")
+        if not self.grip_cap > 0:
+            raise ValueError(f"sim.grip_cap={self.grip_cap} must be > 0")
 
     @property
     def substeps(self) -> int:

@@ -60,6 +60,8 @@ class RefereeSettings:
 
     def __post_init__(self) -> None:
         coerce_fields(self, "referee")
+        if not (self.frozen_time >= 0 and self.thaw_time >= 0):
+            raise ValueError(f"referee.frozen_time={self.frozen_time} and referee.thaw_time={self.thaw_time} must be >= 0 s")
         if self.tolerance < 0:
             raise ValueError(f"referee.tolerance={self.tolerance} must be >= 0")
 

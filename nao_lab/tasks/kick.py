@@ -98,6 +98,11 @@ class KickSettings:
             raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
         if min(self.near_foul_depth, self.near_foul_penalty, self.sway_penalty) < 0:
             raise ValueError("task.near_foul_depth, task.near_foul_penalty and task.sway_penalty must be >= 0")
+        for key in ("fall_height", "fall_watch", "rollout_distance", "foul_penalty", "fall_penalty"):
+            if not getattr(self, key) >= 0:
+                raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
+        if not (self.stop_speed > 0 and min(self.field_size) > 0):
+            raise ValueError(f"task.stop_speed={self.stop_speed} and task.field_size={list(self.field_size)} must be > 0")
 
     @property
     def targeted(self) -> bool:

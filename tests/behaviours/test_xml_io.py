@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from nao_lab.behaviours import xml_io
@@ -61,7 +63,8 @@ def test_dissertation_ids_may_carry_a_semicolon():
     ("<behavior><slot delta='0'><move id='lleg1' angle='0'/></slot></behavior>", "delta=0.0 must be > 0"),
     ("<behavior><slot delta='-1'><move id='lleg1' angle='0'/></slot></behavior>", "must be > 0"),
     ("<behavior><slot delta='0.1'><move id='lleg4' angle='20'/></slot></behavior>", "outside its range [-130, 1]"),
-    ("<behavior><slot delta='0.1'><move id='lleg4' angle='nan'/></slot></behavior>", "not finite"),
+    ("<behavior><slot delta='0.1'><move id='lleg4' angle='nan'/></slot></behavior>", "angle='nan' is not a number"),
+    ("<behavior><slot delta='0.1'><move id='lleg4' angle='-1e999'/></slot></behavior>", "is not finite"),
     ("<behavior><slot delta='x'/></behavior>", "delta='x' is not a number"),
     ("<plan/>", "expected <behavior>"),
 ])
@@ -88,3 +91,36 @@ def test_entities_are_refused_not_expanded(tmp_path):
 def test_missing_file(tmp_path):
     with pytest.raises(BehaviourFileError, match="no such file"):
         xml_io.load(tmp_path / "nope.xml", R0)
+
+
+@pytest.mark.parametrize("body, words", [
+    ('<slot delta="0_2"><move id="lleg1" angle="0"/></slot>', "delta='0_2' is not a number"),
+    ('<slot delta="1e308"><move id="lleg1" angle="0"/></slot>', "must be > 0 s and at most 60 s"),
+    ('<slot delta="0.2"><move id="lleg1" angle=" nan"/></slot>', "angle=' nan' is not a number"),
+    ('<slot delta="0.2"><move id="lleg1" angle="-1"/><move id="lleg1" angle="-2"/></slot>', "lleg1 moves twice in one slot"),
+    ('<slot delta="0.2"><move id="lleg1" angle="1"><move id="lleg2" angle="2"/></move></slot>', "<move> inside <move>"),
+    ('<slot delta="0.2"><pause/></slot>', "<pause> inside <slot>, expected <move>"),
+    ('<frame delta="0.2"/>', "<frame> inside <behavior>, expected <slot>"),
+], ids=["underscore-number", "huge-delta", "nan-angle", "duplicate-joint", "nested-move", "unknown-in-slot",
+        "unknown-in-behavior"])
+def test_a_malformed_file_is_one_line_naming_the_line(body, words):
+    from nao_lab.behaviours.xml_io import BehaviourFileError
+
+    with pytest.raises(BehaviourFileError, match=re.escape(words)) as err:
+        xml_io.loads(f'<behavior name="b" type="SlotBehavior">\n{body}\n</behavior>', where="b.xml")
+    assert str(err.value).startswith("b.xml:2: ") and "\n" not in str(err.value)
+
+
+def test_only_regular_files_of_a_behaviours_size_are_read(tmp_path):
+    import os
+
+    from nao_lab.behaviours.xml_io import MAX_BYTES, BehaviourFileError
+
+    fifo = tmp_path / "pipe.xml"
+    os.mkfifo(fifo)
+    with pytest.raises(BehaviourFileError, match="not a regular file"):  # opening it would wait for a writer
+        xml_io.load(fifo)
+    big = tmp_path / "big.xml"
+    big.write_text("<behavior>" + " " * MAX_BYTES + "</behavior>")
+    with pytest.raises(BehaviourFileError, match="larger than a behaviour file can be"):
+        xml_io.load(big)

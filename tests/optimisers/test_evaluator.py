@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+import logging
+import math
 import os
 import signal
 import threading
 import time
+from dataclasses import dataclass
+
+import pytest
 
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.config import preset
@@ -42,7 +47,7 @@ def test_a_killed_worker_is_replaced_and_its_jobs_rerun():
 
         def kill_one():
             time.sleep(0.05)
-            pid = next(iter(pool._pool._processes))
+            pid = next(iter(pool._pools[0]._processes))
             os.kill(pid, signal.SIGKILL)
 
         killer = threading.Thread(target=kill_one)
@@ -51,5 +56,60 @@ def test_a_killed_worker_is_replaced_and_its_jobs_rerun():
         killer.join()
         assert got == expected
         assert pool.replaced >= 1
+    finally:
+        pool.close()
+
+
+@dataclass(frozen=True)
+class Crashing(SlotBehaviour):
+    """A behaviour whose episode kills the process that plays it (a segfault, the OOM killer)."""
+
+    def cycles(self, cycle: float) -> int:
+        os._exit(3)
+
+
+@dataclass(frozen=True)
+class Raising(SlotBehaviour):
+    """A behaviour whose episode raises (a bug, a bad value deep in a task)."""
+
+    def cycles(self, cycle: float) -> int:
+        raise RuntimeError("boom in the episode")
+
+
+def test_three_deaths_in_one_generation_fail_only_the_culprit(caplog):
+    serial = SerialEvaluator(SPEC)
+    expected = serial.evaluate(JOBS)
+    serial.close()
+    bad = EvalJob(Crashing((Slot(0.2, {}),)), seed=99)
+    jobs = [JOBS[0], bad, JOBS[1], JOBS[2], JOBS[3], JOBS[4], JOBS[5]]
+    pool = ProcessEvaluator(SPEC, workers=2, max_retries=3)
+    try:
+        with caplog.at_level(logging.WARNING, logger="nao_lab"):
+            got = pool.evaluate(jobs)
+    finally:
+        pool.close()
+    assert got[0] == expected[0] and got[2:] == expected[1:]  # the others as if nothing happened
+    assert got[1].sim_failed and math.isnan(got[1].fitness)
+    assert pool.replaced == 3 and "the trial with seed 99 killed its worker 3 times" in caplog.text
+
+
+@pytest.mark.parametrize("evaluator", ["serial", "workers"])
+def test_a_job_that_raises_is_its_own_failed_trial_and_the_rest_go_on(caplog, evaluator):
+    jobs = [JOBS[0], EvalJob(Raising((Slot(0.2, {}),)), seed=7), JOBS[1]]
+    ev = SerialEvaluator(SPEC) if evaluator == "serial" else ProcessEvaluator(SPEC, workers=2)
+    try:
+        with caplog.at_level(logging.ERROR, logger="nao_lab"):
+            got = ev.evaluate(jobs)
+    finally:
+        ev.close()
+    assert not got[0].sim_failed and not got[2].sim_failed and got[1].sim_failed
+    assert "the trial with seed 7 raised RuntimeError" in caplog.text and "boom in the episode" in caplog.text
+
+
+def test_workers_are_capped_at_the_cores(caplog):
+    with caplog.at_level(logging.WARNING, logger="nao_lab"):
+        pool = ProcessEvaluator(SPEC, workers=1000)
+    try:
+        assert pool.workers == (os.cpu_count() or 1) and "1000 workers asked for" in caplog.text
     finally:
         pool.close()
