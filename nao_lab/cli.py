@@ -76,9 +76,26 @@ def _check_composes(argv: list[str]) -> None:
         GlobalHydra.instance().clear()
 
 
+def _check_run_dir(argv: list[str]) -> None:
+    """The run directory can be made and written (Hydra makes it, and says so in a traceback)."""
+    given = [a.split("=", 1)[1] for a in argv if a.lstrip("+").startswith("hydra.run.dir=")]
+    target = Path(given[-1]) if given else Path.cwd() / "outputs"
+    try:
+        target.mkdir(parents=True, exist_ok=True)
+        probe = target / ".nao-lab-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as err:
+        print(f"error: {target}: the run directory cannot be made or written ({err.strerror}); choose another with "
+              "hydra.run.dir=<dir>", file=sys.stderr)
+        sys.exit(2)
+
+
 def main() -> None:
     argv = _resume_into_its_run(sys.argv[1:])
     _check_composes(argv)
+    if not any(a.startswith("-") for a in argv):
+        _check_run_dir(argv)
     sys.argv = [sys.argv[0], *argv]
     _main()
 

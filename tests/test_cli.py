@@ -77,6 +77,7 @@ def test_help_lists_the_groups(tmp_path):
     (["evaluate.target_grid=[0,3]", "mode=evaluate", "behaviour.file=x.xml"], "must be two counts >= 1"),
     (["evaluate.target_grid=[4]", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.target_grid=[4] must have 2 values"),
     (["mode=check", "check.cycles=0"], "check.cycles=0 must be >= 1"),
+    (["mode=check", "hydra.run.dir=/proc/nao-lab"], "/proc/nao-lab: the run directory cannot be made or written"),
     (["mode=evaluate", "behaviour.file=/dev/zero"], "/dev/zero: not a regular file"),
     (["mode=evaluate", "behaviour.file=/tmp"], "/tmp: not a regular file"),
     (["mode=evaluate"], "needs behaviour.file"),

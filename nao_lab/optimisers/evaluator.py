@@ -11,7 +11,7 @@ out of memory, a crash in the engine) names its job: that job is re-run in a fre
 after ``max_retries`` deaths it comes back as the task's failed outcome (NaN fitness, which
 CMA-ES scores below the generation's worst); the other jobs are not disturbed. A job that
 raises comes back as a failed outcome at once, its traceback in the log. Workers are capped at
-the machine's cores, ignore Ctrl-C (the run handles it, once) and exit within a second or two
+the machine's cores, never see Ctrl-C (the run handles it, once) and exit within a second or two
 of their parent's death, whatever they were doing (Linux's parent-death signal, and a watch
 against the parent's pid as it was given to them).
 """
@@ -161,20 +161,25 @@ class ProcessEvaluator:
         self.spec, self.workers, self.max_retries = spec, workers, max_retries
         self.replaced = 0
         self._pools = [self._new_pool() for _ in range(workers)]
+        self._started = [False] * workers  # has the pool started its worker
 
     def _new_pool(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(1, mp_context=mp.get_context("spawn"), initializer=_init_worker,
                                    initargs=(self.spec, os.getpid()))
 
     def _submit(self, k: int, job: EvalJob):
-        """Submit to pool ``k``; a worker it starts now starts with Ctrl-C ignored (the run handles it)."""
-        main = threading.current_thread() is threading.main_thread()
-        old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
-        try:
+        """Submit to pool ``k``. Its first submit starts its worker, with SIGINT blocked: the mask
+        survives the worker's exec, so a terminal's Ctrl-C (sent to every process of the group)
+        reaches only the run, which shuts the workers down; here it waits until the worker exists."""
+        if self._started[k]:
             return self._pools[k].submit(_run, job)
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            fut = self._pools[k].submit(_run, job)
+            self._started[k] = True
+            return fut
         finally:
-            if main:
-                signal.signal(signal.SIGINT, old)
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         results: list = [None] * len(jobs)
@@ -198,7 +203,7 @@ class ProcessEvaluator:
                 elif isinstance(err, BrokenProcessPool):  # this worker died running this job
                     deaths += 1
                     self._pools[k].shutdown(wait=False, cancel_futures=True)
-                    self._pools[k] = self._new_pool()
+                    self._pools[k], self._started[k] = self._new_pool(), False
                     self.replaced += 1
                     tries[i] += 1
                     if not finished_any and deaths >= self.max_retries * self.workers:

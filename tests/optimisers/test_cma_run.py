@@ -80,3 +80,29 @@ def test_a_spent_budget_runs_no_generation_and_the_checkpoint_says_finished(tmp_
     assert again.total_generations == 2 and len(_rows(tmp_path / "r" / "generations.csv")) == 2
     none = _run(tmp_path / "zero", 0)
     assert none.total_generations == 0 and _rows(tmp_path / "zero" / "generations.csv") == []
+
+
+def test_a_full_disk_stops_the_run_in_one_line_and_the_last_checkpoint_resumes(tmp_path, monkeypatch):
+    import pytest
+
+    from nao_lab.errors import NaoLabError
+    from nao_lab.optimisers import checkpoints
+
+    whole = _run(tmp_path / "whole", 3)
+    real, calls = checkpoints.save, []
+
+    def full_at_the_third(path, blob):
+        calls.append(path)
+        if len(calls) == 3:  # generation 3's checkpoint: the disk is full
+            raise NaoLabError(f"{path}: cannot write the checkpoint (No space left on device)")
+        real(path, blob)
+
+    monkeypatch.setattr(checkpoints, "save", full_at_the_third)
+    with pytest.raises(NaoLabError, match="No space left on device"):
+        _run(tmp_path / "full", 3)
+    monkeypatch.setattr(checkpoints, "save", real)
+    checkpoint = CmaRun.load_checkpoint(tmp_path / "full")
+    assert checkpoint["state"].generation == 2  # the last good one
+    resumed = _run(tmp_path / "full", 3, resume=checkpoint)
+    assert resumed.best_fitness == whole.best_fitness
+    assert _rows(tmp_path / "whole" / "generations.csv") == _rows(tmp_path / "full" / "generations.csv")
