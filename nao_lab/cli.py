@@ -21,9 +21,15 @@ register()
 def _main(cfg: DictConfig) -> float | None:
     from nao_lab.experiment import run_experiment
 
+    return reported(run_experiment, cfg)
+
+
+def reported(run, cfg):
+    """``run(cfg)``, a user's mistake (``NaoLabError``) as one line and exit code 2; anything else
+    is ours and keeps its traceback (Hydra prints it, exit code 1)."""
     try:
-        return run_experiment(cfg)
-    except NaoLabError as err:  # a user's mistake: one line, no traceback (anything else is ours: its traceback)
+        return run(cfg)
+    except NaoLabError as err:
         log.error("%s", err)
         sys.exit(2)
     except KeyboardInterrupt:

@@ -26,8 +26,8 @@ def write_json(path: Path, record: dict) -> None:
     ``not_finite`` lists those keys (a failed simulation, or no trial to average)."""
     absent: list[str] = []
     clean = _clean(dict(record), "", absent)
-    if absent:
-        clean["not_finite"] = absent
+    if absent:  # why they are null, for whoever reads the file
+        clean["not_finite"] = {"keys": absent, "why": "no finite value: a failed simulation, or no trial to average"}
     tmp = Path(path).with_name(Path(path).name + ".tmp")
     try:
         tmp.write_text(json.dumps(clean, indent=2, allow_nan=False))

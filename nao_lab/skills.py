@@ -186,6 +186,8 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
 
 def _figures_line(f: dict) -> str:
     """One log line of a task's figures."""
+    if not f.get("trials"):
+        return "no fresh trial judged it (optimiser.summary_trials=0)"
     if "success_rate" in f:  # get-up
         lo, hi = f["success_ci95"]
         dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"

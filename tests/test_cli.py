@@ -192,3 +192,40 @@ def test_the_targeted_kick_evaluates_over_a_grid_of_targets(tmp_path):
     evaluation = json.loads((tmp_path / "evaluation.json").read_text())
     assert evaluation["trials"] == 4 and evaluation["error_median"] > 3.0  # the targets are 3.75 m and more away
     assert "target error" in out.stdout + out.stderr
+
+
+def test_only_a_users_mistake_is_one_line_anything_else_keeps_its_traceback():
+    from nao_lab.cli import reported
+    from nao_lab.errors import NaoLabError
+
+    def mistake(cfg):
+        raise NaoLabError("task.timeout=-1.0 must be > 0 s")
+
+    def bug(cfg):
+        raise ValueError("a bug of ours")
+
+    with pytest.raises(SystemExit) as stop:
+        reported(mistake, None)
+    assert stop.value.code == 2
+    with pytest.raises(ValueError, match="a bug of ours"):  # not swallowed as a user's mistake
+        reported(bug, None)
+
+
+def test_no_summary_trials_takes_the_best_candidate_and_writes_strict_json(tmp_path):
+    out = _run(tmp_path, *TINY, "optimiser.summary_trials=0")
+    assert out.returncode == 0, out.stderr
+    text = (tmp_path / "summary.json").read_text()
+    assert "Infinity" not in text and "NaN" not in text
+    summary = json.loads(text)
+    assert summary["result"] == "best" and summary["result_fitness_mean"] is None
+    assert summary["trials"] == 0 and summary["total_generations"] == 2
+
+
+def test_a_tampered_checkpoint_is_refused_in_one_line(tmp_path):
+    out = _run(tmp_path, *TINY, "optimiser.max_generations=1")
+    assert out.returncode == 0, out.stderr
+    path = tmp_path / "checkpoint.pkl"
+    path.write_bytes(path.read_bytes()[:-1] + b"!")
+    again = _run(tmp_path / "again", f"resume={tmp_path}", "optimiser.max_generations=2")
+    assert again.returncode == 2 and "Traceback" not in again.stderr + again.stdout
+    assert "is truncated, changed, or signed by another user's key" in again.stderr + again.stdout

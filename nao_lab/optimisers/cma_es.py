@@ -158,6 +158,9 @@ class CmaRun:
     def check_checkpoint(self, checkpoint: dict) -> None:
         """Refuse a checkpoint this run's search space or population cannot continue."""
         es = checkpoint["es"]
+        task = getattr(self.task_settings, "name", "")
+        if checkpoint.get("task") and task and checkpoint["task"] != task:
+            raise NaoLabError(f"the checkpoint is of a task={checkpoint['task']} run, this config's task={task}")
         if es.N != self.encoding.dimension:
             raise NaoLabError(f"the checkpoint searches {es.N} parameters, this config {self.encoding.dimension}: "
                               "resume it with the config it was made with")

@@ -86,3 +86,18 @@ def test_no_checkpoint_is_tracked_in_git():
 
     tracked = subprocess.run(["git", "ls-files", "*checkpoint.pkl"], capture_output=True, text=True, cwd=ROOT)
     assert tracked.returncode != 0 or tracked.stdout.strip() == ""
+
+
+def test_a_record_with_nan_is_strict_json_saying_which_and_why(tmp_path):
+    import json
+    import math
+
+    from nao_lab.records import write_json
+
+    path = tmp_path / "r.json"
+    write_json(path, {"a": 1.0, "b": math.nan, "c": {"d": math.inf}, "e": [1.0, -math.inf]})
+    text = path.read_text()
+    record = json.loads(text)  # strict: json.loads would take NaN, so look at the text too
+    assert "NaN" not in text and "Infinity" not in text
+    assert record["b"] is None and record["c"]["d"] is None and record["e"] == [1.0, None]
+    assert record["not_finite"]["keys"] == ["b", "c.d", "e[1]"] and "failed simulation" in record["not_finite"]["why"]
