@@ -288,8 +288,9 @@ class CmaRun:
         if not path.exists():
             self._write_csv_header()
             return
-        with path.open() as fh:
-            rows = [r for r in csv.DictReader(fh) if int(r["generation"]) <= generation]
+        with path.open() as fh:  # a row cut short by the interruption goes too
+            rows = [r for r in csv.DictReader(fh) if (r.get("generation") or "").isdigit()
+                    and int(r["generation"]) <= generation and None not in r.values()]
         with path.open("w", newline="") as fh:
             w = csv.DictWriter(fh, CSV_FIELDS)
             w.writeheader()

@@ -117,6 +117,7 @@ _TASK = None  # this worker's task (one world)
 
 def _init_worker(spec: WorldSpec, parent: int) -> None:
     global _TASK
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})  # SIGINT stays blocked: Ctrl-C is the run's
     _die_with(parent)
     logging.getLogger().setLevel(logging.WARNING)
     _TASK = build_task(spec)
@@ -173,13 +174,15 @@ class ProcessEvaluator:
         reaches only the run, which shuts the workers down; here it waits until the worker exists."""
         if self._started[k]:
             return self._pools[k].submit(_run, job)
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        # SIGTERM too, while the worker is spawned: an interrupt raised in the middle of writing its
+        # start-up data would leave it a truncated pickle (and a traceback); it unblocks SIGTERM itself
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
         try:
             fut = self._pools[k].submit(_run, job)
             self._started[k] = True
             return fut
         finally:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         results: list = [None] * len(jobs)
