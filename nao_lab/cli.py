@@ -72,14 +72,34 @@ def _check_composes(argv: list[str]) -> None:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
+    overrides = [a for a in argv if not a.lstrip("+~").startswith("hydra.")]
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            compose(config_name="config", overrides=[a for a in argv if not a.lstrip("+~").startswith("hydra.")])
-    except (HydraException, OmegaConfBaseException) as err:
-        print(f"error: {_one_line(err)}", file=sys.stderr)
-        sys.exit(2)
+            try:
+                compose(config_name="config", overrides=overrides)
+            except (HydraException, OmegaConfBaseException) as err:
+                line = _one_line(err)
+                key = getattr(err.__cause__ or err, "full_key", None)
+                if key and "not in" in line:  # an unknown key: say which keys its node has
+                    line += _known_keys(compose, overrides, key)
+                print(f"error: {line}", file=sys.stderr)
+                sys.exit(2)
     finally:
         GlobalHydra.instance().clear()
+
+
+def _known_keys(compose, overrides: list[str], key: str) -> str:
+    """"; keys of <node>: ..." for an unknown ``key``, from the config composed without it."""
+    node, _, _ = key.rpartition(".")
+    rest = [o for o in overrides if o.lstrip("+~").split("=", 1)[0] != key]
+    try:
+        cfg = compose(config_name="config", overrides=rest)
+        from omegaconf import OmegaConf
+
+        keys = list((OmegaConf.select(cfg, node) if node else cfg).keys())
+    except Exception:  # the rest does not compose either: the first line says enough
+        return ""
+    return f"; keys of {node or 'the config'}: {', '.join(keys)}"
 
 
 def _check_run_dir(argv: list[str]) -> None:

@@ -56,7 +56,7 @@ def test_help_lists_the_groups(tmp_path):
     (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo]"),
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
     (["sim.time_step=0.003"], "must divide the control cycle"),
-    (["sim.bogus=1"], "sim.bogus: Key 'bogus' not in 'PybulletSettings'"),
+    (["sim.bogus=1"], "sim.bogus: Key 'bogus' not in 'PybulletSettings'; keys of sim: engine, cycle, time_step"),
     (["task.fall=sideways"], "Invalid value 'sideways', expected one of [back, front]"),
     (["task.after_move=slowly", "mode=evaluate", "behaviour.file=x.xml"], "Invalid value 'slowly', expected one of [harmonised, direct]"),
     (["sim.drag=sometimes"], "Invalid value 'sometimes', expected one of [bodies, lumped, off]"),
