@@ -100,18 +100,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     parts = build_parts(cfg)
     robot = parts.robot
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
-    init = None
-    if b.init_file:
-        # the run keeps the file it started from: a resume reads that copy, not a file since changed
-        kept = out_dir / "init.xml"
-        path = kept if checkpoint is not None and kept.exists() else project_path(b.init_file)
-        init = xml_io.load(path, robot)
-        if init.recorded.get("behaviour.profile", b.profile) != b.profile:
-            log.warning("%s was made with behaviour.profile=%s; searched with %s", b.init_file,
-                        init.recorded["behaviour.profile"], b.profile)
-        if checkpoint is None:
-            out_dir.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(path, kept)
+    init = _initial_behaviour(b, robot, out_dir, resumed=checkpoint is not None) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
     workers = _workers(o.workers)
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
@@ -147,6 +136,24 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     log.info("results in %s: the %s to use is %s (also %s); generations.csv, summary.json, best.xml, favourite.xml, "
              "checkpoint.pkl", out_dir, SKILL[cfg.task.name], out_dir / "result.xml", out_dir / "result_fcp.xml")
     return summary.best_fitness
+
+
+def _initial_behaviour(b, robot, out_dir: Path, resumed: bool):
+    """The search's initial behaviour. A run keeps the file it started from (``init.xml``): a
+    resume reads that copy, not the file as it may have changed since."""
+    kept = out_dir / "init.xml"
+    path = kept if resumed and kept.exists() else project_path(b.init_file)
+    init = xml_io.load(path, robot)
+    if init.recorded.get("behaviour.profile", b.profile) != b.profile:
+        log.warning("%s was made with behaviour.profile=%s; searched with %s", b.init_file,
+                    init.recorded["behaviour.profile"], b.profile)
+    if not resumed:
+        try:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(path, kept)
+        except OSError as err:
+            raise NaoLabError(f"{kept}: cannot keep a copy of the initial behaviour ({err.strerror})") from None
+    return init
 
 
 def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
