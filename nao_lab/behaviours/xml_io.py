@@ -37,7 +37,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from nao_lab.behaviours.slots import PROFILES, Profile, Slot, SlotBehaviour
+from nao_lab.behaviours.slots import Profile, Slot, SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import RobotModel, build_robot
@@ -164,12 +164,12 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
     if not slots:
         raise BehaviourFileError(f"{where}:{root.line}: the behaviour has no slots")
     rec = _recorded(root)
-    profile = rec.get("behaviour.profile", Profile.sinusoidal.value)
-    if profile not in PROFILES:
-        raise BehaviourFileError(f"{where}:{root.line}: behaviour.profile={profile!r}: choose one of {', '.join(PROFILES)}")
-    return SlotBehaviour(tuple(slots), name=root.attrs.get("name", Path(where).stem if where != "<string>" else "behaviour"),
-                         description=root.attrs.get("description", ""), auto_head=root.attrs.get("auto_head", "0") == "1",
-                         profile=profile, recorded=rec)
+    try:  # SlotBehaviour checks the profile
+        return SlotBehaviour(tuple(slots), name=root.attrs.get("name", Path(where).stem if where != "<string>" else "behaviour"),
+                             description=root.attrs.get("description", ""), auto_head=root.attrs.get("auto_head", "0") == "1",
+                             profile=rec.get("behaviour.profile", Profile.sinusoidal.value), recorded=rec)
+    except ValueError as err:
+        raise BehaviourFileError(f"{where}:{root.line}: {err}") from None
 
 
 def _read(path: Path) -> str:

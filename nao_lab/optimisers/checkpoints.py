@@ -67,6 +67,7 @@ def save(path: Path, blob: dict) -> None:
 
 def load(path: Path, where: str) -> dict:
     """The checkpoint at ``path``, or one line saying why it is refused (``where`` names it)."""
+    path.with_name(path.name + ".tmp").unlink(missing_ok=True)  # a write cut short (kill -9): never valid
     if path.is_dir():
         raise NaoLabError(f"{where}: {path} is a directory, not a checkpoint")
     try:

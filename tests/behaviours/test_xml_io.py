@@ -124,3 +124,10 @@ def test_only_regular_files_of_a_behaviours_size_are_read(tmp_path):
     big.write_text("<behavior>" + " " * MAX_BYTES + "</behavior>")
     with pytest.raises(BehaviourFileError, match="larger than a behaviour file can be"):
         xml_io.load(big)
+
+
+def test_a_recorded_profile_that_is_not_one_is_one_line():
+    from nao_lab.behaviours.xml_io import BehaviourFileError
+
+    with pytest.raises(BehaviourFileError, match=r"b.xml:1: behaviour.profile='cubic': choose one of sinusoidal, linear"):
+        xml_io.loads('<behavior behaviour.profile="cubic"><slot delta="0.1"/></behavior>', where="b.xml")

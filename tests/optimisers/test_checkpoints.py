@@ -101,3 +101,11 @@ def test_a_record_with_nan_is_strict_json_saying_which_and_why(tmp_path):
     assert "NaN" not in text and "Infinity" not in text
     assert record["b"] is None and record["c"]["d"] is None and record["e"] == [1.0, None]
     assert record["not_finite"]["keys"] == ["b", "c.d", "e[1]"] and "failed simulation" in record["not_finite"]["why"]
+
+
+def test_a_stale_temporary_file_is_cleaned_up(tmp_path):
+    path = tmp_path / "checkpoint.pkl"
+    checkpoints.save(path, BLOB)
+    stale = path.with_name("checkpoint.pkl.tmp")
+    stale.write_bytes(b"half a checkpoint")  # a write cut short by kill -9
+    assert checkpoints.load(path, "resume=x") == BLOB and not stale.exists()
