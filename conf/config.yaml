@@ -3,7 +3,7 @@
 defaults:
   - nao_lab_schema        # typed schema (nao_lab/config.py): typos, wrong types and unknown choices fail at compose time
   - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes); the league's heterogeneous types
-  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast)
+  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (not yet calibrated)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
   - task: getup           # the skill: getup | kick | targeted_kick

@@ -30,6 +30,7 @@ from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.robot.model import RobotSettings
 from nao_lab.settings import coerce_fields
 from nao_lab.sim.poses import StartPoseName
+from nao_lab.sim.mujoco_backend import MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
@@ -45,6 +46,7 @@ CONF_DIR = ROOT / "conf"
 SCHEMAS: dict[str, type] = {
     "robot": RobotSettings,
     "sim/pybullet": PybulletSettings,
+    "sim/mujoco": MujocoSettings,
     "server": ServerSettings,
     "referee": RefereeSettings,
     "task/getup": GetUpSettings,

@@ -32,7 +32,7 @@ def test_every_option_builds_its_settings(compose, group, option):
 
 
 # (group, option) -> the class whose defaults that option's YAML must equal
-DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("server", "league"), ("referee", "penetration"),
+DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("sim", "mujoco"), ("server", "league"), ("referee", "penetration"),
             ("task", "getup"), ("task", "kick"), ("reward", "getup_discounted"), ("behaviour", "slots"),
             ("optimiser", "cma")]
 
@@ -128,7 +128,7 @@ def test_gymnasium_make_gives_the_faithful_preset_unless_told():
         assert kick.observation_space.contains(obs)
     finally:
         env.close(), fast.close(), kick.close()
-    with pytest.raises(ValueError, match="is not a preset: choose one of pybullet, pybullet_fast"):
+    with pytest.raises(ValueError, match="is not a preset: choose one of mujoco, pybullet, pybullet_fast"):
         preset("sim", "bullet")
 
 

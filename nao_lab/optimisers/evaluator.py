@@ -174,15 +174,24 @@ class ProcessEvaluator:
         reaches only the run, which shuts the workers down; here it waits until the worker exists."""
         if self._started[k]:
             return self._pools[k].submit(_run, job)
-        # SIGTERM too, while the worker is spawned: an interrupt raised in the middle of writing its
-        # start-up data would leave it a truncated pickle (and a traceback); it unblocks SIGTERM itself
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        # SIGTERM too, and the run's own handlers held back until the worker is spawned: an
+        # interrupt raised in the middle of writing its start-up data would leave it a truncated
+        # pickle (and a traceback). The mask is the worker's at its start (it unblocks SIGTERM
+        # itself); the held handlers cover a signal that another thread of ours received.
+        sigs, held = (signal.SIGINT, signal.SIGTERM), []
+        main = threading.current_thread() is threading.main_thread()
+        old = {sig: signal.signal(sig, lambda signum, frame: held.append(signum)) for sig in sigs} if main else {}
+        signal.pthread_sigmask(signal.SIG_BLOCK, set(sigs))
         try:
             fut = self._pools[k].submit(_run, job)
             self._started[k] = True
             return fut
         finally:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, set(sigs))
+            for sig, handler in old.items():
+                signal.signal(sig, handler)
+            if held:
+                signal.raise_signal(held[0])  # now, to the handler the run has
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         results: list = [None] * len(jobs)

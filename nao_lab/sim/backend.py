@@ -10,9 +10,18 @@ sensors in league units) on top, so a second engine (MuJoCo, ODE) only implement
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Callable, Protocol
 
 import numpy as np
+
+
+class Drag(StrEnum):
+    """How an engine applies the server's body drag (-0.01 v, -0.01 omega on every body)."""
+
+    bodies = "bodies"  # on each body, as the server
+    lumped = "lumped"  # the sum on the torso, as if every body moved with it (fewer engine calls)
+    off = "off"
 
 
 @dataclass

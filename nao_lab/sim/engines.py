@@ -17,6 +17,7 @@ from nao_lab.sim.backend import PhysicsBackend
 # engine -> (settings class, backend class), as "module:name"
 ENGINES: dict[str, tuple[str, str]] = {
     "pybullet": ("nao_lab.sim.pybullet_backend:PybulletSettings", "nao_lab.sim.pybullet_backend:PybulletBackend"),
+    "mujoco": ("nao_lab.sim.mujoco_backend:MujocoSettings", "nao_lab.sim.mujoco_backend:MujocoBackend"),
 }
 
 

@@ -24,7 +24,6 @@ import math
 import os
 import tempfile
 from dataclasses import dataclass
-from enum import StrEnum
 
 import numpy as np
 
@@ -36,7 +35,7 @@ with quiet_stdout():  # pybullet's C banner, buffered since import, is flushed i
 from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
-from nao_lab.sim.backend import RawState, StartState  # noqa: E402
+from nao_lab.sim.backend import Drag, RawState, StartState  # noqa: E402
 from nao_lab.settings import coerce_fields  # noqa: E402
 from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
@@ -46,14 +45,6 @@ from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 # ball_robot_bounce / 0.8 / scale: ball-ground 0.8, ball-robot ball_robot_bounce, robot-ground
 # below 1e-4 (nothing). Before (ground and robot 0) the ball never bounced at all.
 _BOUNCE_SCALE = 100.0
-
-
-class Drag(StrEnum):
-    """How the server's body drag is applied (see ``PybulletBackend._apply_drag``)."""
-
-    bodies = "bodies"
-    lumped = "lumped"
-    off = "off"
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,5 @@
-"""The robot as pybullet builds it: where each body is, how each joint turns, how hard motors push."""
+"""What only pybullet needs checked: its impulse cap with substeps, its link states, its contact
+settings, its ball (what every engine must do is in test_backends.py)."""
 
 from __future__ import annotations
 
@@ -6,13 +7,10 @@ import math
 
 import numpy as np
 import pytest
-import yaml
 
 from nao_lab.robot import build_robot
-from nao_lab.robot.kinematics import axis_angle
 from nao_lab.sim.backend import StartState
 from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
-from tests.conftest import shared_file
 
 
 def _backend(type_id=0, **kw):
@@ -23,64 +21,6 @@ def _backend(type_id=0, **kw):
 def _place_in_air(r, b, q):
     b.place(StartState((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), tuple(q)))
     return b.state()
-
-
-def _joint_sheet():
-    sheet = yaml.safe_load(shared_file("reference", "nao_model.yaml").read_text())
-    return {j["perceptor"]: j for j in sheet["joints"]["list"]}
-
-
-def test_each_joint_turns_its_child_as_the_fact_sheet_says():
-    """Move one joint by +20 deg; its child's box centre moves as a rotation about the sheet's axis."""
-    sheet = _joint_sheet()
-    r, b = _backend()
-    names = list(b.box_names) + ["head"]
-    try:
-        for j_idx, j in enumerate(r.joints):
-            spec = sheet[j.name]
-            child = _first_collider_below(r, j.child)
-            if child is None:
-                continue
-            q = np.zeros(len(r.joints))
-            q[j_idx] = np.radians(20)
-            st = _place_in_air(r, b, q)
-            got = st.head_pos if child == "head" else st.box_pos[names.index(child)]
-            anchor = np.array(spec["anchor_urdf"])
-            centre = np.array(r.body[child].centre)
-            expected = anchor + axis_angle(np.array(spec["axis_urdf"]) / np.linalg.norm(spec["axis_urdf"]), np.radians(20)) @ (centre - anchor)
-            assert got - np.array([0, 0, 1.0]) == pytest.approx(expected, abs=1e-4), (j.name, child)
-    finally:
-        b.close()
-
-
-def _first_collider_below(r, body):
-    """The nearest body at or below ``body`` that pybullet reports a pose for in RawState."""
-    frontier = [body]
-    while frontier:
-        name = frontier.pop(0)
-        if r.body[name].collider and (r.body[name].shape == "box" or name == "head"):
-            return name
-        frontier += [j.child for j in r.joints if j.parent == name]
-    return None
-
-
-@pytest.mark.parametrize("type_id", [0, 1, 3, 4])
-def test_standing_in_the_zero_pose(type_id):
-    r, b = _backend(type_id)
-    try:
-        b.place(StartState((0, 0, r.torso_height_zero_pose), (0, 0, 0, 1), (0.0,) * len(r.joints)))
-        for _ in range(10):
-            b.step_cycle()
-        st = b.state()
-        assert st.torso_pos[2] == pytest.approx(r.torso_height_zero_pose, abs=0.002)
-        assert st.head_pos[2] == pytest.approx(r.head_height_zero_pose, abs=0.002)
-        feet, lowest = st.contacts()
-        assert set(feet) >= {"lfoot", "rfoot"}
-        assert lowest > -0.005
-        total = sum(f[2] for _, f in feet.values())
-        assert total == pytest.approx(r.total_mass * 9.81, rel=0.15)  # the feet carry the robot
-    finally:
-        b.close()
 
 
 @pytest.mark.parametrize("time_step", [0.02, 0.005])
@@ -102,25 +42,6 @@ def test_motor_torque_cap_is_ten_newton_metres_whatever_the_substeps(time_step):
         omega = b.state().qd[idx]
         inertia = r.body["neck"].inertia[2] + r.body["head"].inertia[2]
         assert omega == pytest.approx(10.0 * 0.02 / inertia, rel=0.1)
-    finally:
-        b.close()
-
-
-def test_saved_state_restores_exactly():
-    r, b = _backend()
-    try:
-        b.place(StartState((0, 0, 0.386), (0, 0, 0, 1), (0.0,) * len(r.joints)))
-        b.step_cycle()
-        handle = b.save()
-        runs = []
-        for _ in range(2):
-            b.restore(handle)
-            speeds = np.linspace(-1, 1, len(r.joints))
-            for _ in range(20):
-                b.set_joint_speeds(speeds)
-                b.step_cycle()
-            runs.append(b.state().q.copy())
-        assert np.array_equal(runs[0], runs[1])
     finally:
         b.close()
 

@@ -1,0 +1,358 @@
+"""The NAO world in MuJoCo: the same ``RobotModel`` as MJCF built in code (``mujoco.MjSpec``).
+
+Choices (fidelity_notes.md, "MuJoCo"; not yet calibrated against the server's traces: issue 12):
+- The model: each body framed at the anchor of the hinge that carries it, as the URDF; colliders
+  only where the server has them; no self-contact (robot geoms contype 1 / conaffinity 0, the
+  plane 0 / 1, the ball 1 / 1); angles in radians (MjSpec's default is degrees).
+- Motors as ODE's hinge motor: per hinge a ``frictionloss`` row of the joint's 10 N*m whose
+  reference acceleration is set, between ``mj_step1`` and ``mj_step2``, so that the joint reaches
+  the commanded speed within the step if the torque allows (MuJoCo's ``velocity`` actuator
+  chatters once its force saturates); the rows are made hard (impedance 0.9999), as ODE's are.
+  Islands are disabled, so the rows keep that reference.
+- Contacts: elliptic cones, Coulomb ``friction`` standing in for the server's slip law.
+- Drag: the server's -0.01 v, -0.01 omega on every body (``bodies``) or summed on the torso
+  (``lumped``), from the cycle's start velocities, as external forces held over the substeps.
+- Snapshots: qpos, qvel, act, the solver's warm start and time, copied.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from nao_lab.robot import facts as F
+from nao_lab.robot.model import Body, RobotModel
+from nao_lab.settings import coerce_fields
+from nao_lab.sim.backend import Drag, RawState, StartState
+
+
+@dataclass(frozen=True)
+class MujocoSettings:
+    """Physics knobs of one MuJoCo world: the ``sim`` group's schema for ``sim=mujoco``."""
+
+    engine: str = "mujoco"  # the backend (nao_lab.sim.engines)
+    cycle: float = 0.02  # s, the league's agent cycle
+    time_step: float = 0.005  # s per physics step; must divide the cycle
+    solver_iterations: int = 50  # the constraint solver's iterations per step
+    friction: float = 7.0  # Coulomb mu of robot and ball on the ground (the probe's; the server's is unlimited)
+    drag: Drag = Drag.bodies  # the server's drag: bodies | lumped | off
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "sim")
+        if self.engine != "mujoco":
+            raise ValueError(f"sim.engine={self.engine!r}: these are MuJoCo's settings")
+        self.substeps  # noqa: B018  (validates the time step now)
+        if self.solver_iterations < 1 or not self.friction >= 0:
+            raise ValueError("sim.solver_iterations must be >= 1 and sim.friction >= 0")
+
+    @property
+    def substeps(self) -> int:
+        if not (self.time_step > 0 and self.cycle > 0):
+            raise ValueError(f"sim.time_step={self.time_step} and sim.cycle={self.cycle} must be > 0")
+        n = round(self.cycle / self.time_step)
+        if n < 1 or abs(n * self.time_step - self.cycle) > 1e-9:
+            raise ValueError(f"sim.time_step={self.time_step} must divide the control cycle {self.cycle} s evenly")
+        return n
+
+
+_PARKED = (100.0, 100.0, F.BALL_RADIUS)  # the ball out of play
+_FRICTION_ROW = int(mujoco.mjtConstraint.mjCNSTR_FRICTION_DOF)
+
+
+def _spec(settings: MujocoSettings) -> mujoco.MjSpec:
+    s = mujoco.MjSpec()
+    s.compiler.degree = False
+    o = s.option
+    o.timestep, o.gravity, o.iterations = settings.time_step, [0.0, 0.0, -F.GRAVITY], settings.solver_iterations
+    o.cone, o.integrator = mujoco.mjtCone.mjCONE_ELLIPTIC, mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    o.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ISLAND)  # islands would rebuild the rows' references
+    plane = s.worldbody.add_geom()
+    plane.type, plane.size, plane.name = mujoco.mjtGeom.mjGEOM_PLANE, [200.0, 200.0, 0.1], "ground"
+    plane.contype, plane.conaffinity, plane.friction = 0, 1, [settings.friction, 0.0, 0.0]
+    return s
+
+
+def _add_ball(s: mujoco.MjSpec, settings: MujocoSettings) -> None:
+    ball = s.worldbody.add_body()
+    ball.name, ball.pos = "ball", list(_PARKED)
+    ball.add_freejoint().name = "ball"
+    g = ball.add_geom()
+    g.name, g.type, g.size = "ball", mujoco.mjtGeom.mjGEOM_SPHERE, [F.BALL_RADIUS, 0.0, 0.0]
+    g.mass, g.contype, g.conaffinity, g.friction = F.BALL_MASS, 1, 1, [settings.friction, 0.0, 0.0]
+
+
+def _add_body(parent, b: Body, pos, frame, friction: float):
+    body = parent.add_body()
+    body.name, body.pos = b.name, list(pos)
+    off = [c - f for c, f in zip(b.centre, frame)]
+    body.ipos, body.mass, body.inertia, body.explicitinertial = off, b.mass, list(b.inertia), True
+    if b.collider:
+        g = body.add_geom()
+        g.name, g.pos, g.mass, g.density = b.name, off, 0.0, 0.0  # the body's inertia is the server's, as given
+        if b.shape == "box":
+            g.type, g.size = mujoco.mjtGeom.mjGEOM_BOX, [x / 2 for x in b.size]
+        elif b.shape == "sphere":
+            g.type, g.size = mujoco.mjtGeom.mjGEOM_SPHERE, [b.size[0], 0.0, 0.0]
+        else:
+            g.type, g.size = mujoco.mjtGeom.mjGEOM_CAPSULE, [b.size[0], b.size[1] / 2, 0.0]
+        g.contype, g.conaffinity, g.friction = 1, 0, [friction, 0.0, 0.0]
+    return body
+
+
+def build_model(robot: RobotModel, settings: MujocoSettings, ball: bool) -> mujoco.MjModel:
+    """The MJCF of ``robot`` (and the ground, and the ball), compiled."""
+    s = _spec(settings)
+    frame = {robot.bodies[0].name: (0.0, 0.0, 0.0)}
+    for j in robot.joints:
+        frame[j.child] = j.anchor
+    root = robot.bodies[0]
+    bodies = {root.name: _add_body(s.worldbody, root, (0.0, 0.0, 1.0), frame[root.name], settings.friction)}
+    bodies[root.name].add_freejoint().name = "root"
+    for j in robot.joints:
+        pos = [a - p for a, p in zip(j.anchor, frame[j.parent])]
+        child = _add_body(bodies[j.parent], robot.body[j.child], pos, frame[j.child], settings.friction)
+        hinge = child.add_joint()
+        hinge.name, hinge.type, hinge.axis = j.name, mujoco.mjtJoint.mjJNT_HINGE, list(j.axis)
+        hinge.range, hinge.limited = [j.lower, j.upper], mujoco.mjtLimited.mjLIMITED_TRUE
+        hinge.frictionloss = j.max_torque  # the motor's torque (see set_joint_speeds)
+        # a hard row: MuJoCo's default impedance (0.9-0.95) lets a loaded motor give way (a robot
+        # holding Zero_Bent_Knees sank to the ground in 1 s); ODE's motor row is rigid
+        hinge.solimp_friction = [0.9999, 0.9999, 0.001, 0.5, 2.0]
+        hinge.solref_friction = [2 * settings.time_step, 1.0]
+        bodies[j.child] = child
+    if ball:
+        _add_ball(s, settings)
+    return s.compile()
+
+
+def _xyzw(wxyz) -> np.ndarray:
+    return np.array([wxyz[1], wxyz[2], wxyz[3], wxyz[0]])
+
+
+class MujocoBackend:
+    """One MuJoCo world holding ground, the NAO and (optionally) the ball."""
+
+    def __init__(self, robot: RobotModel, settings: MujocoSettings, ball: bool = False) -> None:
+        self.robot, self.settings = robot, settings
+        self.cycle, self._substeps = settings.cycle, settings.substeps
+        m = self.model = build_model(robot, settings, ball)
+        self.data = mujoco.MjData(m)
+        self._qadr = np.array([m.jnt_qposadr[m.joint(j.name).id] for j in robot.joints])
+        self._dadr = np.array([m.jnt_dofadr[m.joint(j.name).id] for j in robot.joints])
+        self._bodies = np.array([m.body(b.name).id for b in robot.bodies])
+        self._torso = m.body(robot.bodies[0].name).id
+        self._head = m.body("head").id
+        self.box_names = tuple(b.name for b in robot.bodies if b.collider and b.shape == "box")
+        self._boxes = np.array([m.geom(n).id for n in self.box_names])
+        self._robot_geom = {m.geom(b.name).id: b.name for b in robot.bodies if b.collider}
+        self._feet = {name: m.body(name).id for name in robot.feet}
+        self._ground = m.geom("ground").id
+        self._ball = m.body("ball").id if ball else None
+        self._ball_geom = m.geom("ball").id if ball else None
+        self._ball_q = m.jnt_qposadr[m.joint("ball").id] if ball else None
+        self._ball_v = m.jnt_dofadr[m.joint("ball").id] if ball else None
+        self._target = np.zeros(m.nv)  # commanded speed per dof (the hinges'; 0 for free joints)
+        self._snapshots: dict[int, tuple] = {}
+        self._state: RawState | None = None
+        self._roll: tuple | None = None
+        mujoco.mj_forward(m, self.data)
+
+    # -- placing ---------------------------------------------------------------------------
+    def place(self, start: StartState) -> None:
+        d = self.data
+        d.qpos[0:3] = start.torso_pos
+        x, y, z, w = start.torso_quat
+        d.qpos[3:7] = (w, x, y, z)
+        d.qpos[self._qadr] = start.q
+        d.qvel[:6] = 0.0
+        d.qvel[self._dadr] = 0.0
+        self._target[:] = 0.0
+        self._settle()
+
+    def shift(self, dx: float, dy: float, yaw: float) -> None:
+        d = self.data
+        d.qpos[0] += dx
+        d.qpos[1] += dy
+        turn = np.array([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
+        out = np.zeros(4)
+        mujoco.mju_mulQuat(out, turn, d.qpos[3:7].copy())
+        d.qpos[3:7] = out
+        self._settle()
+
+    def place_ball(self, pos) -> None:
+        if self._ball is None:
+            raise ValueError("this world has no ball: build it with ball=True")
+        d, a, v = self.data, self._ball_q, self._ball_v
+        d.qpos[a:a + 3] = pos if pos is not None else _PARKED
+        d.qpos[a + 3:a + 7] = (1.0, 0.0, 0.0, 0.0)
+        d.qvel[v:v + 6] = 0.0
+        self._settle()
+
+    def _settle(self) -> None:
+        mujoco.mj_forward(self.model, self.data)
+        self._state = None
+
+    def save(self) -> int:
+        d = self.data
+        handle = len(self._snapshots)
+        self._snapshots[handle] = (d.qpos.copy(), d.qvel.copy(), d.act.copy(), d.qacc_warmstart.copy(), d.time,
+                                   self._target.copy())
+        return handle
+
+    def restore(self, handle: int) -> None:
+        d = self.data
+        qpos, qvel, act, warm, time, target = self._snapshots[handle]
+        d.qpos[:], d.qvel[:], d.act[:], d.qacc_warmstart[:], d.time = qpos, qvel, act, warm, time
+        self._target[:] = target
+        d.xfrc_applied[:] = 0.0
+        self._settle()
+
+    # -- stepping --------------------------------------------------------------------------
+    def set_joint_speeds(self, speeds: np.ndarray) -> None:
+        """Target speeds for the coming cycle, reached with at most each joint's torque (the
+        friction rows' force bound) as ODE's hinge motor reaches them."""
+        self._target[self._dadr] = speeds
+
+    def step_cycle(self) -> None:
+        m, d = self.model, self.data
+        self._apply_drag()
+        inv_dt = 1.0 / m.opt.timestep
+        for _ in range(self._substeps):
+            mujoco.mj_step1(m, d)
+            n = d.nefc
+            rows = np.nonzero(d.efc_type[:n] == _FRICTION_ROW)[0]
+            dofs = d.efc_id[rows]
+            d.efc_aref[rows] = (self._target[dofs] - d.qvel[dofs]) * inv_dt
+            mujoco.mj_step2(m, d)
+        self._state = None
+
+    def _velocities(self) -> tuple[np.ndarray, np.ndarray]:
+        """World linear velocity at each robot body's centre of mass, and angular velocity."""
+        d = self.data
+        cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
+        centre = d.subtree_com[self._torso]
+        lin = cvel[:, 3:] + np.cross(cvel[:, :3], d.xipos[self._bodies] - centre)
+        return lin, cvel[:, :3]
+
+    def _apply_drag(self) -> None:
+        d = self.data
+        d.xfrc_applied[:] = 0.0
+        if self.settings.drag == Drag.off:
+            return
+        lin, ang = self._velocities()
+        kl, ka = F.BODY_DRAG_LINEAR, F.BODY_DRAG_ANGULAR
+        if self.settings.drag == Drag.bodies:
+            d.xfrc_applied[self._bodies, :3] = -kl * lin
+            d.xfrc_applied[self._bodies, 3:] = -ka * ang
+        else:
+            n = len(self._bodies)
+            d.xfrc_applied[self._torso, :3] = -kl * n * lin[0]
+            d.xfrc_applied[self._torso, 3:] = -ka * n * ang[0]
+        if self._ball is not None:
+            v = d.qvel[self._ball_v:self._ball_v + 6]
+            d.xfrc_applied[self._ball, :3] = -F.BALL_DRAG_LINEAR * v[:3]
+            d.xfrc_applied[self._ball, 3:] = -F.BALL_DRAG_ANGULAR * v[3:]
+
+    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+        """The ball alone in a world of the ground and the ball, from its state now, until slower
+        than ``stop_speed`` or ``max_cycles``: (final position, cycles rolled)."""
+        if self._ball is None:
+            raise ValueError("this world has no ball: build it with ball=True")
+        if self._roll is None:
+            s = _spec(self.settings)
+            _add_ball(s, self.settings)
+            model = s.compile()
+            self._roll = (model, mujoco.MjData(model))
+        model, data = self._roll
+        a, v = self._ball_q, self._ball_v
+        data.qpos[:7] = self.data.qpos[a:a + 7]
+        data.qvel[:6] = self.data.qvel[v:v + 6]
+        k = 0
+        for k in range(1, max_cycles + 1):
+            data.xfrc_applied[1, :3] = -F.BALL_DRAG_LINEAR * data.qvel[:3]
+            data.xfrc_applied[1, 3:] = -F.BALL_DRAG_ANGULAR * data.qvel[3:6]
+            for _ in range(self._substeps):
+                mujoco.mj_step(model, data)
+            if np.linalg.norm(data.qvel[:3]) < stop_speed:
+                break
+        return data.qpos[:3].copy(), k
+
+    # -- reading ---------------------------------------------------------------------------
+    def ball_contacts(self) -> tuple[str, ...]:
+        if self._ball is None:
+            return ()
+        d, names = self.data, set()
+        for c in d.contact[:d.ncon]:
+            pair = (c.geom1, c.geom2) if c.geom1 == self._ball_geom else (c.geom2, c.geom1)
+            if pair[0] == self._ball_geom and pair[1] in self._robot_geom:
+                names.add(self._robot_geom[pair[1]])
+        return tuple(sorted(names))
+
+    def state(self) -> RawState:
+        if self._state is not None:
+            return self._state
+        d = self.data
+        lin, _ = self._velocities()
+        rot = d.xmat[self._torso].reshape(3, 3).copy()
+        torso_ang = rot @ d.qvel[3:6]  # the free joint's angular velocity is in the body frame
+        ball_pos = ball_vel = None
+        if self._ball is not None:
+            ball_pos = d.qpos[self._ball_q:self._ball_q + 3].copy()
+            ball_vel = d.qvel[self._ball_v:self._ball_v + 3].copy()
+        self._state = RawState(
+            q=d.qpos[self._qadr].copy(), qd=d.qvel[self._dadr].copy(), torso_pos=d.xpos[self._torso].copy(),
+            torso_quat=_xyzw(d.xquat[self._torso]), torso_rot=rot, torso_lin_vel=d.qvel[0:3].copy(),
+            torso_ang_vel=torso_ang, box_pos=d.geom_xpos[self._boxes].copy(),
+            box_rot=d.geom_xmat[self._boxes].reshape(-1, 3, 3).copy(), head_pos=d.xipos[self._head].copy(),
+            ball_pos=ball_pos, ball_vel=ball_vel,
+            max_link_speed=float(np.sqrt((lin ** 2).sum(1)).max()) if np.isfinite(lin).all() else math.inf,
+            contacts=self._contact_reading, touching=self._touching,
+        )
+        return self._state
+
+    def _ground_contacts(self):
+        d = self.data
+        out = []
+        for i, c in enumerate(d.contact[:d.ncon]):
+            if self._ground in (c.geom1, c.geom2):
+                other = c.geom2 if c.geom1 == self._ground else c.geom1
+                if other in self._robot_geom:
+                    out.append((i, c, self.model.geom_bodyid[other]))
+        return out
+
+    def _touching(self) -> bool:
+        return bool(self._ground_contacts())
+
+    def _contact_reading(self) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]:
+        """(foot -> (point, force) in the foot frame, lowest contact z) from the contacts now."""
+        m, d = self.model, self.data
+        contacts = self._ground_contacts()
+        feet = {}
+        wrench = np.zeros(6)
+        for name, body in self._feet.items():
+            mine = [(i, c) for i, c, b in contacts if b == body]
+            if not mine:
+                continue
+            forces, points, total = [], [], np.zeros(3)
+            for i, c in mine:
+                mujoco.mj_contactForce(m, d, i, wrench)
+                frame = c.frame.reshape(3, 3)  # rows: the contact's normal, then its two tangents
+                f_world = frame.T @ wrench[:3]  # on geom2, along the normal from geom1 to geom2
+                if c.geom2 == self._ground:
+                    f_world = -f_world  # the foot is geom1: the force on it is the opposite
+                total += f_world
+                forces.append(max(float(wrench[0]), 0.0))
+                points.append(c.pos.copy())
+            w = np.array(forces)
+            w = w / w.sum() if w.sum() > 0 else np.full(len(points), 1.0 / len(points))
+            point = (np.array(points) * w[:, None]).sum(0)
+            rot = d.xmat[body].reshape(3, 3)
+            feet[name] = (rot.T @ (point - d.xipos[body]), rot.T @ total)
+        min_z = min((float(c.pos[2] - c.dist / 2) for _, c, _ in contacts), default=0.0)
+        return feet, min_z
+
+    def close(self) -> None:
+        self._snapshots.clear()

@@ -1,0 +1,234 @@
+"""What every physics backend must do, checked on each (``nao_lab.sim.engines``): bodies where
+the fact sheet puts them, the robot standing, the motors' torque cap and the league's speed
+clamp and delay, exact restores, the same episode for the same seed, the ball's drag, and the
+tasks running unchanged."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from nao_lab.config import preset
+from nao_lab.robot import build_robot
+from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import axis_angle
+from nao_lab.sim.backend import StartState
+from nao_lab.sim.engines import ENGINES, make_backend
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings, Simulator
+from tests.conftest import shared_file
+
+PRESETS = {"pybullet": "pybullet", "mujoco": "mujoco"}  # engine -> its preset in conf/sim
+assert set(PRESETS) == set(ENGINES), "every engine is in the suite"
+
+
+@pytest.fixture(params=sorted(PRESETS))
+def engine(request):
+    return request.param
+
+
+def _backend(engine, type_id=0, ball=False, **changes):
+    from dataclasses import replace
+
+    r = build_robot(type_id)
+    return r, make_backend(r, replace(preset("sim", PRESETS[engine]), **changes), ball=ball)
+
+
+def _place_in_air(b, q):
+    b.place(StartState((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), tuple(q)))
+    return b.state()
+
+
+def _first_collider_below(r, body):
+    """The nearest body at or below ``body`` whose pose RawState reports (a box, or the head)."""
+    frontier = [body]
+    while frontier:
+        name = frontier.pop(0)
+        if r.body[name].collider and (r.body[name].shape == "box" or name == "head"):
+            return name
+        frontier += [j.child for j in r.joints if j.parent == name]
+    return None
+
+
+def test_each_joint_turns_its_child_as_the_fact_sheet_says(engine):
+    """Move one joint by +20 deg; its child's box centre moves as a rotation about the sheet's axis."""
+    sheet = {j["perceptor"]: j for j in yaml.safe_load(shared_file("reference", "nao_model.yaml").read_text())
+             ["joints"]["list"]}
+    r, b = _backend(engine)
+    names = list(b.box_names) + ["head"]
+    try:
+        for j_idx, j in enumerate(r.joints):
+            spec, child = sheet[j.name], _first_collider_below(r, j.child)
+            if child is None:
+                continue
+            q = np.zeros(len(r.joints))
+            q[j_idx] = np.radians(20)
+            st = _place_in_air(b, q)
+            got = st.head_pos if child == "head" else st.box_pos[names.index(child)]
+            anchor, centre = np.array(spec["anchor_urdf"]), np.array(r.body[child].centre)
+            axis = np.array(spec["axis_urdf"]) / np.linalg.norm(spec["axis_urdf"])
+            expected = anchor + axis_angle(axis, np.radians(20)) @ (centre - anchor)
+            assert got - np.array([0, 0, 1.0]) == pytest.approx(expected, abs=1e-4), (j.name, child)
+    finally:
+        b.close()
+
+
+@pytest.mark.parametrize("type_id", [0, 1, 3, 4])
+def test_standing_in_the_zero_pose(engine, type_id):
+    r, b = _backend(engine, type_id)
+    try:
+        b.place(StartState((0, 0, r.torso_height_zero_pose), (0, 0, 0, 1), (0.0,) * len(r.joints)))
+        for _ in range(10):
+            b.step_cycle()
+        st = b.state()
+        assert st.torso_pos[2] == pytest.approx(r.torso_height_zero_pose, abs=0.002)
+        assert st.head_pos[2] == pytest.approx(r.head_height_zero_pose, abs=0.002)
+        feet, lowest = st.contacts()
+        assert set(feet) >= {"lfoot", "rfoot"} and lowest > -0.005 and st.touching()
+        total = sum(f[2] for _, f in feet.values())
+        assert total == pytest.approx(r.total_mass * 9.81, rel=0.15)  # the feet carry the robot, pushed up
+    finally:
+        b.close()
+
+
+def test_holding_the_bent_knee_stance_for_three_seconds(engine):
+    """The league's speed-0 motors hold a loaded pose (the server's head: 0.507 m in Zero_Bent_Knees)."""
+    r, b = _backend(engine)
+    sim = Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+    try:
+        p = sim.reset("standing_bent_knees")
+        for _ in range(150):
+            p = sim.step(np.zeros(len(r.joints)))
+        assert p.head_pos[2] == pytest.approx(0.507, abs=0.01) and not p.sim_failed
+    finally:
+        sim.close()
+
+
+def test_motor_torque_cap_is_ten_newton_metres(engine):
+    """A joint commanded far beyond reach accelerates at (at most) 10 N*m over its inertia."""
+    r, b = _backend(engine, drag="off")
+    try:
+        idx = r.joint_names.index("hj1")  # head yaw: neck + head turning about the vertical
+        q = np.zeros(len(r.joints))
+        q[idx] = r.joint["hj1"].lower + 0.01  # room to accelerate for a whole cycle before the stop
+        _place_in_air(b, q)
+        speeds = np.zeros(len(r.joints))
+        speeds[idx] = 1000.0
+        b.set_joint_speeds(speeds)
+        b.step_cycle()
+        inertia = r.body["neck"].inertia[2] + r.body["head"].inertia[2]
+        assert b.state().qd[idx] == pytest.approx(10.0 * 0.02 / inertia, rel=0.1)
+    finally:
+        b.close()
+
+
+def test_the_speed_clamp_and_the_one_cycle_delay(engine):
+    r, b = _backend(engine)
+    sim = Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+    try:
+        before = sim.reset("standing_zero").q
+        idx = r.joint_names.index("laj1")  # shoulder pitch: moves freely standing
+        cmd = np.zeros(len(r.joints))
+        cmd[idx] = 20.0  # far above the 6.1395 rad/s cap
+        q = [sim.step(cmd).q[idx] for _ in range(8)]
+        limit = math.degrees(6.1395)
+        assert abs(q[0] - before[idx]) < 0.05  # the command is still in flight
+        assert (q[-1] - q[1]) / (6 * 0.02) == pytest.approx(limit, rel=0.012)
+    finally:
+        sim.close()
+
+
+def test_saved_state_restores_exactly(engine):
+    r, b = _backend(engine)
+    try:
+        b.place(StartState((0, 0, 0.386), (0, 0, 0, 1), (0.0,) * len(r.joints)))
+        b.step_cycle()
+        handle = b.save()
+        runs = []
+        for _ in range(2):
+            b.restore(handle)
+            speeds = np.linspace(-1, 1, len(r.joints))
+            for _ in range(20):
+                b.set_joint_speeds(speeds)
+                b.step_cycle()
+            runs.append(b.state().q.copy())
+        assert np.array_equal(runs[0], runs[1])
+    finally:
+        b.close()
+
+
+def test_the_same_seed_gives_the_same_episode(engine):
+    from nao_lab.envs.nao_env import NaoEnv
+
+    env = NaoEnv(sim=PRESETS[engine], server=ServerSettings(noise_command=0.05, beam_noise_xy=0.01),
+                 start_pose="fall_back", action_mode="targets_all")
+    try:
+        runs = []
+        for seed in (3, 3, 4):
+            obs, _ = env.reset(seed=seed)
+            target = obs[:len(env.robot.joints)] + 20.0
+            for _ in range(25):
+                obs, *_ = env.step(np.clip(target, env.action_space.low, env.action_space.high))
+            runs.append(obs.copy())
+        assert np.array_equal(runs[0], runs[1]) and not np.array_equal(runs[0], runs[2])
+    finally:
+        env.close()
+
+
+def test_a_rolling_ball_slows_as_its_drag_says_and_is_touched_by_the_foot_it_meets(engine):
+    """Rolling on the ground, the ball's speed decays and it stops; rolled at the robot's foot,
+    the backend names the foot it touches."""
+    r, b = _backend(engine, ball=True)
+    sim = Simulator(r, b, RefereeSettings(penalty="off"), ServerSettings())
+    try:
+        p = sim.reset("standing_bent_knees")
+        foot = p.box_pos[list(b.box_names).index("rfoot")]
+        sim.place_ball((foot[0] + 0.3, foot[1], F.BALL_RADIUS))
+        _throw(engine, b, (-1.5, 0.0, 0.0))
+        touched = set()
+        for _ in range(30):
+            sim.step(np.zeros(len(r.joints)))
+            touched |= set(sim.ball_contacts())
+        assert "rfoot" in touched
+        sim.place_ball((3.0, 3.0, F.BALL_RADIUS))
+        _throw(engine, b, (2.0, 0.0, 0.0))
+        pos, cycles = sim.roll_ball(0.01, 2000)
+        assert 0.5 < pos[0] - 3.0 < 20.0 and cycles < 2000  # it rolled, then stopped
+    finally:
+        sim.close()
+
+
+def _throw(engine, b, v):
+    """Give the ball a velocity (rolling without slipping): engine by engine, tests only."""
+    w = (0.0, v[0] / F.BALL_RADIUS, 0.0)
+    if engine == "pybullet":
+        import pybullet as pb
+
+        pb.resetBaseVelocity(b._ball, list(v), list(w), physicsClientId=b._client)
+    else:
+        import mujoco
+
+        b.data.qvel[b._ball_v:b._ball_v + 3] = v
+        b.data.qvel[b._ball_v + 3:b._ball_v + 6] = w
+        mujoco.mj_forward(b.model, b.data)
+    b._state = None
+
+
+def test_the_tasks_run_unchanged_on_every_engine(engine):
+    """An FC Portugal-free check: the committed get-up played on the engine, as the CLI does."""
+    from nao_lab.behaviours import xml_io
+    from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+    from nao_lab.tasks.getup import GetUpSettings
+    from tests.conftest import ROOT
+
+    behaviour = xml_io.load(ROOT / "experiments" / "getup" / "best_getup_a.xml")
+    ev = SerialEvaluator(WorldSpec(0, preset("sim", PRESETS[engine]), RefereeSettings(), ServerSettings(),
+                                   GetUpSettings()))
+    try:
+        out = ev.task.run(behaviour, seed=0)
+    finally:
+        ev.close()
+    assert not out.sim_failed and math.isfinite(out.fitness) and out.final_height > 0.3
