@@ -29,7 +29,6 @@ import psutil
 from nao_lab.config import preset
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.sim.poses import named_joint_angles
-from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 
 log = logging.getLogger("nao_lab.bench")
@@ -81,7 +80,7 @@ def _targets(workload: str, k: int, base: np.ndarray, phase: np.ndarray, sign: n
     return base + sign * SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)  # sign: gain
 
 
-def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
+def _env_and_actions(settings, workload: str, cycles: int):
     env = NaoEnv(sim=settings, referee=RefereeSettings(), start_pose="standing_bent_knees")
     robot = env.robot
     idx = [robot.joint_names.index(n) for n in env.action_joints]
@@ -92,7 +91,7 @@ def _env_and_actions(settings: PybulletSettings, workload: str, cycles: int):
     return env, [np.clip(_targets(workload, k, base, phase, gain), lo, hi) for k in range(cycles)]
 
 
-def _recorded_speeds(settings: PybulletSettings, workload: str, cycles: int) -> list[np.ndarray]:
+def _recorded_speeds(settings, workload: str, cycles: int) -> list[np.ndarray]:
     """The speed commands the environment sends the backend for this workload, from reset."""
     env, actions = _env_and_actions(settings, workload, cycles)
     env.reset(seed=0)
@@ -129,7 +128,7 @@ def _log_falls(workload: str, falls: int) -> None:
         log.warning("the %s workload fell %d times (each fall resets the episode)", workload, falls)
 
 
-def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, chunk: int = 50) -> tuple[float, float]:
+def bench_raw_and_env(settings, workload: str, cycles: int, chunk: int = 50) -> tuple[float, float]:
     """(a) and (b), measured in alternating chunks of ``chunk`` cycles in two worlds of this
     process, so that the machine's slow spells (seconds long, +-10%) fall on both alike.
 
@@ -163,7 +162,7 @@ def bench_raw_and_env(settings: PybulletSettings, workload: str, cycles: int, ch
     return cycles / t_raw, cycles / t_env
 
 
-def bench_env(settings: PybulletSettings, workload: str, cycles: int) -> float:
+def bench_env(settings, workload: str, cycles: int) -> float:
     """(b) alone: cycles/s through ``NaoEnv.step`` with the referee on (two workers, the sweep)."""
     run = _Workload(*_env_and_actions(settings, workload, cycles))
     t0 = time.perf_counter()
@@ -181,7 +180,7 @@ def _worker(args) -> float:
     return bench_env(settings, workload, cycles)
 
 
-def bench_workers(settings: PybulletSettings, workload: str, cycles: int, workers: int) -> float:
+def bench_workers(settings, workload: str, cycles: int, workers: int) -> float:
     """Total cycles/s of ``workers`` processes each running (b) at the same time."""
     ctx = mp.get_context("spawn")
     with ctx.Manager() as manager:
@@ -191,13 +190,13 @@ def bench_workers(settings: PybulletSettings, workload: str, cycles: int, worker
     return float(sum(rates))
 
 
-def bench_two_workers(settings: PybulletSettings, workload: str, cycles: int) -> tuple[float, float]:
+def bench_two_workers(settings, workload: str, cycles: int) -> tuple[float, float]:
     """(c): (one worker process, two at once) total cycles/s, measured back to back the same
     way (a spawned process, warmed up), so their ratio compares like with like."""
     return bench_workers(settings, workload, cycles, 1), bench_workers(settings, workload, cycles, 2)
 
 
-def bench_reset(settings: PybulletSettings, resets: int = 200) -> float:
+def bench_reset(settings, resets: int = 200) -> float:
     """Seconds per ``reset`` once the start pose's snapshot exists."""
     env = NaoEnv(sim=settings, start_pose="fall_back")
     env.reset(seed=0)
@@ -209,7 +208,7 @@ def bench_reset(settings: PybulletSettings, resets: int = 200) -> float:
     return per
 
 
-def bench_memory(settings: PybulletSettings, worlds: int = 6) -> float:
+def bench_memory(settings, worlds: int = 6) -> float:
     """MB of resident memory each additional world costs (after its first episode)."""
     proc = psutil.Process(os.getpid())
     first = NaoEnv(sim=settings)
@@ -227,7 +226,7 @@ def bench_memory(settings: PybulletSettings, worlds: int = 6) -> float:
     return per
 
 
-def soundness(settings: PybulletSettings) -> dict:
+def soundness(settings) -> dict:
     """Stand 10 s in the zero pose: upright, no joint over its limit, penetration under 5 mm."""
     env = NaoEnv(sim=settings, start_pose="standing_zero")
     env.reset(seed=0)

@@ -35,7 +35,7 @@ from nao_lab.robot import build_robot
 from nao_lab.robot.kinematics import axis_angle, body_poses, lowest_point
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.backend import StartState
-from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.engines import make_backend
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings, Simulator
 
@@ -226,11 +226,11 @@ EXPERIMENTS = {"stand": fidelity_stand, "sweep": fidelity_sweep, "getup_back": f
                "getup_front": fidelity_getup, "kick": fidelity_kick}
 
 
-def measure(settings: PybulletSettings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Path = TRACES) -> dict:
+def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Path = TRACES) -> dict:
     results: dict = {}
     for t in types:
         robot = build_robot(t)
-        sim = Simulator(robot, PybulletBackend(robot, settings, ball=True),
+        sim = Simulator(robot, make_backend(robot, settings, ball=True),
                         RefereeSettings(penalty="off"), ServerSettings())
         for name in experiments:
             results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, load_trace(t, name, folder))
