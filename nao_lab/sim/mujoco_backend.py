@@ -252,9 +252,9 @@ class MujocoBackend:
             d.xfrc_applied[self._torso, :3] = -kl * n * lin[0]
             d.xfrc_applied[self._torso, 3:] = -ka * n * ang[0]
         if self._ball is not None:
-            v = d.qvel[self._ball_v:self._ball_v + 6]
+            v = d.qvel[self._ball_v:self._ball_v + 6]  # world linear, body-frame angular velocity
             d.xfrc_applied[self._ball, :3] = -F.BALL_DRAG_LINEAR * v[:3]
-            d.xfrc_applied[self._ball, 3:] = -F.BALL_DRAG_ANGULAR * v[3:]
+            d.xfrc_applied[self._ball, 3:] = -F.BALL_DRAG_ANGULAR * (d.xmat[self._ball].reshape(3, 3) @ v[3:])
 
     def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
         """The ball alone in a world of the ground and the ball, from its state now, until slower
@@ -273,7 +273,7 @@ class MujocoBackend:
         k = 0
         for k in range(1, max_cycles + 1):
             data.xfrc_applied[1, :3] = -F.BALL_DRAG_LINEAR * data.qvel[:3]
-            data.xfrc_applied[1, 3:] = -F.BALL_DRAG_ANGULAR * data.qvel[3:6]
+            data.xfrc_applied[1, 3:] = -F.BALL_DRAG_ANGULAR * (data.xmat[1].reshape(3, 3) @ data.qvel[3:6])
             for _ in range(self._substeps):
                 mujoco.mj_step(model, data)
             if np.linalg.norm(data.qvel[:3]) < stop_speed:
