@@ -232,3 +232,21 @@ def test_the_tasks_run_unchanged_on_every_engine(engine):
     finally:
         ev.close()
     assert not out.sim_failed and math.isfinite(out.fitness) and out.final_height > 0.3
+
+
+def test_a_rolling_balls_speed_decays_as_the_servers(engine):
+    """The server's traces: a rolling ball's speed decays with a time constant of 0.94 s (its drag,
+    -0.01 v and -5e-5 omega; analytically 0.95 s for a ball rolling without slipping)."""
+    from nao_lab.fidelity import ball_decay_time
+
+    r, b = _backend(engine, ball=True)
+    try:
+        b.place_ball((3.0, 3.0, F.BALL_RADIUS))
+        _throw(engine, b, (3.0, 0.0, 0.0))
+        track = []
+        for _ in range(150):
+            b.step_cycle()
+            track.append(b.state().ball_pos.copy())
+    finally:
+        b.close()
+    assert ball_decay_time(np.array(track)) == pytest.approx(0.94, abs=0.03)
