@@ -123,11 +123,11 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
     keys = override_keys(overrides)
     ignored = {"resume", "mode", "hydra", *BUDGET_KEYS}
     a, b = _leaves(mine), _leaves(theirs)
-    for key in sorted(set(a) | set(b)):
-        if key in ignored or key.split(".")[0] in ignored or a.get(key) == b.get(key):
-            continue
-        # a key differs from the run's: refused if this command line asked for it (the key, its
-        # group, or an experiment, which sets keys without naming them)
+    differ = sorted(k for k in set(a) | set(b)
+                    if a.get(k) != b.get(k) and k not in ignored and k.split(".")[0] not in ignored)
+    for key in differ:
+        # refused if this command line asked for it (the key, its group, or an experiment, which
+        # sets keys without naming them)
         if _set_by(key, keys) or "experiment" in keys:
             raise NaoLabError(f"resume={run_dir}: {key}={a.get(key)} differs from the run's {b.get(key)}; a resumed "
                               f"run keeps its config (only {', '.join(BUDGET_KEYS)} may change)")
@@ -135,6 +135,6 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
     for key in BUDGET_KEYS:  # the run's budget, unless this command line gives another
         if _set_by(key, keys):
             OmegaConf.update(restored, key, OmegaConf.select(cfg, key), merge=False)
-    for key in sorted(k for k in set(a) & set(b) if a[k] != b[k] and k not in ignored and k.split(".")[0] not in ignored):
-        log.info("resume: %s=%s as the run has it (this command line's default: %s)", key, b[key], a[key])
+    for key in differ:
+        log.info("resume: %s=%s as the run has it (this command line's default: %s)", key, b.get(key), a.get(key))
     return restored

@@ -120,9 +120,11 @@ class NaoEnv(gym.Env):
                  action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None) -> None:
         from nao_lab.config import preset  # the presets are conf/'s files
 
-        sim = preset("sim", sim or "pybullet") if sim is None or isinstance(sim, str) else sim
-        referee = preset("referee", referee or "penetration") if referee is None or isinstance(referee, str) else referee
-        server = preset("server", server or "league") if server is None or isinstance(server, str) else server
+        def given(group: str, value, default: str):  # a settings object, a preset's name, or the default preset
+            return value if value is not None and not isinstance(value, str) else preset(group, value or default)
+
+        sim, referee, server = given("sim", sim, "pybullet"), given("referee", referee, "penetration"), \
+            given("server", server, "league")
         if action_mode not in ACTION_MODES:
             raise ValueError(f"env.action_mode={action_mode!r}: choose one of {', '.join(ACTION_MODES)}")
         self.robot = robot if isinstance(robot, RobotModel) else build_robot(int(robot))

@@ -24,6 +24,16 @@ class Drag(StrEnum):
     off = "off"
 
 
+def substeps(cycle: float, time_step: float) -> int:
+    """Physics steps per control cycle; the step must divide the cycle (every engine's settings use it)."""
+    if not (time_step > 0 and cycle > 0):
+        raise ValueError(f"sim.time_step={time_step} and sim.cycle={cycle} must be > 0")
+    n = round(cycle / time_step)
+    if n < 1 or abs(n * time_step - cycle) > 1e-9:
+        raise ValueError(f"sim.time_step={time_step} must divide the control cycle {cycle} s evenly")
+    return n
+
+
 @dataclass
 class RawState:
     """One cycle's ground truth, SI units, world frame x forward / y left / z up.

@@ -26,7 +26,7 @@ import numpy as np
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
 from nao_lab.settings import coerce_fields
-from nao_lab.sim.backend import Drag, RawState, StartState
+from nao_lab.sim.backend import Drag, RawState, StartState, substeps
 
 
 @dataclass(frozen=True)
@@ -50,16 +50,10 @@ class MujocoSettings:
 
     @property
     def substeps(self) -> int:
-        if not (self.time_step > 0 and self.cycle > 0):
-            raise ValueError(f"sim.time_step={self.time_step} and sim.cycle={self.cycle} must be > 0")
-        n = round(self.cycle / self.time_step)
-        if n < 1 or abs(n * self.time_step - self.cycle) > 1e-9:
-            raise ValueError(f"sim.time_step={self.time_step} must divide the control cycle {self.cycle} s evenly")
-        return n
+        return substeps(self.cycle, self.time_step)
 
 
 _PARKED = (100.0, 100.0, F.BALL_RADIUS)  # the ball out of play
-_FRICTION_ROW = int(mujoco.mjtConstraint.mjCNSTR_FRICTION_DOF)
 
 
 def _spec(settings: MujocoSettings) -> mujoco.MjSpec:
@@ -155,6 +149,11 @@ class MujocoBackend:
         self._ball_q = m.jnt_qposadr[m.joint("ball").id] if ball else None
         self._ball_v = m.jnt_dofadr[m.joint("ball").id] if ball else None
         self._target = np.zeros(m.nv)  # commanded speed per dof (the hinges'; 0 for free joints)
+        # MuJoCo lays the constraint rows out equality first, then dof friction in dof order: with no
+        # equality constraint and every hinge a friction row, the motors are rows 0..J-1, always
+        self._motor_dofs = np.sort(self._dadr)
+        self._motor_rows = np.arange(len(self._dadr))
+        self._motor_target = np.zeros(len(self._dadr))
         self._snapshots: dict[int, tuple] = {}
         self._state: RawState | None = None
         self._roll: tuple | None = None
@@ -170,6 +169,7 @@ class MujocoBackend:
         d.qvel[:6] = 0.0
         d.qvel[self._dadr] = 0.0
         self._target[:] = 0.0
+        self._motor_target = np.zeros(len(self._dadr))
         self._settle()
 
     def shift(self, dx: float, dy: float, yaw: float) -> None:
@@ -207,6 +207,7 @@ class MujocoBackend:
         qpos, qvel, act, warm, time, target = self._snapshots[handle]
         d.qpos[:], d.qvel[:], d.act[:], d.qacc_warmstart[:], d.time = qpos, qvel, act, warm, time
         self._target[:] = target
+        self._motor_target = target[self._motor_dofs]
         d.xfrc_applied[:] = 0.0
         self._settle()
 
@@ -215,17 +216,16 @@ class MujocoBackend:
         """Target speeds for the coming cycle, reached with at most each joint's torque (the
         friction rows' force bound) as ODE's hinge motor reaches them."""
         self._target[self._dadr] = speeds
+        self._motor_target = self._target[self._motor_dofs]
 
     def step_cycle(self) -> None:
         m, d = self.model, self.data
         self._apply_drag()
         inv_dt = 1.0 / m.opt.timestep
+        rows, dofs, target = self._motor_rows, self._motor_dofs, self._motor_target
         for _ in range(self._substeps):
             mujoco.mj_step1(m, d)
-            n = d.nefc
-            rows = np.nonzero(d.efc_type[:n] == _FRICTION_ROW)[0]
-            dofs = d.efc_id[rows]
-            d.efc_aref[rows] = (self._target[dofs] - d.qvel[dofs]) * inv_dt
+            d.efc_aref[rows] = (target - d.qvel[dofs]) * inv_dt
             mujoco.mj_step2(m, d)
         self._state = None
 

@@ -35,7 +35,7 @@ with quiet_stdout():  # pybullet's C banner, buffered since import, is flushed i
 from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
-from nao_lab.sim.backend import Drag, RawState, StartState  # noqa: E402
+from nao_lab.sim.backend import Drag, RawState, StartState, substeps  # noqa: E402
 from nao_lab.settings import coerce_fields  # noqa: E402
 from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
@@ -91,12 +91,7 @@ class PybulletSettings:
 
     @property
     def substeps(self) -> int:
-        if not (self.time_step > 0 and self.cycle > 0):
-            raise ValueError(f"sim.time_step={self.time_step} and sim.cycle={self.cycle} must be > 0")
-        n = round(self.cycle / self.time_step)
-        if n < 1 or abs(n * self.time_step - self.cycle) > 1e-9:
-            raise ValueError(f"sim.time_step={self.time_step} must divide the control cycle {self.cycle} s evenly")
-        return n
+        return substeps(self.cycle, self.time_step)
 
 
 _URDF_CACHE: dict[int, str] = {}

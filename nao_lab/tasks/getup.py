@@ -30,6 +30,7 @@ from nao_lab.settings import choices, coerce_fields
 from nao_lab.sim.poses import Pose, named_joint_angles
 from nao_lab.stats import wilson_interval
 
+
 class Fall(StrEnum):
     back = "back"
     front = "front"

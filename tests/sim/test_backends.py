@@ -37,6 +37,11 @@ def _backend(engine, type_id=0, ball=False, **changes):
     return r, make_backend(r, replace(preset("sim", PRESETS[engine]), **changes), ball=ball)
 
 
+def _simulator(engine, ball=False):
+    r, b = _backend(engine, ball=ball)
+    return r, b, Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+
+
 def _place_in_air(b, q):
     b.place(StartState((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), tuple(q)))
     return b.state()
@@ -96,8 +101,7 @@ def test_standing_in_the_zero_pose(engine, type_id):
 
 def test_holding_the_bent_knee_stance_for_three_seconds(engine):
     """The league's speed-0 motors hold a loaded pose (the server's head: 0.507 m in Zero_Bent_Knees)."""
-    r, b = _backend(engine)
-    sim = Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+    r, b, sim = _simulator(engine)
     try:
         p = sim.reset("standing_bent_knees")
         for _ in range(150):
@@ -126,8 +130,7 @@ def test_motor_torque_cap_is_ten_newton_metres(engine):
 
 
 def test_the_speed_clamp_and_the_one_cycle_delay(engine):
-    r, b = _backend(engine)
-    sim = Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+    r, b, sim = _simulator(engine)
     try:
         before = sim.reset("standing_zero").q
         idx = r.joint_names.index("laj1")  # shoulder pitch: moves freely standing
@@ -181,8 +184,7 @@ def test_the_same_seed_gives_the_same_episode(engine):
 def test_a_rolling_ball_slows_as_its_drag_says_and_is_touched_by_the_foot_it_meets(engine):
     """Rolling on the ground, the ball's speed decays and it stops; rolled at the robot's foot,
     the backend names the foot it touches."""
-    r, b = _backend(engine, ball=True)
-    sim = Simulator(r, b, RefereeSettings(penalty="off"), ServerSettings())
+    r, b, sim = _simulator(engine, ball=True)
     try:
         p = sim.reset("standing_bent_knees")
         foot = p.box_pos[list(b.box_names).index("rfoot")]
@@ -250,3 +252,23 @@ def test_a_rolling_balls_speed_decays_as_the_servers(engine):
     finally:
         b.close()
     assert ball_decay_time(np.array(track)) == pytest.approx(0.94, abs=0.03)
+
+
+def test_mujocos_motor_rows_are_the_first_rows_in_every_state():
+    """The backend sets the motors' references on rows 0..J-1 without looking them up each substep:
+    MuJoCo puts dof friction first, in dof order, whatever contacts come after."""
+    import mujoco
+
+    r, b, sim = _simulator("mujoco", ball=True)
+    friction = int(mujoco.mjtConstraint.mjCNSTR_FRICTION_DOF)
+    try:
+        for pose in ("standing_bent_knees", "fall_back", "fall_forward"):
+            sim.reset(pose)
+            for _ in range(5):
+                sim.step(np.full(len(r.joints), 1.0))
+                mujoco.mj_step1(b.model, b.data)  # the rows as the next step lays them out
+                n = len(r.joints)
+                assert (b.data.efc_type[:n] == friction).all() and b.data.nefc > n  # contacts follow
+                assert np.array_equal(b.data.efc_id[:n], b._motor_dofs)
+    finally:
+        sim.close()
