@@ -1,12 +1,14 @@
 # @package _global_
-# Judge a get-up as FC Portugal does on the league server: its slot engine (linear), then its
-# Zero_Bent_Knees pose, then standing or not (head at ZBK height), under the server's own
+# Judge a get-up as FC Portugal does on the league server (simspark_traces' getup procedure): the
+# fall, its Get_Up state 0 (Zero until calm), its slot engine (linear), then its Zero_Bent_Knees
+# pose reached its way, then standing or not (head at ZBK height), under the server's own
 # self-collision test. Use with mode=evaluate behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Back.xml
 defaults:
   - override /referee: simspark
 task:
+  start: fall_zero          # the fall, then FC Portugal's Get_Up state 0: its Zero pose until reached and calm
   after_pose: bent_knees    # FC Portugal's get-up ends in its Zero_Bent_Knees...
-  after_move: direct        # ...sent at once, each joint at its top speed (harmonised, r0's back get-up stood in 24% of 50 trials, not 52%)
+  after_move: fcp           # ...reached as its poses are: all joints paced to arrive together
   standing_height: 0.507    # m, the head in Zero_Bent_Knees (server: 0.507 for type 0)
   stand_tolerance: 0.03     # m below it that still counts as standing
   time_floor: 0.0           # eq. 5.7 as it is (the default run sets a floor: conf/task_optimiser)

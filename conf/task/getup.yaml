@@ -3,7 +3,7 @@ defaults:
   - /schema/task/getup@_here_
 name: getup             # the task
 fall: back              # back | front: which way the robot falls before getting up
-start: fall             # fall: a real fall from standing | placed: put down lying
+start: fall             # fall: a real fall from standing | placed: put down lying | fall_zero: a fall, then FC Portugal's Get_Up state 0 (its Zero pose until calm)
 timeout: 10.0           # s after the behaviour starts; the dissertation's 10 s
 standing_height: 0.54   # m, head height standing (the zero pose)
 stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
@@ -11,6 +11,7 @@ stand_hold: 0.5         # s the head must stay up (torso upright) to count as a 
 after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)
 after_move: harmonised  # how the joints reach it: harmonised (straight in joint space, each limb's joints arriving together,
                         # as a key frame) | direct (each at its top speed: a fallen robot's feet cut through each other)
+                        # | fcp (FC Portugal's poses: all joints paced to arrive together, re-planned each cycle)
 still_time: 1.0         # s: a robot lying still this long after the behaviour ends the episode early
 foul_penalty: 0.5       # fitness lost per self-collision foul (so the optimum is collision-free)
 airborne_penalty: 2.0   # fitness lost per second with no body part on the ground (hops that exploit the contacts)

@@ -161,6 +161,7 @@ class AfterMove(StrEnum):
 
     harmonised = "harmonised"  # each limb's joints along a straight line, arriving together
     direct = "direct"  # the pose sent at once, each joint at its top speed
+    fcp = "fcp"  # FC Portugal's harmonised pose: every cycle, all joints paced to arrive together
 
 
 AFTER_MOVES = tuple(m.value for m in AfterMove)
@@ -175,13 +176,18 @@ class PoseMove:
     ``harmonised`` moves each limb's joints along a straight line in joint space from the angles
     sensed when the move begins, all arriving together at the pace of the limb's joint with the
     farthest to go at its speed limit: a key frame per limb with the shortest delta the speed
-    limits allow (per limb, so the legs do not wait for a long swing of the arms)."""
+    limits allow (per limb, so the legs do not wait for a long swing of the arms).
+    ``fcp`` is FC Portugal's ``set_joints_target_position_direct(harmonize=True)``, how its poses
+    (Zero_Bent_Knees after a get-up) are reached: each cycle, what is left after the motion in
+    flight, over the whole pose, divided into as many cycles as its largest part needs at
+    the top speed (``simspark/agent.py: direct_speeds``)."""
 
     def __init__(self, pose: np.ndarray, max_step: np.ndarray, limbs: list[str], mode: str) -> None:
         if mode not in AFTER_MOVES:
             raise ValueError(f"after_move={mode!r}: choose one of {', '.join(AFTER_MOVES)}")
         self.pose, self.mode = np.asarray(pose, float), mode
         self._step = np.asarray(max_step, float)  # degrees per cycle, per joint
+        self._fcp_step = float(np.median(self._step))  # FC Portugal's one cap (7.03 deg a cycle), not type 2's ankles'
         self._limb = np.unique(limbs, return_inverse=True)[1]  # each joint's limb, as 0..L-1
         self.reset()
 
@@ -193,10 +199,18 @@ class PoseMove:
         self._start: np.ndarray | None = None  # the sensed angles when the move began
         self._k = 0
 
-    def targets(self, q: np.ndarray) -> np.ndarray:
-        """The coming cycle's targets; ``q`` (degrees) is read on the first call only."""
+    def targets(self, q: np.ndarray, in_flight: np.ndarray | None = None) -> np.ndarray:
+        """The coming cycle's targets. ``q`` (degrees) is read on the first call only, except by
+        ``fcp``, which reads it and ``in_flight`` (degrees the commands sent but not yet realised
+        will move each joint) every cycle."""
         if self.mode == "direct":
             return self.pose
+        if self.mode == "fcp":
+            pred = np.zeros_like(self.pose) if in_flight is None else np.asarray(in_flight, float)
+            left = self.pose - np.asarray(q, float) - pred
+            steps = math.ceil(np.abs(left).max() / self._fcp_step - 1e-9)
+            # a target the tracker turns into left / steps of motion this cycle
+            return self.pose if steps <= 1 else np.asarray(q, float) + pred + left / steps
         if self._start is None:
             self._start = np.asarray(q, float).copy()
             need = np.abs(self.pose - self._start) / self._step  # cycles each joint needs at top speed

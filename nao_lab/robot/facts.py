@@ -112,6 +112,31 @@ BALL_DRAG_LINEAR = 0.01
 BALL_DRAG_ANGULAR = 5.0e-5
 BALL_BOUNCE = 0.8  # restitution of the ball's contacts (ground and robot alike: ODE takes the surface that enables bounce)
 BALL_MIN_BOUNCE_SPEED = 0.8  # m/s: slower impacts do not bounce (ball.rsg min_bounce_vel)
+
+# ODE contact surfaces (contactjointhandler.rsg, ball.rsg, soccer.rsg; odecontactjointhandler.cpp
+# mixes a pair by averaging what both surfaces set and taking the one that sets it otherwise; mu is
+# infinite everywhere). (soft ERP or None, soft CFM or None, force-dependent slip m/(N*s)).
+# The field's two-argument setContactSlip is ignored (its comment), leaving the default 5e-3, and its
+# CFM mode is never switched on, so its 0.01 is unused.
+SURFACE_ROBOT = (0.6, 1e-4, 5e-3)
+SURFACE_FIELD = (0.2, None, 5e-3)
+SURFACE_BALL = (0.5, 0.05, 0.6)
+WORLD_CFM = 1e-5  # spark.rb $physicsGlobalCFM: every joint row, the motors included
+CONTACT_SURFACE_LAYER = 0.001  # m of penetration ODE leaves uncorrected (spark.rb)
+SERVER_STEP = 0.02  # s: one dWorldStep per cycle (odeworld.cpp)
+
+
+def mix_surfaces(a: tuple, b: tuple) -> tuple[float, float, float]:
+    """The ODE parameters of a contact between surfaces ``a`` and ``b``, as the server mixes them."""
+    def mix(x, y, default):
+        if x is None and y is None:
+            return default
+        if x is None or y is None:
+            return x if y is None else y
+        return (x + y) / 2
+    return mix(a[0], b[0], 0.2), mix(a[1], b[1], WORLD_CFM), mix(a[2], b[2], 0.0)
+
+
 FIELD_LENGTH = 30.0
 FIELD_WIDTH = 20.0
 

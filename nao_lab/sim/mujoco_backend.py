@@ -9,7 +9,12 @@ Choices (fidelity_notes.md, "MuJoCo"; not yet calibrated against the server's tr
   the commanded speed within the step if the torque allows (MuJoCo's ``velocity`` actuator
   chatters once its force saturates); the rows are made hard (impedance 0.9999), as ODE's are.
   Islands are disabled, so the rows keep that reference.
-- Contacts: elliptic cones, Coulomb ``friction`` standing in for the server's slip law.
+- Contacts (``contacts``): ``ode`` solves the server's own contact law on MuJoCo's rows: between
+  ``mj_step1`` and ``mj_step2`` each contact row gets ODE's equations (dWorldStep: J v' = c - CFM f),
+  i.e. regulariser R = CFM / h and reference (c - J v) / h, with the pair's soft ERP and CFM, its
+  force-dependent slip as the friction rows' CFM, the 1 mm surface layer, the ball's bounce, and a
+  cone wide enough to stand for ODE's unlimited mu. ``soft`` keeps
+  MuJoCo's own soft contacts, Coulomb ``friction`` standing in for the slip law.
 - Drag: the server's -0.01 v, -0.01 omega on every body (``bodies``) or summed on the torso
   (``lumped``), from the cycle's start velocities, as external forces held over the substeps.
 - Snapshots: qpos, qvel, act, the solver's warm start and time, copied.
@@ -19,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import mujoco
 import numpy as np
@@ -26,7 +32,15 @@ import numpy as np
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
 from nao_lab.settings import coerce_fields
+from nao_lab.sim._ode_kernel import ode_rows
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps
+
+
+class Contacts(StrEnum):
+    """The contact law of a MuJoCo world."""
+
+    ode = "ode"  # the server's ODE contact equations, solved on MuJoCo's constraint rows
+    soft = "soft"  # MuJoCo's soft contacts with Coulomb friction (``friction``)
 
 
 @dataclass(frozen=True)
@@ -35,10 +49,11 @@ class MujocoSettings:
 
     engine: str = "mujoco"  # the backend (nao_lab.sim.engines)
     cycle: float = 0.02  # s, the league's agent cycle
-    time_step: float = 0.005  # s per physics step; must divide the cycle
+    time_step: float = 0.02  # s per physics step (the server: one 0.02 s step a cycle); must divide the cycle
     solver_iterations: int = 50  # the constraint solver's iterations per step
-    friction: float = 7.0  # Coulomb mu of robot and ball on the ground (the probe's; the server's is unlimited)
+    friction: float = 7.0  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
     drag: Drag = Drag.bodies  # the server's drag: bodies | lumped | off
+    contacts: Contacts = Contacts.ode  # the contact law: ode (the server's) | soft (MuJoCo's own)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")
@@ -54,6 +69,27 @@ class MujocoSettings:
 
 
 _PARKED = (100.0, 100.0, F.BALL_RADIUS)  # the ball out of play
+_CROSS = ([1, 2, 0], [2, 0, 1])
+_ODE_MU = 100.0  # the friction cone with contacts=ode: wide enough never to bind, as ODE's infinite mu
+_FIELD, _ROBOT, _BALL = 0, 1, 2  # surfaces (facts.SURFACE_*)
+_ELLIPTIC = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
+
+
+def _pair_table() -> np.ndarray:
+    """(surface, surface) -> (ERP, CFM, slip, bounce, minimum bounce speed) of their contacts."""
+    surfaces = (F.SURFACE_FIELD, F.SURFACE_ROBOT, F.SURFACE_BALL)
+    table = np.zeros((3, 3, 5))
+    for a in range(3):
+        for b in range(3):
+            ball = _BALL in (a, b)  # only the ball's surface enables bounce: ODE then takes its values
+            table[a, b] = (*F.mix_surfaces(surfaces[a], surfaces[b]),
+                           F.BALL_BOUNCE if ball else 0.0, F.BALL_MIN_BOUNCE_SPEED if ball else math.inf)
+    return table
+  # (w x r)_i = w[a_i] r[b_i] - w[b_i] r[a_i]
+
+
+def _mu(settings: MujocoSettings) -> float:
+    return _ODE_MU if settings.contacts == Contacts.ode else settings.friction
 
 
 def _spec(settings: MujocoSettings) -> mujoco.MjSpec:
@@ -65,7 +101,7 @@ def _spec(settings: MujocoSettings) -> mujoco.MjSpec:
     o.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ISLAND)  # islands would rebuild the rows' references
     plane = s.worldbody.add_geom()
     plane.type, plane.size, plane.name = mujoco.mjtGeom.mjGEOM_PLANE, [200.0, 200.0, 0.1], "ground"
-    plane.contype, plane.conaffinity, plane.friction = 0, 1, [settings.friction, 0.0, 0.0]
+    plane.contype, plane.conaffinity, plane.friction = 0, 1, [_mu(settings), 0.0, 0.0]
     return s
 
 
@@ -75,7 +111,7 @@ def _add_ball(s: mujoco.MjSpec, settings: MujocoSettings) -> None:
     ball.add_freejoint().name = "ball"
     g = ball.add_geom()
     g.name, g.type, g.size = "ball", mujoco.mjtGeom.mjGEOM_SPHERE, [F.BALL_RADIUS, 0.0, 0.0]
-    g.mass, g.contype, g.conaffinity, g.friction = F.BALL_MASS, 1, 1, [settings.friction, 0.0, 0.0]
+    g.mass, g.contype, g.conaffinity, g.friction = F.BALL_MASS, 1, 1, [_mu(settings), 0.0, 0.0]
 
 
 def _add_body(parent, b: Body, pos, frame, friction: float):
@@ -103,11 +139,11 @@ def build_model(robot: RobotModel, settings: MujocoSettings, ball: bool) -> mujo
     for j in robot.joints:
         frame[j.child] = j.anchor
     root = robot.bodies[0]
-    bodies = {root.name: _add_body(s.worldbody, root, (0.0, 0.0, 1.0), frame[root.name], settings.friction)}
+    bodies = {root.name: _add_body(s.worldbody, root, (0.0, 0.0, 1.0), frame[root.name], _mu(settings))}
     bodies[root.name].add_freejoint().name = "root"
     for j in robot.joints:
         pos = [a - p for a, p in zip(j.anchor, frame[j.parent])]
-        child = _add_body(bodies[j.parent], robot.body[j.child], pos, frame[j.child], settings.friction)
+        child = _add_body(bodies[j.parent], robot.body[j.child], pos, frame[j.child], _mu(settings))
         hinge = child.add_joint()
         hinge.name, hinge.type, hinge.axis = j.name, mujoco.mjtJoint.mjJNT_HINGE, list(j.axis)
         hinge.range, hinge.limited = [j.lower, j.upper], mujoco.mjtLimited.mjLIMITED_TRUE
@@ -154,8 +190,15 @@ class MujocoBackend:
         self._motor_dofs = np.sort(self._dadr)
         self._motor_rows = np.arange(len(self._dadr))
         self._motor_target = np.zeros(len(self._dadr))
+        surface = np.full(m.ngeom, _ROBOT)
+        surface[self._ground] = _FIELD
+        if ball:
+            surface[self._ball_geom] = _BALL
+        self._surface, self._pairs = surface, _pair_table()
+        self._ode = settings.contacts == Contacts.ode
         self._snapshots: dict[int, tuple] = {}
         self._state: RawState | None = None
+        self._vel: tuple[np.ndarray, np.ndarray] | None = None
         self._roll: tuple | None = None
         mujoco.mj_forward(m, self.data)
 
@@ -193,7 +236,7 @@ class MujocoBackend:
 
     def _settle(self) -> None:
         mujoco.mj_forward(self.model, self.data)
-        self._state = None
+        self._state = self._vel = None
 
     def save(self) -> int:
         d = self.data
@@ -226,16 +269,63 @@ class MujocoBackend:
         for _ in range(self._substeps):
             mujoco.mj_step1(m, d)
             d.efc_aref[rows] = (target - d.qvel[dofs]) * inv_dt
+            if self._ode:
+                self._ode_contacts(inv_dt)
             mujoco.mj_step2(m, d)
-        self._state = None
+        # mj_step2 integrates after computing the step's kinematics: bring the body poses and
+        # velocities to the integrated state (what ``state`` reads); the contacts and their
+        # forces stay those of the step just solved, as the server's perceptors report them
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_comVel(m, d)
+        self._state = self._vel = None
+
+    def _ode_contacts(self, inv_dt: float) -> None:
+        """ODE's contact rows (dxJointContact, dWorldStep) on MuJoCo's (``_ode_kernel.ode_rows``)."""
+        d = self.data
+        ode_rows(d.nefc, len(self._motor_rows), d.efc_type, d.efc_id, d.efc_vel, d.efc_pos, d.efc_aref, d.efc_R,
+                 d.efc_D, d.contact.geom, d.contact.friction, d.contact.mu, self._surface, self._pairs,
+                 F.CONTACT_SURFACE_LAYER, inv_dt, _ELLIPTIC)
+
+    def ode_contacts_reference(self, inv_dt: float) -> None:
+        """``_ode_contacts`` in numpy, readable (tests compare the two): J v' = c - CFM f per row,
+        i.e. R = CFM / h and aref = (c - J v) / h. Normal: c = ERP (depth - layer) / h, or the
+        bounce -e v_n if the ball comes in faster than its minimum; tangents: c = 0, CFM = slip."""
+        d, first = self.data, len(self._motor_rows)
+        n = d.nefc
+        rows = np.flatnonzero(d.efc_type[first:n] == _ELLIPTIC) + first
+        if not rows.size:
+            return
+        ids = d.efc_id[rows]
+        normal = np.ones(len(rows), bool)
+        normal[1:] = ids[1:] != ids[:-1]  # a contact's rows: its normal, then its two tangents
+        g = d.contact.geom[ids]
+        erp, cfm, slip, bounce, min_bounce = self._pairs[self._surface[g[:, 0]], self._surface[g[:, 1]]].T
+        vel = d.efc_vel[rows]
+        depth = np.maximum(-d.efc_pos[rows] - F.CONTACT_SURFACE_LAYER, 0.0)
+        c = erp * depth * inv_dt
+        c = np.where(-vel > min_bounce, np.maximum(c, -bounce * vel), c)
+        c = np.where(normal, c, 0.0)
+        R = np.where(normal, cfm, slip) * inv_dt
+        d.efc_aref[rows] = (c - vel) * inv_dt
+        d.efc_R[rows] = R
+        d.efc_D[rows] = 1.0 / R
+        # MuJoCo's elliptic cone is continuous only if a tangent row's D is its normal's times
+        # (friction / cone mu)^2: the cone's mu follows from the two R (the Coulomb bound stays
+        # the geoms' friction, _ODE_MU)
+        con = ids[normal]
+        d.contact.mu[con] = d.contact.friction[con, 0] * np.sqrt(slip[normal] / cfm[normal])
 
     def _velocities(self) -> tuple[np.ndarray, np.ndarray]:
-        """World linear velocity at each robot body's centre of mass, and angular velocity."""
-        d = self.data
-        cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
-        centre = d.subtree_com[self._torso]
-        lin = cvel[:, 3:] + np.cross(cvel[:, :3], d.xipos[self._bodies] - centre)
-        return lin, cvel[:, :3]
+        """World linear velocity at each robot body's centre of mass, and angular velocity, of
+        the state now: computed once per state (drag and ``state`` both read them)."""
+        if self._vel is None:
+            d = self.data
+            cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
+            w, r = cvel[:, :3], d.xipos[self._bodies] - d.subtree_com[self._torso]
+            a, b = _CROSS  # w x r by columns: np.cross costs ten times as much on these small arrays
+            self._vel = (cvel[:, 3:] + w[:, a] * r[:, b] - w[:, b] * r[:, a], w)
+        return self._vel
 
     def _apply_drag(self) -> None:
         d = self.data

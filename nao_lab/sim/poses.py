@@ -8,7 +8,9 @@ start from and end in these poses.
 Start poses: standing in the zero pose or FC Portugal's bent-knee stance, lying face up or
 face down (placed, then settled), and a real fall from standing forward or backward (FC
 Portugal's Fall_Front / Fall_Back targets tracked from its Zero pose until the robot lies
-still). The simulator builds each one the first time it is asked for and snapshots it.
+still), optionally followed by FC Portugal's Get_Up state 0 (its Zero pose until reached and the
+gyro calm: what its get-ups start from on the server, simspark_traces' ``getup_zero`` phase).
+The simulator builds each one the first time it is asked for and snapshots it.
 """
 
 from __future__ import annotations
@@ -38,7 +40,8 @@ FCP_POSES: dict[str, dict[int, float]] = {
 Pose = StrEnum("Pose", {name: name for name in FCP_POSES})
 # the start poses as a choice (``env.start_pose``)
 StartPoseName = StrEnum("StartPoseName", {name: name for name in (
-    "standing_zero", "standing_bent_knees", "lying_face_up", "lying_face_down", "fall_back", "fall_forward")})
+    "standing_zero", "standing_bent_knees", "lying_face_up", "lying_face_down", "fall_back", "fall_forward",
+    "fall_back_zero", "fall_forward_zero")})
 
 
 def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
@@ -72,6 +75,17 @@ class StartPose:
     until_still: bool = False  # keep going (up to max_time) until the torso is still
     max_time: float = 0.0
     drop: float = 0.001  # m of clearance at placement
+    # then, lying still, track this joint set until reached and calm (FC Portugal's Get_Up state 0)
+    ready_joints: str | None = None
+
+
+# FC Portugal's Get_Up state 0 (its Get_Up behaviour; the server traces' getup_zero phase): its Zero
+# pose until every joint is within READY_TOLERANCE of it, then READY_CALM_CYCLES cycles in a row with
+# every gyro axis under READY_CALM_GYRO; at most READY_MAX_CYCLES.
+READY_TOLERANCE = 0.012  # deg
+READY_CALM_GYRO = 10.0  # deg/s
+READY_CALM_CYCLES = 4
+READY_MAX_CYCLES = 100
 
 
 START_POSES: dict[str, StartPose] = {
@@ -81,6 +95,10 @@ START_POSES: dict[str, StartPose] = {
     "lying_face_down": StartPose("lying_face_down", "fcp_zero", pitch=math.pi / 2, settle_time=1.0, until_still=True, max_time=3.0, drop=0.01),
     "fall_back": StartPose("fall_back", "fcp_zero", settle_joints="fall_back", settle_time=1.0, until_still=True, max_time=4.0),
     "fall_forward": StartPose("fall_forward", "fcp_zero", settle_joints="fall_front", settle_time=1.0, until_still=True, max_time=4.0),
+    "fall_back_zero": StartPose("fall_back_zero", "fcp_zero", settle_joints="fall_back", settle_time=1.0, until_still=True,
+                                max_time=4.0, ready_joints="fcp_zero"),
+    "fall_forward_zero": StartPose("fall_forward_zero", "fcp_zero", settle_joints="fall_front", settle_time=1.0,
+                                   until_still=True, max_time=4.0, ready_joints="fcp_zero"),
 }
 
 

@@ -21,7 +21,8 @@ from nao_lab.robot.kinematics import axis_angle, lowest_point
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.actuation import CommandDelay, TargetTracker
 from nao_lab.sim.backend import PhysicsBackend, RawState, StartState
-from nao_lab.sim.poses import StartPose, named_joint_angles, start_pose
+from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYCLES, READY_TOLERANCE, StartPose,
+                               named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
 
@@ -183,6 +184,11 @@ class Simulator:
         return self.backend.roll_ball(stop_speed, max_cycles)
 
     @property
+    def in_flight_deg(self) -> np.ndarray:
+        """Degrees each joint will still move under the commands sent but not yet realised."""
+        return self.delay.in_flight * self.cycle * _DEG
+
+    @property
     def deepest_penetration(self) -> float:
         """m: this episode's deepest self-penetration beyond the pairs' resting overlap."""
         return float(self.referee.deepest)
@@ -211,8 +217,23 @@ class Simulator:
             still = 0 if moving else still + 1
             if k + 1 >= steps and (not pose.until_still or still >= 5):
                 break
+        if pose.ready_joints:
+            self._get_ready(named_joint_angles(self.robot, pose.ready_joints))
         # The snapshot starts with the motors at rest, so every episode begins the same way.
         self.backend.set_joint_speeds(np.zeros(len(self.robot.joints)))
+
+    def _get_ready(self, target: np.ndarray) -> None:
+        """FC Portugal's Get_Up state 0: ``target`` until reached (each joint within
+        READY_TOLERANCE, nothing in flight), then the gyro calm for READY_CALM_CYCLES cycles."""
+        calm = 0
+        for _ in range(READY_MAX_CYCLES):
+            p = self.last
+            reached = (np.abs(p.q - target * _DEG).max() < READY_TOLERANCE
+                       and np.abs(self.delay.in_flight * self.cycle * _DEG).max() < READY_TOLERANCE)
+            calm = calm + 1 if reached and np.abs(p.gyro).max() < READY_CALM_GYRO else 0
+            if calm >= READY_CALM_CYCLES:
+                return
+            self.step_targets(target)
 
     # -- cycles ------------------------------------------------------------------------------
     def step(self, speeds: np.ndarray | None, rng: np.random.Generator | None = None) -> Perception:

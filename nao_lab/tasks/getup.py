@@ -39,10 +39,12 @@ class Fall(StrEnum):
 class Start(StrEnum):
     fall = "fall"  # a real fall from standing
     placed = "placed"  # put down lying
+    fall_zero = "fall_zero"  # a real fall, then FC Portugal's Get_Up state 0 (its Zero pose until calm)
 
 
 FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
-         ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down"}
+         ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down",
+         ("fall_zero", "back"): "fall_back_zero", ("fall_zero", "front"): "fall_forward_zero"}
 
 
 @dataclass(frozen=True)
@@ -190,7 +192,7 @@ class GetUpTask:
         motion_cycles = behaviour.cycles(cycle)
         k = 0
         for k in range(1, limit + 1):
-            targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q)
+            targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q, sim.in_flight_deg)
             _, _, terminated, _, info = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
             p = sim.last
             h = info["head_height"]

@@ -304,7 +304,7 @@ class KickTask:
             if failed:
                 break
             active = player.slot_index
-            targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q)
+            targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q, sim.in_flight_deg)
             _, _, terminated, _, info = self._hold(targets)
             p = sim.last
             lowest = min(lowest, float(p.torso_pos[2]))
