@@ -269,27 +269,40 @@ def measure_preset(name: str, cycles: int) -> dict:
     return out
 
 
-SWEEP = [
-    dict(time_step=0.005, solver_iterations=50, drag="bodies"),
-    dict(time_step=0.005, solver_iterations=50, drag="lumped"),
-    dict(time_step=0.005, solver_iterations=20, drag="lumped"),
-    dict(time_step=0.01, solver_iterations=50, drag="lumped"),
-    dict(time_step=0.01, solver_iterations=30, drag="lumped"),
-    dict(time_step=0.01, solver_iterations=30, drag="bodies"),
-    dict(time_step=0.01, solver_iterations=20, drag="lumped"),
-    dict(time_step=0.02, solver_iterations=50, drag="lumped"),
-    dict(time_step=0.02, solver_iterations=100, drag="lumped"),
-    dict(time_step=0.02, solver_iterations=60, drag="lumped", contact_erp=0.3),
-    dict(time_step=0.02, solver_iterations=30, drag="lumped"),
-]
+SWEEP = {  # per engine preset: what each physics knob costs, and whether the result stays sound
+    "pybullet": [
+        dict(time_step=0.005, solver_iterations=50, drag="bodies"),
+        dict(time_step=0.005, solver_iterations=50, drag="lumped"),
+        dict(time_step=0.005, solver_iterations=20, drag="lumped"),
+        dict(time_step=0.01, solver_iterations=50, drag="lumped"),
+        dict(time_step=0.01, solver_iterations=30, drag="lumped"),
+        dict(time_step=0.01, solver_iterations=30, drag="bodies"),
+        dict(time_step=0.01, solver_iterations=20, drag="lumped"),
+        dict(time_step=0.02, solver_iterations=50, drag="lumped"),
+        dict(time_step=0.02, solver_iterations=100, drag="lumped"),
+        dict(time_step=0.02, solver_iterations=60, drag="lumped", contact_erp=0.3),
+        dict(time_step=0.02, solver_iterations=30, drag="lumped"),
+    ],
+    "mujoco": [
+        dict(time_step=0.02, contacts="ode", drag="bodies"),
+        dict(time_step=0.02, contacts="ode", drag="lumped"),
+        dict(time_step=0.02, contacts="ode", drag="off"),
+        dict(time_step=0.02, contacts="soft", drag="bodies"),
+        dict(time_step=0.01, contacts="ode", drag="bodies"),
+        dict(time_step=0.005, contacts="ode", drag="bodies"),
+        dict(time_step=0.005, contacts="soft", drag="bodies"),
+    ],
+}
+SERVER_CYCLES_PER_S = 2700  # rcssserver3d 0.7.3, sync mode, one agent, this kind of machine (issue 12; another day)
 
 
-def sweep(cycles: int) -> list[dict]:
+def sweep(cycles: int, presets: list[str]) -> list[dict]:
     rows = []
-    for change in SWEEP:
-        settings = replace(preset("sim", "pybullet"), **change)
-        rate = float(np.median([bench_env(settings, "sine", cycles) for _ in range(REPEATS)]))
-        rows.append({**change, "contact_erp": settings.contact_erp, "env_sine_cycles_per_s": rate, **soundness(settings)})
+    for name in presets:
+        for change in SWEEP.get(name, []):
+            settings = replace(preset("sim", name), **change)
+            rate = float(np.median([bench_env(settings, "sine", cycles) for _ in range(REPEATS)]))
+            rows.append({"preset": name, "change": change, "env_sine_cycles_per_s": rate, **soundness(settings)})
     return rows
 
 
@@ -304,10 +317,12 @@ def table(results: dict) -> str:
         lines.append(f"{'':13s}  reset {p['reset_ms']:.2f} ms, memory {p['memory_mb_per_world']:.1f} MB/world, "
                      f"stand 10 s: head {p['head_height_after_10s']:.3f} m, joint speed {p['max_joint_speed_over_limit']:.2f} x limit, "
                      f"penetration {p['ground_penetration_mm']:.1f} mm, sound {p['sound']}")
+    lines.append(f"(the league's server, rcssserver3d 0.7.3 in sync mode: about {SERVER_CYCLES_PER_S} cycles/s on this kind of machine)")
     if results.get("sweep"):
-        lines += ["", "time_step  iters  drag    erp   env sine c/s  head 10 s  speed/limit  pen mm  sound"]
+        lines += ["", "preset    change                                          env sine c/s  head 10 s  speed/limit  pen mm  sound"]
         for r in results["sweep"]:
-            lines.append(f"{r['time_step']:9.3f}  {r['solver_iterations']:5d}  {r['drag']:6s}  {r['contact_erp']:4.2f}  {r['env_sine_cycles_per_s']:12.0f}  "
+            change = " ".join(f"{k}={v}" for k, v in r["change"].items())
+            lines.append(f"{r['preset']:8s}  {change:46s}  {r['env_sine_cycles_per_s']:12.0f}  "
                          f"{r['head_height_after_10s']:9.3f}  {r['max_joint_speed_over_limit']:11.2f}  {r['ground_penetration_mm']:6.1f}  {r['sound']}")
     return "\n".join(lines)
 
@@ -315,7 +330,7 @@ def table(results: dict) -> str:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cycles", type=int, default=2000, help="cycles per measurement")
-    parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast"])
+    parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast", "mujoco"])
     parser.add_argument("--no-sweep", action="store_true", help="skip the settings sweep")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
     args = parser.parse_args(argv)
@@ -323,7 +338,8 @@ def main(argv: list[str] | None = None) -> None:
     results = {"machine": {"cpus": os.cpu_count(), "python": os.sys.version.split()[0]},
                "cycles_per_measurement": args.cycles,
                "presets": [measure_preset(p, args.cycles) for p in args.presets],
-               "sweep": [] if args.no_sweep else sweep(args.cycles)}
+               "server_cycles_per_s": SERVER_CYCLES_PER_S,
+               "sweep": [] if args.no_sweep else sweep(args.cycles, args.presets)}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".json.tmp")

@@ -13,10 +13,20 @@ commands open loop through our league emulation (one-cycle delay, speed clamp):
 - get-ups (back, front): from the start of the fall (standing in Zero) and from the start of
   the get-up (lying); the head-height curve's RMS error and the outcome (standing or not);
 - kick: from the bent-knee stance just before the kick, the ball where the trainer put it; ball
-  distance and direction.
+  distance and direction;
+- ball (type 0; ``r0_ball_contact``): the server's calibration shots repeated here, the robot
+  standing in the bent-knee stance: roll-outs set sliding without spin (distance, speed after
+  the first cycle), a drop from 0.5 m (bounce apexes), launches at an elevation (distance,
+  first landing, apex), and shots at the right foot's front face (rebound over incoming speed).
 
-Writes ``bench/fidelity.json`` and prints a table. ``--sim pybullet_fast`` and setting
-overrides (``--set lateral_friction=2``) measure other settings.
+Closed loop (``getup_closed``): FC Portugal's get-ups played as on the server, from our own fall,
+through ``mode=evaluate experiment=fcp_getup`` (its Get_Up state 0, slot engine and Zero_Bent_Knees,
+the server's self-collision test): stands or not without noise, and the success rate over
+``--trials`` trials with the evaluation's noise.
+
+``make fidelity`` measures every engine (``--sim pybullet mujoco``), writes ``bench/fidelity.json``
+and prints each engine's table, then the figures side by side. Setting overrides
+(``--set friction=2``) measure other settings of one engine.
 """
 
 from __future__ import annotations
@@ -32,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.robot import build_robot
+from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import axis_angle, body_poses, lowest_point
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.backend import StartState
@@ -222,8 +233,84 @@ def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
             "server_fell": bool(trace.head[end, 2] < 0.3), "ours_fell": bool(ours["head"][-1, 2] < 0.3)}
 
 
+BALL_SPOT = np.array([3.0, 6.0])  # where the server's shots were made, from the robot: (-10, 6) - (-13, 0)
+
+
+def _ball_run(sim: Simulator, pos, vel, cycles: int, stop_speed: float = 0.0) -> np.ndarray:
+    """The ball's positions, cycle by cycle, from ``pos`` at ``vel`` (no spin), the robot holding still."""
+    sim.place_ball(tuple(pos), tuple(vel))
+    out = [np.asarray(pos, float)]
+    for _ in range(cycles):
+        p = sim.step(None)
+        out.append(p.ball_pos.copy())
+        if stop_speed and np.linalg.norm(out[-1][:2] - out[-2][:2]) / sim.cycle < stop_speed:
+            break
+    return np.array(out)
+
+
+def _rest_height(sim: Simulator) -> float:
+    return float(_ball_run(sim, (*BALL_SPOT, 0.045), (0.0, 0.0, 0.0), 25)[-1, 2])
+
+
+def _apexes(z: np.ndarray, n: int) -> list[float]:
+    """The first ``n`` local maxima of a bouncing ball's height after its first impact."""
+    k = int(np.argmin(z[:60]))
+    peaks = [float(z[i]) for i in range(k + 1, len(z) - 1) if z[i] >= z[i - 1] and z[i] > z[i + 1]]
+    return peaks[:n]
+
+
+def fidelity_ball(sim: Simulator, folder: Path = TRACES) -> dict:
+    """The server's ball calibration (r0_ball_contact.json) repeated: each figure ours / server."""
+    ref = json.loads((folder / "r0_ball_contact.json").read_text())
+    sim.reset("standing_bent_knees")
+    rest = _rest_height(sim)
+    out: dict = {"rest_height_m": [rest, ref["drop"]["rest_centre_m"]]}
+    rollout = []
+    for r in ref["rollout"]:
+        v = r["v0_mps"]
+        traj = _ball_run(sim, (*BALL_SPOT, rest), (v, 0.0, 0.0), 600, stop_speed=0.005)
+        speed1 = float(np.linalg.norm(traj[2, :2] - traj[1, :2]) / sim.cycle)
+        rollout.append({"v0_mps": v, "distance_m": [float(np.linalg.norm(traj[-1, :2] - traj[0, :2])), r["distance_m"]],
+                        "speed_after_first_cycle_mps": [speed1, r["speed_first_cycles_mps"][1]]})
+    out["rollout"] = rollout
+    drop = ref["drop"]
+    z = _ball_run(sim, (*BALL_SPOT, drop["release_centre_m"]), (0.0, 0.0, 0.0), 200)[:, 2]
+    out["drop_apex_m"] = [_apexes(z, len(drop["apex_centre_m"])), drop["apex_centre_m"]]
+    launch = []
+    for r in ref["launch"]:
+        th = math.radians(r["elevation_deg"])
+        v = (r["v0_mps"] * math.cos(th), 0.0, r["v0_mps"] * math.sin(th))
+        traj = _ball_run(sim, (*BALL_SPOT, rest), v, 600, stop_speed=0.005)
+        d = np.linalg.norm(traj[:, :2] - traj[0, :2], axis=1)
+        low = np.nonzero(traj[1:, 2] <= rest + 0.002)[0]  # first landing: back at rest height
+        launch.append({"v0_mps": r["v0_mps"], "elevation_deg": r["elevation_deg"],
+                       "distance_m": [float(d[-1]), r["distance_m"]],
+                       "first_landing_m": [float(d[low[0] + 1]) if low.size else float("nan"), r["first_landing_m"]],
+                       "apex_m": [float(traj[:, 2].max()), r["apex_m"]]})
+    out["launch"] = launch
+    foot_box = sim.box_names.index("rfoot")
+    half = sim.robot.body["rfoot"].size[0] / 2
+    foot = []
+    for r in ref["foot"]:
+        sim.reset("standing_bent_knees")
+        centre, rot = sim.last.box_pos[foot_box].copy(), sim.last.box_rot[foot_box].copy()
+        ahead = rot[:, 0] / np.linalg.norm(rot[:2, 0])  # the foot's forward axis, flat
+        ahead[2] = 0.0
+        start = centre[:2] + ahead[:2] * (half + F.BALL_RADIUS + 0.02)  # contact.py's 2 cm gap
+        v = r["v_shot_mps"]
+        traj = _ball_run(sim, (*start, rest), (-v * ahead[0], -v * ahead[1], 0.0), 8)
+        along = np.diff(traj[:, :2], axis=0) @ ahead[:2] / sim.cycle  # + = away from the foot
+        incoming = float(-along.min())
+        rebound = float(along[int(np.argmin(along)) + 1:].max(initial=0.0))
+        foot.append({"v_shot_mps": v, "rebound_over_incoming": [rebound / incoming if incoming > 0 else float("nan"),
+                                                                 r["rebound_over_incoming"]]})
+    out["foot"] = foot
+    return out
+
+
 EXPERIMENTS = {"stand": fidelity_stand, "sweep": fidelity_sweep, "getup_back": fidelity_getup,
-               "getup_front": fidelity_getup, "kick": fidelity_kick}
+               "getup_front": fidelity_getup, "kick": fidelity_kick, "ball": fidelity_ball}
+ONE_TYPE = {"ball": 0}  # experiments recorded for one robot type only
 
 
 def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Path = TRACES) -> dict:
@@ -233,9 +320,43 @@ def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Pa
         sim = Simulator(robot, make_backend(robot, settings, ball=True),
                         RefereeSettings(penalty="off"), ServerSettings())
         for name in experiments:
+            if name in ONE_TYPE:
+                if ONE_TYPE[name] == t:
+                    results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, folder)
+                continue
             results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, load_trace(t, name, folder))
         sim.close()
     return results
+
+
+FCP_GETUPS = ROOT.parent / "shared" / "fcp" / "behaviors" / "slot"
+
+
+def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: int = 20) -> dict:
+    """FC Portugal's get-ups through mode=evaluate experiment=fcp_getup on ``sim`` (a preset name
+    and its ``sim.<key>=<value>`` overrides): noiseless (one trial) and over ``trials`` noisy ones."""
+    from hydra import compose, initialize_config_dir
+
+    from nao_lab.cli import CONF_DIR
+    from nao_lab.config import typed
+    from nao_lab.skills import judge
+
+    quiet = ["evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0", "evaluate.noise_joint=0",
+             "evaluate.noise_command=0"]
+    out: dict = {}
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        for t in types:
+            for fall, name in (("back", "Get_Up_Back"), ("front", "Get_Up_Front")):
+                base = ["mode=evaluate", "experiment=fcp_getup", f"robot=nao{t}", f"task.fall={fall}", f"sim={sim}",
+                        *overrides, f"behaviour.file={FCP_GETUPS / f'r{t}' / f'{name}.xml'}", "evaluate.workers=0"]
+                calm = judge(typed(compose(config_name="config", overrides=[*base, "evaluate.trials=1", *quiet])))
+                noisy = judge(typed(compose(config_name="config", overrides=[*base, f"evaluate.trials={trials}"])))
+                trace = load_trace(t, f"getup_{fall}")
+                out.setdefault(f"r{t}", {})[fall] = {
+                    "server_stands": bool(trace.head[-1, 2] > STANDING_HEAD),
+                    "noiseless_stands": bool(calm.figures["success_rate"] > 0),
+                    "success_rate": noisy.figures["success_rate"], "trials": trials}
+    return out
 
 
 def table(results: dict) -> str:
@@ -256,6 +377,24 @@ def table(results: dict) -> str:
                 a, b = v["from_fall"], v["from_getup_zero"]
                 lines.append(f"  {k}: server {'stands' if v['server_stands'] else 'falls'}; ours {'stands' if a['stands'] else 'falls'} "
                              f"({a['head_rms_m']:.3f} m), {'stands' if b['stands'] else 'falls'} ({b['head_rms_m']:.3f} m)")
+    if "getup_closed" in results:
+        lines.append("FC Portugal's get-ups closed loop from our fall (server / ours without noise / ours over noisy trials):")
+        for k, v in results["getup_closed"].items():
+            lines.append("  " + k + ": " + "; ".join(
+                f"{fall} {'stands' if g['server_stands'] else 'falls'} / {'stands' if g['noiseless_stands'] else 'falls'} / "
+                f"{100 * g['success_rate']:.0f}% of {g['trials']}" for fall, g in v.items()))
+    if "ball" in results:
+        for k, v in results["ball"].items():
+            ro = v["rollout"]
+            lines.append(f"ball ({k}; ours / server): rest {v['rest_height_m'][0]:.4f} / {v['rest_height_m'][1]:.4f} m; "
+                         f"drop apexes {' '.join(f'{a:.3f}' for a in v['drop_apex_m'][0])} / "
+                         f"{' '.join(f'{a:.3f}' for a in v['drop_apex_m'][1])} m")
+            lines.append("  roll-out distance ratio " + " ".join(
+                f"{r['v0_mps']:g}:{r['distance_m'][0] / r['distance_m'][1]:.2f}" for r in ro))
+            lines.append("  launch distance ratio " + " ".join(
+                f"{r['v0_mps']:g}@{r['elevation_deg']:g}:{r['distance_m'][0] / r['distance_m'][1]:.2f}" for r in v["launch"]))
+            lines.append("  foot rebound / incoming " + " ".join(
+                f"{r['v_shot_mps']:g}:{r['rebound_over_incoming'][0]:.2f}/{r['rebound_over_incoming'][1]:.2f}" for r in v["foot"]))
     if "kick" in results:
         lines.append("kick from ZBK (distance m, direction deg; ours / server):")
         for k, v in results["kick"].items():
@@ -265,30 +404,92 @@ def table(results: dict) -> str:
     return "\n".join(lines)
 
 
+def summary(engines: dict) -> dict:
+    """The issue's fidelity figures per engine, for the side-by-side table and the README."""
+    out = {}
+    for name, e in engines.items():
+        r = e["results"]
+        f: dict = {}
+        if "stand" in r:
+            f["stand_height_error_mm"] = max(abs(1000 * v["head_height_error_m"]) for v in r["stand"].values())
+        if "sweep" in r:
+            f["sweep_swept_rms_deg"] = [min(v["swept_joint_rms_mean_deg"] for v in r["sweep"].values()),
+                                        max(v["swept_joint_rms_mean_deg"] for v in r["sweep"].values())]
+            f["sweep_all_rms_deg"] = [min(v["all_joints_rms_deg"] for v in r["sweep"].values()),
+                                      max(v["all_joints_rms_deg"] for v in r["sweep"].values())]
+        for g in ("getup_back", "getup_front"):
+            if g in r:
+                f[f"{g}_replays_matching"] = sum(
+                    (v[s]["stands"] == v["server_stands"]) for v in r[g].values() for s in ("from_fall", "from_getup_zero"))
+                f[f"{g}_replays"] = 2 * len(r[g])
+        if "getup_closed" in r:
+            c = [(g["server_stands"], g["noiseless_stands"], g["success_rate"]) for v in r["getup_closed"].values()
+                 for g in v.values()]
+            f["closed_loop_matching"] = sum(s == o for s, o, _ in c)
+            f["closed_loop_getups"] = len(c)
+            f["closed_loop_success_when_server_stands"] = [min(x for s, _, x in c if s), max(x for s, _, x in c if s)]
+        if "kick" in r:
+            f["kick_distance_ratio"] = [v["distance_ratio"] for v in r["kick"].values()]
+        if "ball" in r:
+            b = r["ball"]["r0"]
+            f["ball_drop_apex_error_m"] = max(abs(a - s) for a, s in zip(*b["drop_apex_m"]))
+            f["ball_rollout_ratio"] = [min(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"]),
+                                       max(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"])]
+            f["ball_launch_ratio"] = [min(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"]),
+                                      max(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"])]
+        out[name] = f
+    return out
+
+
+def side_by_side(summ: dict) -> str:
+    names = list(summ)
+    keys = [k for k in summ[names[0]] if all(k in summ[n] for n in names)]
+
+    def fmt(v):
+        if isinstance(v, list):
+            return "-".join(f"{x:.2f}" for x in v) if len(v) == 2 else " ".join(f"{x:.2f}" for x in v)
+        return f"{v:.3f}" if isinstance(v, float) else str(v)
+    width = max(len(k) for k in keys)
+    lines = [f"{'':{width}}  " + "  |  ".join(names)]
+    lines += [f"{k:{width}}  " + "  |  ".join(fmt(summ[n][k]) for n in names) for k in keys]
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> None:
     from nao_lab.config import preset
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sim", default="pybullet", help="sim preset (conf/sim/<name>.yaml)")
-    parser.add_argument("--set", nargs="*", default=[], help="setting overrides, e.g. lateral_friction=2 grip=200")
+    parser.add_argument("--sim", nargs="+", default=["pybullet", "mujoco"], help="sim presets (conf/sim/<name>.yaml)")
+    parser.add_argument("--set", nargs="*", default=[], help="setting overrides of every --sim, e.g. friction=2")
     parser.add_argument("--types", nargs="*", type=int, default=list(range(5)))
-    parser.add_argument("--experiments", nargs="*", default=list(EXPERIMENTS))
+    parser.add_argument("--experiments", nargs="*", default=[*EXPERIMENTS, "getup_closed"])
+    parser.add_argument("--trials", type=int, default=20, help="noisy trials of each closed-loop get-up")
     parser.add_argument("--out", default=str(ROOT / "bench" / "fidelity.json"))
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     if not TRACES.exists():
         raise SystemExit(f"error: {TRACES} is absent; make fidelity needs the shared reference traces")
-    settings = preset("sim", args.sim)
-    changes = {}
-    for item in args.set:
-        key, _, value = item.partition("=")
-        changes[key] = type(getattr(settings, key))(value) if not isinstance(getattr(settings, key), str) else value
-    settings = replace(settings, **changes)
-    results = measure(settings, args.types, args.experiments)
+    engines = {}
+    for name in args.sim:
+        settings = preset("sim", name)
+        changes = {}
+        for item in args.set:
+            key, _, value = item.partition("=")
+            if not hasattr(settings, key):
+                raise SystemExit(f"error: --set {item}: sim={name} has no setting {key!r}")
+            old = getattr(settings, key)
+            changes[key] = value if isinstance(old, str) else type(old)(value)
+        settings = replace(settings, **changes)
+        results = measure(settings, args.types, [e for e in args.experiments if e in EXPERIMENTS])
+        if "getup_closed" in args.experiments:
+            results["getup_closed"] = closed_loop_getups(name, [f"sim.{x}" for x in args.set], args.types, args.trials)
+        engines[name] = {"settings": asdict(settings), "results": results}
+        log.info("== sim=%s\n%s\n", name, table(results))
+    summ = summary(engines)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"sim": args.sim, "settings": asdict(settings), "results": results}, indent=2))
-    log.info("%s\n\nwritten to %s", table(results), out)
+    out.write_text(json.dumps({"engines": engines, "summary": summ}, indent=2))
+    log.info("side by side:\n%s\n\nwritten to %s", side_by_side(summ), out)
 
 
 if __name__ == "__main__":

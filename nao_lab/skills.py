@@ -8,7 +8,7 @@ import os
 import shutil
 import signal
 import threading
-from dataclasses import asdict, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -156,7 +156,20 @@ def _initial_behaviour(b, robot, out_dir: Path, resumed: bool):
     return init
 
 
-def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
+@dataclass(frozen=True)
+class Judged:
+    """mode=evaluate's trials of a behaviour file, before anything is written."""
+
+    cfg: DictConfig  # the config played (the file's recorded settings applied)
+    spec: WorldSpec
+    robot_type: int
+    recorded: dict
+    outs: list
+    figures: dict
+
+
+def judge(cfg: DictConfig) -> Judged:
+    """Play ``behaviour.file`` in ``evaluate.trials`` noisy trials as mode=evaluate does."""
     b = settings(cfg.behaviour)
     if not b.file:
         raise NaoLabError("mode=evaluate needs behaviour.file=<xml> (either format)")
@@ -179,9 +192,15 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
             outs = evaluate_behaviour(evaluator, behaviour, e.trials, e.seed)
     finally:
         evaluator.close()
-    figures = summarise_trials(spec.task, outs).figures
+    return Judged(cfg, spec, parts.robot.type_id, recorded, outs, summarise_trials(spec.task, outs).figures)
+
+
+def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
+    j = judge(cfg)
+    cfg, spec, outs, figures = j.cfg, j.spec, j.outs, j.figures
     played = {k: to_attribute(OmegaConf.select(cfg, k)) for k in ("behaviour.profile", *recorded_settings(cfg))}
-    result = {"behaviour": str(b.file), "robot_type": parts.robot.type_id, **figures,
+    b = settings(cfg.behaviour)
+    result = {"behaviour": str(b.file), "robot_type": j.robot_type, **figures,
               "fitness_mean": float(np.nanmean([o.fitness for o in outs])) if outs else None,
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
               "referee": asdict(spec.referee), "server": asdict(spec.server)}

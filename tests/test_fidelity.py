@@ -20,3 +20,30 @@ def test_the_faithful_preset_replays_the_stand_and_the_r0_back_get_up():
     for start in ("from_fall", "from_getup_zero"):
         assert getup[start]["stands"], start
         assert getup[start]["head_rms_m"] == pytest.approx(0.01, abs=0.01), start
+
+
+def test_mujoco_replays_the_stand_both_r0_get_ups_and_the_servers_ball():
+    """sim=mujoco (the server's contact law at its step): bench/fidelity.json's figures, loosely."""
+    folder = shared_file("reference", "simspark_traces", "r0_ball_contact.json").parent
+    results = measure(preset("sim", "mujoco"), types=[0], experiments=("stand", "getup_back", "getup_front", "ball"),
+                      folder=folder)
+    assert abs(results["stand"]["r0"]["head_height_error_m"]) < 0.001  # 0.1 mm measured
+    for side in ("getup_back", "getup_front"):
+        g = results[side]["r0"]
+        assert g["server_stands"] and g["from_fall"]["stands"], side
+        assert g["from_fall"]["head_rms_m"] < 0.02, side  # 0.006-0.007 m measured
+    ball = results["ball"]["r0"]
+    assert abs(ball["rest_height_m"][0] - ball["rest_height_m"][1]) < 0.0005
+    for ours, server in zip(*ball["drop_apex_m"]):
+        assert ours == pytest.approx(server, abs=0.005)  # bounces within 1 mm measured
+    for r in ball["rollout"]:
+        assert r["distance_m"][0] == pytest.approx(r["distance_m"][1], rel=0.06)  # 0.96-0.97 measured
+
+
+def test_mujoco_stands_fc_portugals_r0_get_ups_closed_loop():
+    """FC Portugal's r0 get-ups as on the server (experiment=fcp_getup), from our own fall, no noise."""
+    shared_file("fcp", "behaviors", "slot", "r0", "Get_Up_Front.xml")
+    from nao_lab.fidelity import closed_loop_getups
+
+    r0 = closed_loop_getups("mujoco", [], types=[0], trials=2)["r0"]
+    assert r0["back"]["noiseless_stands"] and r0["front"]["noiseless_stands"]

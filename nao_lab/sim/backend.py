@@ -89,8 +89,10 @@ class PhysicsBackend(Protocol):
     def shift(self, dx: float, dy: float, yaw: float) -> None:
         """Move the robot as it stands by (dx, dy) and turn it by ``yaw`` about the vertical (beam noise)."""
 
-    def place_ball(self, pos: tuple[float, float, float] | None) -> None:
-        """Put the ball at rest at ``pos`` (None: out of play)."""
+    def place_ball(self, pos: tuple[float, float, float] | None,
+                   vel: tuple[float, float, float] | None = None) -> None:
+        """Put the ball at ``pos`` (None: out of play), at rest or moving at ``vel`` without spin
+        (as the server's trainer command sets it)."""
 
     def save(self) -> int:
         """Snapshot the whole world; returns a handle for ``restore``."""

@@ -225,13 +225,15 @@ class MujocoBackend:
         d.qpos[3:7] = out
         self._settle()
 
-    def place_ball(self, pos) -> None:
+    def place_ball(self, pos, vel=None) -> None:
         if self._ball is None:
             raise ValueError("this world has no ball: build it with ball=True")
         d, a, v = self.data, self._ball_q, self._ball_v
         d.qpos[a:a + 3] = pos if pos is not None else _PARKED
         d.qpos[a + 3:a + 7] = (1.0, 0.0, 0.0, 0.0)
         d.qvel[v:v + 6] = 0.0
+        if vel is not None:
+            d.qvel[v:v + 3] = vel
         self._settle()
 
     def _settle(self) -> None:

@@ -212,12 +212,12 @@ class PybulletBackend:
         pb.resetBasePositionAndOrientation(self._robot, [pos[0] + dx, pos[1] + dy, pos[2]], new_quat, physicsClientId=c)
         self._state = None
 
-    def place_ball(self, pos) -> None:
+    def place_ball(self, pos, vel=None) -> None:
         if self._ball is None:
             raise ValueError("this world has no ball: build it with ball=True")
         c = self._client
         pb.resetBasePositionAndOrientation(self._ball, pos if pos is not None else self._PARKED, (0, 0, 0, 1), physicsClientId=c)
-        pb.resetBaseVelocity(self._ball, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        pb.resetBaseVelocity(self._ball, list(vel) if vel is not None else [0, 0, 0], [0, 0, 0], physicsClientId=c)
         self._state = None
 
     def save(self) -> int:

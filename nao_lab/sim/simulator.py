@@ -170,9 +170,11 @@ class Simulator:
         return self.last
 
     # -- the ball -----------------------------------------------------------------------
-    def place_ball(self, pos: tuple[float, float, float] | None) -> Perception:
-        """Put the ball at rest at ``pos`` (None: out of play) between cycles; senses again."""
-        self.backend.place_ball(pos)
+    def place_ball(self, pos: tuple[float, float, float] | None,
+                   vel: tuple[float, float, float] | None = None) -> Perception:
+        """Put the ball at ``pos`` (None: out of play), at rest or moving at ``vel`` (no spin),
+        between cycles; senses again."""
+        self.backend.place_ball(pos, vel)
         return self.refresh()
 
     def ball_contacts(self) -> tuple[str, ...]:

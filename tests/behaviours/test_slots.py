@@ -94,3 +94,21 @@ def test_a_direct_move_sends_the_pose_at_once_and_bad_modes_are_refused():
     assert (_move("direct", q0, pose) == 0).all()
     with pytest.raises(ValueError, match="after_move='slow'"):
         _move("slow", q0, pose)
+
+
+def test_fc_portugals_harmonised_pose_paces_every_joint_to_arrive_together():
+    """FC Portugal's harmonize, hand-worked: what is left after the motion in flight, over the
+    whole pose, in as many cycles as its largest part needs at 7.03 deg a cycle."""
+    from nao_lab.behaviours.slots import PoseMove
+
+    step = math.degrees(R.joints[0].max_speed) * 0.02
+    pose, q = np.zeros(len(R.joints)), np.zeros(len(R.joints))
+    pose[HIP], pose[KNEE] = 1.5 * step, -0.3 * step  # the hip needs 2 cycles: both go halfway
+    m = PoseMove.for_robot(R, pose, 0.02, "fcp")
+    out = m.targets(q)
+    assert out[HIP] == pytest.approx(0.75 * step) and out[KNEE] == pytest.approx(-0.15 * step)
+    flight = np.zeros(len(R.joints))
+    flight[HIP] = 0.5 * step  # half a cycle's motion still to come: 1 step left, the pose itself
+    assert m.targets(q, flight)[HIP] == pytest.approx(1.5 * step)
+    flight[HIP] = -2.0 * step  # moving away: 3.5 steps left -> 4 cycles, the tracker asked for a quarter
+    assert m.targets(q, flight)[HIP] == pytest.approx(-2.0 * step + 3.5 * step / 4)

@@ -254,6 +254,77 @@ def test_a_rolling_balls_speed_decays_as_the_servers(engine):
     assert ball_decay_time(np.array(track)) == pytest.approx(0.94, abs=0.03)
 
 
+@pytest.mark.parametrize("pose", ["fall_back_zero", "fall_forward_zero"])
+def test_after_the_fall_fc_portugals_get_up_state_zero_brings_its_zero_pose(engine, pose):
+    """FC Portugal's Get_Up state 0 (task.start=fall_zero): lying after the fall, the joints move
+    from Fall_Back / Fall_Front to Zero (a joint the ground pins may stop short, as the state's
+    100-cycle limit allows) and the body is calm."""
+    from nao_lab.sim.poses import READY_CALM_GYRO, named_joint_angles
+
+    r, b, sim = _simulator(engine)
+    try:
+        p = sim.reset(pose)
+        q, gyro, head = p.q.copy(), p.gyro.copy(), p.head_pos[2]
+        fallen = sim.reset(pose.removesuffix("_zero")).q.copy()
+    finally:
+        sim.close()
+    zero = np.degrees(named_joint_angles(r, "fcp_zero"))
+    assert np.abs(fallen - zero).max() > 10  # the fall's own pose is not Zero
+    assert np.abs(q - zero).max() < 2.0 and np.abs(gyro).max() < READY_CALM_GYRO and head < 0.1
+
+
+def test_a_ball_placed_moving_slides_then_rolls_and_a_dropped_one_bounces(engine):
+    """The trainer's ball: placed at 2 m/s without spin, it moves at once and friction turns its
+    sliding into rolling (a solid sphere keeps 5/7 of its speed) and drag slows it; dropped from 0.5 m it bounces
+    (restitution 0.8 above 0.8 m/s) and comes to rest. How high is fidelity's business (make
+    fidelity: the server's first apex is 0.249 m; MuJoCo's test in tests/test_fidelity.py)."""
+    r, b, sim = _simulator(engine, ball=True)
+    try:
+        sim.reset("standing_bent_knees")
+        sim.place_ball((3.0, 6.0, F.BALL_RADIUS), (2.0, 0.0, 0.0))
+        x = [sim.step(None).ball_pos.copy() for _ in range(10)]
+        speeds = np.linalg.norm(np.diff(np.array(x)[:, :2], axis=0), axis=1) / sim.cycle
+        assert x[0][0] - 3.0 > 0.02  # moving from the first cycle
+        assert speeds[1] == pytest.approx(1.395, rel=0.05)  # the server's (r0_ball_contact: 5/7 of 2, less drag)
+        sim.place_ball((3.0, 6.0, 0.5 + F.BALL_RADIUS))
+        z = np.array([sim.step(None).ball_pos[2] for _ in range(300)])
+    finally:
+        sim.close()
+    first = int(np.argmin(z[:40]))
+    apex = z[first:first + 40].max()
+    assert 0.15 < apex < 0.5 and z[-1] == pytest.approx(F.BALL_RADIUS, abs=0.003)
+
+
+def test_the_ode_contact_kernel_computes_what_its_numpy_reference_does():
+    """``MujocoBackend``'s compiled contact rows against the readable numpy version, on states with
+    robot-ground, ball-ground and ball-robot contacts (the ball bouncing in at speed)."""
+    import mujoco
+
+    r, b, sim = _simulator("mujoco", ball=True)
+    try:
+        p = sim.reset("standing_bent_knees")
+        foot = p.box_pos[list(b.box_names).index("rfoot")]
+        sim.place_ball((foot[0] + 0.12, foot[1], F.BALL_RADIUS + 0.002), (-3.0, 0.0, -1.5))
+        checked = 0
+        for _ in range(8):
+            sim.step(np.zeros(len(r.joints)))
+            d = b.data
+            mujoco.mj_step1(b.model, d)
+            n, k = d.nefc, d.ncon
+            before = (d.efc_aref[:n].copy(), d.efc_R[:n].copy(), d.efc_D[:n].copy(), d.contact.mu[:k].copy())
+            b._ode_contacts(1.0 / b.model.opt.timestep)
+            fast = (d.efc_aref[:n].copy(), d.efc_R[:n].copy(), d.efc_D[:n].copy(), d.contact.mu[:k].copy())
+            d.efc_aref[:n], d.efc_R[:n], d.efc_D[:n], d.contact.mu[:k] = before
+            b.ode_contacts_reference(1.0 / b.model.opt.timestep)
+            slow = (d.efc_aref[:n], d.efc_R[:n], d.efc_D[:n], d.contact.mu[:k])
+            for a, c in zip(fast, slow):
+                np.testing.assert_allclose(a, c, rtol=1e-12, atol=1e-12)
+            checked += k
+    finally:
+        sim.close()
+    assert checked > 8  # contacts were there to compare
+
+
 def test_mujocos_motor_rows_are_the_first_rows_in_every_state():
     """The backend sets the motors' references on rows 0..J-1 without looking them up each substep:
     MuJoCo puts dof friction first, in dof order, whatever contacts come after."""
