@@ -1,12 +1,14 @@
 """The bench's workloads measure what they claim: every joint moves, nothing fouls, nobody falls."""
 
 import numpy as np
+import pytest
 
 from nao_lab import bench
 
 
-def test_sine_workload_moves_every_joint_without_fouls_or_falls():
-    settings = bench.preset("sim", "pybullet_fast")
+@pytest.mark.parametrize("preset", ["pybullet_fast", "mujoco"])
+def test_sine_workload_moves_every_joint_without_fouls_or_falls(preset):
+    settings = bench.preset("sim", preset)
     env, actions = bench._env_and_actions(settings, "sine", 400)
     env.reset(seed=0)
     swing = np.ptp(np.array(actions), axis=0)

@@ -32,7 +32,7 @@ import numpy as np
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
 from nao_lab.settings import coerce_fields
-from nao_lab.sim._ode_kernel import ode_rows
+from nao_lab.sim._mujoco_kernels import body_drag, body_velocities, fastest, ode_rows
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps
 
 
@@ -158,8 +158,7 @@ def build_model(robot: RobotModel, settings: MujocoSettings, ball: bool) -> mujo
     return s.compile()
 
 
-def _xyzw(wxyz) -> np.ndarray:
-    return np.array([wxyz[1], wxyz[2], wxyz[3], wxyz[0]])
+_XYZW = np.array([1, 2, 3, 0])  # MuJoCo's quaternions are w, x, y, z
 
 
 class MujocoBackend:
@@ -199,6 +198,7 @@ class MujocoBackend:
         self._snapshots: dict[int, tuple] = {}
         self._state: RawState | None = None
         self._vel: tuple[np.ndarray, np.ndarray] | None = None
+        self._lin, self._ang = np.zeros((len(self._bodies), 3)), np.zeros((len(self._bodies), 3))  # reused
         self._roll: tuple | None = None
         mujoco.mj_forward(m, self.data)
 
@@ -283,7 +283,7 @@ class MujocoBackend:
         self._state = self._vel = None
 
     def _ode_contacts(self, inv_dt: float) -> None:
-        """ODE's contact rows (dxJointContact, dWorldStep) on MuJoCo's (``_ode_kernel.ode_rows``)."""
+        """ODE's contact rows (dxJointContact, dWorldStep) on MuJoCo's (``_mujoco_kernels.ode_rows``)."""
         d = self.data
         ode_rows(d.nefc, len(self._motor_rows), d.efc_type, d.efc_id, d.efc_vel, d.efc_pos, d.efc_aref, d.efc_R,
                  d.efc_D, d.contact.geom, d.contact.friction, d.contact.mu, self._surface, self._pairs,
@@ -323,11 +323,18 @@ class MujocoBackend:
         the state now: computed once per state (drag and ``state`` both read them)."""
         if self._vel is None:
             d = self.data
-            cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
-            w, r = cvel[:, :3], d.xipos[self._bodies] - d.subtree_com[self._torso]
-            a, b = _CROSS  # w x r by columns: np.cross costs ten times as much on these small arrays
-            self._vel = (cvel[:, 3:] + w[:, a] * r[:, b] - w[:, b] * r[:, a], w)
+            lin, ang = self._lin, self._ang
+            body_velocities(d.cvel, d.xipos, d.subtree_com[self._torso], self._bodies, lin, ang)
+            self._vel = (lin, ang)
         return self._vel
+
+    def velocities_reference(self) -> tuple[np.ndarray, np.ndarray]:
+        """``_velocities`` in numpy (tests compare the two)."""
+        d = self.data
+        cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
+        w, r = cvel[:, :3], d.xipos[self._bodies] - d.subtree_com[self._torso]
+        a, b = _CROSS
+        return cvel[:, 3:] + w[:, a] * r[:, b] - w[:, b] * r[:, a], w
 
     def _apply_drag(self) -> None:
         d = self.data
@@ -337,8 +344,7 @@ class MujocoBackend:
         lin, ang = self._velocities()
         kl, ka = F.BODY_DRAG_LINEAR, F.BODY_DRAG_ANGULAR
         if self.settings.drag == Drag.bodies:
-            d.xfrc_applied[self._bodies, :3] = -kl * lin
-            d.xfrc_applied[self._bodies, 3:] = -ka * ang
+            body_drag(d.xfrc_applied, self._bodies, lin, ang, kl, ka)
         else:
             n = len(self._bodies)
             d.xfrc_applied[self._torso, :3] = -kl * n * lin[0]
@@ -395,12 +401,13 @@ class MujocoBackend:
             ball_pos = d.qpos[self._ball_q:self._ball_q + 3].copy()
             ball_vel = d.qvel[self._ball_v:self._ball_v + 3].copy()
         self._state = RawState(
-            q=d.qpos[self._qadr].copy(), qd=d.qvel[self._dadr].copy(), torso_pos=d.xpos[self._torso].copy(),
-            torso_quat=_xyzw(d.xquat[self._torso]), torso_rot=rot, torso_lin_vel=d.qvel[0:3].copy(),
-            torso_ang_vel=torso_ang, box_pos=d.geom_xpos[self._boxes].copy(),
-            box_rot=d.geom_xmat[self._boxes].reshape(-1, 3, 3).copy(), head_pos=d.xipos[self._head].copy(),
+            # (indexing with an array copies already)
+            q=d.qpos[self._qadr], qd=d.qvel[self._dadr], torso_pos=d.xpos[self._torso].copy(),
+            torso_quat=d.xquat[self._torso][_XYZW], torso_rot=rot, torso_lin_vel=d.qvel[0:3].copy(),
+            torso_ang_vel=torso_ang, box_pos=d.geom_xpos[self._boxes],
+            box_rot=d.geom_xmat[self._boxes].reshape(-1, 3, 3), head_pos=d.xipos[self._head].copy(),
             ball_pos=ball_pos, ball_vel=ball_vel,
-            max_link_speed=float(np.sqrt((lin ** 2).sum(1)).max()) if np.isfinite(lin).all() else math.inf,
+            max_link_speed=fastest(lin),
             contacts=self._contact_reading, touching=self._touching,
         )
         return self._state

@@ -295,9 +295,10 @@ def test_a_ball_placed_moving_slides_then_rolls_and_a_dropped_one_bounces(engine
     assert 0.15 < apex < 0.5 and z[-1] == pytest.approx(F.BALL_RADIUS, abs=0.003)
 
 
-def test_the_ode_contact_kernel_computes_what_its_numpy_reference_does():
-    """``MujocoBackend``'s compiled contact rows against the readable numpy version, on states with
-    robot-ground, ball-ground and ball-robot contacts (the ball bouncing in at speed)."""
+def test_the_mujoco_kernels_compute_what_their_numpy_references_do():
+    """``MujocoBackend``'s compiled contact rows and body velocities against the readable numpy
+    versions, on states with robot-ground, ball-ground and ball-robot contacts (the ball bouncing
+    in at speed)."""
     import mujoco
 
     r, b, sim = _simulator("mujoco", ball=True)
@@ -319,6 +320,9 @@ def test_the_ode_contact_kernel_computes_what_its_numpy_reference_does():
             slow = (d.efc_aref[:n], d.efc_R[:n], d.efc_D[:n], d.contact.mu[:k])
             for a, c in zip(fast, slow):
                 np.testing.assert_allclose(a, c, rtol=1e-12, atol=1e-12)
+            b._vel = None
+            for a, c in zip(b._velocities(), b.velocities_reference()):
+                assert np.array_equal(a, c)  # bit for bit: the same operations in the same order
             checked += k
     finally:
         sim.close()
