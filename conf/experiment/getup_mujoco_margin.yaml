@@ -10,5 +10,5 @@ defaults:
 behaviour:
   init_file: ???          # stage one's result.xml (experiments/getup/run_mujoco_<fall>/result.xml)
 optimiser:
-  max_generations: 250    # about 20 minutes on 2 cores
+  max_generations: 150    # about 15 minutes on 2 cores
   max_wall_time: 0.0      # no wall-time limit: the budget is the generations

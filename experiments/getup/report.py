@@ -98,22 +98,72 @@ def table_5_1() -> str:
     return "\n".join(lines)
 
 
+def _cell(ev: dict | None) -> str:
+    if ev is None:
+        return "(not run)"
+    lo, hi = ev["success_ci95"]
+    dur = f", {ev['duration_mean']:.2f} s" if ev["duration_mean"] else ""
+    return f"{100 * ev['success_rate']:.1f}% ({100 * lo:.0f}-{100 * hi:.0f}%){dur}, fouls {ev['fouls_mean']:.2f}"
+
+
 def fcp_table() -> str:
+    """FC Portugal's get-ups on both engines (evaluate_fcp.sh; SIM=mujoco writes fcp_mujoco/)."""
     server = _json(SERVER) or {}
-    lines = ["| type | file | server (rcssserver3d 0.7.3) | nao-lab success (95% CI) | duration | fouls/trial |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| type | file | server (rcssserver3d 0.7.3) | sim=pybullet: success (95% CI), time, fouls/trial | sim=mujoco |",
+             "|---|---|---|---|---|"]
     for t in range(5):
         for name, key in (("Get_Up_Back", "getup_back"), ("Get_Up_Front", "getup_front")):
-            ev = _json(HERE / "fcp" / f"r{t}_{name}" / "evaluation.json")
             srv = server.get(f"r{t}", {}).get(key, {}).get("success")
             srv_text = "-" if srv is None else ("stands" if srv else "falls")
-            if ev is None:
-                lines.append(f"| r{t} | {name} | {srv_text} | (not run) | | |")
-                continue
-            lo, hi = ev["success_ci95"]
-            dur = f"{ev['duration_mean']:.2f} s" if ev["duration_mean"] else "-"
-            lines.append(f"| r{t} | {name} | {srv_text} | {100 * ev['success_rate']:.1f}% ({100 * lo:.0f}-{100 * hi:.0f}%) "
-                         f"| {dur} | {ev['fouls_mean']:.2f} |")
+            cells = [_cell(_json(HERE / folder / f"r{t}_{name}" / "evaluation.json")) for folder in ("fcp", "fcp_mujoco")]
+            lines.append(f"| r{t} | {name} | {srv_text} | {cells[0]} | {cells[1]} |")
+    return "\n".join(lines)
+
+
+# MuJoCo runs: (run directory, what it is)
+MUJOCO_RUNS = (("run_mujoco_back_scratch", "back, from scratch (experiment=getup_mujoco), stopped"),
+               ("run_mujoco_back", "back, from the pybullet get-up (experiment=getup_mujoco_seeded)"),
+               ("run_mujoco_back_margin", "back, stage two (experiment=getup_mujoco_margin)"),
+               ("run_mujoco_front", "front, from scratch (experiment=getup_mujoco task.fall=front)"),
+               ("run_mujoco_front_margin", "front, stage two (experiment=getup_mujoco_margin task.fall=front)"))
+# 1,000-trial evaluations: (folder, behaviour, engine it was made on, engine judging it)
+TRANSFER = (("evaluation_mujoco_back_1000", "run_mujoco_back_margin/result.xml", "mujoco", "mujoco"),
+            ("evaluation_mujoco_front_1000", "run_mujoco_front_margin/result.xml", "mujoco", "mujoco"),
+            ("evaluation_best_getup_a_1000", "best_getup_a.xml", "pybullet", "pybullet"),
+            ("evaluation_best_getup_a_on_mujoco_1000", "best_getup_a.xml", "pybullet", "mujoco"),
+            ("evaluation_mujoco_back_on_pybullet_1000", "run_mujoco_back_margin/result.xml", "mujoco", "pybullet"),
+            ("evaluation_mujoco_front_on_pybullet_1000", "run_mujoco_front_margin/result.xml", "mujoco", "pybullet"))
+
+
+def mujoco_table() -> str:
+    lines = ["| run | success (summary, 95% CI) | time | 1st success gen (wall) | best gen | gens | fouls/trial | wall time |",
+             "|---|---|---|---|---|---|---|---|"]
+    for folder, label in MUJOCO_RUNS:
+        run = HERE / folder
+        if not (run / "generations.csv").exists():
+            continue
+        with (run / "generations.csv").open() as fh:
+            rows = list(csv.DictReader(fh))
+        first = next((r for r in rows if float(r["success_rate"]) > 0), None)
+        first_text = f"{first['generation']} ({float(first['wall_time']):.0f} s)" if first else "none"
+        s = _json(run / "summary.json")
+        if s is None:  # stopped before its summary
+            lines.append(f"| {label} | - | - | {first_text} | - | {rows[-1]['generation']} | - | {float(rows[-1]['wall_time']) / 60:.0f} min |")
+            continue
+        lo, hi = s["success_ci95"]
+        dur = f"{s['duration_mean']:.3f} s" if s["duration_mean"] else "-"
+        lines.append(f"| {label} | {100 * s['success_rate']:.1f}% ({100 * lo:.1f}-{100 * hi:.1f}%) of {s['trials']} | {dur} | "
+                     f"{first_text} | {s['best_generation']} | {s['total_generations']} | {_fouls(s)} | {s['wall_time'] / 60:.0f} min |")
+    lines += ["", "| behaviour | made on | judged on | success over 1,000 noisy trials (95% CI) | time | fouls/trial |",
+              "|---|---|---|---|---|---|"]
+    for folder, behaviour, made, judged in TRANSFER:
+        ev = _json(HERE / folder / "evaluation.json")
+        if ev is None:
+            continue
+        lo, hi = ev["success_ci95"]
+        dur = f"{ev['duration_mean']:.3f} s" if ev["duration_mean"] else "-"
+        lines.append(f"| {behaviour} | {made} | {judged} | {100 * ev['success_rate']:.1f}% ({100 * lo:.1f}-{100 * hi:.1f}%) "
+                     f"| {dur} | {_fouls(ev)} |")
     return "\n".join(lines)
 
 
@@ -121,3 +171,5 @@ if __name__ == "__main__":
     print(table_5_1())
     print()
     print(fcp_table())
+    print()
+    print(mujoco_table())

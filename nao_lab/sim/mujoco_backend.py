@@ -1,6 +1,6 @@
 """The NAO world in MuJoCo: the same ``RobotModel`` as MJCF built in code (``mujoco.MjSpec``).
 
-Choices (fidelity_notes.md, "MuJoCo"; not yet calibrated against the server's traces: issue 12):
+Choices (fidelity_notes.md, "MuJoCo"; measured against the server's traces by ``make fidelity``):
 - The model: each body framed at the anchor of the hinge that carries it, as the URDF; colliders
   only where the server has them; no self-contact (robot geoms contype 1 / conaffinity 0, the
   plane 0 / 1, the ball 1 / 1); angles in radians (MjSpec's default is degrees).
@@ -13,8 +13,13 @@ Choices (fidelity_notes.md, "MuJoCo"; not yet calibrated against the server's tr
   ``mj_step1`` and ``mj_step2`` each contact row gets ODE's equations (dWorldStep: J v' = c - CFM f),
   i.e. regulariser R = CFM / h and reference (c - J v) / h, with the pair's soft ERP and CFM, its
   force-dependent slip as the friction rows' CFM, the 1 mm surface layer, the ball's bounce, and a
-  cone wide enough to stand for ODE's unlimited mu. ``soft`` keeps
-  MuJoCo's own soft contacts, Coulomb ``friction`` standing in for the slip law.
+  cone wide enough to stand for ODE's unlimited mu. ``soft`` keeps MuJoCo's own soft contacts,
+  Coulomb ``friction`` standing in for the slip law.
+- The step: one 0.02 s step a cycle, as the server's one dWorldStep. ODE's ERP is a fraction
+  corrected per step, so the same ERP at a finer step is a stiffer contact; at 0.005 s the
+  server's get-ups stood less often (FC Portugal's front get-ups 0-50%, not 70-100%).
+- State: after the last step the body poses are brought to the integrated state (kinematics and
+  centre-of-mass velocities); contacts and their forces are those of the step just solved.
 - Drag: the server's -0.01 v, -0.01 omega on every body (``bodies``) or summed on the torso
   (``lumped``), from the cycle's start velocities, as external forces held over the substeps.
 - Snapshots: qpos, qvel, act, the solver's warm start and time, copied.
