@@ -1,12 +1,12 @@
 """Artefacts replay as they were made: what a behaviour file records, and what a resumed run restores.
 
 A behaviour file written by nao-lab carries, as attributes of its root element, the config keys
-that decide how its episode is played (``behaviour.profile``, ``robot.type_id``, ``task.name``
-and the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall, after pose
-and after move). ``mode=evaluate`` plays the file with them unless the command line sets a key
-itself (then the command line wins, and a differing value is logged). ``task.name`` and
-``robot.type_id`` are the file's identity: a mismatch that the command line did not ask for is
-one line saying how to ask. Files without them (FC Portugal's, older ones) play with the config.
+that decide how its episode is played (``behaviour.profile``, ``robot.type_id``, ``task.name``,
+``sim.engine`` and the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall,
+after pose and after move). ``mode=evaluate`` plays the file with them unless the command line
+sets a key itself (then the command line wins, and a differing value is logged). ``task.name``,
+``robot.type_id`` and ``sim.engine`` are the file's identity: a mismatch that the command line did
+not ask for is one line saying how to ask (``sim=pybullet`` plays a MuJoCo-made file on pybullet). Files without them (FC Portugal's, older ones) play with the config.
 
 A resumed run (``resume=<dir>``) runs the config stored in its checkpoint. The command line may
 change only the budget (``BUDGET_KEYS``: a run that stopped on its budget goes on with a larger
@@ -25,7 +25,7 @@ from nao_lab.config import from_attribute, settings, to_attribute, typed
 from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
-IDENTITY = {"task.name": "task", "robot.type_id": "robot"}  # key -> the group that chooses it
+IDENTITY = {"task.name": "task", "robot.type_id": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
 BUDGET_KEYS = ("optimiser.max_generations", "optimiser.max_wall_time", "optimiser.workers", "evaluate.workers")
 
 
@@ -59,7 +59,8 @@ def _set_by(key: str, keys: set[str], groups: bool = True) -> bool:
 def recorded_settings(cfg: DictConfig) -> dict[str, str]:
     """What a behaviour file written by this run records of how it is played."""
     task = settings(cfg.task)
-    out = {"robot.type_id": to_attribute(cfg.robot.type_id), "task.name": to_attribute(task.name)}
+    out = {"robot.type_id": to_attribute(cfg.robot.type_id), "task.name": to_attribute(task.name),
+           "sim.engine": to_attribute(cfg.sim.engine)}
     out.update({f"task.{k}": to_attribute(getattr(task, k)) for k in type(task).RECORDED})
     return out
 
@@ -84,7 +85,7 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
                 log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text, current)
                 continue
             group = IDENTITY[key]
-            hint = f"{group}={value}" if group == "task" else f"robot=nao{value}"
+            hint = f"robot=nao{value}" if group == "robot" else f"{group}={value}"  # the engines' presets are named so
             raise NaoLabError(f"{where} was made for {key}={text} (this run has {to_attribute(current)}): "
                               f"add {hint}, or name {group}= on the command line to play it here anyway")
         if _set_by(key, keys, groups=False):  # a group's choice (task=kick) leaves the file's keys

@@ -42,6 +42,7 @@ def test_a_written_file_records_how_it_is_played_in_both_formats(compose):
     rec = recorded_settings(cfg)
     assert rec["task.name"] == "kick" and rec["task.after_move"] == "harmonised" and rec["task.stance"] == "bent_knees"
     assert rec["task.ball_offset"] == "[0.168, -0.053]" and rec["robot.type_id"] == "0"
+    assert rec["sim.engine"] == "pybullet"
     b = SlotBehaviour((Slot(0.2, {"rlj3": 10.0}),), profile="linear", recorded=rec)
     for fmt in ("dissertation", "fcp"):
         text = xml_io.dumps(b, fmt=fmt)
@@ -73,6 +74,11 @@ def test_a_file_made_for_another_task_or_robot_says_how_to_play_it(compose):
         apply_recorded(getup, {"robot.type_id": "2"}, "g.xml", [])
     kicked = apply_recorded(typed(compose("task=targeted_kick")), {"task.name": "kick"}, "k.xml", ["task=targeted_kick"])
     assert kicked.task.name == "targeted_kick"  # asked for on the command line: played so, with a warning
+    with pytest.raises(NaoLabError, match=r"made for sim.engine=mujoco .* add sim=mujoco"):
+        apply_recorded(getup, {"sim.engine": "mujoco"}, "m.xml", [])
+    assert apply_recorded(typed(compose("sim=mujoco")), {"sim.engine": "mujoco"}, "m.xml", ["sim=mujoco"]).sim.engine == "mujoco"
+    on_pybullet = apply_recorded(getup, {"sim.engine": "mujoco"}, "m.xml", ["sim=pybullet"])  # a transfer, asked for
+    assert on_pybullet.sim.engine == "pybullet"
 
 
 def test_the_committed_files_record_how_their_figures_were_made():
@@ -82,7 +88,8 @@ def test_the_committed_files_record_how_their_figures_were_made():
     assert getup["task.after_move"] == "harmonised" and getup["task.fall"] == "back"
     assert getup["behaviour.profile"] == "sinusoidal"
     for path in (ROOT / "experiments").rglob("*.xml"):  # every file nao-lab wrote there
-        assert "behaviour.profile" in xml_io.recorded(path), path
+        rec = xml_io.recorded(path)
+        assert "behaviour.profile" in rec and rec["sim.engine"] == ("mujoco" if "mujoco" in str(path) else "pybullet"), path
 
 
 def test_evaluate_plays_a_kick_as_its_file_says(tmp_path):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES get-up" auto_head="0" robot.type_id="0" task.name="getup" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="direct" behaviour.profile="sinusoidal">
+<behavior description="nao-lab CMA-ES get-up" auto_head="0" robot.type_id="0" task.name="getup" sim.engine="pybullet" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="direct" behaviour.profile="sinusoidal">
     <slot delta="0.4533171578948179">
         <move id="2" angle="-17.89218289105264"/>
         <move id="3" angle="-17.89218289105264"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior name="favourite" type="SlotBehavior" robot.type_id="0" task.name="getup" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="direct" behaviour.profile="sinusoidal">
+<behavior name="favourite" type="SlotBehavior" robot.type_id="0" task.name="getup" sim.engine="pybullet" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="direct" behaviour.profile="sinusoidal">
     <slot delta="0.49971928741925287">
         <move id="lleg1" angle="-24.532932155788302"/>
         <move id="rleg1" angle="-24.532932155788302"/>

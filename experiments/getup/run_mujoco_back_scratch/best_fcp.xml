@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES get-up: the best candidate sampled" auto_head="0" robot.type_id="0" task.name="getup" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="harmonised" behaviour.profile="sinusoidal">
+<behavior description="nao-lab CMA-ES get-up: the best candidate sampled" auto_head="0" robot.type_id="0" task.name="getup" sim.engine="mujoco" task.fall="back" task.start="fall" task.after_pose="zero" task.after_move="harmonised" behaviour.profile="sinusoidal">
     <slot delta="0.465828770588137">
         <move id="2" angle="-33.66589142192153"/>
         <move id="3" angle="-33.66589142192153"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior name="favourite" type="SlotBehavior" robot.type_id="0" task.name="kick" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" behaviour.profile="linear">
+<behavior name="favourite" type="SlotBehavior" robot.type_id="0" task.name="kick" sim.engine="pybullet" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" behaviour.profile="linear">
     <slot delta="0.17722726623208343">
         <move id="head1" angle="0.0"/>
         <move id="head2" angle="0.0"/>
