@@ -204,6 +204,8 @@ def ball_decay_time(ball: np.ndarray, cycle: float = 0.02) -> float:
     the cycles after its fastest, while it is slower than 80% of that and faster than 0.2 m/s
     (the contact's start and the last creep left out). NaN if it never rolled."""
     v = np.linalg.norm(np.diff(ball[:, :2], axis=0), axis=1) / cycle
+    if len(v) < 10:  # a replay that failed early
+        return float("nan")
     k = int(np.argmax(v))
     t = np.nonzero((v[k:] < 0.8 * v[k]) & (v[k:] > 0.2))[0]
     if v[k] < 0.5 or len(t) < 10:
