@@ -113,12 +113,14 @@ hydra:
     - experiment=fcp_getup
     - robot=nao0
     - task.fall=front
+    - sim=pybullet
     - behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Front.xml
     - evaluate.trials=200
+    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Front.xml,evaluate.trials=200,experiment=fcp_getup,mode=evaluate,robot=nao0,task.fall=front
+    override_dirname: behaviour.file=../shared/fcp/behaviors/slot/r0/Get_Up_Front.xml,evaluate.trials=200,evaluate.workers=1,experiment=fcp_getup,mode=evaluate,robot=nao0,sim=pybullet,task.fall=front
     id: ???
     num: ???
     config_name: config
@@ -153,6 +155,7 @@ hydra:
       server: league
       sim: pybullet
       robot: nao0
+      task_optimiser: getup_cma
       reward: getup
       hydra/env: default
       hydra/callbacks: null

@@ -1,8 +1,7 @@
 robot:
-  _target_: nao_lab.robot.build_robot
   type_id: 1
 sim:
-  _target_: nao_lab.sim.pybullet_backend.PybulletSettings
+  engine: pybullet
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
@@ -15,12 +14,11 @@ sim:
   drag: bodies
   grip: 0.0
   grip_cap: 1.0
-  ball_rolling_friction: 0.0
-  ball_robot_bounce: 0.0
   hold_gain: 0.1
   hold_window: 0.035
+  ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
 server:
-  _target_: nao_lab.sim.simulator.ServerSettings
   action_delay: 1
   beam_noise_xy: 0.0
   beam_noise_angle: 0.0
@@ -31,7 +29,6 @@ server:
   noise_command: 0.0
   blowup_speed: 50.0
 referee:
-  _target_: nao_lab.sim.referee.RefereeSettings
   mode: simspark
   tolerance: 0.04
   penalty: freeze
@@ -41,14 +38,13 @@ referee:
 task:
   name: getup
   fall: back
-  start: fall
+  start: fall_zero
   timeout: 10.0
   standing_height: 0.507
-  lying_height: 0.06
   stand_tolerance: 0.03
   stand_hold: 0.5
   after_pose: bent_knees
-  after_move: direct
+  after_move: fcp
   still_time: 1.0
   foul_penalty: 0.5
   airborne_penalty: 2.0
@@ -85,7 +81,7 @@ optimiser:
 evaluate:
   trials: 200
   seed: 7
-  workers: 0
+  workers: 1
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2
@@ -93,10 +89,8 @@ evaluate:
   target_grid:
   - 4
   - 3
-resume: null
 env:
   start_pose: standing_bent_knees
-  action_mode: targets
   ball: false
 demo:
   seconds: 3.0
@@ -106,3 +100,4 @@ check:
   cycles: 100
 mode: evaluate
 seed: 0
+resume: null

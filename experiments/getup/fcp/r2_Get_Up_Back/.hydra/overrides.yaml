@@ -2,5 +2,7 @@
 - experiment=fcp_getup
 - robot=nao2
 - task.fall=back
+- sim=pybullet
 - behaviour.file=../shared/fcp/behaviors/slot/r2/Get_Up_Back.xml
 - evaluate.trials=200
+- evaluate.workers=1

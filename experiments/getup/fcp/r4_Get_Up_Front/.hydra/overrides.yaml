@@ -2,5 +2,7 @@
 - experiment=fcp_getup
 - robot=nao4
 - task.fall=front
+- sim=pybullet
 - behaviour.file=../shared/fcp/behaviors/slot/r4/Get_Up_Front.xml
 - evaluate.trials=200
+- evaluate.workers=1

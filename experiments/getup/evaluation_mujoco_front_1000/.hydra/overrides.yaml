@@ -1,0 +1,6 @@
+- mode=evaluate
+- sim=mujoco
+- behaviour.file=experiments/getup/run_mujoco_front_margin/result.xml
+- evaluate.trials=1000
+- evaluate.seed=5000
+- evaluate.workers=1

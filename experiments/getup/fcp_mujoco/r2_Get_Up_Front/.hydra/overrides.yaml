@@ -1,0 +1,8 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao2
+- task.fall=front
+- sim=mujoco
+- behaviour.file=../shared/fcp/behaviors/slot/r2/Get_Up_Front.xml
+- evaluate.trials=200
+- evaluate.workers=1

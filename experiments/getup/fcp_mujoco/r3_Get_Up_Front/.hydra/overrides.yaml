@@ -1,0 +1,8 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao3
+- task.fall=front
+- sim=mujoco
+- behaviour.file=../shared/fcp/behaviors/slot/r3/Get_Up_Front.xml
+- evaluate.trials=200
+- evaluate.workers=1

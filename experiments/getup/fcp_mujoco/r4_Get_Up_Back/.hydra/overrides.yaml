@@ -1,0 +1,8 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao4
+- task.fall=back
+- sim=mujoco
+- behaviour.file=../shared/fcp/behaviors/slot/r4/Get_Up_Back.xml
+- evaluate.trials=200
+- evaluate.workers=1

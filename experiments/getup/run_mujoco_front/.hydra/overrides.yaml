@@ -1,0 +1,2 @@
+- experiment=getup_mujoco
+- task.fall=front

@@ -1,0 +1,2 @@
+- resume=experiments/getup/run_mujoco_front
+- optimiser.max_generations=424

@@ -1,0 +1,3 @@
+- experiment=getup_mujoco_margin
+- task.fall=front
+- behaviour.init_file=experiments/getup/run_mujoco_front/result.xml
