@@ -1,0 +1,5 @@
+- mode=evaluate
+- sim=mujoco
+- behaviour.file=experiments/getup/run_mujoco_back_margin/result.xml
+- evaluate.trials=1000
+- evaluate.seed=5000

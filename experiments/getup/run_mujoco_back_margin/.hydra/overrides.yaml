@@ -1,0 +1,3 @@
+- experiment=getup_mujoco_margin
+- task.fall=back
+- behaviour.init_file=experiments/getup/run_mujoco_back/result.xml
