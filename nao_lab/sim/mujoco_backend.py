@@ -455,7 +455,8 @@ class MujocoBackend:
             point = (np.array(points) * w[:, None]).sum(0)
             rot = d.xmat[body].reshape(3, 3)
             feet[name] = (rot.T @ (point - d.xipos[body]), rot.T @ total)
-        min_z = min((float(c.pos[2] - c.dist / 2) for _, c, _ in contacts), default=0.0)
+        # a contact's point is midway between the surfaces: the robot's deepest point is half the depth below
+        min_z = min((float(c.pos[2] + c.dist / 2) for _, c, _ in contacts), default=0.0)
         return feet, min_z
 
     def close(self) -> None:

@@ -254,6 +254,22 @@ def test_a_rolling_balls_speed_decays_as_the_servers(engine):
     assert ball_decay_time(np.array(track)) == pytest.approx(0.94, abs=0.03)
 
 
+def test_a_standing_robot_rests_a_little_into_the_ground(engine):
+    """The lowest contact point of a robot standing still: at or below the ground by the
+    contacts' resting depth (the server's: about 1 mm, its surface layer; pybullet's: less), never deep."""
+    r, b, sim = _simulator(engine)
+    try:
+        sim.reset("standing_zero")
+        for _ in range(50):
+            p = sim.step(np.zeros(len(r.joints)))
+        lowest = p.raw.min_ground_z
+    finally:
+        sim.close()
+    assert -0.005 < lowest <= 0.0
+    if engine == "mujoco":  # the server's law: its 1 mm surface layer, plus what the contacts' softness adds
+        assert -0.002 < lowest < -0.0009
+
+
 @pytest.mark.parametrize("pose", ["fall_back_zero", "fall_forward_zero"])
 def test_after_the_fall_fc_portugals_get_up_state_zero_brings_its_zero_pose(engine, pose):
     """FC Portugal's Get_Up state 0 (task.start=fall_zero): lying after the fall, the joints move
