@@ -1,7 +1,8 @@
 """What every physics backend must do, checked on each (``nao_lab.sim.engines``): bodies where
-the fact sheet puts them, the robot standing, the motors' torque cap and the league's speed
-clamp and delay, exact restores, the same episode for the same seed, the ball's drag, and the
-tasks running unchanged."""
+the fact sheet puts them, the robot standing and resting in the ground as the contacts say, the
+motors' torque cap and the league's speed clamp and delay, exact restores, the same episode for
+the same seed, the start poses (lying, fallen, FC Portugal's Get_Up state 0) and the sensors, the
+ball's drag, friction (sliding to rolling) and bounce, and the tasks running unchanged."""
 
 from __future__ import annotations
 
@@ -252,6 +253,52 @@ def test_a_rolling_balls_speed_decays_as_the_servers(engine):
     finally:
         b.close()
     assert ball_decay_time(np.array(track)) == pytest.approx(0.94, abs=0.03)
+
+
+@pytest.mark.parametrize("pose", ["lying_face_up", "lying_face_down", "fall_back", "fall_forward"])
+def test_lying_and_fallen_start_poses(engine, pose):
+    r, b, sim = _simulator(engine)
+    try:
+        p = sim.reset(pose)
+    finally:
+        sim.close()
+    assert p.head_pos[2] < 0.1
+    # at rest the accelerometer reads gravity: along the torso's y (forward) axis when on the back
+    assert np.linalg.norm(p.acc) == pytest.approx(9.81, abs=0.5)
+    assert p.acc[1] > 8 if pose in ("lying_face_up", "fall_back") else p.acc[1] < -8
+
+
+def test_fall_back_travels_like_the_server(engine):
+    """On the server the back fall moves the head 0.58 m back and leaves it at 0.064 m."""
+    r, b, sim = _simulator(engine)
+    try:
+        p = sim.reset("fall_back")
+    finally:
+        sim.close()
+    assert p.head_pos[0] == pytest.approx(-0.58, abs=0.06)
+    assert p.head_pos[2] == pytest.approx(0.064, abs=0.005)
+
+
+def test_sensors_standing_still(engine):
+    # pybullet with plain motors: its faithful preset's creep-free motors (hold_gain 0.1) keep a robot
+    # standing in the bent-knee stance jittering (gyro up to ~16 deg/s, accelerometer +-1 m/s^2), a
+    # known shortcoming of that preset (README), which would hide the sensor conventions here
+    r, b = _backend(engine, **({"hold_gain": 0.0} if engine == "pybullet" else {}))
+    sim = Simulator(r, b, RefereeSettings(penalty="record"), ServerSettings())
+    target = np.radians(sim.reset("standing_bent_knees").q)
+    for _ in range(50):
+        p = sim.step_targets(target)
+    frp = p.frp
+    stale = sim.step_targets(target)
+    sim.step_targets(target)
+    with pytest.raises(RuntimeError, match="before the next step"):
+        stale.frp  # contacts are read on demand; an old perception says so instead of lying
+    sim.close()
+    assert p.acc == pytest.approx([0, 0, 9.81], abs=0.3)
+    assert np.abs(p.gyro).max() < 2.0
+    assert set(frp) == {"lfoot", "rfoot"}
+    assert sum(f[2] for _, f in frp.values()) == pytest.approx(4.6071 * 9.81, rel=0.1)
+    assert p.head_pos[2] == pytest.approx(0.507, abs=0.01)  # the server: 0.507 in ZBK
 
 
 def test_a_standing_robot_rests_a_little_into_the_ground(engine):

@@ -1,4 +1,5 @@
-"""The league server around the physics: delay, speed clamp, start poses, sensors, blow-ups."""
+"""The league server around the physics: delay, speed clamp, noise, blow-ups (start poses and
+sensors, which depend on the engine, are in the backend suite, test_backends.py)."""
 
 from __future__ import annotations
 
@@ -52,51 +53,6 @@ def test_speed_is_clamped_to_the_joint_limit_and_the_delay_is_one_cycle(hold_gai
     # first cycle's start-up (a few percent over the cap at first, none on average)
     assert max(speeds) == pytest.approx(limit, rel=0.01 if hold_gain == 0 else 0.04)
     assert (q[-1] - q[1]) / (6 * 0.02) == pytest.approx(limit, rel=0.012)
-
-
-@pytest.mark.parametrize("pose, head_max", [("lying_face_up", 0.1), ("lying_face_down", 0.1),
-                                            ("fall_back", 0.1), ("fall_forward", 0.1)])
-def test_lying_and_fallen_start_poses(pose, head_max):
-    sim = _sim()
-    p = sim.reset(pose)
-    sim.close()
-    assert p.head_pos[2] < head_max
-    # at rest the accelerometer reads gravity: along the torso's y (forward) axis when on the back
-    assert np.linalg.norm(p.acc) == pytest.approx(9.81, abs=0.5)
-    forward = p.acc[1]
-    assert forward > 8 if pose in ("lying_face_up", "fall_back") else forward < -8
-
-
-def test_fall_back_travels_like_the_server():
-    """On the server the back fall moves the head 0.58 m back and leaves it at 0.064 m."""
-    sim = _sim()
-    p = sim.reset("fall_back")
-    sim.close()
-    assert p.head_pos[0] == pytest.approx(-0.58, abs=0.06)
-    assert p.head_pos[2] == pytest.approx(0.064, abs=0.005)
-
-
-def test_sensors_standing_still():
-    # plain motors: the faithful preset's creep-free motors (hold_gain 0.1) keep a robot standing in
-    # the bent-knee stance jittering (gyro up to ~16 deg/s, accelerometer +-1 m/s^2), a known
-    # shortcoming of that preset (README "Not yet"), which would hide the sensor conventions here
-    sim = _sim(physics=PybulletSettings(hold_gain=0.0))
-    target = np.radians(sim.reset("standing_bent_knees").q)
-    accs = []
-    for _ in range(50):
-        p = sim.step_targets(target)
-        accs.append(p.acc.copy())
-    frp = p.frp
-    stale = sim.step_targets(target)
-    sim.step_targets(target)
-    with pytest.raises(RuntimeError, match="before the next step"):
-        stale.frp  # contacts are read on demand; an old perception says so instead of lying
-    sim.close()
-    assert p.acc == pytest.approx([0, 0, 9.81], abs=0.3)
-    assert np.abs(p.gyro).max() < 2.0
-    assert set(frp) == {"lfoot", "rfoot"}
-    assert sum(f[2] for _, f in frp.values()) == pytest.approx(4.6071 * 9.81, rel=0.1)
-    assert p.head_pos[2] == pytest.approx(0.507, abs=0.01)  # the server: 0.507 in ZBK
 
 
 def test_beam_noise_moves_the_start_and_is_seeded():
