@@ -135,7 +135,12 @@ class Simulator:
     def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
         """Restore start pose ``pose`` (built and snapshotted on first use), with beam noise from ``rng``."""
         if pose not in self._snapshots:
-            self._build(start_pose(pose))
+            # building a start pose is no episode's cycles: the hooks (recorders) do not see them
+            hooks, self.after_step = self.after_step, []
+            try:
+                self._build(start_pose(pose))
+            finally:
+                self.after_step = hooks
             self._snapshots[pose] = self.backend.save()
         self.backend.restore(self._snapshots[pose])
         self.delay.reset()

@@ -132,3 +132,29 @@ def test_info_reports_fouls_and_frozen_joints():
     env.close()
     assert info["fouls"] == len(seen) > 0
     assert "llj4" in info["frozen_joints"]
+
+
+def test_recorders_see_an_episode_from_its_reset_not_the_start_pose_being_built():
+    """The first reset builds the fall (a real one, about 2 s of cycles): no recorder sees those
+    cycles; on_reset comes first, then one after_step per step the agent takes."""
+    events = []
+
+    class Counting:
+        def on_reset(self, p):
+            events.append(("reset", p.time))
+
+        def after_step(self, p):
+            events.append(("step", p.time))
+
+        def on_episode_end(self, p):
+            events.append(("end", p.time))
+
+    env = NaoEnv(start_pose="fall_back")
+    env.hooks.subscribe(Counting())
+    env.reset(seed=0)
+    for _ in range(3):
+        env.step(env.action_space.sample())
+    env.reset(seed=1)  # the snapshot now: no building either
+    env.close()
+    assert [e for e, _ in events] == ["reset", "step", "step", "step", "reset"]
+    assert [t for _, t in events[1:4]] == pytest.approx([0.02, 0.04, 0.06])
