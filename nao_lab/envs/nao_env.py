@@ -135,6 +135,7 @@ class NaoEnv(gym.Env):
         self.sim = Simulator(self.robot, make_backend(self.robot, sim, ball=ball), referee, server)
         self.hooks = EpisodeHooks()
         self.sim.after_step.append(self.hooks.after_step)
+        self._open = False  # an episode has begun (on_reset) and not yet ended (on_episode_end)
         joints = self.robot.joints
         names = self.robot.controlled_joints if action_mode == "targets" else self.robot.joint_names
         self.action_joints = names
@@ -167,6 +168,7 @@ class NaoEnv(gym.Env):
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self.end_episode()  # an episode left unfinished (truncated outside, abandoned) ends here, once
         super().reset(seed=seed)
         p = self.sim.reset(self.start_pose, self.np_random)
         # start by holding the pose the episode starts in (held joints included)
@@ -177,6 +179,7 @@ class NaoEnv(gym.Env):
             self.task.on_reset(self, p)
             p = self.sim.last  # the task may have changed the world (placed the ball)
         self.hooks.on_reset(p)
+        self._open = True
         return self._observe(p), self._info(p, {})
 
     def step(self, action):
@@ -197,10 +200,18 @@ class NaoEnv(gym.Env):
         terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
         info = self._info(p, terms)
         if terminated:
-            self.hooks.on_episode_end(p)
+            self.end_episode()
         return self._observe(p), float(reward), bool(terminated), False, info
 
+    def end_episode(self) -> None:
+        """The episode is over (terminated, or a task's own loop stopped it): ``on_episode_end``
+        fires once, here; later calls, and the next reset, do nothing more."""
+        if self._open:
+            self._open = False
+            self.hooks.on_episode_end(self.sim.last)
+
     def close(self) -> None:
+        self.end_episode()
         self.sim.close()
 
     # -- helpers ---------------------------------------------------------------------------

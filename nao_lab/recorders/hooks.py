@@ -1,7 +1,11 @@
 """The episode loop's named hooks: ``on_reset``, ``after_step``, ``on_episode_end``.
 
 Recorders (a trace for the rewards, later Rerun) subscribe here and nowhere else, so the
-cycle loop stays the same whatever is watching it.
+cycle loop stays the same whatever is watching it. The contract (``NaoEnv``; tested): an
+episode's ``on_reset`` comes before its first ``after_step``; the cycles that build a start pose
+are no episode's and are not seen; ``on_episode_end`` fires once per episode, whatever ends it:
+a terminating step, the task's own loop (``NaoEnv.end_episode``), or, for an episode left open
+(truncated by a wrapper the environment does not see, abandoned), the next reset or close.
 """
 
 from __future__ import annotations

@@ -220,6 +220,7 @@ class GetUpTask:
                     still_from, still_run = h, 0
                 if still_run >= still_cycles:
                     break
+        env.end_episode()  # standing, lying still or the timeout: the task's loop ends the episode
         stood = stood_at is not None
         dt = stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),

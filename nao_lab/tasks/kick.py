@@ -329,6 +329,7 @@ class KickTask:
                     rolled_to, rolled = sim.roll_ball(s.stop_speed, limit - k)
                     k += rolled
                     break
+        env.end_episode()  # the ball stopped, rolled on alone, or the timeout: the task's loop ends the episode
         ball = sim.last.ball_pos if rolled_to is None else rolled_to
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])

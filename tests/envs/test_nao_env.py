@@ -134,9 +134,10 @@ def test_info_reports_fouls_and_frozen_joints():
     assert "llj4" in info["frozen_joints"]
 
 
-def test_recorders_see_an_episode_from_its_reset_not_the_start_pose_being_built():
+def test_recorders_see_each_episode_from_its_reset_to_one_end():
     """The first reset builds the fall (a real one, about 2 s of cycles): no recorder sees those
-    cycles; on_reset comes first, then one after_step per step the agent takes."""
+    cycles; on_reset comes first, then one after_step per step the agent takes, then one
+    on_episode_end whatever ends the episode (here: the next reset, then close)."""
     events = []
 
     class Counting:
@@ -156,5 +157,40 @@ def test_recorders_see_an_episode_from_its_reset_not_the_start_pose_being_built(
         env.step(env.action_space.sample())
     env.reset(seed=1)  # the snapshot now: no building either
     env.close()
-    assert [e for e, _ in events] == ["reset", "step", "step", "step", "reset"]
-    assert [t for _, t in events[1:4]] == pytest.approx([0.02, 0.04, 0.06])
+    assert [e for e, _ in events] == ["reset", "step", "step", "step", "end", "reset", "end"]
+    assert [t for _, t in events[1:5]] == pytest.approx([0.02, 0.04, 0.06, 0.06])
+
+
+def test_a_tasks_own_loop_ends_its_episode_once():
+    """The get-up's loop stops on a stand, a still robot or the timeout, not through a terminated
+    step: the episode still ends exactly once, when the loop does."""
+    from nao_lab.behaviours import xml_io
+    from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+    from nao_lab.config import preset
+    from nao_lab.sim.referee import RefereeSettings
+    from nao_lab.tasks.getup import GetUpSettings
+    from tests.conftest import ROOT
+
+    ends = []
+
+    class Ends:
+        def on_reset(self, p):
+            ends.append("reset")
+
+        def after_step(self, p):
+            pass
+
+        def on_episode_end(self, p):
+            ends.append("end")
+
+    ev = SerialEvaluator(WorldSpec(0, preset("sim", "pybullet_fast"), RefereeSettings(), ServerSettings(),
+                                   GetUpSettings(timeout=1.5)))
+    try:
+        ev.task.env.hooks.subscribe(Ends())
+        behaviour = xml_io.load(ROOT / "experiments" / "getup" / "best_getup_a.xml")
+        for seed in (0, 1):
+            ev.task.run(behaviour, seed=seed)
+            assert ends[-1] == "end"
+    finally:
+        ev.close()
+    assert ends == ["reset", "end", "reset", "end"]
