@@ -406,6 +406,11 @@ def table(results: dict) -> str:
     return "\n".join(lines)
 
 
+def _span(values) -> list[float]:
+    values = list(values)
+    return [min(values), max(values)]
+
+
 def summary(engines: dict) -> dict:
     """The issue's fidelity figures per engine, for the side-by-side table and the README."""
     out = {}
@@ -415,10 +420,8 @@ def summary(engines: dict) -> dict:
         if "stand" in r:
             f["stand_height_error_mm"] = max(abs(1000 * v["head_height_error_m"]) for v in r["stand"].values())
         if "sweep" in r:
-            f["sweep_swept_rms_deg"] = [min(v["swept_joint_rms_mean_deg"] for v in r["sweep"].values()),
-                                        max(v["swept_joint_rms_mean_deg"] for v in r["sweep"].values())]
-            f["sweep_all_rms_deg"] = [min(v["all_joints_rms_deg"] for v in r["sweep"].values()),
-                                      max(v["all_joints_rms_deg"] for v in r["sweep"].values())]
+            f["sweep_swept_rms_deg"] = _span(v["swept_joint_rms_mean_deg"] for v in r["sweep"].values())
+            f["sweep_all_rms_deg"] = _span(v["all_joints_rms_deg"] for v in r["sweep"].values())
         for g in ("getup_back", "getup_front"):
             if g in r:
                 f[f"{g}_replays_matching"] = sum(
@@ -429,16 +432,14 @@ def summary(engines: dict) -> dict:
                  for g in v.values()]
             f["closed_loop_matching"] = sum(s == o for s, o, _ in c)
             f["closed_loop_getups"] = len(c)
-            f["closed_loop_success_when_server_stands"] = [min(x for s, _, x in c if s), max(x for s, _, x in c if s)]
+            f["closed_loop_success_when_server_stands"] = _span(x for s, _, x in c if s)
         if "kick" in r:
             f["kick_distance_ratio"] = [v["distance_ratio"] for v in r["kick"].values()]
         if "ball" in r:
             b = r["ball"]["r0"]
             f["ball_drop_apex_error_m"] = max(abs(a - s) for a, s in zip(*b["drop_apex_m"]))
-            f["ball_rollout_ratio"] = [min(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"]),
-                                       max(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"])]
-            f["ball_launch_ratio"] = [min(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"]),
-                                      max(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"])]
+            f["ball_rollout_ratio"] = _span(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"])
+            f["ball_launch_ratio"] = _span(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"])
         out[name] = f
     return out
 

@@ -86,14 +86,25 @@ def test_every_experiment_builds_its_world_task_and_search_space(compose, experi
     assert behaviour.profile == b.profile and len(behaviour.slots) >= b.slots
 
 
+def test_the_engines_and_fc_portugals_procedure_compose_into_their_settings(compose):
+    from nao_lab.sim.backend import Drag
+    from nao_lab.sim.mujoco_backend import Contacts
+
+    cfg = typed(compose("sim=mujoco", "sim.contacts=soft", "task.start=fall_zero", "task.after_move=fcp"))
+    sim, task = settings(cfg.sim), settings(cfg.task)
+    assert sim.contacts == Contacts.soft and sim.drag == Drag.bodies and sim.substeps == 1
+    assert task.start_pose == "fall_back_zero" and task.after_move == "fcp"
+
+
 @pytest.mark.parametrize("override, key", [
     ("sim.drag=sometimes", "drag"), ("task.fall=sideways", "fall"), ("referee.penalty=harsh", "penalty"),
     ("behaviour.profile=cubic", "profile"), ("mode=dance", "mode"), ("env.start_pose=flying", "start_pose"),
     ("task.after_pose=lotus", "after_pose"), ("reward.name=sparkle", "name"),
+    ("sim=mujoco sim.contacts=glue", "contacts"), ("task.start=jumping", "start"),
 ])
 def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
     with pytest.raises(ConfigCompositionException) as err:
-        compose(override)
+        compose(*override.split())
     assert key in str(err.value.__cause__ or err.value)
 
 

@@ -166,6 +166,13 @@ def build_model(robot: RobotModel, settings: MujocoSettings, ball: bool) -> mujo
 _XYZW = np.array([1, 2, 3, 0])  # MuJoCo's quaternions are w, x, y, z
 
 
+def _ball_drag(d: mujoco.MjData, body: int, dof: int) -> None:
+    """The server's drag on the ball (body ``body``, free joint from dof ``dof``) as an external force."""
+    v = d.qvel[dof:dof + 6]  # world linear, body-frame angular velocity
+    d.xfrc_applied[body, :3] = -F.BALL_DRAG_LINEAR * v[:3]
+    d.xfrc_applied[body, 3:] = -F.BALL_DRAG_ANGULAR * (d.xmat[body].reshape(3, 3) @ v[3:])
+
+
 class MujocoBackend:
     """One MuJoCo world holding ground, the NAO and (optionally) the ball."""
 
@@ -287,11 +294,14 @@ class MujocoBackend:
         mujoco.mj_comVel(m, d)
         self._state = self._vel = None
 
-    def _ode_contacts(self, inv_dt: float) -> None:
-        """ODE's contact rows (dxJointContact, dWorldStep) on MuJoCo's (``_mujoco_kernels.ode_rows``)."""
-        d = self.data
-        ode_rows(d.nefc, len(self._motor_rows), d.efc_type, d.efc_id, d.efc_vel, d.efc_pos, d.efc_aref, d.efc_R,
-                 d.efc_D, d.contact.geom, d.contact.friction, d.contact.mu, self._surface, self._pairs,
+    def _ode_contacts(self, inv_dt: float, d: mujoco.MjData | None = None, first: int | None = None,
+                      surface: np.ndarray | None = None) -> None:
+        """ODE's contact rows (dxJointContact, dWorldStep) on MuJoCo's (``_mujoco_kernels.ode_rows``):
+        this world's, or the roll-out world's (``d``, its first contact row, its geoms' surfaces)."""
+        if d is None:
+            d, first, surface = self.data, len(self._motor_rows), self._surface
+        ode_rows(d.nefc, first, d.efc_type, d.efc_id, d.efc_vel, d.efc_pos, d.efc_aref, d.efc_R,
+                 d.efc_D, d.contact.geom, d.contact.friction, d.contact.mu, surface, self._pairs,
                  F.CONTACT_SURFACE_LAYER, inv_dt, _ELLIPTIC)
 
     def ode_contacts_reference(self, inv_dt: float) -> None:
@@ -355,9 +365,7 @@ class MujocoBackend:
             d.xfrc_applied[self._torso, :3] = -kl * n * lin[0]
             d.xfrc_applied[self._torso, 3:] = -ka * n * ang[0]
         if self._ball is not None:
-            v = d.qvel[self._ball_v:self._ball_v + 6]  # world linear, body-frame angular velocity
-            d.xfrc_applied[self._ball, :3] = -F.BALL_DRAG_LINEAR * v[:3]
-            d.xfrc_applied[self._ball, 3:] = -F.BALL_DRAG_ANGULAR * (d.xmat[self._ball].reshape(3, 3) @ v[3:])
+            _ball_drag(d, self._ball, self._ball_v)
 
     def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
         """The ball alone in a world of the ground and the ball, from its state now, until slower
@@ -375,8 +383,7 @@ class MujocoBackend:
         data.qvel[:6] = self.data.qvel[v:v + 6]
         k = 0
         for k in range(1, max_cycles + 1):
-            data.xfrc_applied[1, :3] = -F.BALL_DRAG_LINEAR * data.qvel[:3]
-            data.xfrc_applied[1, 3:] = -F.BALL_DRAG_ANGULAR * (data.xmat[1].reshape(3, 3) @ data.qvel[3:6])
+            _ball_drag(data, 1, 0)
             for _ in range(self._substeps):
                 mujoco.mj_step(model, data)
             if np.linalg.norm(data.qvel[:3]) < stop_speed:
