@@ -77,6 +77,7 @@ _PARKED = (100.0, 100.0, F.BALL_RADIUS)  # the ball out of play
 _CROSS = ([1, 2, 0], [2, 0, 1])
 _ODE_MU = 100.0  # the friction cone with contacts=ode: wide enough never to bind, as ODE's infinite mu
 _FIELD, _ROBOT, _BALL = 0, 1, 2  # surfaces (facts.SURFACE_*)
+_ROLL_SURFACES = np.array([_FIELD, _BALL])  # the roll-out world's geoms: the ground, the ball
 _ELLIPTIC = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
 
 
@@ -381,11 +382,14 @@ class MujocoBackend:
         a, v = self._ball_q, self._ball_v
         data.qpos[:7] = self.data.qpos[a:a + 7]
         data.qvel[:6] = self.data.qvel[v:v + 6]
-        k = 0
+        k, inv_dt = 0, 1.0 / model.opt.timestep
         for k in range(1, max_cycles + 1):
             _ball_drag(data, 1, 0)
-            for _ in range(self._substeps):
-                mujoco.mj_step(model, data)
+            for _ in range(self._substeps):  # the same contact law as this world's
+                mujoco.mj_step1(model, data)
+                if self._ode:
+                    self._ode_contacts(inv_dt, data, 0, _ROLL_SURFACES)
+                mujoco.mj_step2(model, data)
             if np.linalg.norm(data.qvel[:3]) < stop_speed:
                 break
         return data.qpos[:3].copy(), k

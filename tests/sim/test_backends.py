@@ -410,3 +410,19 @@ def test_mujocos_motor_rows_are_the_first_rows_in_every_state():
                 assert np.array_equal(b.data.efc_id[:n], b._motor_dofs)
     finally:
         sim.close()
+
+
+def test_the_roll_out_world_rolls_the_ball_as_the_robots_world_does(engine):
+    """``roll_ball`` continues the ball in a world of its own (the kick's roll-out): the same
+    contact law and drag, so it stops where the full world's ball stops."""
+    r, b = _backend(engine, ball=True)
+    try:
+        b.place_ball((3.0, 6.0, F.BALL_RADIUS), (3.0, 0.0, 0.0))
+        pos, cycles = b.roll_ball(0.01, 2000)
+        b.place_ball((3.0, 6.0, F.BALL_RADIUS), (3.0, 0.0, 0.0))
+        for _ in range(cycles):
+            b.step_cycle()
+        full = b.state().ball_pos
+    finally:
+        b.close()
+    assert 1.0 < pos[0] - 3.0 and np.linalg.norm(pos[:2] - full[:2]) < 0.005
