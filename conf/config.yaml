@@ -10,11 +10,13 @@ defaults:
   - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_sparse (6.4) | target_distance (7.2)
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
+  - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
   - optional task_optimiser: ${task}_${optimiser}  # the pair's own tweaks, if it has a file (getup_cma: refine the committed get-up)
   - _self_
   - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma
+  - override hydra/launcher: joblib  # -m grids run in parallel here; jobs x workers never exceed the cores (workers=0: a share each)
 
-mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | check: robot summary + passive episode | demo: wave the arms
+mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | replay: play it and record it | summarise: a multirun's table | check: robot summary + passive episode | demo: wave the arms
 seed: 0                   # seeds the demo and check episodes (optimisations use optimiser.seed)
 resume: null              # a run directory: continue its checkpoint (mode=run)
 
@@ -28,6 +30,14 @@ evaluate:                 # mode=evaluate, and the fresh trials of a run's summa
   noise_command: 0.05     # rad/s, noise on each realised speed command
   target_grid: [4, 3]     # targeted kick: targets at the cells of an nx x ny grid over task.target_box, each played trials/(nx*ny) times
 
+replay:                   # mode=replay: play behaviour.file and record it (recorder=rerun; chosen if recorder=none)
+  episodes: 1             # episodes recorded, seeds from evaluate.seed
+  noise: false            # false: noiseless, the behaviour as designed | true: evaluate's noise, as its trials
+
+summarise:                # mode=summarise: a multirun directory's jobs as summary.md, summary.csv and grid_fitness.png in it
+  dir: null               # the multirun directory (multirun/<date>/<time>, or its hydra.sweep.dir)
+  seed_keys: [optimiser.seed, evaluate.seed]  # swept keys averaged over (mean +- sd); every other swept key makes a setting
+
 env:                      # mode=check and mode=demo
   start_pose: standing_bent_knees  # standing_zero | standing_bent_knees | lying_face_up | lying_face_down | fall_back | fall_forward
   ball: false             # put the ball (r 0.042 m, 0.026 kg) in the world
@@ -38,6 +48,8 @@ demo:                     # mode=demo: wave the arms on sine targets while stand
   frequency_hz: 0.5       # sine frequency
 
 hydra:
+  launcher:
+    n_jobs: -1            # joblib: grid jobs at once (-1: one per core); optimiser.workers=0 then gives each job cores / n_jobs
   job:
     name: nao-lab         # names the run's log file
   help:

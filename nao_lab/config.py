@@ -25,10 +25,12 @@ from omegaconf.errors import OmegaConfBaseException
 from nao_lab.behaviours.settings import BehaviourSettings
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import CmaSettings
+from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.robot.model import RobotSettings
 from nao_lab.settings import coerce_fields
+from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
 from nao_lab.sim.mujoco_backend import MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletSettings
@@ -55,6 +57,8 @@ SCHEMAS: dict[str, type] = {
     "reward/kick": KickRewardSettings,
     "behaviour": BehaviourSettings,
     "optimiser/cma": CmaSettings,
+    "recorder/none": NoRecorderSettings,
+    "recorder/rerun": RerunSettings,
 }
 
 
@@ -63,6 +67,8 @@ class Mode(StrEnum):
     evaluate = "evaluate"  # play behaviour.file in noisy trials
     check = "check"  # robot summary + a passive episode
     demo = "demo"  # wave the arms
+    replay = "replay"  # play behaviour.file once (or replay.episodes times) and record it
+    summarise = "summarise"  # a multirun directory's jobs as one table and plot
 
 
 @dataclass
@@ -120,6 +126,18 @@ class CheckSettings:
 
 
 @dataclass
+class ReplaySettings:
+    """mode=replay (``conf/config.yaml`` documents each)."""
+
+    episodes: int = 1
+    noise: bool = False
+
+    def __post_init__(self) -> None:
+        if self.episodes < 1:
+            raise ValueError(f"replay.episodes={self.episodes} must be >= 1")
+
+
+@dataclass
 class Config:
     """The root: one node per group, then the keys of ``conf/config.yaml``."""
 
@@ -131,10 +149,13 @@ class Config:
     reward: Any = None  # GetUpRewardSettings | KickRewardSettings, chosen by the reward's file
     behaviour: BehaviourSettings = field(default_factory=BehaviourSettings)
     optimiser: Any = None  # an optimiser's settings (conf/optimiser/*.yaml)
+    recorder: Any = None  # a recorder's settings (conf/recorder/*.yaml)
     evaluate: EvaluateSettings = field(default_factory=EvaluateSettings)
     env: EnvSettings = field(default_factory=EnvSettings)
     demo: DemoSettings = field(default_factory=DemoSettings)
     check: CheckSettings = field(default_factory=CheckSettings)
+    replay: ReplaySettings = field(default_factory=ReplaySettings)
+    summarise: SummariseSettings = field(default_factory=SummariseSettings)
     mode: Mode = Mode.run
     seed: int = 0
     resume: Optional[str] = None
@@ -177,6 +198,8 @@ def _group_class(group: str, node: dict) -> type:
         return GetUpSettings if name == "getup" else KickSettings
     if group == "reward":
         return GetUpRewardSettings if name in {r.value for r in GetUpReward} else KickRewardSettings
+    if group == "recorder":
+        return RerunSettings if name == "rerun" else NoRecorderSettings
     if name != "cma":
         raise NaoLabError(f"optimiser.name={name!r} is not an optimiser: choose one of cma")
     return CmaSettings
@@ -203,7 +226,7 @@ def typed(cfg: DictConfig | dict) -> DictConfig:
     _drop_removed(data)
     base = _schema(Config)
     try:
-        for group in ("sim", "task", "reward", "optimiser"):
+        for group in ("sim", "task", "reward", "optimiser", "recorder"):
             base[group] = _schema(_group_class(group, data.get(group) or {}))
         return OmegaConf.merge(base, data)
     except OmegaConfBaseException as err:
@@ -251,12 +274,17 @@ def _load_preset(group: str, name: str) -> DictConfig:
 
 
 def project_path(path: str) -> Path:
-    """A file named in the config: as given (relative to where nao-lab runs), or, if there is
-    nothing there, relative to the checkout (``experiments/...`` from anywhere)."""
+    """A file named in the config: as given, relative to the directory nao-lab was started in
+    (Hydra's ``to_absolute_path``: so in a launched job too), or, if there is nothing there,
+    relative to the checkout (``experiments/...`` from anywhere)."""
+    from hydra.utils import to_absolute_path
+
     p = Path(path).expanduser()
-    if p.is_absolute() or p.exists() or not (ROOT / p).exists():
+    if not p.is_absolute():
+        p = Path(to_absolute_path(str(p)))  # outside a Hydra run: the current directory
+    if p.exists() or not (ROOT / path).exists():
         return p
-    return ROOT / p
+    return ROOT / path
 
 
 def to_attribute(value) -> str:

@@ -48,13 +48,20 @@ def run_experiment(cfg: DictConfig) -> float | None:
     if cfg.mode == Mode.check:
         settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
         return _check(cfg, build_parts(cfg))
+    if cfg.mode == Mode.summarise:
+        from nao_lab.summarise import summarise_grid
+
+        summarise_grid(settings(cfg.summarise))
+        return None
     if cfg.mode == Mode.demo:
         settings(cfg.demo), settings(cfg.env)
         return _demo(cfg, build_parts(cfg), out_dir)
-    from nao_lab.skills import evaluate_skill, optimise_skill
+    from nao_lab.skills import evaluate_skill, optimise_skill, replay_skill
 
     if cfg.mode == Mode.evaluate:
         return evaluate_skill(cfg, out_dir)
+    if cfg.mode == Mode.replay:
+        return replay_skill(cfg, out_dir)
     return optimise_skill(cfg, out_dir)
 
 

@@ -22,6 +22,9 @@ from nao_lab.experiment import Parts, build_parts
 from nao_lab.optimisers.cma_es import CmaRun, evaluate_behaviour, summarise_trials, trial_seed
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, make_evaluator
+from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
+from nao_lab.recorders.rerun import RerunSettings, open_stream, send_blueprint
+from nao_lab.plots import plot_distribution
 from nao_lab.records import write_json
 from nao_lab.replay import apply_recorded, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
@@ -59,8 +62,39 @@ def make_encoding(b, robot, task, init) -> SlotEncoding:
         raise NaoLabError(str(err)) from None
 
 
-def _workers(n: int) -> int:
-    return n if n > 0 else (os.cpu_count() or 1)
+def _workers(n: int, key: str) -> int:
+    """Worker processes for ``key`` (0: all cores). In a local multirun (Hydra's joblib launcher)
+    the cores are shared: 0 gives each job its share, and an explicit count that would make
+    jobs x workers exceed the cores is refused in one line."""
+    cores = os.cpu_count() or 1
+    jobs = parallel_jobs()
+    if jobs <= 1:
+        return n if n > 0 else cores
+    if jobs > cores:
+        raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
+                          f"set hydra.launcher.n_jobs<={cores}")
+    if n == 0:
+        return max(1, cores // jobs)
+    if n * jobs > cores:
+        raise NaoLabError(f"{key}={n} in each of {jobs} parallel jobs needs {n * jobs} cores, {cores} here: set {key}=0 "
+                          f"(each job takes its share) or hydra.launcher.n_jobs={max(1, cores // n)}")
+    return n
+
+
+def parallel_jobs() -> int:
+    """How many jobs of this run's grid run at once on this machine (1 outside a local multirun)."""
+    try:
+        from hydra.core.hydra_config import HydraConfig
+        from hydra.types import RunMode
+
+        hc = HydraConfig.get()
+    except ValueError:  # not under Hydra (tests, the bench)
+        return 1
+    if hc.mode != RunMode.MULTIRUN or "joblib" not in str(hc.launcher.get("_target_", "")):
+        return 1  # a basic (sequential), Ray or Slurm launcher: one job per machine at a time
+    n = int(hc.launcher.get("n_jobs", -1))
+    cores = os.cpu_count() or 1
+    return n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
 
 
 def _noisy(server, task=None) -> bool:
@@ -102,12 +136,13 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     init = _initial_behaviour(b, robot, out_dir, resumed=checkpoint is not None) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
-    workers = _workers(o.workers)
+    workers = _workers(o.workers, "optimiser.workers")
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)
     run = CmaRun(encoding, None, o, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
                  config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers),
                  task_settings=spec.task, skill=SKILL[cfg.task.name], recorded=recorded_settings(cfg))
+    recorder = settings(cfg.recorder)
     if checkpoint is not None:
         run.check_checkpoint(checkpoint)
         if getattr(checkpoint["state"], "finished", False):
@@ -116,16 +151,20 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
                 summary = run.finished_summary(checkpoint)
                 log.info("resume=%s: the run finished (%s) after generation %d; nothing to run. Its results are in %s",
                          out_dir, stop, summary.total_generations, out_dir)
-                return summary.best_fitness
+                return _objective(summary)
             log.info("resume=%s: the run had finished (%s); going on with the larger budget", out_dir,
                      checkpoint["state"].stop)
     try:
         with _interrupts():  # from the workers' start: a Ctrl-C or kill at any phase ends the run cleanly
+            if isinstance(recorder, RerunSettings):
+                run.watcher = RunWatcher(recorder, spec, eval_spec, out_dir, f"{cfg.task.name} {o.name} {out_dir.name}")
             run.evaluator = make_evaluator(spec, workers)
             try:
                 summary = run.run(checkpoint)
             finally:
                 run.evaluator.close()
+                if run.watcher is not None:
+                    run.watcher.close()
     except KeyboardInterrupt:  # the run has written its checkpoint and said how to resume
         if not (out_dir / "checkpoint.pkl").exists():
             log.warning("interrupted before the first checkpoint: nothing to resume in %s", out_dir)
@@ -135,7 +174,14 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
              summary.total_generations)
     log.info("results in %s: the %s to use is %s (also %s); generations.csv, summary.json, best.xml, favourite.xml, "
              "checkpoint.pkl", out_dir, SKILL[cfg.task.name], out_dir / "result.xml", out_dir / "result_fcp.xml")
-    return summary.best_fitness
+    return _objective(summary)
+
+
+def _objective(summary) -> float:
+    """A sweep's objective: the result's mean fitness over its fresh trials (not the noisy search's
+    best); the search's best only when no fresh trial judged it (optimiser.summary_trials=0)."""
+    fresh = summary.figures.get("result_fitness_mean")
+    return float(fresh) if fresh is not None else float(summary.best_fitness)
 
 
 def _initial_behaviour(b, robot, out_dir: Path, resumed: bool):
@@ -168,20 +214,26 @@ class Judged:
     figures: dict
 
 
-def judge(cfg: DictConfig) -> Judged:
-    """Play ``behaviour.file`` in ``evaluate.trials`` noisy trials as mode=evaluate does."""
+def _played(cfg: DictConfig, mode: str):
+    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the behaviour, what it records)."""
     b = settings(cfg.behaviour)
     if not b.file:
-        raise NaoLabError("mode=evaluate needs behaviour.file=<xml> (either format)")
+        raise NaoLabError(f"mode={mode} needs behaviour.file=<xml> (either format)")
     world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
     path = project_path(b.file)
     recorded = xml_io.recorded(path)
     cfg = apply_recorded(cfg, recorded, str(b.file), command_line())
     parts = build_parts(cfg)
+    behaviour = replace(xml_io.load(path, parts.robot), profile=settings(cfg.behaviour).profile)
+    return cfg, parts, behaviour, recorded
+
+
+def judge(cfg: DictConfig) -> Judged:
+    """Play ``behaviour.file`` in ``evaluate.trials`` noisy trials as mode=evaluate does."""
+    cfg, parts, behaviour, recorded = _played(cfg, "evaluate")
     spec = world_spec(cfg, parts, evaluation=True)
     e = settings(cfg.evaluate)
-    behaviour = replace(xml_io.load(path, parts.robot), profile=settings(cfg.behaviour).profile)
-    evaluator = make_evaluator(spec, _workers(e.workers))
+    evaluator = make_evaluator(spec, _workers(e.workers, "evaluate.workers"))
     try:
         if getattr(spec.task, "targeted", False):  # a fixed grid of targets, each as often
             grid = target_grid(spec.task.target_box, *e.target_grid)
@@ -205,8 +257,45 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
               "referee": asdict(spec.referee), "server": asdict(spec.server)}
     write_json(out_dir / "evaluation.json", result)
+    plot_distribution(out_dir / "evaluation.png", outs, Path(str(b.file)).name)
     log.info("%s: %s", b.file, _figures_line(figures))
     log.info("results in %s", out_dir / "evaluation.json")
+    return figures.get("success_rate", figures.get("distance_mean"))
+
+
+_NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp", "noise_command")
+
+
+def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
+    """mode=replay: play ``behaviour.file`` ``replay.episodes`` times (seeds as evaluate's trials)
+    and record each (``recorder``; Rerun's defaults if it is none); ``replay.json`` holds the outcomes."""
+    r, e = settings(cfg.replay), settings(cfg.evaluate)
+    recorder = settings(cfg.recorder)
+    if not isinstance(recorder, RerunSettings):
+        log.info("mode=replay records with recorder=rerun's defaults (recorder=%s records nothing)", recorder.name)
+        recorder = RerunSettings()
+    cfg, parts, behaviour, _ = _played(cfg, "replay")
+    spec = world_spec(cfg, parts, evaluation=True)
+    if not r.noise:  # the behaviour as designed: no server noise, the ball where the task puts it
+        spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in _NOISE_KEYS}),
+                       task=replace(spec.task, ball_noise=0.0) if hasattr(spec.task, "ball_noise") else spec.task)
+    rec = open_stream(recorder, out_dir, f"replay {Path(str(cfg.behaviour.file)).name}")
+    film = EpisodeFilm(rec, spec, recorder.joints)
+    outs = []
+    try:
+        for k in range(r.episodes):
+            outs.append(film.play(EvalJob(behaviour, trial_seed(e.seed, 0, 0, k)), f"replay_{k}"))
+        send_blueprint(rec, film.labels, False)
+    finally:
+        film.close()
+        rec.flush()
+        rec.disconnect()
+    figures = summarise_trials(spec.task, outs).figures
+    write_json(out_dir / "replay.json", {"behaviour": str(cfg.behaviour.file), "noise": r.noise, "episodes": film.labels,
+                                         "outcomes": [asdict(o) for o in outs], **figures})
+    log.info("%s: %s", cfg.behaviour.file, _figures_line(figures))
+    log.info("results in %s (replay.json%s)", out_dir,
+             f", {recorder.file}" if recorder.mode == "save" else f"; sent to the viewer ({recorder.mode})")
     return figures.get("success_rate", figures.get("distance_mean"))
 
 

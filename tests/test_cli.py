@@ -53,7 +53,7 @@ def test_help_lists_the_groups(tmp_path):
 
 @pytest.mark.parametrize("args, words", [
     (["robot=nao7"], "Could not find 'robot/nao7'; available options in 'robot': nao0, nao1, nao2, nao3, nao4"),
-    (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo]"),
+    (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo, replay, summarise]"),
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
     (["sim.time_step=0.003"], "must divide the control cycle"),
     (["sim.bogus=1"], "sim.bogus: Key 'bogus' not in 'PybulletSettings'; keys of sim: engine, cycle, time_step"),
@@ -229,3 +229,48 @@ def test_a_tampered_checkpoint_is_refused_in_one_line(tmp_path):
     again = _run(tmp_path / "again", f"resume={tmp_path}", "optimiser.max_generations=2")
     assert again.returncode == 2 and "Traceback" not in again.stderr + again.stdout
     assert "is truncated, changed, or signed by another user's key" in again.stderr + again.stdout
+
+
+def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
+    """-m runs the grid through the joblib launcher with a core each (2 jobs at once on 2 cores),
+    relative paths resolve from where nao-lab started, and mode=summarise tables it per setting."""
+    sweep = tmp_path / "grid"
+    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=2", "optimiser.popsize=4",
+                          "optimiser.summary_trials=4", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
+                          "behaviour.slots=2,3", "optimiser.seed=0,1", "hydra.launcher.n_jobs=2",
+                          "behaviour.init_file=null", f"hydra.sweep.dir={sweep}"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    logs = [(sweep / str(n) / "nao-lab.log").read_text() for n in range(4)]
+    assert all("1 worker(s)" in text for text in logs)  # 2 cores shared by 2 jobs at once
+    summary = _run(tmp_path / "s", "mode=summarise", f"summarise.dir={sweep}")
+    assert summary.returncode == 0, summary.stderr
+    table = (sweep / "summary.md").read_text()
+    rows = [ln for ln in table.splitlines() if ln.startswith("| 2 ") or ln.startswith("| 3 ")]
+    assert len(rows) == 2 and all("2/2" in r and " +- " in r for r in rows)  # two settings, two seeds each
+    import csv as _csv
+
+    with (sweep / "summary.csv").open() as fh:
+        got = {r["behaviour.slots"]: r for r in _csv.DictReader(fh)}
+    fitness = [json.loads((sweep / str(n) / "summary.json").read_text())["result_fitness_mean"] for n in range(4)]
+    overrides = [(sweep / str(n) / ".hydra" / "overrides.yaml").read_text() for n in range(4)]
+    two = [f for f, o in zip(fitness, overrides) if "behaviour.slots=2" in o]
+    assert float(got["2"]["result fitness"]) == pytest.approx(sum(two) / 2)
+    assert (sweep / "grid_fitness.png").stat().st_size > 1000
+
+
+def test_a_grid_that_would_oversubscribe_the_cores_is_one_line(tmp_path):
+    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=1", "optimiser.workers=2",
+                          "behaviour.slots=2,3", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}"],
+                         capture_output=True, text=True, cwd=ROOT)
+    import os
+
+    if (os.cpu_count() or 1) >= 4:
+        pytest.skip("this machine has the cores for 2 x 2 workers")
+    assert out.returncode != 0 and "optimiser.workers=2 in each of 2 parallel jobs" in out.stderr + out.stdout
+    assert "Traceback" not in out.stderr
+
+
+def test_summarise_refuses_a_directory_that_is_no_grid(tmp_path):
+    out = _run(tmp_path / "s", "mode=summarise", f"summarise.dir={tmp_path / 'nothing'}")
+    assert out.returncode == 2 and "no such directory" in out.stderr + out.stdout

@@ -15,7 +15,7 @@ from omegaconf import OmegaConf
 from nao_lab.config import CONF_DIR, Config, preset, settings, typed
 from tests.conftest import ROOT
 
-GROUPS = ("robot", "sim", "server", "referee", "task", "reward", "behaviour", "optimiser")
+GROUPS = ("robot", "sim", "server", "referee", "task", "reward", "behaviour", "optimiser", "recorder")
 OPTIONS = [(g, p.stem) for g in GROUPS for p in sorted((CONF_DIR / g).glob("*.yaml"))]
 EXPERIMENTS = sorted(p.stem for p in (CONF_DIR / "experiment").glob("*.yaml"))
 
@@ -34,7 +34,7 @@ def test_every_option_builds_its_settings(compose, group, option):
 # (group, option) -> the class whose defaults that option's YAML must equal
 DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("sim", "mujoco"), ("server", "league"), ("referee", "penetration"),
             ("task", "getup"), ("task", "kick"), ("reward", "getup_discounted"), ("behaviour", "slots"),
-            ("optimiser", "cma")]
+            ("optimiser", "cma"), ("recorder", "rerun"), ("recorder", "none")]
 
 
 @pytest.mark.parametrize("group, option", DEFAULTS, ids=[f"{g}={o}" for g, o in DEFAULTS])
@@ -110,8 +110,7 @@ def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
 
 def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
     code = ("import gymnasium as gym, nao_lab; "
-            "print(gym.spec('NaoLab/Nao-v0').max_episode_steps, gym.spec('NaoLab/Kick-v0').max_episode_steps, "
-            "gym.spec('NaoLab/TargetedKick-v0').max_episode_steps)")
+            "print(*(gym.spec(i).kwargs['max_cycles'] for i in ('NaoLab/Nao-v0', 'NaoLab/Kick-v0', 'NaoLab/TargetedKick-v0')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     from nao_lab.envs.registration import CYCLE, KICK_TIMEOUT

@@ -52,9 +52,11 @@ episode's seed.
 
 ### Episode End
 ``terminated`` when the simulation fails (NaN state or a body faster than
-``server.blowup_speed``; ``info["sim_failed"] = True``) or the task says so; truncation by
-the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s; ``NaoLab/Kick-v0`` and
-``NaoLab/TargetedKick-v0``: 750 cycles, the kick's 15 s; ``import nao_lab`` registers them).
+``server.blowup_speed``; ``info["sim_failed"] = True``) or the task says so; ``truncated``
+after ``max_cycles`` steps (the registered ids: ``NaoLab/Nao-v0`` 500 cycles = 10 s;
+``NaoLab/Kick-v0`` and ``NaoLab/TargetedKick-v0`` 750, the kick's 15 s; ``import nao_lab``
+registers them). The environment truncates itself, rather than through Gymnasium's
+``TimeLimit`` wrapper, so that its recorders see the episode end on the step that ends it.
 
 ### Arguments
 | argument | default | meaning |
@@ -67,6 +69,13 @@ the registered time limit (``NaoLab/Nao-v0``: 500 cycles = 10 s; ``NaoLab/Kick-v
 | action_mode | "targets" | see Action Space |
 | ball | False | put a ball in the world (kick tasks) |
 | task | None | an ``EnvTask`` |
+| max_cycles | None | steps after which an episode is truncated (None: never) |
+
+### Recorders
+``hooks.subscribe(recorder)``: ``on_reset``, one ``after_step`` per cycle, ``on_episode_end``
+(contract: nao_lab/recorders/hooks.py), each with a ``CycleRecord`` the recorder owns. A task
+driving the environment adds what only it knows with ``annotate`` (the slot being played, a
+target) and ends its own episodes with ``end_episode(terms)``.
 
 ### Info
 ``sim_time`` (s), ``head_height`` (m), ``fouls`` (this episode), ``new_fouls`` (this
@@ -78,12 +87,14 @@ v0: first version.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any, Protocol, Sequence
 
 import gymnasium as gym
 import numpy as np
 
 from nao_lab.recorders.hooks import EpisodeHooks
+from nao_lab.recorders.records import CycleRecord, RecordMaker
 from nao_lab.robot.model import RobotModel, build_robot
 from nao_lab.sim.engines import make_backend
 from nao_lab.sim.referee import RefereeSettings
@@ -117,7 +128,8 @@ class NaoEnv(gym.Env):
 
     def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | str | None = None,
                  server: ServerSettings | str | None = None, start_pose: str = "standing_zero",
-                 action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None) -> None:
+                 action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None,
+                 max_cycles: int | None = None) -> None:
         from nao_lab.config import preset  # the presets are conf/'s files
 
         def given(group: str, value, default: str):  # a settings object, a preset's name, or the default preset
@@ -132,10 +144,16 @@ class NaoEnv(gym.Env):
 
         check_pose(start_pose)
         self.start_pose, self.action_mode, self.task = start_pose, action_mode, task
+        if max_cycles is not None and max_cycles < 1:
+            raise ValueError(f"max_cycles={max_cycles} must be >= 1 (None: no limit)")
+        self.max_cycles = max_cycles
         self.sim = Simulator(self.robot, make_backend(self.robot, sim, ball=ball), referee, server)
         self.hooks = EpisodeHooks()
-        self.sim.after_step.append(self.hooks.after_step)
         self._open = False  # an episode has begun (on_reset) and not yet ended (on_episode_end)
+        self._cycle = 0  # steps since the reset
+        self._notes: dict[str, Any] = {}  # what the driving task annotated (slot, target)
+        self._maker: RecordMaker | None = None  # built on the first record: none without recorders
+        self._last_record: CycleRecord | None = None
         joints = self.robot.joints
         names = self.robot.controlled_joints if action_mode == "targets" else self.robot.joint_names
         self.action_joints = names
@@ -166,6 +184,24 @@ class NaoEnv(gym.Env):
         """Self-collision fouls so far in this episode."""
         return self._fouls
 
+    @property
+    def recording(self) -> bool:
+        """Is any recorder subscribed? (Records are built only then.)"""
+        return bool(self.hooks.recorders)
+
+    def annotate(self, **notes: Any) -> None:
+        """What the task driving the episode knows and the records carry from now on: ``slot``
+        (the behaviour's slot being played, -1 for none), ``target_xy`` (a target, world m)."""
+        self._notes.update(notes)
+
+    def _record(self, p: Perception, terms: dict[str, float] | None = None) -> CycleRecord:
+        if self._maker is None:
+            self._maker = RecordMaker(self.robot)
+        notes = self._notes if not terms else dict(self._notes, reward_terms=terms)
+        targets = None if self.action_mode == "speeds" else self._targets
+        self._last_record = self._maker.make(self._cycle, p, targets, notes)
+        return self._last_record
+
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.end_episode()  # an episode left unfinished (truncated outside, abandoned) ends here, once
@@ -174,11 +210,13 @@ class NaoEnv(gym.Env):
         # start by holding the pose the episode starts in (held joints included)
         self._targets = np.radians(p.q) if self.action_mode != "speeds" else np.zeros(len(p.q))
         self._fouls = 0
+        self._cycle, self._notes, self._last_record = 0, {}, None
         self.reset_options = dict(options or {})  # for the task (a targeted kick's target, say)
         if self.task is not None:
             self.task.on_reset(self, p)
             p = self.sim.last  # the task may have changed the world (placed the ball)
-        self.hooks.on_reset(p)
+        if self.hooks.recorders:
+            self.hooks.on_reset(self._record(p))
         self._open = True
         return self._observe(p), self._info(p, {})
 
@@ -196,19 +234,45 @@ class NaoEnv(gym.Env):
             self._targets[self._action_idx] = np.radians(action)
             p = self.sim.step_targets(self._targets, self.np_random)
         self._fouls += len(p.fouls)
+        self._cycle += 1
         reward, terms = (0.0, {}) if self.task is None else self.task.reward(p)
         terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
+        truncated = not terminated and self.max_cycles is not None and self._cycle >= self.max_cycles
         info = self._info(p, terms)
-        if terminated:
+        if self.hooks.recorders:
+            self.hooks.after_step(self._record(p, terms))
+        if terminated or truncated:
             self.end_episode()
-        return self._observe(p), float(reward), bool(terminated), False, info
+        return self._observe(p), float(reward), bool(terminated), bool(truncated), info
 
-    def end_episode(self) -> None:
-        """The episode is over (terminated, or a task's own loop stopped it): ``on_episode_end``
-        fires once, here; later calls, and the next reset, do nothing more."""
+    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+        """The ball rolled on alone (``Simulator.roll_ball``); recorders see each rolled cycle as a
+        ``rollout`` record, the robot held as it was last seen."""
+        if not self.hooks.recorders or self._last_record is None:
+            return self.sim.roll_ball(stop_speed, max_cycles)
+        start, cycle = self._cycle, self.sim.cycle
+
+        def each(pos: np.ndarray, vel: np.ndarray) -> None:
+            self._cycle += 1
+            self._last_record = RecordMaker.rolled(self._last_record, self._cycle, self._cycle * cycle, pos, vel)
+            self.hooks.after_step(self._last_record)
+
+        try:
+            return self.sim.roll_ball(stop_speed, max_cycles, each=each)
+        finally:
+            self._cycle = start  # the robot's world has not moved on
+
+    def end_episode(self, terms: dict[str, float] | None = None) -> None:
+        """The episode is over (terminated, truncated, or a task's own loop stopped it, giving
+        its outcome as ``terms``): ``on_episode_end`` fires once, here; later calls, and the next
+        reset, do nothing more."""
         if self._open:
             self._open = False
-            self.hooks.on_episode_end(self.sim.last)
+            if self.hooks.recorders:
+                record = self._last_record if self._last_record is not None else self._record(self.sim.last)
+                if terms:
+                    record = replace(record, reward_terms=dict(terms))
+                self.hooks.on_episode_end(record)
 
     def close(self) -> None:
         self.end_episode()

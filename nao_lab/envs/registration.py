@@ -22,4 +22,5 @@ ENV_IDS = {
 def register_envs() -> None:
     for env_id, (entry, seconds) in ENV_IDS.items():
         if env_id not in gym.registry:
-            gym.register(id=env_id, entry_point=entry, max_episode_steps=round(seconds / CYCLE))
+            # the environment truncates itself (max_cycles), so its recorders see the end on time
+            gym.register(id=env_id, entry_point=entry, kwargs={"max_cycles": round(seconds / CYCLE)})

@@ -40,6 +40,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
+from nao_lab.plots import plot_distribution, plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab import tasks
@@ -128,8 +129,9 @@ class CmaRun:
     def __init__(self, encoding: SlotEncoding, evaluator: Evaluator, settings: CmaSettings, out_dir: Path,
                  robot: RobotModel, deterministic: bool, config_yaml: str = "",
                  summary_evaluator=None, task_settings=None, skill: str = "get-up",
-                 recorded: dict[str, str] | None = None) -> None:
+                 recorded: dict[str, str] | None = None, watcher=None) -> None:
         self.encoding, self.evaluator, self.settings = encoding, evaluator, settings
+        self.watcher = watcher  # nao_lab.optimisers.watch.RunWatcher, or None: nothing recorded
         # the task's settings choose its summary figures (None: the get-up's defaults)
         self.task_settings = task_settings if task_settings is not None else GetUpSettings()
         self.skill = skill
@@ -191,11 +193,14 @@ class CmaRun:
             es = cma.CMAEvolutionStrategy(self.encoding.initial(), s.sigma0, opts)
             state = _State()
             self._write_csv_header()
+            self._cma_log = cma.CMADataLogger(self.cma_prefix).register(es)
         else:
             es, state = resume["es"], resume["state"]
             state.finished, state.stop = False, ""  # an old checkpoint's state has neither; a finished one goes on
             np.random.set_state(resume["np_random"])
             self._truncate_csv(state.generation)
+            _truncate_cma_log(Path(self.cma_prefix), state.generation)
+            self._cma_log = cma.CMADataLogger(self.cma_prefix, append=True).register(es, append=True)
             log.info("resumed at generation %d (%d evaluations)", state.generation, state.evaluations)
         started = time.time() - state.wall_time
         bar = _progress(s, state)
@@ -216,10 +221,12 @@ class CmaRun:
             self._checkpoint(es, state)
             log.warning("interrupted: checkpoint of generation %d written to %s; resume with resume=%s",
                         state.generation, self.out / "checkpoint.pkl", self.out)
+            plot_fitness(self.out, self._title())
             raise
         state.stop = stop
         self._checkpoint(es, state)
         log.info("stopped after generation %d: %s", state.generation, stop)
+        plot_fitness(self.out, self._title())
         try:
             summary = self._summarise(state, stop, es)
         except KeyboardInterrupt:
@@ -256,6 +263,7 @@ class CmaRun:
             worst = means[~bad].min() if (~bad).any() else 0.0
             means = np.where(bad, worst - 1.0, means)
         es.tell(X, (-means).tolist())
+        self._cma_log.add()  # pycma's own data files: cma.plot("<run>/outcmaes/") draws the run
         state.generation = g
         state.evaluations += len(jobs)
         state.wall_time = time.time() - started
@@ -277,6 +285,8 @@ class CmaRun:
         except OSError as err:  # a full disk, say: the last checkpoint is still there to resume from
             raise NaoLabError(f"{self.out / 'generations.csv'}: cannot be written ({err.strerror}); resume with "
                               f"resume={self.out} once there is room") from None
+        if self.watcher is not None:
+            self.watcher.generation(g, row, self.encoding.decode(X[k]), jobs[k * self.trials].seed)
 
     def _write_csv_header(self) -> None:
         with (self.out / "generations.csv").open("w", newline="") as fh:
@@ -326,7 +336,10 @@ class CmaRun:
             log.info("optimiser.summary_trials=0: the result is the best candidate sampled, judged by no fresh trial")
         chosen = max(shapes, key=lambda k: -math.inf if mean[k] is None else mean[k])
         self._write_xml(shapes[chosen], "result", f"the run's result ({chosen})")
+        if self.watcher is not None:  # as the summary's first fresh trial was played
+            self.watcher.result(shapes[chosen], trial_seed(self.settings.seed + 10_000, 0, 0, 0))
         summary = summarise_trials(self.task_settings, outs[chosen], state, stop)
+        plot_distribution(self.out / "summary_trials.png", outs[chosen], f"{self._title()}, result ({chosen})")
         figures = dict(summary.figures, result=chosen, result_fitness_mean=mean[chosen])
         for name in shapes:
             if name != chosen:
@@ -335,10 +348,27 @@ class CmaRun:
         write_json(self.out / "summary.json", summary.record())
         return summary
 
+    @property
+    def cma_prefix(self) -> str:
+        return str(self.out / "outcmaes") + "/"
+
+    def _title(self) -> str:
+        return f"{self.skill}, CMA-ES, {self.out.name}"
+
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
+
+
+def _truncate_cma_log(prefix: Path, generation: int) -> None:
+    """Drop pycma's data rows past the checkpoint (written before an interruption), as the CSV's."""
+    for path in prefix.glob("*.dat"):
+        lines = path.read_text().splitlines(keepends=True)
+        kept = [ln for ln in lines if ln.startswith("%") or not ln.split()
+                or not ln.split()[0].isdigit() or int(ln.split()[0]) <= generation]
+        if len(kept) != len(lines):
+            path.write_text("".join(kept))
 
 
 def _mean_fitness(outs: list) -> float | None:

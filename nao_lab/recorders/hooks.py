@@ -1,26 +1,29 @@
 """The episode loop's named hooks: ``on_reset``, ``after_step``, ``on_episode_end``.
 
-Recorders (a trace for the rewards, later Rerun) subscribe here and nowhere else, so the
-cycle loop stays the same whatever is watching it. The contract (``NaoEnv``; tested): an
-episode's ``on_reset`` comes before its first ``after_step``; the cycles that build a start pose
-are no episode's and are not seen; ``on_episode_end`` fires once per episode, whatever ends it:
-a terminating step, the task's own loop (``NaoEnv.end_episode``), or, for an episode left open
-(truncated by a wrapper the environment does not see, abandoned), the next reset or close.
+Recorders (a trace, Rerun) subscribe here and nowhere else, so the cycle loop stays the same
+whatever is watching it. The contract (``NaoEnv``; tested): an episode's ``on_reset`` comes
+before its first ``after_step``; one ``after_step`` per 20 ms cycle the agent sees, the cycles
+of a kick's ball rolling on alone included (``CycleRecord.rollout``); the cycles that build a
+start pose are no episode's and are not seen; ``on_episode_end`` fires once per episode,
+whatever ends it: a terminating or truncating step (``max_cycles``), the task's own loop
+(``NaoEnv.end_episode``, with the episode's outcome as ``reward_terms``), or, for an episode
+left open (abandoned), the next reset or close. Each event carries a ``CycleRecord``, which
+the recorder owns (nao_lab.recorders.records).
 """
 
 from __future__ import annotations
 
 from typing import Protocol
 
-from nao_lab.sim.simulator import Perception
+from nao_lab.recorders.records import CycleRecord
 
 
 class Recorder(Protocol):
-    def on_reset(self, perception: Perception) -> None: ...
+    def on_reset(self, record: CycleRecord) -> None: ...
 
-    def after_step(self, perception: Perception) -> None: ...
+    def after_step(self, record: CycleRecord) -> None: ...
 
-    def on_episode_end(self, perception: Perception) -> None: ...
+    def on_episode_end(self, record: CycleRecord) -> None: ...
 
 
 class EpisodeHooks:
@@ -32,14 +35,17 @@ class EpisodeHooks:
     def subscribe(self, recorder: Recorder) -> None:
         self.recorders.append(recorder)
 
-    def on_reset(self, perception: Perception) -> None:
-        for r in self.recorders:
-            r.on_reset(perception)
+    def unsubscribe(self, recorder: Recorder) -> None:
+        self.recorders.remove(recorder)
 
-    def after_step(self, perception: Perception) -> None:
+    def on_reset(self, record: CycleRecord) -> None:
         for r in self.recorders:
-            r.after_step(perception)
+            r.on_reset(record)
 
-    def on_episode_end(self, perception: Perception) -> None:
+    def after_step(self, record: CycleRecord) -> None:
         for r in self.recorders:
-            r.on_episode_end(perception)
+            r.after_step(record)
+
+    def on_episode_end(self, record: CycleRecord) -> None:
+        for r in self.recorders:
+            r.on_episode_end(record)

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from nao_lab.sim.simulator import Perception
+from nao_lab.recorders.records import CycleRecord
 
 
 @dataclass
@@ -29,16 +29,16 @@ class TraceRecorder:
     def __init__(self) -> None:
         self.trace = EpisodeTrace()
 
-    def on_reset(self, p: Perception) -> None:
+    def on_reset(self, r: CycleRecord) -> None:
         self.trace = EpisodeTrace()
-        self.after_step(p)
+        self.after_step(r)
 
-    def after_step(self, p: Perception) -> None:
+    def after_step(self, r: CycleRecord) -> None:
         t = self.trace
-        t.time.append(p.time)
-        t.head_height.append(float(p.head_pos[2]))
-        t.torso_height.append(float(p.torso_pos[2]))
-        t.fouls.extend((f.time, f.pair, f.depth) for f in p.fouls)
+        t.time.append(r.time)
+        t.head_height.append(r.head_height)
+        t.torso_height.append(float(r.body_pos[0, 2]))  # body 0 is the torso
+        t.fouls.extend(r.fouls)
 
-    def on_episode_end(self, p: Perception) -> None:
+    def on_episode_end(self, r: CycleRecord) -> None:
         pass

@@ -110,8 +110,10 @@ class PhysicsBackend(Protocol):
     def ball_contacts(self) -> tuple[str, ...]:
         """Names of the robot's bodies touching the ball now (() without a ball)."""
 
-    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+    def roll_ball(self, stop_speed: float, max_cycles: int,
+                  each: Callable[[np.ndarray, np.ndarray], None] | None = None) -> tuple[np.ndarray, int]:
         """Continue the ball alone (out of the robot's reach) until slower than ``stop_speed``:
-        (final position, cycles rolled). The robot's world is left as it is."""
+        (final position, cycles rolled). The robot's world is left as it is. ``each(pos, vel)``
+        is called after every cycle rolled (a recorder watching), if given."""
 
     def close(self) -> None: ...

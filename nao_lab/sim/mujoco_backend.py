@@ -368,7 +368,7 @@ class MujocoBackend:
         if self._ball is not None:
             _ball_drag(d, self._ball, self._ball_v)
 
-    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+    def roll_ball(self, stop_speed: float, max_cycles: int, each=None) -> tuple[np.ndarray, int]:
         """The ball alone in a world of the ground and the ball, from its state now, until slower
         than ``stop_speed`` or ``max_cycles``: (final position, cycles rolled)."""
         if self._ball is None:
@@ -390,6 +390,8 @@ class MujocoBackend:
                 if self._ode:
                     self._ode_contacts(inv_dt, data, 0, _ROLL_SURFACES)
                 mujoco.mj_step2(model, data)
+            if each is not None:
+                each(data.qpos[:3].copy(), data.qvel[:3].copy())
             if np.linalg.norm(data.qvel[:3]) < stop_speed:
                 break
         return data.qpos[:3].copy(), k

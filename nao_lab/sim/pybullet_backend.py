@@ -318,7 +318,7 @@ class PybulletBackend:
             force = -min(self.settings.grip, cap) * v
             pb.applyExternalForce(rid, link, force.tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=c)
 
-    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
+    def roll_ball(self, stop_speed: float, max_cycles: int, each=None) -> tuple[np.ndarray, int]:
         """Continue the ball alone, from its state now, until slower than ``stop_speed`` (m/s) or
         ``max_cycles``; returns its final position and the cycles rolled. The robot's world is
         left as it is. For a ball out of the robot's reach, which only the ground and its drag
@@ -347,6 +347,8 @@ class PybulletBackend:
                 pb.applyExternalTorque(ball, -1, [-ka * w for w in ang], pb.WORLD_FRAME, physicsClientId=c)
             pb.stepSimulation(physicsClientId=c)
             lin, ang = pb.getBaseVelocity(ball, physicsClientId=c)
+            if each is not None:
+                each(np.array(pb.getBasePositionAndOrientation(ball, physicsClientId=c)[0]), np.array(lin))
             if math.sqrt(lin[0] ** 2 + lin[1] ** 2 + lin[2] ** 2) < stop_speed:
                 break
         return np.array(pb.getBasePositionAndOrientation(ball, physicsClientId=c)[0]), k

@@ -186,9 +186,11 @@ class Simulator:
         """Names of the robot's bodies touching the ball now."""
         return self.backend.ball_contacts()
 
-    def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
-        """The ball, out of the robot's reach, rolled on alone (``PhysicsBackend.roll_ball``)."""
-        return self.backend.roll_ball(stop_speed, max_cycles)
+    def roll_ball(self, stop_speed: float, max_cycles: int,
+                  each: Callable[[np.ndarray, np.ndarray], None] | None = None) -> tuple[np.ndarray, int]:
+        """The ball, out of the robot's reach, rolled on alone (``PhysicsBackend.roll_ball``);
+        ``each(pos, vel)`` after every rolled cycle, if given."""
+        return self.backend.roll_ball(stop_speed, max_cycles, each)
 
     @property
     def in_flight_deg(self) -> np.ndarray:

@@ -26,6 +26,7 @@ from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPla
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings, GetUpTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
+from nao_lab.recorders.records import outcome_terms
 from nao_lab.settings import choices, coerce_fields
 from nao_lab.sim.poses import Pose, named_joint_angles
 from nao_lab.stats import wilson_interval
@@ -191,7 +192,10 @@ class GetUpTask:
         limit = round(s.timeout / cycle)
         motion_cycles = behaviour.cycles(cycle)
         k = 0
+        recording = env.recording
         for k in range(1, limit + 1):
+            if recording:
+                env.annotate(slot=-1 if player.done else player.slot_index)
             targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q, sim.in_flight_deg)
             _, _, terminated, _, info = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
             p = sim.last
@@ -220,7 +224,6 @@ class GetUpTask:
                     still_from, still_run = h, 0
                 if still_run >= still_cycles:
                     break
-        env.end_episode()  # standing, lying still or the timeout: the task's loop ends the episode
         stood = stood_at is not None
         dt = stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
@@ -229,5 +232,7 @@ class GetUpTask:
         failed = bool(info["sim_failed"])
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")
-        return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k, failed,
-                            trace.deepest, sway)
+        outcome = GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k,
+                               failed, trace.deepest, sway)
+        env.end_episode(outcome_terms(outcome))  # standing, lying still or the timeout: the task's loop ends it
+        return outcome

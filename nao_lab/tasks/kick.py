@@ -37,6 +37,7 @@ from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace, target_distance
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
+from nao_lab.recorders.records import outcome_terms
 from nao_lab.settings import choices, coerce_fields
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
@@ -199,6 +200,11 @@ class KickScene:
         """World xy -> the robot's start frame (x forward, y left), relative to its start torso."""
         return to_frame(world_xy, self.origin, self.yaw)
 
+    def world(self, xy: tuple[float, float]) -> tuple[float, float]:
+        """The robot's start frame -> world xy (``relative``'s inverse)."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return (float(self.origin[0] + c * xy[0] - s * xy[1]), float(self.origin[1] + s * xy[0] + c * xy[1]))
+
     @staticmethod
     def place(env: NaoEnv, s: KickSettings, rng: np.random.Generator) -> "KickScene":
         sim = env.sim
@@ -300,10 +306,15 @@ class KickTask:
         watch = behaviour.cycles(cycle) + round(s.fall_watch / cycle)  # cycles in which the tilt counts
         sway = 0.0
         k = 0
+        recording = env.recording
+        if recording and scene.target is not None:
+            env.annotate(target_xy=scene.world(scene.target))
         for k in range(1, limit + 1):
             if failed:
                 break
             active = player.slot_index
+            if recording:
+                env.annotate(slot=-1 if player.done else active)
             targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q, sim.in_flight_deg)
             _, _, terminated, _, info = self._hold(targets)
             p = sim.last
@@ -326,10 +337,9 @@ class KickTask:
                 if (s.rollout_distance > 0 and touch_slot > 0 and waited >= s.fall_watch
                         and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance
                         and not sim.ball_contacts()):
-                    rolled_to, rolled = sim.roll_ball(s.stop_speed, limit - k)
+                    rolled_to, rolled = env.roll_ball(s.stop_speed, limit - k)
                     k += rolled
                     break
-        env.end_episode()  # the ball stopped, rolled on alone, or the timeout: the task's loop ends the episode
         ball = sim.last.ball_pos if rolled_to is None else rolled_to
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
@@ -342,9 +352,11 @@ class KickTask:
         error = float(math.hypot(final[0] - scene.target[0], final[1] - scene.target[1])) if scene.target else float("nan")
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")
-        return KickOutcome(fitness, reward, trace.dx, trace.dy, touch_slot, trace.fell, trace.fouls, k, failed,
-                           scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2), touched_by,
-                           trace.deepest, sway)
+        outcome = KickOutcome(fitness, reward, trace.dx, trace.dy, touch_slot, trace.fell, trace.fouls, k, failed,
+                              scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2),
+                              touched_by, trace.deepest, sway)
+        env.end_episode(outcome_terms(outcome))  # the ball stopped, rolled on alone, or the timeout
+        return outcome
 
 
 def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
@@ -403,11 +415,7 @@ class KickEnvTask:
     def _target(self, p: Perception) -> np.ndarray:
         if self.scene is None or self.scene.target is None:
             return np.zeros(2)
-        sc = self.scene
-        c, s = math.cos(sc.yaw), math.sin(sc.yaw)
-        tx, ty = sc.target
-        world = sc.origin + np.array([c * tx - s * ty, s * tx + c * ty])
-        return self._to_torso(p, world)
+        return self._to_torso(p, np.array(self.scene.world(self.scene.target)))
 
     def on_reset(self, env: NaoEnv, perception: Perception) -> None:
         s = self.settings
@@ -418,6 +426,8 @@ class KickEnvTask:
         self.scene = KickScene.place(env, s, env.np_random)
         self._ball_start = self.scene.ball_start.copy()
         self._touched = self._done = False
+        if env.recording and self.scene.target is not None:
+            env.annotate(target_xy=self.scene.world(self.scene.target))
 
     def _outcome(self, p: Perception) -> tuple[bool, dict[str, float]]:
         s, sc = self.settings, self.scene

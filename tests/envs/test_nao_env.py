@@ -45,8 +45,35 @@ def _rollout_here(pose: str) -> np.ndarray:
 def test_passes_the_gymnasium_checker():
     env = gym.make("NaoLab/Nao-v0")
     check_env(env.unwrapped, skip_render_check=True)
-    assert env.spec.max_episode_steps == 500
+    assert env.unwrapped.max_cycles == 500  # 10 s: the environment truncates itself
     env.close()
+
+
+def test_truncation_is_the_environments_own_and_ends_the_episode_on_its_step():
+    """gym.make's id truncates after max_cycles steps: the truncating step says so, and the
+    recorders see the episode end on that step, not at the next reset."""
+    events = []
+
+    class Ends:
+        def on_reset(self, r):
+            events.append("reset")
+
+        def after_step(self, r):
+            events.append(r.cycle)
+
+        def on_episode_end(self, r):
+            events.append("end")
+
+    env = gym.make("NaoLab/Nao-v0", max_cycles=3, sim="pybullet_fast")
+    env.unwrapped.hooks.subscribe(Ends())
+    env.reset(seed=0)
+    flags = [env.step(env.action_space.sample())[3] for _ in range(3)]
+    assert flags == [False, False, True] and events == ["reset", 1, 2, 3, "end"]
+    env.reset(seed=1)  # nothing left open: no second end
+    env.close()
+    assert events == ["reset", 1, 2, 3, "end", "reset", "end"]
+    with pytest.raises(ValueError, match="max_cycles=0"):
+        NaoEnv(max_cycles=0)
 
 
 @pytest.mark.parametrize("mode, size", [("targets", 20), ("targets_all", 22), ("speeds", 22)])

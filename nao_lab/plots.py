@@ -1,0 +1,140 @@
+"""A run directory's pictures (matplotlib, Agg: no display needed): the search's fitness and
+success rate per generation, an evaluation's distribution, and a grid's curves per setting.
+
+Each function reads plain records (generations.csv rows, outcome records) and writes one PNG;
+a failure to draw is logged and never costs the run its results.
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+import math
+from pathlib import Path
+
+import numpy as np
+
+log = logging.getLogger("nao_lab")
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")  # before pyplot: no display on a cluster node or in CI
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def read_generations(path: Path) -> dict[str, np.ndarray]:
+    """generations.csv as columns of floats (a row cut short by an interruption is skipped)."""
+    with Path(path).open() as fh:
+        rows = [r for r in csv.DictReader(fh) if None not in r.values() and (r.get("generation") or "").isdigit()]
+    keys = rows[0].keys() if rows else ()
+    return {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in keys}
+
+
+def plot_fitness(run_dir: Path, title: str = "") -> Path | None:
+    """``fitness.png``: best, mean and median fitness per generation; success rate on the right axis."""
+    run_dir = Path(run_dir)
+    g = read_generations(run_dir / "generations.csv")
+    if not g or not len(g.get("generation", ())):
+        return None
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    x = g["generation"]
+    for key, style, colour in (("best", "-", "tab:blue"), ("mean", "--", "tab:orange"), ("median", ":", "tab:purple")):
+        ax.plot(x, g[key], style, color=colour, label=f"{key} candidate" if key == "best" else f"{key} of the population")
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness (mean over a candidate's trials)")
+    right = ax.twinx()
+    right.plot(x, 100 * g["success_rate"], color="tab:green", alpha=0.6, label="success rate")
+    right.set_ylabel("successful trials (%)", color="tab:green")
+    right.set_ylim(-2, 102)
+    lines = ax.get_legend_handles_labels()[0] + right.get_legend_handles_labels()[0]
+    ax.legend(lines, [ln.get_label() for ln in lines], loc="lower right", fontsize=8)
+    ax.set_title(title or run_dir.name, fontsize=10)
+    ax.grid(alpha=0.3)
+    return _save(fig, run_dir / "fitness.png")
+
+
+def plot_distribution(out: Path, outcomes: list, title: str) -> Path | None:
+    """An evaluation's distribution: a get-up's time to stand (successes) and fall-back outcomes;
+    a kick's distance and direction, and where the balls stopped."""
+    if not outcomes:
+        return None
+    plt = _pyplot()
+    first = outcomes[0]
+    if hasattr(first, "stood"):  # get-up
+        times = [o.dt for o in outcomes if o.stood]
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4))
+        if times:
+            ax.hist(times, bins=min(40, max(5, len(times) // 10)), color="tab:blue")
+        rate = 100 * len(times) / len(outcomes)
+        ax.set_xlabel("time to stand (s), successful trials")
+        ax.set_ylabel("trials")
+        heights = [[o.final_height for o in outcomes if o.stood == s and math.isfinite(o.final_height)] for s in (True, False)]
+        bx.hist(heights, bins=30, stacked=True, color=["tab:blue", "tab:red"], label=["stood", "did not"])
+        bx.set_xlabel("head height at the episode's end (m)")
+        bx.legend(fontsize=8)
+        fig.suptitle(f"{title}: {rate:.1f}% of {len(outcomes)} trials stood"
+                     + (f", mean {np.mean(times):.3f} s" if times else ""), fontsize=10)
+    else:  # kick
+        ok = [o for o in outcomes if not o.sim_failed]
+        dx = np.array([o.dx for o in ok])
+        dy = np.array([o.dy for o in ok])
+        fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 4))
+        a.hist(dx, bins=30, color="tab:orange")
+        a.set_xlabel("distance dx (m)")
+        a.set_ylabel("trials")
+        b.hist(np.degrees(np.arctan2(dy, dx)), bins=30, color="tab:purple")
+        b.set_xlabel("direction (deg, left positive)")
+        fell = np.array([o.fell for o in ok], bool)
+        c.scatter(dx[~fell], dy[~fell], s=6, label="stood")
+        c.scatter(dx[fell], dy[fell], s=6, color="tab:red", label="fell")
+        c.set_xlabel("dx (m)")
+        c.set_ylabel("dy (m)")
+        c.set_aspect("equal", adjustable="datalim")
+        c.legend(fontsize=8)
+        fig.suptitle(f"{title}: {len(ok)} trials, mean {dx.mean():.2f} m" if len(dx) else title, fontsize=10)
+    return _save(fig, Path(out))
+
+
+def plot_grid(out: Path, curves: dict[str, list[dict[str, np.ndarray]]], key: str = "best") -> Path | None:
+    """One line per setting (the mean over its seeds) with a band of +- one sd, ``key`` against generation."""
+    if not curves:
+        return None
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for label, runs in curves.items():
+        runs = [r for r in runs if len(r.get("generation", ()))]
+        if not runs:
+            continue
+        n = min(len(r["generation"]) for r in runs)  # the generations every seed reached
+        y = np.array([r[key][:n] for r in runs])
+        x = runs[0]["generation"][:n]
+        mean, sd = y.mean(0), y.std(0)
+        ax.plot(x, mean, label=f"{label} ({len(runs)} seed{'s' if len(runs) > 1 else ''})")
+        if len(runs) > 1:
+            ax.fill_between(x, mean - sd, mean + sd, alpha=0.2)
+    ax.set_xlabel("generation")
+    ax.set_ylabel(f"{key} fitness")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, Path(out))
+
+
+def _save(fig, path: Path) -> Path | None:
+    plt = _pyplot()
+    try:
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        return path
+    except Exception as err:  # a picture is never worth the run's results
+        log.warning("%s: could not be drawn (%s)", path, err)
+        return None
+    finally:
+        plt.close(fig)

@@ -1,0 +1,111 @@
+"""What a recorder receives: one plain ``CycleRecord`` per cycle, copied out of the simulator.
+
+The simulator reuses its buffers from cycle to cycle; a record owns its arrays, so a recorder
+may keep it. Records are made only while a recorder is subscribed (``NaoEnv.recording``): with
+none, the step loop does not build them. Body poses are every body of the model (not only the
+referee's collider boxes), from the engine's joint angles and torso pose through the compiled
+kinematic chain (hinge joints in reduced coordinates: the engine's own link poses, as tests/sim
+checks).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from nao_lab.robot.kinematics import ChainKernel
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.simulator import Perception
+
+_DEG = 180.0 / math.pi
+_PARKED = 50.0  # m: a ball this far out is parked out of play (the backends park it at 100 m), recorded as None
+
+
+@dataclass(frozen=True)
+class CycleRecord:
+    """One cycle as the agent saw it (``rollout``: a cycle of the ball rolling on alone, the robot
+    held as it was). World frame x forward, y left, z up; angles in degrees."""
+
+    cycle: int  # cycles since the episode's reset (0: the reset itself)
+    time: float  # s since the reset
+    body_pos: np.ndarray  # (n_bodies, 3) m, centres, ``RecordMaker.body_names`` order
+    body_quat: np.ndarray  # (n_bodies, 4) x, y, z, w
+    q: np.ndarray  # deg, true joint angles, model order
+    targets: np.ndarray | None  # deg, the joint targets commanded this cycle (None: speeds mode)
+    ball_pos: np.ndarray | None  # m (None: no ball, or parked out of play)
+    ball_vel: np.ndarray | None
+    head_height: float  # m
+    torso_tilt: float  # deg, the torso's axis from vertical
+    fouls: tuple[tuple[float, tuple[str, str], float], ...]  # fouls that began this cycle: time, pair, depth m
+    frozen: tuple[str, ...]  # joints held by the self-collision rule
+    slot: int = -1  # the behaviour's slot being played (0-based; -1: none, before or after it)
+    target_xy: tuple[float, float] | None = None  # m, world: the targeted kick's target
+    reward_terms: dict[str, float] = field(default_factory=dict)  # this cycle's (an env task's), or the episode's at its end
+    rollout: bool = False
+    sim_failed: bool = False
+
+
+class RecordMaker:
+    """Builds ``CycleRecord``s for one robot (its kinematic chain compiled once)."""
+
+    def __init__(self, robot: RobotModel) -> None:
+        self.robot = robot
+        self.body_names = tuple(b.name for b in robot.bodies)
+        self._chain = ChainKernel(robot, self.body_names)
+        self._joint_names = robot.joint_names
+
+    def make(self, cycle: int, p: Perception, targets: np.ndarray | None, notes: dict) -> CycleRecord:
+        raw = p.raw
+        self._chain(raw.q, raw.qd, raw.torso_pos, raw.torso_rot, raw.torso_lin_vel, raw.torso_ang_vel)
+        cos_tilt = min(1.0, max(-1.0, float(raw.torso_rot[2, 2])))
+        frozen = tuple(n for n, f in zip(self._joint_names, p.frozen) if f) if p.frozen.any() else ()
+        ball = p.ball_pos is not None and abs(p.ball_pos[0]) < _PARKED and abs(p.ball_pos[1]) < _PARKED
+        return CycleRecord(
+            cycle=cycle, time=float(p.time), body_pos=self._chain.pos.copy(), body_quat=quaternions(self._chain.rot),
+            q=raw.q * _DEG, targets=None if targets is None else targets * _DEG,
+            ball_pos=np.array(p.ball_pos) if ball else None, ball_vel=np.array(raw.ball_vel) if ball else None,
+            head_height=float(p.head_pos[2]), torso_tilt=math.degrees(math.acos(cos_tilt)),
+            fouls=tuple((f.time, tuple(f.pair), float(f.depth)) for f in p.fouls), frozen=frozen,
+            slot=int(notes.get("slot", -1)), target_xy=notes.get("target_xy"),
+            reward_terms=dict(notes.get("reward_terms", {})), sim_failed=bool(p.sim_failed))
+
+    @staticmethod
+    def rolled(last: CycleRecord, cycle: int, time: float, ball_pos: np.ndarray, ball_vel: np.ndarray) -> CycleRecord:
+        """A roll-out cycle: the robot as it was last seen, the ball where the roll-out world has it."""
+        return CycleRecord(
+            cycle=cycle, time=time, body_pos=last.body_pos, body_quat=last.body_quat, q=last.q, targets=last.targets,
+            ball_pos=np.array(ball_pos), ball_vel=np.array(ball_vel), head_height=last.head_height,
+            torso_tilt=last.torso_tilt, fouls=(), frozen=last.frozen, slot=last.slot, target_xy=last.target_xy,
+            rollout=True)
+
+
+def outcome_terms(outcome) -> dict[str, float]:
+    """An episode's outcome record (a task's, a frozen dataclass) as the numbers its end carries."""
+    out = {}
+    for f in fields(outcome):
+        v = getattr(outcome, f.name)
+        if isinstance(v, (bool, int, float)) and not isinstance(v, str):
+            out[f.name] = float(v)
+    return out
+
+
+def quaternions(rot: np.ndarray) -> np.ndarray:
+    """(n, 3, 3) rotation matrices -> (n, 4) unit quaternions x, y, z, w (Shepperd's method, per row)."""
+    out = np.empty((len(rot), 4))
+    for i, m in enumerate(rot):
+        t = m[0, 0] + m[1, 1] + m[2, 2]
+        if t > 0:
+            s = 2.0 * math.sqrt(1.0 + t)
+            out[i] = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
+        elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+            out[i] = (s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
+        elif m[1, 1] > m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+            out[i] = ((m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
+        else:
+            s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+            out[i] = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4, (m[1, 0] - m[0, 1]) / s)
+    return out / np.linalg.norm(out, axis=1, keepdims=True)

@@ -1,0 +1,232 @@
+"""Rerun recordings (``recorder=rerun``): episodes drawn from the robot's own model, time series,
+fouls as events, and an optimisation's fitness curves.
+
+One recording per run. Each recorded episode is a subtree ``episodes/<label>`` (``gen_0005``,
+``result``, ``replay_0``): the robot's bodies drawn from its model (collider boxes, the neck's
+capsule, the head's sphere; the mass-only spheres small and grey) placed every cycle, the ball,
+the target, and series of head height, torso tilt, each joint's angle and target, the slot played
+and the roll-out flag; fouls are text events naming the pair and depth; the episode's outcome is
+a text event at its end. Timelines: ``sim_time`` (s since the episode's reset) and ``cycle``.
+An optimisation adds ``run/fitness/{best,mean,median}`` and ``run/success_rate`` on the
+``generation`` timeline. A blueprint lays out one 3D view and one plot per episode.
+
+An episode is buffered and sent as columns at its end (``send_columns``: one call per entity,
+not one per cycle), so recording costs little even for the kick's long roll-outs; with no
+recorder subscribed the step loop builds no record at all.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+
+import numpy as np
+
+from nao_lab.errors import NaoLabError
+from nao_lab.recorders.records import CycleRecord
+from nao_lab.robot.model import RobotModel
+
+log = logging.getLogger("nao_lab")
+
+_LIMB_COLOURS = {"torso": (70, 110, 200), "head": (200, 200, 210), "larm": (60, 170, 90), "rarm": (220, 120, 40),
+                 "lleg": (60, 170, 90), "rleg": (220, 120, 40)}
+_MASS_ONLY = (150, 150, 150)
+_BALL = (255, 140, 0)
+_TARGET = (220, 30, 30)
+
+
+class RerunMode(StrEnum):
+    save = "save"  # an .rrd file in the run directory
+    spawn = "spawn"  # a local viewer, started now
+    connect = "connect"  # a viewer already running (recorder.url)
+
+
+@dataclass(frozen=True)
+class RerunSettings:
+    """The ``recorder`` group's schema for ``recorder=rerun``, defaults as ``conf/recorder/rerun.yaml``
+    (which documents each)."""
+
+    name: str = "rerun"
+    mode: RerunMode = RerunMode.save
+    file: str = "recording.rrd"
+    url: str = "rerun+http://127.0.0.1:9876/proxy"
+    every: int = 5
+    joints: bool = True
+
+    def __post_init__(self) -> None:
+        if self.name != "rerun":
+            raise ValueError(f"recorder.name={self.name!r}: these are Rerun's settings")
+        if self.every < 1:
+            raise ValueError(f"recorder.every={self.every} must be >= 1 generation")
+        if not self.file:
+            raise ValueError("recorder.file must name the .rrd file")
+
+
+@dataclass(frozen=True)
+class NoRecorderSettings:
+    """``recorder=none``: nothing is recorded."""
+
+    name: str = "none"
+
+    def __post_init__(self) -> None:
+        if self.name != "none":
+            raise ValueError(f"recorder.name={self.name!r}: choose rerun or none")
+
+
+def open_stream(s: RerunSettings, out_dir: Path, name: str):
+    """A Rerun recording stream sending where ``s`` says; a viewer that cannot be reached is one line."""
+    import rerun as rr
+
+    rec = rr.RecordingStream("nao-lab", recording_id=None)
+    rec.send_recording_name(name)
+    try:
+        if s.mode == RerunMode.save:
+            path = Path(s.file) if Path(s.file).is_absolute() else Path(out_dir) / s.file
+            path.parent.mkdir(parents=True, exist_ok=True)
+            rec.save(str(path))
+            log.info("recording to %s (open it with: rerun %s)", path, path)
+        elif s.mode == RerunMode.spawn:
+            rec.spawn(connect=True)
+        else:
+            rec.connect_grpc(s.url)
+    except Exception as err:  # the SDK's own errors: a missing viewer binary, an unwritable file
+        raise NaoLabError(f"recorder.mode={s.mode}: {str(err).splitlines()[0] if str(err) else type(err).__name__}"
+                          + (" (no display here? use recorder.mode=save and open the .rrd elsewhere)"
+                             if s.mode == RerunMode.spawn else "")) from None
+    rec.log("ground", rr.LineStrips3D(_ground_grid(), colors=[(90, 90, 90)], radii=0.004), static=True)
+    return rec
+
+
+def _ground_grid(x0: float = -3.0, x1: float = 24.0, y0: float = -6.0, y1: float = 6.0) -> list:
+    """Lines every metre over the ground around the robot's start (a kick rolls along +x)."""
+    xs, ys = np.arange(x0, x1 + 1e-9, 1.0), np.arange(y0, y1 + 1e-9, 1.0)
+    return [[(x, y0, 0.0), (x, y1, 0.0)] for x in xs] + [[(x0, y, 0.0), (x1, y, 0.0)] for y in ys]
+
+
+class EpisodeRecorder:
+    """A ``Recorder`` (nao_lab.recorders.hooks) writing each episode it sees to ``rec`` under
+    ``episodes/<label>``; ``label`` names the next episode (several in a row get ``_1``, ``_2``)."""
+
+    def __init__(self, rec, robot: RobotModel, label: str, joints: bool = True) -> None:
+        self.rec, self.robot, self.label, self.joints = rec, robot, label, joints
+        self.labels: list[str] = []  # the episodes written, in order
+        self._records: list[CycleRecord] = []
+
+    def on_reset(self, r: CycleRecord) -> None:
+        self._records = [r]
+
+    def after_step(self, r: CycleRecord) -> None:
+        self._records.append(r)
+
+    def on_episode_end(self, r: CycleRecord) -> None:
+        label = self.label if self.label not in self.labels else f"{self.label}_{len(self.labels)}"
+        self.labels.append(label)
+        _send_episode(self.rec, self.robot, f"episodes/{label}", self._records, r, self.joints)
+        self._records = []
+
+
+def _send_episode(rec, robot: RobotModel, root: str, records: list[CycleRecord], end: CycleRecord,
+                  joints: bool) -> None:
+    import rerun as rr
+
+    if not records:
+        return
+    times = rr.TimeColumn("sim_time", duration=[r.time for r in records])
+    cycles = rr.TimeColumn("cycle", sequence=[r.cycle for r in records])
+    index = [times, cycles]
+    pos = np.stack([r.body_pos for r in records])  # (T, n, 3)
+    quat = np.stack([r.body_quat for r in records])
+    for i, b in enumerate(robot.bodies):
+        path = f"{root}/robot/{b.name}"
+        rec.log(path, _shape(rr, b), static=True)
+        rec.send_columns(path, indexes=index, columns=rr.Transform3D.columns(translation=pos[:, i],
+                                                                            quaternion=quat[:, i]))
+    with_ball = [k for k, r in enumerate(records) if r.ball_pos is not None]
+    if with_ball:
+        rec.log(f"{root}/ball", rr.Points3D.from_fields(radii=0.042, colors=[_BALL]), static=True)
+        rec.send_columns(f"{root}/ball",
+                         indexes=[rr.TimeColumn("sim_time", duration=[records[k].time for k in with_ball]),
+                                  rr.TimeColumn("cycle", sequence=[records[k].cycle for k in with_ball])],
+                         columns=rr.Points3D.columns(positions=[records[k].ball_pos for k in with_ball]))
+    target = next((r.target_xy for r in records if r.target_xy is not None), None)
+    if target is not None:
+        rec.log(f"{root}/target", rr.Points3D([(target[0], target[1], 0.0)], radii=0.1, colors=[_TARGET],
+                                             labels=["target"]), static=True)
+
+    def series(name: str, values) -> None:
+        rec.send_columns(f"{root}/series/{name}", indexes=index,
+                         columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
+
+    series("head_height", [r.head_height for r in records])
+    series("torso_tilt", [r.torso_tilt for r in records])
+    series("slot", [r.slot for r in records])
+    series("rollout", [float(r.rollout) for r in records])
+    if joints:
+        q = np.stack([r.q for r in records])
+        for j, name in enumerate(robot.joint_names):
+            series(f"joints/{name}/angle", q[:, j])
+        if records[-1].targets is not None:
+            tg = np.stack([r.targets if r.targets is not None else np.full(len(robot.joint_names), np.nan)
+                           for r in records])
+            for j, name in enumerate(robot.joint_names):
+                series(f"joints/{name}/target", tg[:, j])
+    terms = sorted({k for r in records for k in r.reward_terms} - set(end.reward_terms))
+    for k in terms:
+        series(f"reward/{k}", [r.reward_terms.get(k, np.nan) for r in records])
+    for r in records:
+        for t, pair, depth in r.fouls:
+            rec.set_time("sim_time", duration=t)
+            rec.set_time("cycle", sequence=r.cycle)
+            rec.log(f"{root}/fouls", rr.TextLog(f"foul: {pair[0]}-{pair[1]} penetrating {1000 * depth:.1f} mm",
+                                                level="WARN"))
+    rec.set_time("sim_time", duration=end.time)
+    rec.set_time("cycle", sequence=end.cycle)
+    if end.reward_terms:
+        text = ", ".join(f"{k}={v:.4g}" for k, v in end.reward_terms.items())
+        rec.log(f"{root}/outcome", rr.TextLog(f"episode end: {text}", level="INFO"))
+    rec.reset_time()
+
+
+def _shape(rr, b):
+    """A body's collider drawn in its own frame (sizes in the model's URDF axes)."""
+    colour = _LIMB_COLOURS.get(b.limb, (180, 180, 180)) if b.collider else _MASS_ONLY
+    if b.shape == "box":
+        return rr.Boxes3D(half_sizes=[np.asarray(b.size) / 2], colors=[colour], fill_mode="solid")
+    if b.shape == "capsule":  # Rerun's capsule runs from its origin along +z: centre it
+        return rr.Capsules3D(lengths=[b.size[1]], radii=[b.size[0]], translations=[(0.0, 0.0, -b.size[1] / 2)],
+                             colors=[colour])
+    return rr.Points3D([(0.0, 0.0, 0.0)], radii=[b.size[0] if b.collider else 0.012], colors=[colour])
+
+
+def send_generation(rec, row: dict) -> None:
+    """An optimisation's generation: fitness best / mean / median and the success rate."""
+    import rerun as rr
+
+    rec.set_time("generation", sequence=int(row["generation"]))
+    for k in ("best", "mean", "median"):
+        if np.isfinite(row[k]):
+            rec.log(f"run/fitness/{k}", rr.Scalars(float(row[k])))
+    rec.log("run/success_rate", rr.Scalars(float(row["success_rate"])))
+    rec.reset_time()
+
+
+def send_blueprint(rec, labels: list[str], optimisation: bool) -> None:
+    """One tab per episode (its 3D view above its plots), and the fitness curves of a run."""
+    import rerun.blueprint as rrb
+
+    tabs = [rrb.Vertical(rrb.Spatial3DView(origin=f"episodes/{label}", contents=["$origin/**", "/ground/**"],
+                                           name=label),
+                         rrb.Horizontal(rrb.TimeSeriesView(origin=f"episodes/{label}/series",
+                                                           contents=["$origin/head_height", "$origin/torso_tilt"],
+                                                           name="head height (m), torso tilt (deg)"),
+                                        rrb.TextLogView(origin=f"episodes/{label}", name="fouls and outcome")),
+                         row_shares=[3, 1], name=label)
+            for label in labels]
+    if optimisation:
+        tabs.insert(0, rrb.Vertical(rrb.TimeSeriesView(origin="run/fitness", name="fitness per generation"),
+                                    rrb.TimeSeriesView(origin="run/success_rate", name="success rate"),
+                                    name="optimisation"))
+    if tabs:
+        rec.send_blueprint(rrb.Blueprint(rrb.Tabs(*tabs), collapse_panels=True))
