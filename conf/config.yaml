@@ -47,9 +47,7 @@ demo:                     # mode=demo: wave the arms on sine targets while stand
   amplitude_deg: 40.0     # sine amplitude on the shoulder pitch and roll joints
   frequency_hz: 0.5       # sine frequency
 
-hydra:
-  launcher:
-    n_jobs: -1            # joblib: grid jobs at once (-1: one per core); optimiser.workers=0 then gives each job cores / n_jobs
+hydra:                    # the joblib launcher's hydra.launcher.n_jobs (default -1: one job per core) sets how many grid jobs run at once
   job:
     name: nao-lab         # names the run's log file
   help:

@@ -250,6 +250,88 @@ def soundness(settings) -> dict:
 REPEATS = 5  # each speed is the median of this many runs: the machine is noisy (+-10% run to run)
 
 
+class _Keep:
+    """A recorder that keeps every record (the cost of building them, nothing else)."""
+
+    def __init__(self) -> None:
+        self.records: list = []
+
+    def on_reset(self, r) -> None:
+        self.records = [r]
+
+    def after_step(self, r) -> None:
+        self.records.append(r)
+
+    def on_episode_end(self, r) -> None:
+        pass
+
+
+def bench_recording(settings, cycles: int) -> dict:
+    """env cycles/s (sine) with no recorder (what every optimisation runs), with a recorder keeping
+    each cycle's record, and with Rerun's recorder (a memory recording, sent at the episode's end)."""
+    import rerun as rr
+
+    from nao_lab.recorders.rerun import EpisodeRecorder
+
+    def rate(subscribe) -> float:
+        run = _Workload(*_env_and_actions(settings, "sine", cycles))
+        recorder = subscribe(run.env)
+        if recorder is not None:
+            run.env.hooks.subscribe(recorder)
+            run.env.reset(seed=0)
+        t0 = time.perf_counter()
+        run.steps(0, cycles)
+        run.env.end_episode()  # Rerun sends the episode here: its cost is counted
+        elapsed = time.perf_counter() - t0
+        run.env.close()
+        return cycles / elapsed
+
+    def rerun_recorder(env):
+        rec = rr.RecordingStream("nao-lab-bench")
+        rec.memory_recording()
+        return EpisodeRecorder(rec, env.robot, "bench")
+
+    out = {}
+    for name, subscribe in (("off", lambda env: None), ("records", lambda env: _Keep()), ("rerun", rerun_recorder)):
+        out[f"{name}_cycles_per_s"] = float(np.median([rate(subscribe) for _ in range(REPEATS)]))
+    return out
+
+
+def bench_evaluators(generation: int = 32, repeats: int = 3) -> dict:
+    """Episodes/s of a generation's evaluation (``generation`` noisy get-up trials of the committed
+    get-up, the default run's world) for the process pool and for Ray actors, on 1 and 2 workers;
+    the seconds per generation, and Ray's overhead over the pool (its extra time / the pool's)."""
+    from nao_lab.behaviours import xml_io
+    from nao_lab.optimisers.evaluator import EvalJob, ProcessEvaluator, WorldSpec
+    from nao_lab.optimisers.ray_evaluator import RayEvaluator
+    from nao_lab.sim.simulator import ServerSettings
+    from nao_lab.tasks.getup import GetUpSettings
+
+    spec = WorldSpec(0, preset("sim", "pybullet"), RefereeSettings(),
+                     ServerSettings(beam_noise_xy=0.01, beam_noise_angle=2.0, noise_joint=0.2, noise_command=0.05),
+                     GetUpSettings())
+    behaviour = xml_io.load(ROOT / "experiments" / "getup" / "best_getup_a.xml")
+    jobs = [EvalJob(behaviour, seed=k) for k in range(generation)]
+    out: dict = {"episodes_per_generation": generation}
+    for workers in (1, 2):
+        for kind, make in (("pool", lambda w: ProcessEvaluator(spec, w)), ("ray", lambda w: RayEvaluator(spec, w))):
+            ev = make(workers)
+            try:
+                ev.evaluate(jobs[:2 * workers])  # worlds built, kernels compiled
+                times = []
+                for _ in range(repeats):
+                    t0 = time.perf_counter()
+                    ev.evaluate(jobs)
+                    times.append(time.perf_counter() - t0)
+            finally:
+                ev.close()
+            t = float(np.median(times))
+            out[f"{kind}_{workers}"] = {"seconds_per_generation": t, "episodes_per_s": generation / t}
+        out[f"ray_overhead_{workers}"] = (out[f"ray_{workers}"]["seconds_per_generation"]
+                                          / out[f"pool_{workers}"]["seconds_per_generation"] - 1.0)
+    return out
+
+
 def measure_preset(name: str, cycles: int) -> dict:
     settings = preset("sim", name)
     out = {"preset": name, "settings": asdict(settings)}
@@ -263,6 +345,7 @@ def measure_preset(name: str, cycles: int) -> dict:
         scaling = float(np.median([t / o for o, t in pairs]))
         out[w] = {"raw_cycles_per_s": raw, "env_cycles_per_s": env, "env_over_raw": ratio,
                   "two_workers_cycles_per_s": two, "two_over_one": scaling}
+    out["recording"] = bench_recording(settings, cycles)
     out["reset_ms"] = 1000 * bench_reset(settings)
     out["memory_mb_per_world"] = bench_memory(settings)
     out.update(soundness(settings))
@@ -317,7 +400,19 @@ def table(results: dict) -> str:
         lines.append(f"{'':13s}  reset {p['reset_ms']:.2f} ms, memory {p['memory_mb_per_world']:.1f} MB/world, "
                      f"stand 10 s: head {p['head_height_after_10s']:.3f} m, joint speed {p['max_joint_speed_over_limit']:.2f} x limit, "
                      f"penetration {p['ground_penetration_mm']:.1f} mm, sound {p['sound']}")
+        rec = p.get("recording")
+        if rec:
+            lines.append(f"{'':13s}  recording (sine, env c/s): off {rec['off_cycles_per_s']:.0f}, records kept "
+                         f"{rec['records_cycles_per_s']:.0f}, Rerun {rec['rerun_cycles_per_s']:.0f}")
     lines.append(f"(the league's server, rcssserver3d 0.7.3 in sync mode: about {SERVER_CYCLES_PER_S} cycles/s on this kind of machine)")
+    ev = results.get("evaluators")
+    if ev:
+        lines += ["", f"evaluators: a generation of {ev['episodes_per_generation']} noisy get-up episodes (pybullet)",
+                  "workers  pool s/gen  pool ep/s  ray s/gen  ray ep/s  ray overhead"]
+        for w in (1, 2):
+            a, b = ev[f"pool_{w}"], ev[f"ray_{w}"]
+            lines.append(f"{w:7d}  {a['seconds_per_generation']:10.2f}  {a['episodes_per_s']:9.1f}  "
+                         f"{b['seconds_per_generation']:9.2f}  {b['episodes_per_s']:8.1f}  {100 * ev[f'ray_overhead_{w}']:+11.1f}%")
     if results.get("sweep"):
         lines += ["", "preset    change                                          env sine c/s  head 10 s  speed/limit  pen mm  sound"]
         for r in results["sweep"]:
@@ -332,6 +427,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--cycles", type=int, default=2000, help="cycles per measurement")
     parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast", "mujoco"])
     parser.add_argument("--no-sweep", action="store_true", help="skip the settings sweep")
+    parser.add_argument("--no-evaluators", action="store_true", help="skip the pool-vs-Ray evaluation benchmark")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
@@ -339,7 +435,8 @@ def main(argv: list[str] | None = None) -> None:
                "cycles_per_measurement": args.cycles,
                "presets": [measure_preset(p, args.cycles) for p in args.presets],
                "server_cycles_per_s": SERVER_CYCLES_PER_S,
-               "sweep": [] if args.no_sweep else sweep(args.cycles, args.presets)}
+               "sweep": [] if args.no_sweep else sweep(args.cycles, args.presets),
+               "evaluators": None if args.no_evaluators else bench_evaluators()}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".json.tmp")

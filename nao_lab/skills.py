@@ -63,38 +63,53 @@ def make_encoding(b, robot, task, init) -> SlotEncoding:
 
 
 def _workers(n: int, key: str) -> int:
-    """Worker processes for ``key`` (0: all cores). In a local multirun (Hydra's joblib launcher)
-    the cores are shared: 0 gives each job its share, and an explicit count that would make
-    jobs x workers exceed the cores is refused in one line."""
-    cores = os.cpu_count() or 1
-    jobs = parallel_jobs()
-    if jobs <= 1:
+    """Worker processes for ``key`` (0: every core this job may use). In a grid the cores are
+    shared (``job_cores``): 0 takes this job's share, and an explicit count beyond it, which would
+    make jobs x workers exceed the cores, is refused in one line."""
+    cores, share, why = machine_cores(), *job_cores()
+    if share is None:
         return n if n > 0 else cores
-    if jobs > cores:
-        raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
-                          f"set hydra.launcher.n_jobs<={cores}")
     if n == 0:
-        return max(1, cores // jobs)
-    if n * jobs > cores:
-        raise NaoLabError(f"{key}={n} in each of {jobs} parallel jobs needs {n * jobs} cores, {cores} here: set {key}=0 "
-                          f"(each job takes its share) or hydra.launcher.n_jobs={max(1, cores // n)}")
+        return share
+    if n > share:
+        raise NaoLabError(f"{key}={n} in each of {why} needs {n} cores a job, {share} each here: set {key}=0 "
+                          "(each job takes its share) or run fewer jobs at once")
     return n
 
 
-def parallel_jobs() -> int:
-    """How many jobs of this run's grid run at once on this machine (1 outside a local multirun)."""
+def machine_cores() -> int:
+    """The cores this process may run on (a Slurm or container allocation, not the whole node)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def job_cores() -> tuple[int | None, str]:
+    """(cores this grid job may use, why), or (None, "") outside a grid. Joblib's local jobs share
+    the machine (``hydra.launcher.n_jobs`` at once); a Ray launcher's job has the CPUs it asked
+    for (``hydra.launcher.ray.remote.num_cpus``, Ray's default 1); a Slurm job its allocation."""
     try:
         from hydra.core.hydra_config import HydraConfig
         from hydra.types import RunMode
 
         hc = HydraConfig.get()
     except ValueError:  # not under Hydra (tests, the bench)
-        return 1
-    if hc.mode != RunMode.MULTIRUN or "joblib" not in str(hc.launcher.get("_target_", "")):
-        return 1  # a basic (sequential), Ray or Slurm launcher: one job per machine at a time
-    n = int(hc.launcher.get("n_jobs", -1))
-    cores = os.cpu_count() or 1
-    return n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
+        return None, ""
+    if hc.mode != RunMode.MULTIRUN:
+        return None, ""
+    target, cores = str(hc.launcher.get("_target_", "")), machine_cores()
+    if "joblib" in target:
+        n = int(hc.launcher.get("n_jobs", -1))
+        jobs = n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
+        if jobs > cores:
+            raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
+                              f"set hydra.launcher.n_jobs<={cores}")
+        return max(1, cores // jobs), f"{jobs} parallel jobs (hydra.launcher.n_jobs)"
+    if "ray" in target:
+        remote = hc.launcher.get("ray", {}).get("remote", {}) or {}
+        return max(1, int(remote.get("num_cpus", 1))), "the Ray launcher's jobs (hydra.launcher.ray.remote.num_cpus)"
+    return None, ""  # the basic launcher runs one job at a time; a Slurm job owns its allocation (machine_cores)
 
 
 def _noisy(server, task=None) -> bool:
@@ -136,11 +151,13 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     init = _initial_behaviour(b, robot, out_dir, resumed=checkpoint is not None) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
-    workers = _workers(o.workers, "optimiser.workers")
+    # Ray's workers are the cluster's CPUs (0: all of them); a local pool's are this job's cores
+    workers = o.workers if o.evaluator == "ray" else _workers(o.workers, "optimiser.workers")
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)
     run = CmaRun(encoding, None, o, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
-                 config_yaml=OmegaConf.to_yaml(cfg), summary_evaluator=lambda: make_evaluator(eval_spec, workers),
+                 config_yaml=OmegaConf.to_yaml(cfg),
+                 summary_evaluator=lambda: make_evaluator(eval_spec, workers, o.evaluator, o.ray_address),
                  task_settings=spec.task, skill=SKILL[cfg.task.name], recorded=recorded_settings(cfg))
     recorder = settings(cfg.recorder)
     if checkpoint is not None:
@@ -158,7 +175,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
         with _interrupts():  # from the workers' start: a Ctrl-C or kill at any phase ends the run cleanly
             if isinstance(recorder, RerunSettings):
                 run.watcher = RunWatcher(recorder, spec, eval_spec, out_dir, f"{cfg.task.name} {o.name} {out_dir.name}")
-            run.evaluator = make_evaluator(spec, workers)
+            run.evaluator = make_evaluator(spec, workers, o.evaluator, o.ray_address)
             try:
                 summary = run.run(checkpoint)
             finally:

@@ -25,6 +25,7 @@ import pickle
 import time
 import warnings
 from dataclasses import asdict, dataclass, field, replace
+from enum import StrEnum
 from pathlib import Path
 from typing import Any, Optional
 
@@ -50,6 +51,11 @@ log = logging.getLogger("nao_lab")
 CSV_FIELDS = ["generation", "evaluations", "best", "mean", "median", "std", "sem_best", "success_rate", "fouls", "wall_time"]
 
 
+class EvaluatorKind(StrEnum):
+    process = "process"  # worker processes on this machine
+    ray = "ray"  # Ray actors: a local Ray, or a cluster (ray_address)
+
+
 @dataclass(frozen=True)
 class CmaSettings:
     """The ``optimiser`` group's schema for ``optimiser=cma``, defaults as ``conf/optimiser/cma.yaml``
@@ -66,6 +72,8 @@ class CmaSettings:
     workers: int = 0  # worker processes; 0 = all cores
     checkpoint_every: int = 5
     summary_trials: int = 200
+    evaluator: EvaluatorKind = EvaluatorKind.process
+    ray_address: Optional[str] = None
     options: dict[str, Any] = field(default_factory=dict)  # passed to pycma as they are
 
     def __post_init__(self) -> None:
@@ -321,6 +329,8 @@ class CmaRun:
             self._write_xml(shapes["favourite"], "favourite", "pycma's mean")
         outs: dict[str, list] = {k: [] for k in shapes}
         if self.settings.summary_trials > 0:
+            if self.summary_evaluator:  # the search's workers give their cores (a cluster's CPUs) to the summary's
+                self.evaluator.close()
             evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
             try:
                 for name, behaviour in shapes.items():

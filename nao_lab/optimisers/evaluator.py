@@ -63,7 +63,7 @@ class EvalJob:
     target: tuple[float, float] | None = None  # targeted kick: this trial's target (None: the task's own)
 
 
-def _run_job(task, job: EvalJob):
+def run_job(task, job: EvalJob):
     if job.target is not None:
         return task.run(job.behaviour, job.seed, target=job.target)
     return task.run(job.behaviour, job.seed)
@@ -82,7 +82,7 @@ def build_task(spec: WorldSpec):
     return tasks.make_task(env, spec.task, spec.reward)
 
 
-def _raised(spec: WorldSpec, err: BaseException, what: str):
+def raised_outcome(spec: WorldSpec, err: BaseException, what: str):
     """A job that raised: its failed outcome, the traceback in the log (the worker's, if remote)."""
     log.error("%s raised %s: scored as a failed trial\n%s", what, type(err).__name__,
               "".join(traceback.format_exception(err)).rstrip())
@@ -97,19 +97,21 @@ class SerialEvaluator:
         self.task = build_task(spec)
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
-        bar = _bar(len(jobs), progress)
+        bar = progress_bar(len(jobs), progress)
         out = []
         for j in jobs:
             try:
-                out.append(_run_job(self.task, j))
+                out.append(run_job(self.task, j))
             except Exception as err:  # the job's own failure, not the run's
-                out.append(_raised(self.spec, err, f"the trial with seed {j.seed}"))
+                out.append(raised_outcome(self.spec, err, f"the trial with seed {j.seed}"))
             bar.update(1)
         bar.close()
         return out
 
     def close(self) -> None:
-        self.task.env.close()
+        if self.task is not None:  # closing twice is harmless
+            self.task.env.close()
+            self.task = None
 
 
 _TASK = None  # this worker's task (one world)
@@ -146,7 +148,7 @@ def _die_with(parent: int) -> None:
 
 def _run(job: EvalJob):
     assert _TASK is not None
-    return _run_job(_TASK, job)
+    return run_job(_TASK, job)
 
 
 class ProcessEvaluator:
@@ -199,7 +201,7 @@ class ProcessEvaluator:
         queue = deque(range(len(jobs)))
         running: dict = {}  # future -> (job, pool)
         free = list(range(len(self._pools)))
-        bar = _bar(len(jobs), progress)
+        bar = progress_bar(len(jobs), progress)
         finished_any, deaths = False, 0
         while queue or running:
             while queue and free:
@@ -231,7 +233,7 @@ class ProcessEvaluator:
                               tries[i])
                     results[i] = tasks.failed_outcome(self.spec.task)
                 else:  # the job raised in its worker
-                    results[i] = _raised(self.spec, err, f"the trial with seed {jobs[i].seed}")
+                    results[i] = raised_outcome(self.spec, err, f"the trial with seed {jobs[i].seed}")
                 bar.update(1)
         bar.close()
         return results
@@ -249,7 +251,7 @@ class _NoBar:
         pass
 
 
-def _bar(total: int, unit: str | None):
+def progress_bar(total: int, unit: str | None):
     """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing."""
     if unit is None:
         return _NoBar()
@@ -258,5 +260,11 @@ def _bar(total: int, unit: str | None):
     return tqdm(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
 
 
-def make_evaluator(spec: WorldSpec, workers: int) -> Evaluator:
+def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:
+    """``kind``: ``process`` (this machine's worker processes; one worker: this process) or ``ray``
+    (Ray actors: a local Ray, or the cluster at ``address``)."""
+    if kind == "ray":
+        from nao_lab.optimisers.ray_evaluator import RayEvaluator
+
+        return RayEvaluator(spec, workers, address)
     return SerialEvaluator(spec) if workers == 1 else ProcessEvaluator(spec, workers)

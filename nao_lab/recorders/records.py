@@ -31,7 +31,7 @@ class CycleRecord:
     cycle: int  # cycles since the episode's reset (0: the reset itself)
     time: float  # s since the reset
     body_pos: np.ndarray  # (n_bodies, 3) m, centres, ``RecordMaker.body_names`` order
-    body_quat: np.ndarray  # (n_bodies, 4) x, y, z, w
+    body_rot: np.ndarray  # (n_bodies, 3, 3) body -> world (``quaternions`` turns a stack of them into x, y, z, w)
     q: np.ndarray  # deg, true joint angles, model order
     targets: np.ndarray | None  # deg, the joint targets commanded this cycle (None: speeds mode)
     ball_pos: np.ndarray | None  # m (None: no ball, or parked out of play)
@@ -63,7 +63,7 @@ class RecordMaker:
         frozen = tuple(n for n, f in zip(self._joint_names, p.frozen) if f) if p.frozen.any() else ()
         ball = p.ball_pos is not None and abs(p.ball_pos[0]) < _PARKED and abs(p.ball_pos[1]) < _PARKED
         return CycleRecord(
-            cycle=cycle, time=float(p.time), body_pos=self._chain.pos.copy(), body_quat=quaternions(self._chain.rot),
+            cycle=cycle, time=float(p.time), body_pos=self._chain.pos.copy(), body_rot=self._chain.rot.copy(),
             q=raw.q * _DEG, targets=None if targets is None else targets * _DEG,
             ball_pos=np.array(p.ball_pos) if ball else None, ball_vel=np.array(raw.ball_vel) if ball else None,
             head_height=float(p.head_pos[2]), torso_tilt=math.degrees(math.acos(cos_tilt)),
@@ -75,7 +75,7 @@ class RecordMaker:
     def rolled(last: CycleRecord, cycle: int, time: float, ball_pos: np.ndarray, ball_vel: np.ndarray) -> CycleRecord:
         """A roll-out cycle: the robot as it was last seen, the ball where the roll-out world has it."""
         return CycleRecord(
-            cycle=cycle, time=time, body_pos=last.body_pos, body_quat=last.body_quat, q=last.q, targets=last.targets,
+            cycle=cycle, time=time, body_pos=last.body_pos, body_rot=last.body_rot, q=last.q, targets=last.targets,
             ball_pos=np.array(ball_pos), ball_vel=np.array(ball_vel), head_height=last.head_height,
             torso_tilt=last.torso_tilt, fouls=(), frozen=last.frozen, slot=last.slot, target_xy=last.target_xy,
             rollout=True)
@@ -92,20 +92,20 @@ def outcome_terms(outcome) -> dict[str, float]:
 
 
 def quaternions(rot: np.ndarray) -> np.ndarray:
-    """(n, 3, 3) rotation matrices -> (n, 4) unit quaternions x, y, z, w (Shepperd's method, per row)."""
-    out = np.empty((len(rot), 4))
-    for i, m in enumerate(rot):
-        t = m[0, 0] + m[1, 1] + m[2, 2]
-        if t > 0:
-            s = 2.0 * math.sqrt(1.0 + t)
-            out[i] = ((m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, s / 4)
-        elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-            s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-            out[i] = (s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s)
-        elif m[1, 1] > m[2, 2]:
-            s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-            out[i] = ((m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s)
-        else:
-            s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-            out[i] = ((m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4, (m[1, 0] - m[0, 1]) / s)
-    return out / np.linalg.norm(out, axis=1, keepdims=True)
+    """(n, 3, 3) rotation matrices -> (n, 4) unit quaternions x, y, z, w (Shepperd's method: each
+    row from its largest of w, x, y, z, so that no row divides by a small number)."""
+    m = rot
+    d0, d1, d2 = m[:, 0, 0], m[:, 1, 1], m[:, 2, 2]
+    # 4 q_i^2 for (w, x, y, z), and the pairwise sums / differences
+    sq = np.stack([1 + d0 + d1 + d2, 1 + d0 - d1 - d2, 1 - d0 + d1 - d2, 1 - d0 - d1 + d2], axis=1)
+    a, b, c = m[:, 2, 1] - m[:, 1, 2], m[:, 0, 2] - m[:, 2, 0], m[:, 1, 0] - m[:, 0, 1]  # 4 w x, 4 w y, 4 w z
+    e, f, g = m[:, 0, 1] + m[:, 1, 0], m[:, 0, 2] + m[:, 2, 0], m[:, 1, 2] + m[:, 2, 1]  # 4 x y, 4 x z, 4 y z
+    k = np.argmax(sq, axis=1)
+    s = 2.0 * np.sqrt(np.maximum(sq[np.arange(len(m)), k], 1e-300))  # 4 q_k
+    rows = np.stack([
+        np.stack([a, b, c, sq[:, 0]], axis=1),  # k = w: (4wx, 4wy, 4wz, 4w^2) / 4w
+        np.stack([sq[:, 1], e, f, a], axis=1),  # k = x
+        np.stack([e, sq[:, 2], g, b], axis=1),  # k = y
+        np.stack([f, g, sq[:, 3], c], axis=1),  # k = z
+    ])[k, np.arange(len(m))] / s[:, None]
+    return rows / np.linalg.norm(rows, axis=1, keepdims=True)

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.errors import NaoLabError
-from nao_lab.recorders.records import CycleRecord
+from nao_lab.recorders.records import CycleRecord, quaternions
 from nao_lab.robot.model import RobotModel
 
 log = logging.getLogger("nao_lab")
@@ -137,7 +137,8 @@ def _send_episode(rec, robot: RobotModel, root: str, records: list[CycleRecord],
     cycles = rr.TimeColumn("cycle", sequence=[r.cycle for r in records])
     index = [times, cycles]
     pos = np.stack([r.body_pos for r in records])  # (T, n, 3)
-    quat = np.stack([r.body_quat for r in records])
+    rot = np.stack([r.body_rot for r in records])  # (T, n, 3, 3)
+    quat = quaternions(rot.reshape(-1, 3, 3)).reshape(len(records), -1, 4)  # one call for the episode
     for i, b in enumerate(robot.bodies):
         path = f"{root}/robot/{b.name}"
         rec.log(path, _shape(rr, b), static=True)

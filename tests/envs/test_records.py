@@ -93,7 +93,7 @@ def test_records_hold_every_body_as_the_engine_has_it(engine):
         idx = [names.index(n) for n in box_names]
         assert r.body_pos.shape == (len(names), 3)
         np.testing.assert_allclose(r.body_pos[idx], pos, atol=1e-6)
-        np.testing.assert_allclose(quaternions(rot), _sign(r.body_quat[idx], quaternions(rot)), atol=1e-6)
+        np.testing.assert_allclose(r.body_rot[idx], rot, atol=1e-9)
         assert r.targets is not None and r.targets.shape == r.q.shape
     # copies: a kept record does not change when the simulator steps on
     assert not np.allclose(steps[0].body_pos, steps[-1].body_pos)
