@@ -162,6 +162,8 @@ class Config:
 
 
 def register() -> None:
+    # ${nao_lab.title:back} -> Back: a file named after a setting (FC Portugal's Get_Up_Back.xml)
+    OmegaConf.register_new_resolver("nao_lab.title", lambda text: str(text).title(), replace=True)
     cs = ConfigStore.instance()
     cs.store(name="nao_lab_schema", node=_schema(Config))
     # Group schemas live in their own group, so `--help` and error messages list only real choices.

@@ -59,9 +59,20 @@ class Job:
     generations: dict[str, np.ndarray] = field(default_factory=dict)
 
 
+def _is_job(d: Path) -> bool:
+    """A job of the grid: its overrides, and Hydra's record that a multirun made it (not, say, the
+    run directory of a summarise kept beside the jobs)."""
+    if not (d / ".hydra" / "overrides.yaml").is_file():
+        return False
+    try:
+        return str(OmegaConf.load(d / ".hydra" / "hydra.yaml").hydra.mode) == "MULTIRUN"
+    except Exception:  # no hydra.yaml (or an older Hydra's): the overrides decide
+        return True
+
+
 def read_jobs(sweep: Path) -> list[Job]:
     jobs = []
-    for d in sorted((p for p in sweep.iterdir() if (p / ".hydra" / "overrides.yaml").is_file()),
+    for d in sorted((p for p in sweep.iterdir() if _is_job(p)),
                     key=lambda p: (not p.name.isdigit(), int(p.name) if p.name.isdigit() else 0, p.name)):
         try:
             items = list(OmegaConf.load(d / ".hydra" / "overrides.yaml") or [])

@@ -243,7 +243,7 @@ def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
     assert out.returncode == 0, out.stderr
     logs = [(sweep / str(n) / "nao-lab.log").read_text() for n in range(4)]
     assert all("1 worker(s)" in text for text in logs)  # 2 cores shared by 2 jobs at once
-    summary = _run(tmp_path / "s", "mode=summarise", f"summarise.dir={sweep}")
+    summary = _run(sweep / ".summarise", "mode=summarise", f"summarise.dir={sweep}")  # its own run dir is no job
     assert summary.returncode == 0, summary.stderr
     table = (sweep / "summary.md").read_text()
     rows = [ln for ln in table.splitlines() if ln.startswith("| 2 ") or ln.startswith("| 3 ")]

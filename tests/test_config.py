@@ -164,3 +164,32 @@ def test_the_default_runs_pair_tweaks_change_no_experiment(compose, experiment):
     with_pair = OmegaConf.to_container(compose(f"experiment={experiment}"))
     without = OmegaConf.to_container(compose(f"experiment={experiment}", "~task_optimiser"))
     assert with_pair == without
+
+
+@pytest.mark.parametrize("robot_type", range(5))
+def test_fc_portugals_kick_experiments_put_the_ball_where_the_server_trace_did(compose, robot_type):
+    """experiment=fcp_kick_r<N>'s ball offset is the trace's offset from the head carried to the
+    right foot through this type's Zero_Bent_Knees (what evaluate_fcp.py computed before)."""
+    import json
+
+    import numpy as np
+
+    from nao_lab.robot import build_robot
+    from nao_lab.robot.kinematics import body_poses
+    from nao_lab.sim.poses import named_joint_angles
+    from tests.conftest import shared_file
+
+    trace = json.loads(shared_file("reference", "simspark_traces", f"r{robot_type}_kick.json").read_text())
+    robot = build_robot(robot_type)
+    poses = body_poses(robot, named_joint_angles(robot, "bent_knees"))
+    d = poses["head"][0] - poses["rfoot"][0]
+    head = trace["notes"]["ball_offset_from_head_xy"]
+    cfg = compose(f"experiment=fcp_kick_r{robot_type}")
+    assert cfg.robot.type_id == robot_type and cfg.task.name == "kick"
+    assert list(cfg.task.ball_offset) == pytest.approx([head[0] + d[0], head[1] + d[1]], abs=6e-5)
+    assert typed(cfg).behaviour.file.endswith(f"/r{robot_type}/Kick_Motion.xml")
+
+
+def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(compose):
+    cfg = typed(compose("experiment=fcp_getup", "robot=nao3", "task.fall=front"))
+    assert cfg.behaviour.file == "../shared/fcp/behaviors/slot/r3/Get_Up_Front.xml"

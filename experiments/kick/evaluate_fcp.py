@@ -1,7 +1,8 @@
 """mode=evaluate of FC Portugal's Kick_Motion for r0..r4 as it is, from the server trace's static
-start (Zero_Bent_Knees, the ball where the trace's trainer put it, a 0.6 s wait), beside the
-server's result. Needs ../shared. Results: experiments/kick/fcp/r<N>/evaluation.json and a
-table on stdout (pasted into experiments/kick/README.md).
+start (Zero_Bent_Knees, the ball where the trace's trainer put it, a 0.6 s wait: experiment=
+fcp_kick_r<N>), as one multirun grid, beside the server's result. Needs ../shared. Results:
+experiments/kick/fcp/r<N>/evaluation.json, the grid's summary.md, and a table on stdout (pasted
+into experiments/kick/README.md).
 
     .venv/bin/python experiments/kick/evaluate_fcp.py [trials]
 """
@@ -16,34 +17,22 @@ from pathlib import Path
 
 import numpy as np
 
-from nao_lab.robot import build_robot
-from nao_lab.robot.kinematics import body_poses
-from nao_lab.sim.poses import named_joint_angles
-
 ROOT = Path(__file__).resolve().parents[2]
 SHARED = ROOT.parent / "shared"
 TRIALS = int(sys.argv[1]) if len(sys.argv) > 1 else 20
+OUT = ROOT / "experiments" / "kick" / "fcp"
+NAO_LAB = str(ROOT / ".venv" / "bin" / "nao-lab")
 
-
-def foot_offset(robot_type: int, head_offset: list[float]) -> list[float]:
-    """The trace gives the ball relative to the head; the task wants it relative to the right foot."""
-    robot = build_robot(robot_type)
-    poses = body_poses(robot, named_joint_angles(robot, "bent_knees"))
-    d = poses["head"][0] - poses["rfoot"][0]
-    return [round(head_offset[0] + d[0], 4), round(head_offset[1] + d[1], 4)]
-
-
+subprocess.run([NAO_LAB, "-m", "mode=evaluate", "experiment=" + ",".join(f"fcp_kick_r{t}" for t in range(5)),
+                f"evaluate.trials={TRIALS}", f"hydra.sweep.dir={OUT}", "hydra.sweep.subdir=r${robot.type_id}"],
+               check=True, cwd=ROOT, capture_output=True)
+subprocess.run([NAO_LAB, "mode=summarise", f"summarise.dir={OUT}", f"hydra.run.dir={OUT / '.summarise'}"],
+               check=True, cwd=ROOT, capture_output=True)
 rows = []
 for t in range(5):
     trace = json.loads((SHARED / "reference" / "simspark_traces" / f"r{t}_kick.json").read_text())
-    offset = foot_offset(t, trace["notes"]["ball_offset_from_head_xy"])
-    out = ROOT / "experiments" / "kick" / "fcp" / f"r{t}"
-    cmd = [str(ROOT / ".venv" / "bin" / "nao-lab"), "mode=evaluate", "task=kick", f"robot=nao{t}",
-           f"behaviour.file={SHARED / 'fcp' / 'behaviors' / 'slot' / f'r{t}' / 'Kick_Motion.xml'}",
-           "behaviour.profile=linear", f"task.ball_offset=[{offset[0]},{offset[1]}]", "task.settle_time=0.6",
-           f"evaluate.trials={TRIALS}", f"hydra.run.dir={out}"]
-    subprocess.run(cmd, check=True, cwd=ROOT, capture_output=True)
-    e = json.loads((out / "evaluation.json").read_text())
+    e = json.loads((OUT / f"r{t}" / "evaluation.json").read_text())
+    offset = e["task"]["ball_offset"]
     srv = trace["result"]
     rad = math.radians(srv["direction_deg"])
     rows.append(f"| r{t} | {offset[0]:.3f}, {offset[1]:.3f} | {srv['distance_m'] * math.cos(rad):.2f} / "

@@ -217,11 +217,15 @@ def send_blueprint(rec, labels: list[str], optimisation: bool) -> None:
     """One tab per episode (its 3D view above its plots), and the fitness curves of a run."""
     import rerun.blueprint as rrb
 
+    # the robot starts at the origin facing +x: look at it (and a kicked ball) from its right, a little above
+    eye = rrb.EyeControls3D(position=(1.2, -2.2, 1.0), look_target=(0.4, 0.0, 0.25), eye_up=(0.0, 0.0, 1.0))
     tabs = [rrb.Vertical(rrb.Spatial3DView(origin=f"episodes/{label}", contents=["$origin/**", "/ground/**"],
-                                           name=label),
-                         rrb.Horizontal(rrb.TimeSeriesView(origin=f"episodes/{label}/series",
-                                                           contents=["$origin/head_height", "$origin/torso_tilt"],
-                                                           name="head height (m), torso tilt (deg)"),
+                                           name=label, eye_controls=eye),
+                         rrb.Horizontal(rrb.TimeSeriesView(origin=f"episodes/{label}/series/head_height",
+                                                           name="head height (m)"),
+                                        rrb.TimeSeriesView(origin=f"episodes/{label}/series/torso_tilt",
+                                                           name="torso tilt (deg)"),
+                                        rrb.TimeSeriesView(origin=f"episodes/{label}/series/slot", name="slot played"),
                                         rrb.TextLogView(origin=f"episodes/{label}", name="fouls and outcome")),
                          row_shares=[3, 1], name=label)
             for label in labels]
@@ -230,4 +234,4 @@ def send_blueprint(rec, labels: list[str], optimisation: bool) -> None:
                                     rrb.TimeSeriesView(origin="run/success_rate", name="success rate"),
                                     name="optimisation"))
     if tabs:
-        rec.send_blueprint(rrb.Blueprint(rrb.Tabs(*tabs), collapse_panels=True))
+        rec.send_blueprint(rrb.Blueprint(rrb.Tabs(*tabs), rrb.TimePanel(timeline="sim_time"), collapse_panels=True))

@@ -1,8 +1,3 @@
 - mode=evaluate
-- task=kick
-- robot=nao0
-- behaviour.file=/work/shared/fcp/behaviors/slot/r0/Kick_Motion.xml
-- behaviour.profile=linear
-- task.ball_offset=[0.1682,-0.0525]
-- task.settle_time=0.6
+- experiment=fcp_kick_r0
 - evaluate.trials=20

@@ -1,8 +1,3 @@
 - mode=evaluate
-- task=kick
-- robot=nao1
-- behaviour.file=/work/shared/fcp/behaviors/slot/r1/Kick_Motion.xml
-- behaviour.profile=linear
-- task.ball_offset=[0.1757,-0.055]
-- task.settle_time=0.6
+- experiment=fcp_kick_r1
 - evaluate.trials=20

@@ -1,8 +1,7 @@
 robot:
-  _target_: nao_lab.robot.build_robot
   type_id: 2
 sim:
-  _target_: nao_lab.sim.pybullet_backend.PybulletSettings
+  engine: pybullet
   cycle: 0.02
   time_step: 0.005
   solver_iterations: 50
@@ -15,12 +14,11 @@ sim:
   drag: bodies
   grip: 0.0
   grip_cap: 1.0
-  ball_rolling_friction: 0.0
-  ball_robot_bounce: 0.0
   hold_gain: 0.1
   hold_window: 0.035
+  ball_rolling_friction: 0.0
+  ball_robot_bounce: 0.0
 server:
-  _target_: nao_lab.sim.simulator.ServerSettings
   action_delay: 1
   beam_noise_xy: 0.0
   beam_noise_angle: 0.0
@@ -31,7 +29,6 @@ server:
   noise_command: 0.0
   blowup_speed: 50.0
 referee:
-  _target_: nao_lab.sim.referee.RefereeSettings
   mode: penetration
   tolerance: 0.004
   penalty: freeze
@@ -54,6 +51,7 @@ task:
   - -0.055
   ball_noise: 0.0
   stance: bent_knees
+  after_move: direct
   settle_time: 0.6
   timeout: 15.0
   stop_speed: 0.01
@@ -68,6 +66,9 @@ task:
   target: null
   foul_penalty: 1.0
   fall_penalty: 0.5
+  near_foul_depth: 0.0
+  near_foul_penalty: 0.0
+  sway_penalty: 0.0
 reward:
   name: kick_slot_gated
 behaviour:
@@ -79,7 +80,7 @@ behaviour:
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: /work/shared/fcp/behaviors/slot/r2/Kick_Motion.xml
+  file: ../shared/fcp/behaviors/slot/r${robot.type_id}/Kick_Motion.xml
 optimiser:
   name: cma
   popsize: 16
@@ -92,7 +93,11 @@ optimiser:
   workers: 0
   checkpoint_every: 5
   summary_trials: 200
+  evaluator: process
+  ray_address: null
   options: {}
+recorder:
+  name: none
 evaluate:
   trials: 20
   seed: 7
@@ -104,10 +109,8 @@ evaluate:
   target_grid:
   - 4
   - 3
-resume: null
 env:
   start_pose: standing_bent_knees
-  action_mode: targets
   ball: false
 demo:
   seconds: 3.0
@@ -115,5 +118,14 @@ demo:
   frequency_hz: 0.5
 check:
   cycles: 100
+replay:
+  episodes: 1
+  noise: false
+summarise:
+  dir: null
+  seed_keys:
+  - optimiser.seed
+  - evaluate.seed
 mode: evaluate
 seed: 0
+resume: null

@@ -1,8 +1,3 @@
 - mode=evaluate
-- task=kick
-- robot=nao2
-- behaviour.file=/work/shared/fcp/behaviors/slot/r2/Kick_Motion.xml
-- behaviour.profile=linear
-- task.ball_offset=[0.1707,-0.055]
-- task.settle_time=0.6
+- experiment=fcp_kick_r2
 - evaluate.trials=20

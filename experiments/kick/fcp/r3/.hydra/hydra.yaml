@@ -1,11 +1,22 @@
 hydra:
   run:
-    dir: /work/main/experiments/kick/fcp/r3
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
-    subdir: ${hydra.job.num}
+    dir: /work/main/experiments/kick/fcp
+    subdir: r${robot.type_id}
   launcher:
-    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
+    _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
+    n_jobs: -1
+    backend: null
+    prefer: processes
+    require: null
+    verbose: 0
+    timeout: null
+    pre_dispatch: 2*n_jobs
+    batch_size: auto
+    temp_folder: null
+    max_nbytes: null
+    mmap_mode: r
   sweeper:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
@@ -100,29 +111,25 @@ hydra:
       - file
     disable_existing_loggers: false
   env: {}
-  mode: RUN
+  mode: MULTIRUN
   searchpath: []
   callbacks: {}
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/work/main/experiments/kick/fcp/r3
-    - hydra.mode=RUN
+    - hydra.sweep.dir=/work/main/experiments/kick/fcp
+    - hydra.sweep.subdir=r${robot.type_id}
+    - hydra.mode=MULTIRUN
     task:
     - mode=evaluate
-    - task=kick
-    - robot=nao3
-    - behaviour.file=/work/shared/fcp/behaviors/slot/r3/Kick_Motion.xml
-    - behaviour.profile=linear
-    - task.ball_offset=[0.1732,-0.0445]
-    - task.settle_time=0.6
+    - experiment=fcp_kick_r3
     - evaluate.trials=20
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=/work/shared/fcp/behaviors/slot/r3/Kick_Motion.xml,behaviour.profile=linear,evaluate.trials=20,mode=evaluate,robot=nao3,task.ball_offset=[0.1732,-0.0445],task.settle_time=0.6,task=kick
-    id: ???
-    num: ???
+    override_dirname: evaluate.trials=20,experiment=fcp_kick_r3,mode=evaluate
+    id: nao-lab_3
+    num: 3
     config_name: config
     env_set: {}
     env_copy: []
@@ -147,7 +154,8 @@ hydra:
       provider: schema
     output_dir: /work/main/experiments/kick/fcp/r3
     choices:
-      experiment: null
+      experiment: fcp_kick_r3
+      recorder: none
       optimiser: cma
       behaviour: slots
       task: kick
@@ -155,6 +163,7 @@ hydra:
       server: league
       sim: pybullet
       robot: nao3
+      task_optimiser: kick_cma
       reward: kick
       hydra/env: default
       hydra/callbacks: null
@@ -163,6 +172,6 @@ hydra:
       hydra/hydra_help: default
       hydra/help: default
       hydra/sweeper: basic
-      hydra/launcher: basic
+      hydra/launcher: joblib
       hydra/output: default
   verbose: false

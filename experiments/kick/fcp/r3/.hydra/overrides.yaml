@@ -1,8 +1,3 @@
 - mode=evaluate
-- task=kick
-- robot=nao3
-- behaviour.file=/work/shared/fcp/behaviors/slot/r3/Kick_Motion.xml
-- behaviour.profile=linear
-- task.ball_offset=[0.1732,-0.0445]
-- task.settle_time=0.6
+- experiment=fcp_kick_r3
 - evaluate.trials=20

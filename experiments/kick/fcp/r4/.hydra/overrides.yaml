@@ -1,8 +1,3 @@
 - mode=evaluate
-- task=kick
-- robot=nao4
-- behaviour.file=/work/shared/fcp/behaviors/slot/r4/Kick_Motion.xml
-- behaviour.profile=linear
-- task.ball_offset=[0.1909,-0.02]
-- task.settle_time=0.6
+- experiment=fcp_kick_r4
 - evaluate.trials=20

@@ -1,0 +1,5 @@
+- recorder=rerun
+- recorder.every=10
+- optimiser.max_generations=30
+- optimiser.max_wall_time=0
+- optimiser.workers=1
