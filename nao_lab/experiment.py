@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import _thread
 import logging
+import multiprocessing
+import os
+import threading
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -19,6 +23,7 @@ from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 
 log = logging.getLogger("nao_lab")
+_LAUNCHER_GONE = threading.Event()  # set in a grid job whose launcher died
 
 
 @dataclass(frozen=True)
@@ -43,6 +48,16 @@ def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: 
 
 def run_experiment(cfg: DictConfig) -> float | None:
     """Run ``cfg``'s mode. ``cfg`` is any full config: composed by Hydra, or a run's stored one."""
+    _stop_with_the_launcher()
+    try:
+        return _run_mode(cfg)
+    finally:
+        if _LAUNCHER_GONE.is_set():  # the job has checkpointed: nothing is left to hand its result to
+            logging.shutdown()
+            os._exit(130)
+
+
+def _run_mode(cfg: DictConfig) -> float | None:
     cfg = typed(cfg)
     out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
     if cfg.mode == Mode.check:
@@ -63,6 +78,26 @@ def run_experiment(cfg: DictConfig) -> float | None:
     if cfg.mode == Mode.replay:
         return replay_skill(cfg, out_dir)
     return optimise_skill(cfg, out_dir)
+
+
+def _stop_with_the_launcher() -> None:
+    """A grid job in a joblib worker process stops as if interrupted (checkpoint, then exit) when
+    the nao-lab process that launched it dies: killed, its job processes would run on unseen."""
+    if multiprocessing.parent_process() is None or getattr(_stop_with_the_launcher, "watching", False):
+        return  # not a launched job (a plain run, a test), or already watched
+    parent = os.getppid()
+    _stop_with_the_launcher.watching = True
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        log.warning("the grid's launcher (pid %d) is gone: this job stops (its checkpoint is kept)", parent)
+        _LAUNCHER_GONE.set()
+        _thread.interrupt_main()  # KeyboardInterrupt in the job: the run checkpoints, run_experiment exits
+        time.sleep(300)  # a job stuck past its checkpoint still goes
+        os._exit(130)
+
+    threading.Thread(target=watch, daemon=True).start()
 
 
 def _hydra_dir() -> str | None:

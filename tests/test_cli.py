@@ -274,3 +274,28 @@ def test_a_grid_that_would_oversubscribe_the_cores_is_one_line(tmp_path):
 def test_summarise_refuses_a_directory_that_is_no_grid(tmp_path):
     out = _run(tmp_path / "s", "mode=summarise", f"summarise.dir={tmp_path / 'nothing'}")
     assert out.returncode == 2 and "no such directory" in out.stderr + out.stdout
+
+
+def test_a_runs_objective_is_its_results_fitness_over_fresh_trials(compose, tmp_path, monkeypatch):
+    """What a sweeper optimises: the result's mean fitness over the summary's fresh trials."""
+    from nao_lab.experiment import run_experiment
+
+    monkeypatch.chdir(tmp_path)
+    cfg = compose("task=getup", "optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=3",
+                  "optimiser.workers=1", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast")
+    got = run_experiment(cfg)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert got == pytest.approx(summary["result_fitness_mean"]) and summary["best_fitness"] != got
+
+
+def test_relative_paths_resolve_from_where_nao_lab_started_in_a_grids_jobs(tmp_path):
+    import shutil
+
+    (tmp_path / "mine").mkdir()
+    shutil.copyfile(ROOT / "experiments" / "getup" / "best_getup_a.xml", tmp_path / "mine" / "g.xml")
+    out = subprocess.run([*NAO_LAB, "-m", "mode=evaluate", "behaviour.file=mine/g.xml", "evaluate.trials=2",
+                          "sim=pybullet_fast", "evaluate.seed=1,2", f"hydra.sweep.dir={tmp_path / 'grid'}"],
+                         capture_output=True, text=True, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    for n in (0, 1):
+        assert json.loads((tmp_path / "grid" / str(n) / "evaluation.json").read_text())["trials"] == 2

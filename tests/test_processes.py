@@ -107,3 +107,27 @@ def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_pa
     assert _rows(tmp_path / "whole" / "generations.csv") == _rows(tmp_path / "cut" / "generations.csv")  # no extra generation
     assert _summary(tmp_path / "whole") == _summary(tmp_path / "cut")
     assert (tmp_path / "whole" / "result.xml").read_text() == (tmp_path / "cut" / "result.xml").read_text()
+
+
+def test_a_grids_jobs_stop_and_checkpoint_when_its_launcher_is_killed(tmp_path):
+    """kill -9 of the nao-lab process running a -m grid: its joblib job processes notice, stop as
+    if interrupted (a checkpoint each) and exit, rather than running on unseen."""
+    sweep = tmp_path / "grid"
+    proc = subprocess.Popen([*NAO_LAB, "-m", *[a for a in RUN if "workers" not in a], "optimiser.max_generations=10000",
+                             "behaviour.slots=2,3", "behaviour.init_file=null", "hydra.launcher.n_jobs=2",
+                             f"hydra.sweep.dir={sweep}"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    try:
+        _until(lambda: all((sweep / str(n) / "checkpoint.pkl").exists() for n in (0, 1)))
+        jobs = _workers(proc)
+        assert jobs
+        proc.kill()
+        proc.wait()
+        gone, alive = psutil.wait_procs(jobs, timeout=30)
+        assert not alive, [p.cmdline()[:3] for p in alive]
+        for n in (0, 1):
+            log = (sweep / str(n) / "nao-lab.log").read_text()
+            assert "the grid's launcher" in log and "interrupted: checkpoint of generation" in log
+    finally:
+        for p in _workers(proc):
+            p.kill()

@@ -18,6 +18,8 @@ recorder subscribed the step loop builds no record at all.
 from __future__ import annotations
 
 import logging
+import os
+import sys
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -88,9 +90,15 @@ def open_stream(s: RerunSettings, out_dir: Path, name: str):
             rec.save(str(path))
             log.info("recording to %s (open it with: rerun %s)", path, path)
         elif s.mode == RerunMode.spawn:
-            rec.spawn(connect=True)
+            if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+                raise NaoLabError("recorder.mode=spawn: no display here (DISPLAY is unset) for a viewer to open on; "
+                                  "use recorder.mode=save and open the .rrd elsewhere, or connect to a viewer there")
+            beside = Path(sys.executable).with_name("rerun")  # the viewer the pinned rerun-sdk installed
+            rr.spawn(executable_path=str(beside) if beside.exists() else None, recording=rec)
         else:
             rec.connect_grpc(s.url)
+    except NaoLabError:
+        raise
     except Exception as err:  # the SDK's own errors: a missing viewer binary, an unwritable file
         raise NaoLabError(f"recorder.mode={s.mode}: {str(err).splitlines()[0] if str(err) else type(err).__name__}"
                           + (" (no display here? use recorder.mode=save and open the .rrd elsewhere)"

@@ -52,7 +52,9 @@ def _rows(path):
 
 
 def test_a_cma_run_on_ray_is_the_run_on_the_pool(tmp_path):
-    common = [*[a for a in TINY if not a.startswith("optimiser.workers")], "optimiser.workers=2", "optimiser.seed=3"]
+    # generations, not wall time, bound both runs (a loaded machine would cut one short)
+    common = [*[a for a in TINY if not a.startswith(("optimiser.workers", "optimiser.max_wall_time"))],
+              "optimiser.workers=2", "optimiser.seed=3", "optimiser.max_wall_time=0"]
     pool = _run(tmp_path / "pool", "task=getup", *common)
     ray = _run(tmp_path / "ray", "task=getup", *common, "optimiser.evaluator=ray")
     assert pool.returncode == 0, pool.stderr

@@ -1,0 +1,7 @@
+- experiment=kick_cma
+- recorder=rerun
+- recorder.every=10
+- optimiser.max_generations=20
+- optimiser.max_wall_time=0
+- optimiser.workers=1
+- optimiser.summary_trials=100
