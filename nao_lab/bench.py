@@ -286,9 +286,11 @@ def bench_recording(settings, cycles: int) -> dict:
         run.env.close()
         return cycles / elapsed
 
+    kept = []  # the memory recordings, held so that their data is kept (as a file's would be)
+
     def rerun_recorder(env):
         rec = rr.RecordingStream("nao-lab-bench")
-        rec.memory_recording()
+        kept.append(rec.memory_recording())
         return EpisodeRecorder(rec, env.robot, "bench")
 
     out = {}

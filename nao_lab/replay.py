@@ -10,7 +10,7 @@ not ask for is one line saying how to ask (``sim=pybullet`` plays a MuJoCo-made 
 
 A resumed run (``resume=<dir>``) runs the config stored in its checkpoint. The command line may
 change only the budget (``BUDGET_KEYS``: a run that stopped on its budget goes on with a larger
-one); any other key it sets to a value other than the run's is refused in one line naming the key.
+one) and how the run is watched (``WATCH_GROUPS``: ``recorder=rerun``); any other key it sets to a value other than the run's is refused in one line naming the key.
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ from nao_lab.errors import NaoLabError
 log = logging.getLogger("nao_lab")
 IDENTITY = {"task.name": "task", "robot.type_id": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
 BUDGET_KEYS = ("optimiser.max_generations", "optimiser.max_wall_time", "optimiser.workers", "evaluate.workers")
+WATCH_GROUPS = ("recorder",)  # watching a run changes nothing of it: a resume may record, or stop recording
 
 
 def command_line() -> list[str]:
@@ -122,7 +123,7 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
     mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     theirs = OmegaConf.to_container(stored, resolve=True, enum_to_str=True)
     keys = override_keys(overrides)
-    ignored = {"resume", "mode", "hydra", *BUDGET_KEYS}
+    ignored = {"resume", "mode", "hydra", *BUDGET_KEYS, *WATCH_GROUPS}
     a, b = _leaves(mine), _leaves(theirs)
     differ = sorted(k for k in set(a) | set(b)
                     if a.get(k) != b.get(k) and k not in ignored and k.split(".")[0] not in ignored)
@@ -132,6 +133,9 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
         if _set_by(key, keys) or "experiment" in keys:
             raise NaoLabError(f"resume={run_dir}: {key}={a.get(key)} differs from the run's {b.get(key)}; a resumed "
                               f"run keeps its config (only {', '.join(BUDGET_KEYS)} may change)")
+    for group in WATCH_GROUPS:  # how the run is watched is this command line's, if it says
+        if any(k == group or k.startswith(group + ".") for k in keys):
+            theirs[group] = mine[group]
     restored = typed({**theirs, "resume": cfg.resume, "mode": mine["mode"]})
     for key in BUDGET_KEYS:  # the run's budget, unless this command line gives another
         if _set_by(key, keys):

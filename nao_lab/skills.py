@@ -174,7 +174,8 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     try:
         with _interrupts():  # from the workers' start: a Ctrl-C or kill at any phase ends the run cleanly
             if isinstance(recorder, RerunSettings):
-                run.watcher = RunWatcher(recorder, spec, eval_spec, out_dir, f"{cfg.task.name} {o.name} {out_dir.name}")
+                run.watcher = RunWatcher(recorder, spec, eval_spec, out_dir, f"{cfg.task.name} {o.name} {out_dir.name}",
+                                         resumed=checkpoint is not None)
             run.evaluator = make_evaluator(spec, workers, o.evaluator, o.ray_address)
             try:
                 summary = run.run(checkpoint)

@@ -51,7 +51,7 @@ def test_the_kick_reward_default_and_the_root_keys_match_their_classes(compose):
     assert settings(cfg.reward) == type(settings(cfg.reward))()  # kick_slot_gated, eq. 6.3
     root = OmegaConf.to_container(OmegaConf.structured(Config))
     mine = OmegaConf.to_container(compose())
-    for key in ("evaluate", "env", "demo", "check", "mode", "seed", "resume"):
+    for key in ("evaluate", "env", "demo", "check", "replay", "summarise", "mode", "seed", "resume"):
         assert mine[key] == root[key], key
 
 
@@ -193,3 +193,25 @@ def test_fc_portugals_kick_experiments_put_the_ball_where_the_server_trace_did(c
 def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(compose):
     cfg = typed(compose("experiment=fcp_getup", "robot=nao3", "task.fall=front"))
     assert cfg.behaviour.file == "../shared/fcp/behaviors/slot/r3/Get_Up_Front.xml"
+
+
+@pytest.mark.parametrize("override, words", [
+    ("recorder=rerun recorder.every=0", "recorder.every=0 must be >= 1"),
+    ("replay.episodes=0", "replay.episodes=0 must be >= 1"),
+])
+def test_the_new_settings_refuse_bad_values(compose, override, words):
+    from nao_lab.errors import NaoLabError
+
+    cfg = typed(compose(*override.split()))
+    group = override.split()[-1].split(".")[0]
+    with pytest.raises(NaoLabError, match=words):
+        settings(cfg[group])
+
+
+def test_the_evaluator_and_recorder_choices_compose(compose):
+    cfg = typed(compose("optimiser.evaluator=ray", "optimiser.ray_address=10.0.0.5:6379", "recorder=rerun",
+                        "recorder.mode=connect"))
+    o, r = settings(cfg.optimiser), settings(cfg.recorder)
+    assert o.evaluator == "ray" and o.ray_address == "10.0.0.5:6379" and r.mode == "connect"
+    with pytest.raises(ConfigCompositionException):
+        compose("optimiser.evaluator=dask")

@@ -11,5 +11,5 @@ TRIALS=${TRIALS:-200}
 SIM=${SIM:-pybullet}
 OUT=experiments/getup/fcp$([ "$SIM" = pybullet ] || echo "_$SIM")
 .venv/bin/nao-lab -m mode=evaluate experiment=fcp_getup robot=nao0,nao1,nao2,nao3,nao4 task.fall=back,front \
-  sim=$SIM evaluate.trials=$TRIALS "$@" hydra.sweep.dir=$OUT 'hydra.sweep.subdir=r${robot.type_id}_Get_Up_${nao_lab.title:${task.fall}}'
+  sim=$SIM evaluate.trials=$TRIALS "$@" hydra.sweep.dir=$OUT 'hydra.sweep.subdir="r${robot.type_id}_Get_Up_${nao_lab.title:${task.fall}}"'
 .venv/bin/nao-lab mode=summarise summarise.dir=$OUT hydra.run.dir=$OUT/.summarise

@@ -196,51 +196,78 @@ class ProcessEvaluator:
                 signal.raise_signal(held[0])  # now, to the handler the run has
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
-        results: list = [None] * len(jobs)
-        tries = [0] * len(jobs)
-        queue = deque(range(len(jobs)))
-        running: dict = {}  # future -> (job, pool)
-        free = list(range(len(self._pools)))
-        bar = progress_bar(len(jobs), progress)
-        finished_any, deaths = False, 0
-        while queue or running:
-            while queue and free:
-                k, i = free.pop(), queue.popleft()
-                running[self._submit(k, jobs[i])] = (i, k)
-            done, _ = wait(running, return_when=FIRST_COMPLETED)
-            for fut in done:
-                i, k = running.pop(fut)
-                free.append(k)
-                err = fut.exception()
-                if err is None:
-                    results[i], finished_any = fut.result(), True
-                elif isinstance(err, BrokenProcessPool):  # this worker died running this job
-                    deaths += 1
-                    self._pools[k].shutdown(wait=False, cancel_futures=True)
-                    self._pools[k], self._started[k] = self._new_pool(), False
-                    self.replaced += 1
-                    tries[i] += 1
-                    if not finished_any and deaths >= self.max_retries * self.workers:
-                        self.close()
-                        raise NaoLabError(f"the workers die before finishing any trial ({deaths} deaths): "
-                                          "they cannot build their world (run with optimiser.workers=1 to see why)")
-                    if tries[i] < self.max_retries:
-                        log.warning("a worker died running the trial with seed %d (%d of %d): re-running it in a "
-                                    "new worker", jobs[i].seed, tries[i], self.max_retries)
-                        queue.appendleft(i)
-                        continue
-                    log.error("the trial with seed %d killed its worker %d times: scored as failed", jobs[i].seed,
-                              tries[i])
-                    results[i] = tasks.failed_outcome(self.spec.task)
-                else:  # the job raised in its worker
-                    results[i] = raised_outcome(self.spec, err, f"the trial with seed {jobs[i].seed}")
-                bar.update(1)
-        bar.close()
-        return results
+        def wait_any(futures):
+            return wait(futures, return_when=FIRST_COMPLETED)[0]
+
+        def collect(fut):
+            err = fut.exception()
+            if isinstance(err, BrokenProcessPool):  # this worker died running this job
+                raise WorkerDied
+            return fut.result()  # the job's own exception, if it raised
+
+        def replace(k: int) -> None:
+            self._pools[k].shutdown(wait=False, cancel_futures=True)
+            self._pools[k], self._started[k] = self._new_pool(), False
+            self.replaced += 1
+
+        return schedule(jobs, self.workers, self._submit, wait_any, collect, replace, self, progress,
+                        noun="worker", hint="run with optimiser.workers=1 to see why")
 
     def close(self) -> None:
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+class WorkerDied(Exception):
+    """The worker (process, actor) running a job died: the job is not to blame yet."""
+
+
+def schedule(jobs: list[EvalJob], workers: int, submit, wait_any, collect, replace, evaluator, progress: str | None,
+             noun: str, hint: str) -> list:
+    """The scheduling of every multi-worker evaluator: each of ``workers`` slots runs one job at a
+    time (``submit(k, job)`` -> a handle; ``wait_any(handles)`` -> the finished ones; ``collect(h)``
+    -> the outcome, raising ``WorkerDied`` or the job's own exception), so a death names its job:
+    ``replace(k)`` gives the slot a new worker and the job runs again, up to the evaluator's
+    ``max_retries``, then it is the task's failed outcome; a job that raised is a failed outcome
+    at once. Deaths before any job finished, one per try on every slot, mean the workers cannot
+    build their world: the evaluator is closed and that is one line."""
+    spec, max_retries = evaluator.spec, evaluator.max_retries
+    results: list = [None] * len(jobs)
+    tries = [0] * len(jobs)
+    queue = deque(range(len(jobs)))
+    running: dict = {}  # handle -> (job index, slot)
+    free = list(range(workers))
+    bar = progress_bar(len(jobs), progress)
+    finished_any, deaths = False, 0
+    while queue or running:
+        while queue and free:
+            k, i = free.pop(), queue.popleft()
+            running[submit(k, jobs[i])] = (i, k)
+        for handle in wait_any(list(running)):
+            i, k = running.pop(handle)
+            free.append(k)
+            try:
+                results[i], finished_any = collect(handle), True
+            except WorkerDied:
+                deaths += 1
+                replace(k)
+                tries[i] += 1
+                if not finished_any and deaths >= max_retries * workers:
+                    evaluator.close()
+                    raise NaoLabError(f"the {noun}s die before finishing any trial ({deaths} deaths): they cannot "
+                                      f"build their world ({hint})") from None
+                if tries[i] < max_retries:
+                    log.warning("a %s died running the trial with seed %d (%d of %d): re-running it on a new one",
+                                noun, jobs[i].seed, tries[i], max_retries)
+                    queue.appendleft(i)
+                    continue
+                log.error("the trial with seed %d killed its %s %d times: scored as failed", jobs[i].seed, noun, tries[i])
+                results[i] = tasks.failed_outcome(spec.task)
+            except Exception as err:  # the job raised in its worker
+                results[i] = raised_outcome(spec, err, f"the trial with seed {jobs[i].seed}")
+            bar.update(1)
+    bar.close()
+    return results
 
 
 class _NoBar:

@@ -18,11 +18,9 @@ from __future__ import annotations
 import logging
 import os
 import sys
-from collections import deque
 
-from nao_lab import tasks
 from nao_lab.errors import NaoLabError
-from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, progress_bar, raised_outcome, run_job, build_task
+from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, run_job, schedule
 
 log = logging.getLogger("nao_lab")
 
@@ -100,49 +98,26 @@ class RayEvaluator:
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         import ray
-        from ray.exceptions import RayActorError, RayTaskError
+        from ray.exceptions import RayActorError
 
-        results: list = [None] * len(jobs)
-        tries = [0] * len(jobs)
-        queue = deque(range(len(jobs)))
-        running: dict = {}  # object ref -> (job index, actor index)
-        free = list(range(len(self._actors)))
-        bar = progress_bar(len(jobs), progress)
-        finished_any, deaths = False, 0
-        while queue or running:
-            while queue and free:
-                k, i = free.pop(), queue.popleft()
-                running[self._actors[k].run.remote(jobs[i])] = (i, k)
-            done, _ = ray.wait(list(running), num_returns=1)
-            for ref in done:
-                i, k = running.pop(ref)
-                try:
-                    results[i], finished_any = ray.get(ref), True
-                except RayActorError:  # the actor died running this job: a new one, and the job again
-                    deaths += 1
-                    self._actors[k] = self._actor.remote(self.spec)
-                    self.replaced += 1
-                    tries[i] += 1
-                    free.append(k)
-                    if not finished_any and deaths >= self.max_retries * self.workers:
-                        self.close()
-                        raise NaoLabError(f"the Ray actors die before finishing any trial ({deaths} deaths): they "
-                                          "cannot build their world (run with optimiser.evaluator=process to see why)")
-                    if tries[i] < self.max_retries:
-                        log.warning("a Ray actor died running the trial with seed %d (%d of %d): re-running it on a "
-                                    "new actor", jobs[i].seed, tries[i], self.max_retries)
-                        queue.appendleft(i)
-                        continue
-                    log.error("the trial with seed %d killed its actor %d times: scored as failed", jobs[i].seed, tries[i])
-                    results[i] = tasks.failed_outcome(self.spec.task)
-                    bar.update(1)
-                    continue
-                except RayTaskError as err:  # the job raised on its actor
-                    results[i] = raised_outcome(self.spec, err, f"the trial with seed {jobs[i].seed}")
-                free.append(k)
-                bar.update(1)
-        bar.close()
-        return results
+        def submit(k: int, job: EvalJob):
+            return self._actors[k].run.remote(job)
+
+        def wait_any(refs):
+            return ray.wait(refs, num_returns=1)[0]
+
+        def collect(ref):
+            try:
+                return ray.get(ref)  # a job that raised raises here (RayTaskError, with the remote traceback)
+            except RayActorError:  # the actor died running this job
+                raise WorkerDied from None
+
+        def replace(k: int) -> None:
+            self._actors[k] = self._actor.remote(self.spec)
+            self.replaced += 1
+
+        return schedule(jobs, self.workers, submit, wait_any, collect, replace, self, progress,
+                        noun="Ray actor", hint="run with optimiser.evaluator=process to see why")
 
     def close(self) -> None:
         import ray

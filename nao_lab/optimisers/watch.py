@@ -50,9 +50,10 @@ class EpisodeFilm:
 class RunWatcher:
     """An optimiser's recorder: ``generation`` after each generation, ``result`` at the end."""
 
-    def __init__(self, settings: RerunSettings, spec: WorldSpec, eval_spec: WorldSpec, out_dir: Path, name: str) -> None:
+    def __init__(self, settings: RerunSettings, spec: WorldSpec, eval_spec: WorldSpec, out_dir: Path, name: str,
+                 resumed: bool = False) -> None:
         self.settings = settings
-        self.rec = open_stream(settings, out_dir, name)
+        self.rec = open_stream(settings, out_dir, name, keep=resumed)  # a resume records beside the first part
         self._search = EpisodeFilm(self.rec, spec, settings.joints)
         self._evaluation = EpisodeFilm(self.rec, eval_spec, settings.joints)
         self._broken = False

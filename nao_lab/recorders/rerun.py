@@ -77,8 +77,9 @@ class NoRecorderSettings:
             raise ValueError(f"recorder.name={self.name!r}: choose rerun or none")
 
 
-def open_stream(s: RerunSettings, out_dir: Path, name: str):
-    """A Rerun recording stream sending where ``s`` says; a viewer that cannot be reached is one line."""
+def open_stream(s: RerunSettings, out_dir: Path, name: str, keep: bool = False):
+    """A Rerun recording stream sending where ``s`` says; a viewer that cannot be reached is one line.
+    ``keep``: an existing file is not overwritten (the next free ``<stem>_<n>.rrd`` is written)."""
     import rerun as rr
 
     rec = rr.RecordingStream("nao-lab", recording_id=None)
@@ -87,6 +88,10 @@ def open_stream(s: RerunSettings, out_dir: Path, name: str):
         if s.mode == RerunMode.save:
             path = Path(s.file) if Path(s.file).is_absolute() else Path(out_dir) / s.file
             path.parent.mkdir(parents=True, exist_ok=True)
+            n = 2
+            while keep and path.exists():  # a resumed run keeps the recording it made before
+                path = path.with_name(f"{Path(s.file).stem}_{n}{path.suffix}")
+                n += 1
             rec.save(str(path))
             log.info("recording to %s (open it with: rerun %s)", path, path)
         elif s.mode == RerunMode.spawn:

@@ -56,6 +56,18 @@ def test_an_optimisation_records_its_generations_best_and_its_result(tmp_path):
     assert episodes == {"gen_0001", "gen_0002", "result"}  # the first, every 2nd, the result
     assert not any("/joints/" in p for p in rows)
     assert rows["/episodes/result/robot/torso"] == rows["/episodes/result/series/head_height"] > 10
+    # a resume records beside the first part, never over it
+    first = (tmp_path / "recording.rrd").read_bytes()
+    more = _run(tmp_path / "again", *[a for a in TINY if "max_generations" not in a], "optimiser.max_generations=3",
+                f"resume={tmp_path}")
+    assert more.returncode == 0, more.stderr
+    assert (tmp_path / "recording.rrd").read_bytes() == first
+    rows2, _ = _rows(tmp_path / "recording_2.rrd")
+    assert rows2["/run/fitness/best"] == 1  # generation 3 only
+    stop = _run(tmp_path / "again2", *[a for a in TINY if "max_generations" not in a], "optimiser.max_generations=4",
+                "recorder=none", f"resume={tmp_path}")  # watching is the command line's to change
+    assert stop.returncode == 0, stop.stderr
+    assert not (tmp_path / "recording_3.rrd").exists()
 
 
 def test_a_viewer_that_cannot_be_reached_is_one_line(tmp_path):

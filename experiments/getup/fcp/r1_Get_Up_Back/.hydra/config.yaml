@@ -64,7 +64,7 @@ behaviour:
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: ../shared/fcp/behaviors/slot/r1/Get_Up_Back.xml
+  file: ../shared/fcp/behaviors/slot/r${robot.type_id}/Get_Up_${nao_lab.title:${task.fall}}.xml
 optimiser:
   name: cma
   popsize: 16
@@ -77,11 +77,15 @@ optimiser:
   workers: 0
   checkpoint_every: 5
   summary_trials: 200
+  evaluator: process
+  ray_address: null
   options: {}
+recorder:
+  name: none
 evaluate:
   trials: 200
   seed: 7
-  workers: 1
+  workers: 0
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2
@@ -98,6 +102,14 @@ demo:
   frequency_hz: 0.5
 check:
   cycles: 100
+replay:
+  episodes: 1
+  noise: false
+summarise:
+  dir: null
+  seed_keys:
+  - optimiser.seed
+  - evaluate.seed
 mode: evaluate
 seed: 0
 resume: null

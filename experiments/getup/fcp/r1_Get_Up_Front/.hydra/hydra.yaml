@@ -1,11 +1,22 @@
 hydra:
   run:
-    dir: experiments/getup/fcp/r1_Get_Up_Front
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
-    subdir: ${hydra.job.num}
+    dir: experiments/getup/fcp
+    subdir: r${robot.type_id}_Get_Up_${nao_lab.title:${task.fall}}
   launcher:
-    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
+    _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
+    n_jobs: -1
+    backend: null
+    prefer: processes
+    require: null
+    verbose: 0
+    timeout: null
+    pre_dispatch: 2*n_jobs
+    batch_size: auto
+    temp_folder: null
+    max_nbytes: null
+    mmap_mode: r
   sweeper:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
@@ -100,29 +111,28 @@ hydra:
       - file
     disable_existing_loggers: false
   env: {}
-  mode: RUN
+  mode: MULTIRUN
   searchpath: []
   callbacks: {}
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=experiments/getup/fcp/r1_Get_Up_Front
-    - hydra.mode=RUN
+    - hydra.sweep.dir=experiments/getup/fcp
+    - hydra.sweep.subdir="r${robot.type_id}_Get_Up_${nao_lab.title:${task.fall}}"
+    - hydra.mode=MULTIRUN
     task:
     - mode=evaluate
     - experiment=fcp_getup
     - robot=nao1
     - task.fall=front
     - sim=pybullet
-    - behaviour.file=../shared/fcp/behaviors/slot/r1/Get_Up_Front.xml
     - evaluate.trials=200
-    - evaluate.workers=1
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=../shared/fcp/behaviors/slot/r1/Get_Up_Front.xml,evaluate.trials=200,evaluate.workers=1,experiment=fcp_getup,mode=evaluate,robot=nao1,sim=pybullet,task.fall=front
-    id: ???
-    num: ???
+    override_dirname: evaluate.trials=200,experiment=fcp_getup,mode=evaluate,robot=nao1,sim=pybullet,task.fall=front
+    id: nao-lab_3
+    num: 3
     config_name: config
     env_set: {}
     env_copy: []
@@ -148,6 +158,7 @@ hydra:
     output_dir: /work/main/experiments/getup/fcp/r1_Get_Up_Front
     choices:
       experiment: fcp_getup
+      recorder: none
       optimiser: cma
       behaviour: slots
       task: getup
@@ -164,6 +175,6 @@ hydra:
       hydra/hydra_help: default
       hydra/help: default
       hydra/sweeper: basic
-      hydra/launcher: basic
+      hydra/launcher: joblib
       hydra/output: default
   verbose: false

@@ -3,6 +3,4 @@
 - robot=nao1
 - task.fall=front
 - sim=pybullet
-- behaviour.file=../shared/fcp/behaviors/slot/r1/Get_Up_Front.xml
 - evaluate.trials=200
-- evaluate.workers=1

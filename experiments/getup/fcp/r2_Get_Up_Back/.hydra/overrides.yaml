@@ -3,6 +3,4 @@
 - robot=nao2
 - task.fall=back
 - sim=pybullet
-- behaviour.file=../shared/fcp/behaviors/slot/r2/Get_Up_Back.xml
 - evaluate.trials=200
-- evaluate.workers=1

@@ -3,6 +3,4 @@
 - robot=nao3
 - task.fall=back
 - sim=pybullet
-- behaviour.file=../shared/fcp/behaviors/slot/r3/Get_Up_Back.xml
 - evaluate.trials=200
-- evaluate.workers=1

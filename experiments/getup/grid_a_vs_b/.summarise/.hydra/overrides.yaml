@@ -1,0 +1,2 @@
+- mode=summarise
+- summarise.dir=experiments/getup/grid_a_vs_b

@@ -1,0 +1,4 @@
+- experiment=getup_b
+- optimiser.seed=2
+- optimiser.max_generations=150
+- optimiser.max_wall_time=0
