@@ -1,0 +1,2 @@
+- mode=summarise
+- summarise.dir=experiments/kick/grid_slots

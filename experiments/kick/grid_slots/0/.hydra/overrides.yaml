@@ -1,0 +1,6 @@
+- experiment=kick_cma
+- behaviour.slots=2
+- optimiser.seed=0
+- optimiser.max_generations=8
+- optimiser.max_wall_time=0
+- optimiser.summary_trials=50
