@@ -88,7 +88,8 @@ def machine_cores() -> int:
 def job_cores() -> tuple[int | None, str]:
     """(cores this grid job may use, why), or (None, "") outside a grid. Joblib's local jobs share
     the machine (``hydra.launcher.n_jobs`` at once); a Ray launcher's job has the CPUs it asked
-    for (``hydra.launcher.ray.remote.num_cpus``, Ray's default 1); a Slurm job its allocation."""
+    for (``hydra.launcher.ray.remote.num_cpus``, Ray's default 1); a submitit job (Slurm, local)
+    its ``cpus_per_task``."""
     try:
         from hydra.core.hydra_config import HydraConfig
         from hydra.types import RunMode
@@ -109,7 +110,9 @@ def job_cores() -> tuple[int | None, str]:
     if "ray" in target:
         remote = hc.launcher.get("ray", {}).get("remote", {}) or {}
         return max(1, int(remote.get("num_cpus", 1))), "the Ray launcher's jobs (hydra.launcher.ray.remote.num_cpus)"
-    return None, ""  # the basic launcher runs one job at a time; a Slurm job owns its allocation (machine_cores)
+    if "submitit" in target and hc.launcher.get("cpus_per_task"):  # Slurm, or submitit's local jobs side by side
+        return int(hc.launcher.cpus_per_task), "the submitit launcher's jobs (hydra.launcher.cpus_per_task)"
+    return None, ""  # the basic launcher runs one job at a time
 
 
 def _noisy(server, task=None) -> bool:

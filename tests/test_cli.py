@@ -299,3 +299,15 @@ def test_relative_paths_resolve_from_where_nao_lab_started_in_a_grids_jobs(tmp_p
     assert out.returncode == 0, out.stderr
     for n in (0, 1):
         assert json.loads((tmp_path / "grid" / str(n) / "evaluation.json").read_text())["trials"] == 2
+
+
+def test_submitit_jobs_take_their_cpus_per_task(tmp_path):
+    """hydra/launcher=submitit_local (the Slurm launcher's code, run here): each job's workers are
+    the cores it was given."""
+    out = subprocess.run([*NAO_LAB, "-m", "hydra/launcher=submitit_local", "hydra.launcher.cpus_per_task=1",
+                          "task=getup", "optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2",
+                          "task.timeout=1.5", "sim=pybullet_fast", "behaviour.slots=2,3", "behaviour.init_file=null",
+                          f"hydra.sweep.dir={tmp_path}"], capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    for n in (0, 1):
+        assert "1 worker(s)" in (tmp_path / str(n) / "nao-lab.log").read_text()
