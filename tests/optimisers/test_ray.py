@@ -29,7 +29,7 @@ def ray_evaluator():
 
 def test_ray_actors_give_the_pools_outcomes_and_survive_a_killed_actor(ray_evaluator):
     serial = SerialEvaluator(SPEC)
-    expected = serial.evaluate(JOBS * 4)
+    expected = serial.evaluate(JOBS * 16)  # about 2.5 s of work on two actors: the kill lands inside it
     serial.close()
     assert ray_evaluator.evaluate(JOBS) == expected[:len(JOBS)]
     victim = ray_evaluator.pids()[0]
@@ -40,7 +40,7 @@ def test_ray_actors_give_the_pools_outcomes_and_survive_a_killed_actor(ray_evalu
 
     killer = threading.Thread(target=kill_one)
     killer.start()
-    got = ray_evaluator.evaluate(JOBS * 4)  # the kill lands mid-generation
+    got = ray_evaluator.evaluate(JOBS * 16)  # the kill lands mid-generation
     killer.join()
     assert got == expected
     assert ray_evaluator.replaced >= 1 and victim not in ray_evaluator.pids()
