@@ -72,6 +72,37 @@ def getup_discounted(t: GetUpTrace, standing: float = 0.54, tolerance: float = 0
     return 2.0 + 3.0 / t.dt
 
 
+# -- per-step rewards (the neural path: a reward every cycle) ------------------------------------
+# h_t is the head height as a share of standing, min(0.54, h) / 0.54, so "h_t = 1" (standing) means
+# the head within the task's stand tolerance of 0.54 m and held there as the slot episode judges a
+# stand (``standing`` below): the zero pose rests 1 mm low on its contacts, and a head that merely
+# touches 0.54 m in a jump is not a stand.
+
+
+def getup_height(h: float, standing_height: float = 0.54) -> float:
+    """Eq. 5.8: f_t = min(0.54, h_t) / 0.54, the head height this cycle as a share of standing
+    (the dissertation's policy learned to sit with it)."""
+    return min(standing_height, h) / standing_height
+
+
+def getup_progress(h: float, h_best: float, standing: bool, standing_height: float = 0.54) -> float:
+    """Eq. 5.9: f_t = 2 while standing; else +1 for a head higher than the best so far (h_best, m),
+    -1 otherwise (not higher: equal counts as no progress)."""
+    if standing:
+        return 2.0
+    return 1.0 if getup_height(h, standing_height) > getup_height(h_best, standing_height) else -1.0
+
+
+def getup_progress_delta(h: float, h_best: float, standing: bool, standing_height: float = 0.54) -> float:
+    """Eq. 5.10: eq. 5.9 with the change d = |h_t - h_best| (shares of standing) added to its size:
+    2 while standing, 1 + d for a new best, -1 - d otherwise."""
+    if standing:
+        return 2.0
+    now, best = getup_height(h, standing_height), getup_height(h_best, standing_height)
+    d = abs(now - best)
+    return 1.0 + d if now > best else -1.0 - d
+
+
 REWARDS = {
     "getup_final_height": getup_final_height,
     "getup_time": getup_time,

@@ -45,3 +45,31 @@ def test_standing_needs_the_height_not_only_the_flag():
     low = GetUpTrace(heights=(0.06, 0.4), final_height=0.4, stood=True, dt=1.0)
     assert getup_time_capped(low) == pytest.approx(1 + 0.4 / 0.54)
     assert getup_time_capped(low, standing=0.41) == pytest.approx(2 + 3.0)  # within 2 cm of 0.41
+
+
+def test_eq_5_8_height_per_step():
+    from nao_lab.rewards.getup import getup_height
+
+    assert getup_height(0.27) == pytest.approx(0.5)  # 0.27 / 0.54
+    assert getup_height(0.60) == 1.0  # capped at standing
+    assert getup_height(0.0) == 0.0
+
+
+def test_eq_5_9_progress_per_step():
+    from nao_lab.rewards.getup import getup_progress
+
+    assert getup_progress(0.30, 0.25, standing=False) == 1.0  # a new best
+    assert getup_progress(0.25, 0.25, standing=False) == -1.0  # equal is no progress
+    assert getup_progress(0.20, 0.25, standing=False) == -1.0
+    assert getup_progress(0.10, 0.60, standing=True) == 2.0  # standing, whatever the heights
+    assert getup_progress(0.58, 0.56, standing=False) == -1.0  # both above standing: capped equal
+
+
+def test_eq_5_10_progress_delta_per_step():
+    from nao_lab.rewards.getup import getup_progress_delta
+
+    # h 0.378 m against a best of 0.27 m: shares 0.7 and 0.5, d = 0.2
+    assert getup_progress_delta(0.378, 0.27, standing=False) == pytest.approx(1.2)
+    assert getup_progress_delta(0.27, 0.378, standing=False) == pytest.approx(-1.2)
+    assert getup_progress_delta(0.27, 0.27, standing=False) == pytest.approx(-1.0)
+    assert getup_progress_delta(0.1, 0.5, standing=True) == 2.0
