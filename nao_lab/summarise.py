@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Optional
 
 import numpy as np
+import yaml  # OmegaConf's parser: its errors are PyYAML's
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
@@ -76,7 +77,7 @@ def read_jobs(sweep: Path) -> list[Job]:
                     key=lambda p: (not p.name.isdigit(), int(p.name) if p.name.isdigit() else 0, p.name)):
         try:
             items = list(OmegaConf.load(d / ".hydra" / "overrides.yaml") or [])
-        except (OmegaConfBaseException, ValueError, TypeError) as err:  # not a YAML list
+        except (OmegaConfBaseException, yaml.YAMLError, ValueError, TypeError) as err:  # not a YAML list
             raise NaoLabError(f"{d / '.hydra' / 'overrides.yaml'}: not a list of overrides ({str(err).splitlines()[0]})") from None
         overrides = dict(str(o).lstrip("+~").split("=", 1) for o in items if "=" in str(o))
         record = None

@@ -274,6 +274,12 @@ def test_a_grid_that_would_oversubscribe_the_cores_is_one_line(tmp_path):
 def test_summarise_refuses_a_directory_that_is_no_grid(tmp_path):
     out = _run(tmp_path / "s", "mode=summarise", f"summarise.dir={tmp_path / 'nothing'}")
     assert out.returncode == 2 and "no such directory" in out.stderr + out.stdout
+    bad = tmp_path / "grid" / "0" / ".hydra"
+    bad.mkdir(parents=True)
+    (bad / "overrides.yaml").write_text("{{{: [")  # a malformed job record: one line, no traceback
+    out = _run(tmp_path / "s2", "mode=summarise", f"summarise.dir={tmp_path / 'grid'}")
+    assert out.returncode == 2 and "not a list of overrides" in out.stderr + out.stdout
+    assert "Traceback" not in out.stderr
 
 
 def test_a_runs_objective_is_its_results_fitness_over_fresh_trials(compose, tmp_path, monkeypatch):
