@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import contextlib
 import logging
-import os
 import shutil
 import signal
 import threading
@@ -21,13 +20,14 @@ from nao_lab.errors import NaoLabError
 from nao_lab.experiment import Parts, build_parts
 from nao_lab.optimisers.cma_es import CmaRun, evaluate_behaviour, summarise_trials, trial_seed
 from nao_lab.optimisers.encoding import SlotEncoding
-from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, make_evaluator
+from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, machine_cores, make_evaluator
 from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
 from nao_lab.recorders.rerun import RerunSettings, open_stream, send_blueprint
 from nao_lab.plots import plot_distribution
 from nao_lab.records import write_json
 from nao_lab.replay import apply_recorded, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
+from nao_lab.sim.simulator import NOISE_KEYS
 from nao_lab.tasks.kick import target_grid
 
 log = logging.getLogger("nao_lab")
@@ -77,14 +77,6 @@ def _workers(n: int, key: str) -> int:
     return n
 
 
-def machine_cores() -> int:
-    """The cores this process may run on (a Slurm or container allocation, not the whole node)."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        return os.cpu_count() or 1
-
-
 def job_cores() -> tuple[int | None, str]:
     """(cores this grid job may use, why), or (None, "") outside a grid. Joblib's local jobs share
     the machine (``hydra.launcher.n_jobs`` at once); a Ray launcher's job has the CPUs it asked
@@ -119,8 +111,8 @@ def _noisy(server, task=None) -> bool:
     """Do a candidate's trials differ? (server noise, a kick's ball noise, a drawn target)"""
     if task is not None and (getattr(task, "ball_noise", 0) > 0 or (getattr(task, "targeted", False) and task.target is None)):
         return True
-    return any(getattr(server, k) > 0 for k in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro",
-                                                 "noise_acc", "noise_command"))
+    # foot-force noise alone leaves every trial the same: no task reads the foot sensors
+    return any(getattr(server, k) > 0 for k in NOISE_KEYS if k != "noise_frp")
 
 
 @contextlib.contextmanager
@@ -284,9 +276,6 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
     return figures.get("success_rate", figures.get("distance_mean"))
 
 
-_NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp", "noise_command")
-
-
 def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
     """mode=replay: play ``behaviour.file`` ``replay.episodes`` times (seeds as evaluate's trials)
     and record each (``recorder``; Rerun's defaults if it is none); ``replay.json`` holds the outcomes."""
@@ -298,7 +287,7 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
     cfg, parts, behaviour, _ = _played(cfg, "replay")
     spec = world_spec(cfg, parts, evaluation=True)
     if not r.noise:  # the behaviour as designed: no server noise, the ball where the task puts it
-        spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in _NOISE_KEYS}),
+        spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in NOISE_KEYS}),
                        task=replace(spec.task, ball_noise=0.0) if hasattr(spec.task, "ball_noise") else spec.task)
     rec = open_stream(recorder, out_dir, f"replay {Path(str(cfg.behaviour.file)).name}")
     film = EpisodeFilm(rec, spec, recorder.joints)

@@ -157,7 +157,7 @@ class ProcessEvaluator:
     def __init__(self, spec: WorldSpec, workers: int, max_retries: int = 3) -> None:
         if workers < 1:
             raise ValueError(f"optimiser.workers={workers} must be >= 1")
-        cores = os.cpu_count() or 1
+        cores = machine_cores()
         if workers > cores:
             log.warning("%d workers asked for, %d cores here: %d workers", workers, cores, cores)
             workers = cores
@@ -285,6 +285,14 @@ def progress_bar(total: int, unit: str | None):
     from tqdm import tqdm
 
     return tqdm(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
+
+
+def machine_cores() -> int:
+    """The cores this process may run on (a Slurm or container allocation, not the whole node)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
 
 
 def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:

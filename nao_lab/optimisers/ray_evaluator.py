@@ -20,7 +20,7 @@ import os
 import sys
 
 from nao_lab.errors import NaoLabError
-from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, run_job, schedule
+from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, machine_cores, run_job, schedule
 
 log = logging.getLogger("nao_lab")
 
@@ -83,8 +83,6 @@ class RayEvaluator:
             if address:
                 ray.init(address=address, **kwargs)
             else:
-                from nao_lab.skills import machine_cores
-
                 ray.init(num_cpus=machine_cores(), **kwargs)
         except (ConnectionError, RuntimeError, ValueError) as err:
             where = f"optimiser.ray_address={address}" if address else "a local Ray"

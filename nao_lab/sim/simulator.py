@@ -4,8 +4,8 @@
 the one-cycle command delay and speed clamp, frozen joints of the self-collision rule,
 start poses (built once, then restored from a snapshot), beam noise, sensors in league
 units (degrees, deg/s, m/s^2, torso frame with x right / y forward / z up as the server
-reports GYR and ACC), optional Gaussian sensor noise, and blow-up detection. Every cycle
-ends by calling the ``after_step`` hooks (referees, recorders) with the new ``Perception``.
+reports GYR and ACC), optional Gaussian sensor noise, and blow-up detection. Each cycle returns
+the new ``Perception``; recorders are the environment's (``NaoEnv.hooks``), not the simulator's.
 """
 
 from __future__ import annotations
@@ -31,6 +31,10 @@ _RAD = math.pi / 180.0
 _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF (x fwd, y left) -> rsg (x right, y fwd)
 
 
+NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp",
+              "noise_command")  # ServerSettings' noise, each a std >= 0
+
+
 @dataclass(frozen=True)
 class ServerSettings:
     """League-server behaviour around the physics: the ``server`` group's schema, defaults as
@@ -47,8 +51,7 @@ class ServerSettings:
     blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
 
     def __post_init__(self) -> None:
-        for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp",
-                    "noise_command"):
+        for key in NOISE_KEYS:
             if not getattr(self, key) >= 0:
                 raise ValueError(f"server.{key}={getattr(self, key)} must be >= 0")
         if not self.blowup_speed > 0:
@@ -120,7 +123,6 @@ class Simulator:
         self.max_speed = np.array([j.max_speed for j in robot.joints])
         self.delay = CommandDelay(len(robot.joints), server.action_delay)
         self.tracker = TargetTracker(self.max_speed, self.cycle)
-        self.after_step: list[Callable[[Perception], None]] = []
         self._min_speed = -self.max_speed
         self._frozen = np.zeros(len(robot.joints), bool)
         self._hold = np.zeros(len(robot.joints))
@@ -135,12 +137,7 @@ class Simulator:
     def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
         """Restore start pose ``pose`` (built and snapshotted on first use), with beam noise from ``rng``."""
         if pose not in self._snapshots:
-            # building a start pose is no episode's cycles: the hooks (recorders) do not see them
-            hooks, self.after_step = self.after_step, []
-            try:
-                self._build(start_pose(pose))
-            finally:
-                self.after_step = hooks
+            self._build(start_pose(pose))
             self._snapshots[pose] = self.backend.save()
         self.backend.restore(self._snapshots[pose])
         self.delay.reset()
@@ -271,8 +268,6 @@ class Simulator:
         self._frozen = self.referee.frozen(self.time)
         p = self._perceive(raw, fouls, rng)
         self.last = p
-        for hook in self.after_step:
-            hook(p)
         return p
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
