@@ -16,6 +16,7 @@ stop_speed: 0.01        # m/s: the ball counts as stopped below this
 fall_height: 0.25       # m, torso centre height below which the robot has fallen (the server's not-standing rule)
 fall_watch: 1.0         # s after the behaviour during which the robot is watched for a fall
 rollout_distance: 1.0   # m: a ball this far from the torso, touching nothing, rolls on alone (same physics, no robot cost; 0 = never)
+touch_time: 3.0         # s: a policy's episode (optimiser=ppo) whose ball is still untouched this long ends
 target_box: [0.0, 15.0, 0.0, 10.0]  # m, [x_min, x_max, y_min, y_max] of targets (targeted kick only: conf/task/targeted_kick.yaml)
 target: null            # m, [x, y] fixed target (targeted kick only; null: drawn in target_box)
 foul_penalty: 1.0       # fitness lost per self-collision foul

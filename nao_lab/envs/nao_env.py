@@ -39,6 +39,7 @@ compute it (``TargetTracker``); head and neck are held at 0.
 | J .. J+2 | gyroscope, torso frame (x right, y forward, z up) | deg/s |
 | J+3 .. J+5 | accelerometer, torso frame (about +9.81 on z at rest) | m/s^2 |
 | J+6 .. | the task's extra terms (``task.observation_terms``), in order | per term |
+| last A | with ``observe_action``: the targets commanded last cycle (the previous action, clipped) | deg |
 
 ### Rewards
 None in the base environment (0.0); a task's ``reward`` adds them, and ``info`` carries
@@ -46,8 +47,9 @@ its ``reward_<term>`` values.
 
 ### Starting State
 ``start_pose``: ``standing_zero``, ``standing_bent_knees``, ``lying_face_up``,
-``lying_face_down``, ``fall_back``, ``fall_forward`` (a real fall from standing). Built
-once per world, restored from a snapshot on every reset; beam noise (``server``) from the
+``lying_face_down``, ``fall_back``, ``fall_forward`` (a real fall from standing); a task with
+``start_pose(rng)`` chooses one per episode (a get-up from either side). Each is built once
+per world, restored from a snapshot on every reset; beam noise (``server``) from the
 episode's seed.
 
 ### Episode End
@@ -70,6 +72,7 @@ registers them). The environment truncates itself, rather than through Gymnasium
 | ball | False | put a ball in the world (kick tasks) |
 | task | None | an ``EnvTask`` |
 | max_cycles | None | steps after which an episode is truncated (None: never) |
+| observe_action | False | the previous action joins the observation (``targets`` modes) |
 
 ### Recorders
 ``hooks.subscribe(recorder)``: ``on_reset``, one ``after_step`` per cycle, ``on_episode_end``
@@ -118,7 +121,9 @@ class EnvTask(Protocol):
 
     def on_reset(self, env: "NaoEnv", perception: Perception) -> None: ...
 
-    def reward(self, perception: Perception) -> tuple[float, dict[str, float]]: ...
+    def reward(self, perception: Perception, truncating: bool) -> tuple[float, dict[str, float]]:
+        """This step's reward and its terms; ``truncating``: the environment ends the episode on
+        this step (its time limit), so an episode's sparse reward is paid on it too."""
 
     def terminated(self, perception: Perception) -> bool: ...
 
@@ -129,7 +134,7 @@ class NaoEnv(gym.Env):
     def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | str | None = None,
                  server: ServerSettings | str | None = None, start_pose: str = "standing_zero",
                  action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None,
-                 max_cycles: int | None = None) -> None:
+                 max_cycles: int | None = None, observe_action: bool = False) -> None:
         from nao_lab.config import preset  # the presets are conf/'s files
 
         def given(group: str, value, default: str):  # a settings object, a preset's name, or the default preset
@@ -174,6 +179,12 @@ class NaoEnv(gym.Env):
         for term in self._terms:
             lo += list(np.atleast_1d(term.low))
             hi += list(np.atleast_1d(term.high))
+        if observe_action:
+            if action_mode == "speeds":
+                raise ValueError("observe_action is for the targets action modes")
+            lo += list(self.action_space.low)
+            hi += list(self.action_space.high)
+        self.observe_action = observe_action
         self.observation_space = gym.spaces.Box(np.array(lo, np.float32), np.array(hi, np.float32), dtype=np.float32)
         self._obs_low, self._obs_high = self.observation_space.low, self.observation_space.high
         self._targets = np.zeros(len(joints))
@@ -183,6 +194,11 @@ class NaoEnv(gym.Env):
     def fouls(self) -> int:
         """Self-collision fouls so far in this episode."""
         return self._fouls
+
+    @property
+    def commanded(self) -> np.ndarray:
+        """The targets commanded last (the previous action, clipped; deg, ``action_joints`` order)."""
+        return np.degrees(self._targets[self._action_idx])
 
     @property
     def recording(self) -> bool:
@@ -206,7 +222,8 @@ class NaoEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.end_episode()  # an episode left unfinished (truncated outside, abandoned) ends here, once
         super().reset(seed=seed)
-        p = self.sim.reset(self.start_pose, self.np_random)
+        pose = self.task.start_pose(self.np_random) if hasattr(self.task, "start_pose") else self.start_pose
+        p = self.sim.reset(pose, self.np_random)
         # start by holding the pose the episode starts in (held joints included)
         self._targets = np.radians(p.q) if self.action_mode != "speeds" else np.zeros(len(p.q))
         self._fouls = 0
@@ -235,9 +252,10 @@ class NaoEnv(gym.Env):
             p = self.sim.step_targets(self._targets, self.np_random)
         self._fouls += len(p.fouls)
         self._cycle += 1
-        reward, terms = (0.0, {}) if self.task is None else self.task.reward(p)
+        last = self.max_cycles is not None and self._cycle >= self.max_cycles
+        reward, terms = (0.0, {}) if self.task is None else self.task.reward(p, last)
         terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
-        truncated = not terminated and self.max_cycles is not None and self._cycle >= self.max_cycles
+        truncated = not terminated and last
         info = self._info(p, terms)
         if self.hooks.recorders:
             self.hooks.after_step(self._record(p, terms))
@@ -281,6 +299,8 @@ class NaoEnv(gym.Env):
     # -- helpers ---------------------------------------------------------------------------
     def _observe(self, p: Perception) -> np.ndarray:
         parts = [p.q, p.gyro, p.acc] + [np.atleast_1d(term(p)) for term in self._terms]
+        if self.observe_action:
+            parts.append(self.commanded)
         obs = np.concatenate(parts).astype(np.float32)
         if not np.isfinite(obs).all():  # a failed simulation still returns a valid observation
             np.nan_to_num(obs, copy=False, nan=0.0)

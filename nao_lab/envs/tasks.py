@@ -9,13 +9,14 @@ from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.tasks.kick import KickEnvTask, KickName, KickSettings
 
 
-def _kick_env(name: KickName, task: KickSettings | None, **kwargs: Any) -> NaoEnv:
+def _kick_env(name: KickName, task: KickSettings | None, reward=None, **kwargs: Any) -> NaoEnv:
     settings = replace(task or KickSettings(), name=name)
-    return NaoEnv(start_pose=settings.start_pose, ball=True, task=KickEnvTask(settings), **kwargs)
+    return NaoEnv(start_pose=settings.start_pose, ball=True, task=KickEnvTask(settings, reward), **kwargs)
 
 
 def make_kick_env(task: KickSettings | None = None, **kwargs: Any) -> NaoEnv:
-    """The kick scene for a policy (``KickEnvTask``): ``task`` a ``KickSettings``, the rest ``NaoEnv``'s."""
+    """The kick scene for a policy (``KickEnvTask``): ``task`` a ``KickSettings``, ``reward`` a
+    ``KickRewardSettings`` (None: eq. 6.4), the rest ``NaoEnv``'s."""
     return _kick_env(KickName.kick, task, **kwargs)
 
 

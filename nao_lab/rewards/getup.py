@@ -103,6 +103,19 @@ def getup_progress_delta(h: float, h_best: float, standing: bool, standing_heigh
     return 1.0 + d if now > best else -1.0 - d
 
 
+def upright(cos_tilt: float) -> float:
+    """Shaping of ours (not the dissertation's): the torso's uprightness this cycle, the cosine of
+    its axis' tilt from vertical (1 upright, 0 lying, -1 upside down)."""
+    return float(cos_tilt)
+
+
+def joint_speed_cost(qd_deg: np.ndarray) -> float:
+    """Shaping of ours: the joints' mean squared speed this cycle, in (rad/s)^2 (a calm motion
+    costs little, the league's top speed of about 7 rad/s about 49)."""
+    qd = np.radians(np.asarray(qd_deg, float))
+    return float(qd @ qd) / len(qd)
+
+
 REWARDS = {
     "getup_final_height": getup_final_height,
     "getup_time": getup_time,
@@ -116,6 +129,14 @@ class GetUpReward(StrEnum):
     getup_time = "getup_time"  # eq. 5.5
     getup_time_capped = "getup_time_capped"  # eq. 5.6
     getup_discounted = "getup_discounted"  # eq. 5.7
+    getup_height = "getup_height"  # eq. 5.8, per step
+    getup_progress = "getup_progress"  # eq. 5.9, per step
+    getup_progress_delta = "getup_progress_delta"  # eq. 5.10, per step
+
+
+STEP_REWARDS = {"getup_height": getup_height, "getup_progress": getup_progress,
+                "getup_progress_delta": getup_progress_delta}
+PER_STEP = tuple(STEP_REWARDS)
 
 
 @dataclass(frozen=True)
@@ -125,14 +146,31 @@ class GetUpRewardSettings:
 
     name: GetUpReward = GetUpReward.getup_discounted
     gamma: float = 0.98  # eq. 5.7's discount (getup_discounted only)
+    upright_weight: float = 0.0  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
+    joint_speed_weight: float = 0.0  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
         if not 0 < self.gamma <= 1:
             raise ValueError(f"reward.gamma={self.gamma} must be within (0, 1]")
+        if min(self.upright_weight, self.joint_speed_weight) < 0:
+            raise ValueError("reward.upright_weight and reward.joint_speed_weight must be >= 0")
+
+    @property
+    def per_step(self) -> bool:
+        """Paid every cycle (eq. 5.8-5.10), not once for the episode."""
+        return self.name in STEP_REWARDS
+
+    def step(self, h: float, h_best: float, standing: bool, standing_height: float) -> float:
+        """This cycle's per-step reward: head height ``h``, the best before it ``h_best`` (m)."""
+        if self.name == GetUpReward.getup_height:
+            return getup_height(h, standing_height)
+        return STEP_REWARDS[self.name](h, h_best, standing, standing_height)
 
     def score(self, trace: GetUpTrace, standing: float, tolerance: float, limit: float) -> float:
         """The reward of ``trace``, each parameter passed to the equation that takes it."""
+        if self.per_step:
+            raise ValueError(f"reward={self.name} is paid per step: it has no episode score")
         if self.name == GetUpReward.getup_final_height:
             return getup_final_height(trace, standing=standing)
         if self.name == GetUpReward.getup_time:

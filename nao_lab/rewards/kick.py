@@ -87,9 +87,13 @@ class KickRewardSettings:
     ``target_distance.yaml``)."""
 
     name: KickReward = KickReward.kick_slot_gated
+    approach_weight: float = 0.0  # a policy's episodes: per-step weight of the kicking foot's approach to the ball (m; ours, 0 = off)
+    progress_weight: float = 0.0  # a policy's episodes: per-step weight of the ball's progress toward the target or forward (m; ours, 0 = off)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
+        if min(self.approach_weight, self.progress_weight) < 0:
+            raise ValueError("reward.approach_weight and reward.progress_weight must be >= 0")
 
     def score(self, trace: KickTrace) -> float:
         return REWARDS[self.name](trace)

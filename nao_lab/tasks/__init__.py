@@ -24,13 +24,14 @@ def make_task(env, settings, reward=None):
     return kick.KickTask(env, settings, reward)
 
 
-def check(settings, reward, robot) -> None:
-    """Refuse, in one line and before any world is built, a reward of another task or a kick
-    scene that cannot be set up."""
+def check(settings, reward, robot, neural: bool = False) -> None:
+    """Refuse, in one line and before any world is built, a reward of another task (or of the
+    other path: ``neural`` is a policy's episodes) or a kick scene that cannot be set up."""
     if isinstance(settings, getup.GetUpSettings):
-        getup.check_reward(reward)
+        getup.check_reward(reward, neural)
+        getup.check_settings(settings, neural)
     else:
-        kick.check_reward(settings, reward)
+        kick.check_reward(settings, reward, neural)
         kick.check_placement(robot, settings)
 
 

@@ -24,7 +24,8 @@ import numpy as np
 
 from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv
-from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings, GetUpTrace
+from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, GetUpTrace, joint_speed_cost,
+                                   upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.recorders.records import outcome_terms
 from nao_lab.settings import choices, coerce_fields
@@ -35,6 +36,7 @@ from nao_lab.stats import wilson_interval
 class Fall(StrEnum):
     back = "back"
     front = "front"
+    either = "either"  # the environment (a policy's episodes): back or front, drawn per episode
 
 
 class Start(StrEnum):
@@ -88,7 +90,13 @@ class GetUpSettings:
 
     @property
     def start_pose(self) -> str:
-        return FALLS[(self.start, self.fall)]
+        """The world's start pose (``fall=either``: the back's; ``start_poses`` lists both)."""
+        return self.start_poses[0]
+
+    @property
+    def start_poses(self) -> tuple[str, ...]:
+        falls = (Fall.back, Fall.front) if self.fall == Fall.either else (self.fall,)
+        return tuple(FALLS[(self.start, f)] for f in falls)
 
     @property
     def ball(self) -> bool:
@@ -134,6 +142,51 @@ def summarise(outs: list[GetUpOutcome]) -> dict:
     }
 
 
+class StandJudge:
+    """What "stood up" means, for the slot episode and the environment alike: the head at least
+    ``standing_height - stand_tolerance`` high with the torso upright (its axis within 30 degrees
+    of vertical: ground truth, as the accelerometer jitters under noise and would delay the stand
+    it is meant to confirm), held ``stand_hold`` seconds; and what "lying still" means: the head
+    below that height and within 1 cm of where it was (gyros jitter under noise) for ``still_time``."""
+
+    UPRIGHT = 0.866  # cos 30 degrees
+
+    def __init__(self, s: GetUpSettings, cycle: float) -> None:
+        self.cycle = cycle
+        self.threshold = s.standing_height - s.stand_tolerance
+        self.stand_cycles = max(1, round(s.stand_hold / cycle))
+        self.still_cycles = round(s.still_time / cycle)
+        self.reset()
+
+    def reset(self) -> None:
+        self.up_run = self.still_run = 0
+        self.tilt_max = self.sway = 0.0
+        self.still_from = -1.0
+        self.stood_at: float | None = None  # s from the start to the first cycle of the held stand
+        self.standing = False  # this cycle counts toward a stand (head high, torso upright)
+
+    def observe(self, k: int, h: float, cos_tilt: float) -> bool:
+        """Cycle ``k`` (1-based) with head height ``h`` (m) and the torso's cos tilt: has the
+        robot now stood stably?"""
+        self.standing = h >= self.threshold and cos_tilt > self.UPRIGHT
+        if self.standing:
+            self.up_run += 1
+            self.tilt_max = max(self.tilt_max, math.acos(min(1.0, cos_tilt)))
+        else:
+            self.up_run, self.tilt_max = 0, 0.0
+        if self.up_run >= self.stand_cycles and self.stood_at is None:
+            self.stood_at, self.sway = (k - self.up_run + 1) * self.cycle, self.tilt_max
+        return self.stood_at is not None
+
+    def lying_still(self, h: float) -> bool:
+        """Has the robot lain still for ``still_time`` (call once a cycle while it may)?"""
+        if h < self.threshold and abs(h - self.still_from) < 0.01:
+            self.still_run += 1
+        else:
+            self.still_from, self.still_run = h, 0
+        return self.still_run >= self.still_cycles
+
+
 def score(trace: GetUpTrace, s: GetUpSettings, r: GetUpRewardSettings) -> tuple[float, float]:
     """(fitness, reward): the configured reward minus the penalties. Maximised.
 
@@ -153,11 +206,21 @@ def score(trace: GetUpTrace, s: GetUpSettings, r: GetUpRewardSettings) -> tuple[
     return fitness, reward
 
 
-def check_reward(r) -> GetUpRewardSettings:
-    """``r`` if it is a get-up reward; one line saying which are otherwise."""
+def check_reward(r, neural: bool = False) -> GetUpRewardSettings:
+    """``r`` if it is a get-up reward for this path (a slot behaviour's episode has one score at
+    its end, so the per-step rewards are the policy's); one line saying which are otherwise."""
     if not isinstance(r, GetUpRewardSettings):
         raise ValueError(f"reward={r.name} is not a get-up reward: choose one of {choices(GetUpReward)}")
+    if r.per_step and not neural:
+        raise ValueError(f"reward={r.name} is a per-step reward, for a policy (optimiser=ppo); a slot behaviour is "
+                         f"scored once: choose one of {', '.join(x.value for x in GetUpReward if x.value not in PER_STEP)}")
     return r
+
+
+def check_settings(s: GetUpSettings, neural: bool = False) -> None:
+    if s.fall == Fall.either and not neural:
+        raise ValueError("task.fall=either draws a side per episode, for a policy (optimiser=ppo); a slot "
+                         "behaviour gets up from one side: choose back or front")
 
 
 class GetUpTask:
@@ -181,13 +244,8 @@ class GetUpTask:
         player.start(np.radians(sim.last.q))
         self._after.reset()
         heights: list[float] = []
-        stand_cycles = round(s.stand_hold / cycle)
-        still_cycles = round(s.still_time / cycle)
-        threshold = s.standing_height - s.stand_tolerance
-        up_run = still_run = airborne = 0
-        tilt_max = sway = 0.0
-        still_from = -1.0
-        stood_at = None
+        judge = StandJudge(s, cycle)
+        airborne = 0
         info = {"fouls": 0, "sim_failed": False, "head_height": float(sim.last.head_pos[2])}
         limit = round(s.timeout / cycle)
         motion_cycles = behaviour.cycles(cycle)
@@ -206,33 +264,119 @@ class GetUpTask:
                 airborne += 1
             if terminated:
                 break
-            # upright: the torso's axis within 30 degrees of vertical (ground truth; the accelerometer
-            # jitters under noise and would delay the stand it is meant to confirm)
-            cos_tilt = p.torso_rot[2, 2]
-            if h >= threshold and cos_tilt > 0.866:
-                up_run += 1
-                tilt_max = max(tilt_max, math.acos(min(1.0, cos_tilt)))
-            else:
-                up_run, tilt_max = 0, 0.0
-            if up_run >= stand_cycles:
-                stood_at, sway = (k - up_run + 1) * cycle, tilt_max
+            if judge.observe(k, h, p.torso_rot[2, 2]):
                 break
-            if player.done:  # lying still: the head stays within 1 cm (gyros jitter under noise)
-                if h < threshold and abs(h - still_from) < 0.01:
-                    still_run += 1
-                else:
-                    still_from, still_run = h, 0
-                if still_run >= still_cycles:
-                    break
-        stood = stood_at is not None
-        dt = stood_at if stood else behaviour.duration
+            if player.done and judge.lying_still(h):
+                break
+        stood = judge.stood_at is not None
+        dt = judge.stood_at if stood else behaviour.duration
         trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
-                           int(info["fouls"]), airborne * cycle, max(sim.deepest_penetration, NO_BOXES_MET), sway)
+                           int(info["fouls"]), airborne * cycle, max(sim.deepest_penetration, NO_BOXES_MET), judge.sway)
         fitness, reward = score(trace, s, self.reward)
         failed = bool(info["sim_failed"])
         if failed or not math.isfinite(fitness):
             fitness, reward = float("nan"), float("nan")
         outcome = GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k,
-                               failed, trace.deepest, sway)
+                               failed, trace.deepest, judge.sway)
         env.end_episode(outcome_terms(outcome))  # standing, lying still or the timeout: the task's loop ends it
         return outcome
+
+
+class _Term:
+    """An observation term: a name, bounds and a function of the perception."""
+
+    def __init__(self, name: str, low, high, fn) -> None:
+        self.name, self.low, self.high, self._fn = name, np.asarray(low, float), np.asarray(high, float), fn
+
+    def __call__(self, p) -> np.ndarray:
+        return self._fn(p)
+
+
+class GetUpEnvTask:
+    """The get-up as a ``NaoEnv`` task, for neural behaviours (the PPO path).
+
+    The robot starts as the slot episode's does (``fall``; ``either``: back or front drawn per
+    episode) and the policy acts every cycle. The episode ends (terminated) once the robot has
+    stood stably, or lies still for ``still_time`` (stuck), both judged by ``StandJudge`` as in the
+    slot episode; the environment truncates it at ``timeout``. Observation terms (after the base
+    environment's): the head height (m) and the world's up axis in the torso frame (what the
+    accelerometer estimates at rest). Reward (``reward``): a per-step equation every cycle, or a sparse one (a slot
+    episode's score, eq. 5.4-5.7) once, on the episode's last step (terminated or truncated);
+    the foul penalty on the cycle a foul begins; the shaping terms with weight > 0. ``info``
+    carries each term as ``reward_<name>``, summing to the reward.
+    """
+
+    def __init__(self, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
+        self.settings, self.reward_settings = settings, check_reward(reward or GetUpRewardSettings(), neural=True)
+        self.observation_terms = [
+            _Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
+            _Term("up", [-1.0] * 3, [1.0] * 3, lambda p: np.asarray(p.torso_rot[2, :], float)),
+        ]
+        self.env: NaoEnv | None = None
+        self.judge: StandJudge | None = None
+        self._heights: list[float] = []
+        self._done = False
+        self._k = 0
+        self._h_best = 0.0
+        self._airborne = 0
+        self.outcome: GetUpOutcome | None = None  # the last finished episode's, as a slot episode's
+
+    def start_pose(self, rng: np.random.Generator) -> str:
+        poses = self.settings.start_poses
+        return poses[int(rng.integers(len(poses)))] if len(poses) > 1 else poses[0]
+
+    def on_reset(self, env: NaoEnv, p) -> None:
+        self.env = env
+        if self.judge is None:
+            self.judge = StandJudge(self.settings, env.sim.cycle)
+        self.judge.reset()
+        self._heights = [float(p.head_pos[2])]
+        self._h_best = float(p.head_pos[2])
+        self._done, self._k, self._airborne, self.outcome = False, 0, 0, None
+
+    def reward(self, p, truncating: bool = False) -> tuple[float, dict[str, float]]:
+        s, r, judge = self.settings, self.reward_settings, self.judge
+        self._k += 1
+        h = float(p.head_pos[2])
+        self._heights.append(h)
+        cos_tilt = float(p.torso_rot[2, 2])
+        stood = judge.observe(self._k, h, cos_tilt)
+        if not p.touching():
+            self._airborne += 1
+        stuck = not stood and judge.lying_still(h)
+        self._done = stood or stuck
+        terms: dict[str, float] = {}
+        if r.per_step:
+            terms[r.name.value] = r.step(h, self._h_best, judge.standing, s.standing_height)
+        self._h_best = max(self._h_best, h)
+        if r.upright_weight > 0:
+            terms["upright"] = r.upright_weight * upright(cos_tilt)
+        if r.joint_speed_weight > 0:
+            terms["joint_speed"] = -r.joint_speed_weight * joint_speed_cost(p.qd)
+        if p.fouls:
+            terms["fouls"] = -s.foul_penalty * len(p.fouls)
+        if self._done or truncating or p.sim_failed:
+            self.outcome = self._finish(p)
+            if not r.per_step:
+                terms[r.name.value] = self.outcome.reward
+        return float(sum(terms.values())), terms
+
+    def _finish(self, p) -> GetUpOutcome:
+        """The episode's outcome, as ``GetUpTask.run`` records a slot episode's (dt: the time to
+        stand, or the episode's length)."""
+        judge, env = self.judge, self.env
+        stood = judge.stood_at is not None
+        cycle = env.sim.cycle
+        dt = judge.stood_at if stood else self._k * cycle
+        trace = GetUpTrace(tuple(self._heights), self._heights[-1], stood, float(dt), env.fouls,
+                           self._airborne * cycle, max(env.sim.deepest_penetration, NO_BOXES_MET), judge.sway)
+        r = self.reward_settings
+        sparse = r if not r.per_step else GetUpRewardSettings()  # a per-step run's episodes scored as eq. 5.7
+        fitness, reward = score(trace, self.settings, sparse)
+        if p.sim_failed:
+            fitness = reward = float("nan")
+        return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, self._k,
+                            bool(p.sim_failed), trace.deepest, judge.sway)
+
+    def terminated(self, p) -> bool:
+        return self._done

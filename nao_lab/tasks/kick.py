@@ -79,6 +79,7 @@ class KickSettings:
     fall_height: float = 0.25  # m, torso centre height below which the robot has fallen
     fall_watch: float = 1.0  # s after the behaviour during which the robot is watched for a fall
     rollout_distance: float = 1.0  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
+    touch_time: float = 3.0  # s: a policy's episode whose ball is still untouched this long ends (the environment)
     target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
     target: Optional[tuple[float, float]] = None  # m, a fixed target (grid evaluations); None: drawn
     foul_penalty: float = 1.0  # fitness lost per self-collision foul
@@ -99,7 +100,7 @@ class KickSettings:
             raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
         if min(self.near_foul_depth, self.near_foul_penalty, self.sway_penalty) < 0:
             raise ValueError("task.near_foul_depth, task.near_foul_penalty and task.sway_penalty must be >= 0")
-        for key in ("fall_height", "fall_watch", "rollout_distance", "foul_penalty", "fall_penalty"):
+        for key in ("fall_height", "fall_watch", "rollout_distance", "foul_penalty", "fall_penalty", "touch_time"):
             if not getattr(self, key) >= 0:
                 raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
         if not (self.stop_speed > 0 and min(self.field_size) > 0):
@@ -236,12 +237,16 @@ class KickScene:
         return KickScene(origin, yaw, ball, target)
 
 
-def check_reward(s: KickSettings, r) -> KickRewardSettings:
-    """``r`` if it is a reward this kick can be scored by; one line saying why not otherwise."""
+def check_reward(s: KickSettings, r, neural: bool = False) -> KickRewardSettings:
+    """``r`` if it is a reward this kick can be scored by (``neural``: a policy's episodes, which
+    have no slots to gate on); one line saying why not otherwise."""
     if not isinstance(r, KickRewardSettings):
         raise ValueError(f"reward={r.name} is not a kick reward: choose one of {choices(KickReward)}")
     if r.name == KickReward.target_distance and not s.targeted:
         raise ValueError("reward=target_distance needs task=targeted_kick (it measures the distance to a target)")
+    if neural and r.name == KickReward.kick_slot_gated:
+        raise ValueError("reward=kick_slot_gated gates on a behaviour's slots, which a policy has none of: choose "
+                         "kick_sparse (eq. 6.4) or kick_distance")
     return r
 
 
@@ -286,11 +291,11 @@ class KickTask:
         sim = env.sim
         scene = KickScene.place(env, s, env.np_random)
         info: dict = {"fouls": 0, "sim_failed": False}
-        lowest = float(sim.last.torso_pos[2])
+        watch = KickWatch(s, self._feet, float(sim.last.torso_pos[2]))
         failed = False
         for _ in range(round(s.settle_time / cycle)):
             _, _, terminated, _, info = self._hold(self._stance)
-            lowest = min(lowest, float(sim.last.torso_pos[2]))
+            watch.lowest = min(watch.lowest, float(sim.last.torso_pos[2]))
             if terminated:
                 failed = True
                 break
@@ -299,12 +304,10 @@ class KickTask:
         player.start(np.radians(sim.last.q))
         self._back.reset()
         n_slots = len(behaviour.slots)
-        touch_slot, touched_by = 0, ""
         done_at = None
         rolled_to = None
         limit = round(s.timeout / cycle)
-        watch = behaviour.cycles(cycle) + round(s.fall_watch / cycle)  # cycles in which the tilt counts
-        sway = 0.0
+        watched = behaviour.cycles(cycle) + round(s.fall_watch / cycle)  # cycles in which the tilt counts
         k = 0
         recording = env.recording
         if recording and scene.target is not None:
@@ -318,45 +321,80 @@ class KickTask:
             targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q, sim.in_flight_deg)
             _, _, terminated, _, info = self._hold(targets)
             p = sim.last
-            lowest = min(lowest, float(p.torso_pos[2]))
-            if k <= watch:
-                sway = max(sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
+            watch.body(p, k <= watched)
             if terminated:
                 failed = bool(info["sim_failed"])
                 break
-            if touch_slot == 0:
-                hit = [b for b in sim.ball_contacts() if b in self._feet]
-                if hit:
-                    touch_slot, touched_by = active + 1, hit[0]  # after the behaviour: S + 1
+            watch.touch(sim, active + 1)  # after the behaviour: S + 1
             if player.done:
                 done_at = k if done_at is None else done_at
-                speed = float(np.linalg.norm(p.ball_vel))
                 waited = (k - done_at) * cycle
-                if speed < s.stop_speed and (touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
+                if watch.stopped(p) and (watch.touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
                     break
-                if (s.rollout_distance > 0 and touch_slot > 0 and waited >= s.fall_watch
-                        and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance
-                        and not sim.ball_contacts()):
+                if waited >= s.fall_watch and watch.rolls_alone(sim, p):
                     rolled_to, rolled = env.roll_ball(s.stop_speed, limit - k)
                     k += rolled
                     break
         ball = sim.last.ball_pos if rolled_to is None else rolled_to
+        outcome = watch.outcome(scene, ball_start, ball, n_slots, int(info["fouls"]), sim.deepest_penetration, k,
+                                failed, self.reward)
+        env.end_episode(outcome_terms(outcome))  # the ball stopped, rolled on alone, or the timeout
+        return outcome
+
+
+class KickWatch:
+    """What a kick is, for the slot kick and the environment alike: what one episode watches each
+    cycle (the torso's lowest height and largest tilt, the first foot-ball contact and the slot
+    active then), when the ball has stopped or may roll on alone, and the episode's outcome
+    record, scored by ``score``."""
+
+    def __init__(self, s: KickSettings, feet: set[str], torso_height: float) -> None:
+        self.settings, self.feet = s, feet
+        self.lowest = torso_height
+        self.sway = 0.0
+        self.touch_slot, self.touched_by = 0, ""
+
+    def body(self, p: Perception, tilt_counts: bool) -> None:
+        self.lowest = min(self.lowest, float(p.torso_pos[2]))
+        if tilt_counts:
+            self.sway = max(self.sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
+
+    def touch(self, sim, slot: int) -> None:
+        """The first contact of a foot with the ball, during ``slot`` (1-based)."""
+        if self.touch_slot == 0:
+            hit = [b for b in sim.ball_contacts() if b in self.feet]
+            if hit:
+                self.touch_slot, self.touched_by = slot, hit[0]
+
+    @property
+    def fell(self) -> bool:
+        return self.lowest < self.settings.fall_height
+
+    def stopped(self, p: Perception) -> bool:
+        return float(np.linalg.norm(p.ball_vel)) < self.settings.stop_speed
+
+    def rolls_alone(self, sim, p: Perception) -> bool:
+        """Touched, ``rollout_distance`` from the torso and touching nothing: the ball may roll on alone."""
+        s = self.settings
+        return (s.rollout_distance > 0 and self.touch_slot > 0
+                and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance and not sim.ball_contacts())
+
+    def outcome(self, scene: KickScene, ball_start: np.ndarray, ball: np.ndarray, n_slots: int, fouls: int,
+                deepest: float, cycles: int, failed: bool, reward: KickRewardSettings) -> KickOutcome:
+        s = self.settings
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
-        trace = KickTrace(float(d[0]), float(d[1]), touch_slot, n_slots, (float(final[0]), float(final[1])),
-                          scene.target, lowest < s.fall_height, int(info["fouls"]),
-                          max(sim.deepest_penetration, NO_BOXES_MET), sway)
-        fitness, reward = score(trace, s, self.reward)
+        trace = KickTrace(float(d[0]), float(d[1]), self.touch_slot, n_slots, (float(final[0]), float(final[1])),
+                          scene.target, self.fell, fouls, max(deepest, NO_BOXES_MET), self.sway)
+        fitness, value = score(trace, s, reward)
         L, W = s.field_size
         field_xy = np.asarray(s.robot_position) + ball[:2] - scene.origin  # the start torso is at robot_position
         error = float(math.hypot(final[0] - scene.target[0], final[1] - scene.target[1])) if scene.target else float("nan")
         if failed or not math.isfinite(fitness):
-            fitness, reward = float("nan"), float("nan")
-        outcome = KickOutcome(fitness, reward, trace.dx, trace.dy, touch_slot, trace.fell, trace.fouls, k, failed,
-                              scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2),
-                              touched_by, trace.deepest, sway)
-        env.end_episode(outcome_terms(outcome))  # the ball stopped, rolled on alone, or the timeout
-        return outcome
+            fitness, value = float("nan"), float("nan")
+        return KickOutcome(fitness, value, trace.dx, trace.dy, self.touch_slot, trace.fell, trace.fouls, cycles, failed,
+                           scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2),
+                           self.touched_by, trace.deepest, self.sway)
 
 
 def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
@@ -380,18 +418,29 @@ class _Term:
 class KickEnvTask:
     """The kick scene as a ``NaoEnv`` task, for neural behaviours (the PPO path).
 
-    Observation terms (after the base environment's): the head height h (m); the ball relative
-    to the torso, in the torso's heading frame (x forward, y left, z up; m); with ``targeted``,
-    the target relative to the torso in the same frame (m). ``reset(options={"target": (x, y)})``
-    fixes the target (relative to the robot's start); otherwise it is drawn in ``target_box``.
-    Reward: sparse, at the episode's end: eq. 6.4 for the kick, minus eq. 7.2's distance for the
-    targeted kick, less the fall and foul penalties. The episode ends once the ball was touched
-    and has stopped, or the robot fell; ``info`` then carries ``dx``, ``dy`` and
-    ``target_error``.
+    The scene is the slot kick's (``KickScene.place``, ball noise and target included) and what a
+    kick is, ``KickWatch``'s. Observation terms (after the base environment's): the head height
+    h (m); the ball relative to the torso, in the torso's heading frame (x forward, y left, z up;
+    m); with ``targeted``, the target relative to the torso and relative to the ball in the same
+    frame (m). ``reset(options={"target": (x, y)})`` fixes the target (relative to the robot's
+    start); otherwise it is drawn in ``target_box``.
+
+    The episode ends (terminated) when the robot falls, when the touched ball has stopped or, a
+    ``fall_watch`` after the touch, may roll on alone (it is rolled out: the same physics without
+    the robot), or when the ball is still untouched ``touch_time`` seconds in; the environment
+    truncates it at ``timeout``. Reward (``reward``): the slot kick's fitness of the episode's
+    outcome (eq. 6.4 or minus eq. 7.2, less the fall and foul penalties; ``score``) once, on the
+    episode's last step whatever ends it: an untouched ball scores its distance from the target,
+    never more than a kick toward it. Shaping terms of ours with weight > 0 every cycle: the
+    kicking foot approaching the ball (m closer this cycle) and the ball moving toward the target
+    (targeted) or forward (m this cycle). ``info`` carries each term as ``reward_<name>``, summing
+    to the reward; ``outcome`` is the last finished episode's ``KickOutcome``.
     """
 
-    def __init__(self, settings: KickSettings) -> None:
+    def __init__(self, settings: KickSettings, reward: KickRewardSettings | None = None) -> None:
+        default = KickRewardSettings(KickReward.target_distance if settings.targeted else KickReward.kick_sparse)
         self.settings = settings
+        self.reward_settings = check_reward(settings, reward or default, neural=True)
         self.scene: KickScene | None = None
         self.env: NaoEnv | None = None
         big = 40.0
@@ -400,9 +449,15 @@ class KickEnvTask:
             _Term("ball", [-big, -big, -1.0], [big, big, 2.0], self._ball),
         ]
         if settings.targeted:
-            self.observation_terms.append(_Term("target", [-big, -big], [big, big], self._target))
-        self._touched = self._done = False
+            self.observation_terms += [_Term("target", [-big, -big], [big, big], self._target),
+                                       _Term("target_from_ball", [-big, -big], [big, big], self._target_from_ball)]
+        self._done = False
+        self._k = 0
+        self._touched_at = 0
         self._ball_start = np.zeros(3)
+        self._foot_ball = self._ball_goal = 0.0
+        self.watch: KickWatch | None = None
+        self.outcome: KickOutcome | None = None
 
     def _to_torso(self, p: Perception, xy: np.ndarray) -> np.ndarray:
         return to_frame(xy, p.torso_pos, yaw_of(p.torso_rot))
@@ -412,10 +467,33 @@ class KickEnvTask:
             return np.zeros(3)
         return np.append(self._to_torso(p, p.ball_pos), p.ball_pos[2] - p.torso_pos[2])
 
-    def _target(self, p: Perception) -> np.ndarray:
+    def _target_world(self) -> np.ndarray | None:
         if self.scene is None or self.scene.target is None:
+            return None
+        return np.array(self.scene.world(self.scene.target))
+
+    def _target(self, p: Perception) -> np.ndarray:
+        t = self._target_world()
+        return np.zeros(2) if t is None else self._to_torso(p, t)
+
+    def _target_from_ball(self, p: Perception) -> np.ndarray:
+        t = self._target_world()
+        if t is None or p.ball_pos is None:
             return np.zeros(2)
-        return self._to_torso(p, np.array(self.scene.world(self.scene.target)))
+        return self._target(p) - self._to_torso(p, p.ball_pos)
+
+    def _foot_to_ball(self, p: Perception) -> float:
+        foot = p.box_pos[self.env.sim.box_names.index(self.settings.kicking_foot)]
+        return float(np.linalg.norm(p.ball_pos - foot))
+
+    def _ball_progress(self, p: Perception) -> float:
+        """How far the ball has gone toward the target (targeted) or forward, from its start (m)."""
+        sc = self.scene
+        now, start = sc.relative(p.ball_pos[:2]), sc.relative(self._ball_start[:2])
+        if sc.target is None:
+            return float(now[0] - start[0])
+        goal = np.asarray(sc.target, float)
+        return float(np.linalg.norm(goal - start) - np.linalg.norm(goal - now))
 
     def on_reset(self, env: NaoEnv, perception: Perception) -> None:
         s = self.settings
@@ -425,66 +503,57 @@ class KickEnvTask:
         self.env = env
         self.scene = KickScene.place(env, s, env.np_random)
         self._ball_start = self.scene.ball_start.copy()
-        self._touched = self._done = False
+        self._done, self._k, self._touched_at, self.outcome = False, 0, 0, None
+        self.watch = KickWatch(self.settings, set(env.robot.feet), float(perception.torso_pos[2]))
+        p = env.sim.last
+        self._foot_ball, self._ball_goal = self._foot_to_ball(p), 0.0
         if env.recording and self.scene.target is not None:
             env.annotate(target_xy=self.scene.world(self.scene.target))
 
-    def _outcome(self, p: Perception) -> tuple[bool, dict[str, float]]:
-        s, sc = self.settings, self.scene
-        if not self._touched and any(b in self.env.robot.feet for b in self.env.sim.ball_contacts()):
-            self._touched = True
-        fell = float(p.torso_pos[2]) < s.fall_height
-        stopped = self._touched and float(np.linalg.norm(p.ball_vel)) < s.stop_speed
-        if not (fell or stopped):
-            return False, {}
-        d = sc.relative(p.ball_pos[:2]) - sc.relative(self._ball_start[:2])
-        final = sc.relative(p.ball_pos[:2])
-        trace = KickTrace(float(d[0]), float(d[1]), 1 if self._touched else 0, 1, (float(final[0]), float(final[1])),
-                          sc.target, fell, self.env.fouls)
-        terms = {"dx": trace.dx, "dy": trace.dy}
-        if sc.target is not None:
-            terms["target_error"] = target_distance(trace)
-        return True, terms
-
-    def reward(self, p: Perception) -> tuple[float, dict[str, float]]:
-        done, terms = self._outcome(p)
-        self._done = done
-        if not done:
-            return 0.0, {}
-        s = self.settings
-        d2 = terms["dx"] ** 2 - terms["dy"] ** 2
-        value = -terms["target_error"] if "target_error" in terms else d2 / 256.0  # eq. 7.2 / eq. 6.4
-        fell = float(p.torso_pos[2]) < s.fall_height
-        return value - s.fall_penalty * fell - s.foul_penalty * self.env.fouls, terms
+    def reward(self, p: Perception, truncating: bool = False) -> tuple[float, dict[str, float]]:
+        s, r, watch, env = self.settings, self.reward_settings, self.watch, self.env
+        self._k += 1
+        cycle = env.sim.cycle
+        watch.body(p, True)
+        watch.touch(env.sim, 1)
+        if watch.touch_slot and not self._touched_at:
+            self._touched_at = self._k
+        terms: dict[str, float] = {}
+        if r.approach_weight > 0:
+            now = self._foot_to_ball(p)
+            if not watch.touch_slot:  # the approach counts until the touch
+                terms["approach"] = r.approach_weight * (self._foot_ball - now)
+            self._foot_ball = now
+        if r.progress_weight > 0:
+            now = self._ball_progress(p)
+            terms["progress"] = r.progress_weight * (now - self._ball_goal)
+            self._ball_goal = now
+        ball = None
+        end = p.sim_failed or watch.fell
+        if not end and watch.touch_slot:
+            after = (self._k - self._touched_at) * cycle
+            if watch.stopped(p) and after >= 2 * cycle:
+                end = True
+            elif after >= s.fall_watch and watch.rolls_alone(env.sim, p):
+                ball, _ = env.roll_ball(s.stop_speed, max(1, round(s.timeout / cycle) - self._k))
+                end = True
+        elif not end and self._k * cycle >= s.touch_time:
+            end = True
+        self._done = end  # truncating, the environment ends the episode: the reward is paid all the same
+        if end or truncating:
+            self.outcome = watch.outcome(self.scene, self._ball_start, p.ball_pos if ball is None else ball, 1,
+                                         env.fouls, env.sim.deepest_penetration, self._k, bool(p.sim_failed), r)
+            if not p.sim_failed:
+                o = self.outcome
+                terms[r.name.value] = r.sense * o.reward
+                if o.fell:
+                    terms["fall"] = -s.fall_penalty
+                if o.fouls:
+                    terms["fouls"] = -s.foul_penalty * o.fouls
+        return float(sum(terms.values())), terms
 
     def terminated(self, p: Perception) -> bool:
         return self._done
-
-
-def evaluate_target_grid(env: NaoEnv, policy, nx: int = 4, ny: int = 3, seed: int = 0,
-                         max_steps: int = 500) -> dict:
-    """Mean and median error of ``policy`` (observation -> action) over a fixed grid of targets:
-    the neural path's targeted-kick figure. ``env`` carries a targeted ``KickEnvTask``."""
-    task = env.task
-    if not isinstance(task, KickEnvTask) or not task.settings.targeted:
-        raise ValueError("evaluate_target_grid needs a NaoEnv with a targeted KickEnvTask")
-    errors = []
-    for k, target in enumerate(target_grid(task.settings.target_box, nx, ny)):
-        obs, _ = env.reset(seed=seed + k, options={"target": target})
-        error = float("nan")
-        for _ in range(max_steps):
-            obs, _, terminated, truncated, info = env.step(policy(obs))
-            if terminated or truncated:
-                error = info.get("reward_target_error", error)
-                break
-        else:  # never ended: the ball's distance from the target now
-            sc, p = task.scene, env.sim.last
-            final = sc.relative(p.ball_pos[:2])
-            error = math.hypot(final[0] - target[0], final[1] - target[1])
-        errors.append(error)
-    arr = np.array(errors)
-    return {"targets": target_grid(task.settings.target_box, nx, ny), "errors": errors,
-            "error_mean": float(np.nanmean(arr)), "error_median": float(np.nanmedian(arr))}
 
 
 def summarise(outs: list[KickOutcome]) -> dict:

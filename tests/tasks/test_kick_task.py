@@ -123,26 +123,35 @@ def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
     assert figures["error_median"] == pytest.approx(float(np.median([o.error for o in drawn])))
 
 
-def test_targeted_kick_environment_observes_ball_and_target_and_evaluates_a_grid():
+def test_targeted_kick_environment_observes_ball_and_target_and_scores_an_untouched_ball_at_its_end():
     from gymnasium.utils.env_checker import check_env
 
     from nao_lab.envs.nao_env import NaoEnv
-    from nao_lab.tasks.kick import KickEnvTask, evaluate_target_grid, target_grid
+    from nao_lab.tasks.kick import KickEnvTask, target_grid
 
     s = KickSettings(name="targeted_kick")
-    env = NaoEnv(sim=preset("sim", "pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s))
+    env = NaoEnv(sim=preset("sim", "pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s),
+                 max_cycles=20)
     obs, _ = env.reset(seed=0, options={"target": (10.0, 5.0)})
     n = len(env.robot.joints) + 6
-    assert obs.shape == (n + 1 + 3 + 2,)
+    assert obs.shape == (n + 1 + 3 + 2 + 2,)
     assert obs[n] == pytest.approx(0.50, abs=0.03)  # head height in the bent-knee stance
     assert obs[n + 1:n + 3] == pytest.approx([0.20, -0.108], abs=0.01)  # the ball before the right foot
     assert obs[n + 4:n + 6] == pytest.approx([10.0, 5.0], abs=0.02)  # the target, as the robot sees it
+    assert obs[n + 6:n + 8] == pytest.approx([9.8, 5.108], abs=0.02)  # and from the ball
     assert target_grid((0, 15, 0, 10), 3, 2) == [(2.5, 2.5), (2.5, 7.5), (7.5, 2.5), (7.5, 7.5), (12.5, 2.5), (12.5, 7.5)]
-    hold = env.sim.last.q[env._action_idx].copy()  # a policy holding the start pose: the ball stays put
-    result = evaluate_target_grid(env, lambda o: hold, nx=2, ny=1, max_steps=20)
-    for (tx, ty), err in zip(result["targets"], result["errors"]):
-        assert err == pytest.approx(math.hypot(tx - 0.2, ty + 0.108), abs=0.02)
-    assert result["error_median"] == pytest.approx(float(np.median(result["errors"])))
+    hold = env.commanded.copy()  # a policy holding the start pose: the ball stays put
+    rewards = []
+    for _ in range(20):
+        _, r, terminated, truncated, info = env.step(hold)
+        rewards.append(r)
+        if terminated or truncated:
+            break
+    assert truncated and not terminated
+    error = env.task.outcome.error  # the untouched ball is scored on the truncating step: its distance
+    assert error == pytest.approx(math.hypot(10.0 - 0.2, 5.0 + 0.108), abs=0.02)
+    assert rewards[-1] == pytest.approx(-error) and rewards[:-1] == [0.0] * 19
+    assert info["reward_target_distance"] == pytest.approx(-error)
     check_env(env, skip_render_check=True)
     env.close()
 

@@ -1,0 +1,6 @@
+# Get-up reward for a policy (optimiser=ppo), dissertation eq. 5.10: eq. 5.9 with the height's change added to its size, every cycle.
+defaults:
+  - /schema/reward/getup@_here_
+name: getup_progress_delta   # the reward function
+upright_weight: 0.0      # weight of the per-step upright term, the torso axis' cosine to vertical (ours; 0 = off)
+joint_speed_weight: 0.0  # weight of the per-step joint-speed cost, mean squared (rad/s)^2 (ours; 0 = off)
