@@ -41,9 +41,13 @@ def _resume_into_its_run(argv: list[str]) -> list[str]:
     """``resume=<dir>`` runs in that directory: its log goes on in the run's own nao-lab.log, and
     this invocation's config goes beside the run's (.hydra/resumed-<time>/), which it keeps."""
     resume = [a.split("=", 1)[1] for a in argv if a.startswith("resume=")]
-    if not resume or not (Path(resume[-1]) / "checkpoint.pkl").is_file() or any(a in ("-m", "--multirun") for a in argv):
+    run = Path(resume[-1]) if resume else None
+    cma, ppo = run is not None and (run / "checkpoint.pkl").is_file(), run is not None and (run / "checkpoint.pt").is_file()
+    if not (cma or ppo) or any(a in ("-m", "--multirun") for a in argv):
         return argv  # nothing to resume there: run_experiment says so
     kept = [a for a in argv if not a.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir="))]
+    if ppo and not any(a.startswith("optimiser=") for a in kept):
+        kept.insert(0, "optimiser=ppo")  # a PPO run's budget keys (optimiser.total_frames) compose only with its optimiser
     return kept + [f"hydra.run.dir={resume[-1]}", f"hydra.output_subdir=.hydra/resumed-{time.strftime('%Y%m%d-%H%M%S')}"]
 
 

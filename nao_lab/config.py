@@ -2,7 +2,7 @@
 
 Each group's schema *is* the settings class the code runs on (``PybulletSettings``,
 ``ServerSettings``, ``RefereeSettings``, ``GetUpSettings``, ``KickSettings``, the reward
-settings, ``BehaviourSettings``, ``CmaSettings``), defined once in its own module. The YAML
+settings, ``BehaviourSettings``, ``NeuralBehaviourSettings``, ``CmaSettings``, ``PpoSettings``), defined once in its own module. The YAML
 files in ``conf/`` extend them (``defaults: [/schema/<group>/<name>@_here_]``) and comment
 every key; a misspelt key, a wrong type or an unknown choice (an Enum) fails at compose
 time, naming the key. ``settings(cfg.<group>)`` turns a composed node into its dataclass
@@ -22,9 +22,11 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from nao_lab.behaviours.neural import NeuralBehaviourSettings
 from nao_lab.behaviours.settings import BehaviourSettings
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import CmaSettings
+from nao_lab.optimisers.ppo import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings
@@ -56,7 +58,9 @@ SCHEMAS: dict[str, type] = {
     "reward/getup": GetUpRewardSettings,
     "reward/kick": KickRewardSettings,
     "behaviour": BehaviourSettings,
+    "behaviour/neural": NeuralBehaviourSettings,
     "optimiser/cma": CmaSettings,
+    "optimiser/ppo": PpoSettings,
     "recorder/none": NoRecorderSettings,
     "recorder/rerun": RerunSettings,
 }
@@ -147,7 +151,7 @@ class Config:
     referee: RefereeSettings = field(default_factory=RefereeSettings)
     task: Any = None  # GetUpSettings | KickSettings, chosen by the task's file
     reward: Any = None  # GetUpRewardSettings | KickRewardSettings, chosen by the reward's file
-    behaviour: BehaviourSettings = field(default_factory=BehaviourSettings)
+    behaviour: Any = None  # BehaviourSettings (slots) | NeuralBehaviourSettings, chosen by the behaviour's file
     optimiser: Any = None  # an optimiser's settings (conf/optimiser/*.yaml)
     recorder: Any = None  # a recorder's settings (conf/recorder/*.yaml)
     evaluate: EvaluateSettings = field(default_factory=EvaluateSettings)
@@ -202,9 +206,12 @@ def _group_class(group: str, node: dict) -> type:
         return GetUpRewardSettings if name in {r.value for r in GetUpReward} else KickRewardSettings
     if group == "recorder":
         return RerunSettings if name == "rerun" else NoRecorderSettings
-    if name != "cma":
-        raise NaoLabError(f"optimiser.name={name!r} is not an optimiser: choose one of cma")
-    return CmaSettings
+    if group == "behaviour":
+        return NeuralBehaviourSettings if name == "neural" else BehaviourSettings
+    optimisers = {"cma": CmaSettings, "ppo": PpoSettings}
+    if name not in optimisers:
+        raise NaoLabError(f"optimiser.name={name!r} is not an optimiser: choose one of {', '.join(optimisers)}")
+    return optimisers[name]
 
 
 # keys that older versions wrote into a run's config and that no longer exist (a resumed old run)
@@ -228,7 +235,7 @@ def typed(cfg: DictConfig | dict) -> DictConfig:
     _drop_removed(data)
     base = _schema(Config)
     try:
-        for group in ("sim", "task", "reward", "optimiser", "recorder"):
+        for group in ("sim", "task", "reward", "behaviour", "optimiser", "recorder"):
             base[group] = _schema(_group_class(group, data.get(group) or {}))
         return OmegaConf.merge(base, data)
     except OmegaConfBaseException as err:

@@ -26,10 +26,13 @@ def _pyplot():
     return plt
 
 
-def read_generations(path: Path) -> dict[str, np.ndarray]:
-    """generations.csv as columns of floats (a row cut short by an interruption is skipped)."""
+def read_generations(path: Path, key: str = "generation") -> dict[str, np.ndarray]:
+    """generations.csv (or any CSV counted by ``key``: a PPO run's progress.csv by iteration) as
+    columns of floats (a row cut short by an interruption is skipped)."""
+    if not Path(path).exists():
+        return {}
     with Path(path).open() as fh:
-        rows = [r for r in csv.DictReader(fh) if None not in r.values() and (r.get("generation") or "").isdigit()]
+        rows = [r for r in csv.DictReader(fh) if None not in r.values() and (r.get(key) or "").isdigit()]
     keys = rows[0].keys() if rows else ()
     return {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in keys}
 
@@ -59,6 +62,36 @@ def plot_fitness(run_dir: Path, title: str = "") -> Path | None:
     ax.set_title(title or run_dir.name, fontsize=10)
     ax.grid(alpha=0.3)
     return _save(fig, run_dir / "fitness.png")
+
+
+def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "") -> Path | None:
+    """``learning.png`` of a PPO run: the mean episode return and the success rate (or score) of
+    the training episodes per frame, with the deterministic evaluations' on top."""
+    p, e = read_generations(progress, "iteration"), read_generations(evaluation, "iteration")
+    if not p or not len(p.get("frames", ())):
+        return None
+    plt = _pyplot()
+    fig, (ax, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    x = p["frames"] / 1e6
+    ax.plot(x, p["return_mean"], color="tab:blue", alpha=0.7, label="training episodes")
+    if e and len(e.get("frames", ())):
+        ax.plot(e["frames"] / 1e6, e["return_mean"], "o-", color="tab:red", ms=3, label="evaluation (fitness)")
+    ax.set_xlabel("frames (millions)")
+    ax.set_ylabel("mean episode return")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    has_success = np.nanmax(np.nan_to_num(p["success_rate"], nan=0.0)) > 0 or "kick" not in skill
+    key, label = ("success_rate", "success rate (%)") if has_success else ("score_mean", "score (m)")
+    scale = 100.0 if key == "success_rate" else 1.0
+    right.plot(x, scale * p[key], color="tab:green", alpha=0.7, label="training episodes")
+    if e and len(e.get("frames", ())):
+        right.plot(e["frames"] / 1e6, scale * e[key], "o-", color="tab:red", ms=3, label="evaluation")
+    right.set_xlabel("frames (millions)")
+    right.set_ylabel(label)
+    right.grid(alpha=0.3)
+    right.legend(fontsize=8)
+    fig.suptitle(f"PPO {skill}", fontsize=10)
+    return _save(fig, Path(out))
 
 
 def plot_distribution(out: Path, outcomes: list, title: str) -> Path | None:

@@ -26,7 +26,8 @@ from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
 IDENTITY = {"task.name": "task", "robot.type_id": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
-BUDGET_KEYS = ("optimiser.max_generations", "optimiser.max_wall_time", "optimiser.workers", "evaluate.workers")
+BUDGET_KEYS = ("optimiser.max_generations", "optimiser.total_frames", "optimiser.max_wall_time", "optimiser.workers",
+               "evaluate.workers")
 WATCH_GROUPS = ("recorder",)  # watching a run changes nothing of it: a resume may record, or stop recording
 
 
@@ -122,7 +123,8 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
     stored = OmegaConf.create(stored_yaml)
     mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     theirs = OmegaConf.to_container(stored, resolve=True, enum_to_str=True)
-    keys = override_keys(overrides)
+    own = f"optimiser={(theirs.get('optimiser') or {}).get('name')}"  # naming the run's own optimiser changes nothing
+    keys = override_keys([o for o in overrides if o != own])
     ignored = {"resume", "mode", "hydra", *BUDGET_KEYS, *WATCH_GROUPS}
     a, b = _leaves(mine), _leaves(theirs)
     differ = sorted(k for k in set(a) | set(b)

@@ -34,9 +34,10 @@ log = logging.getLogger("nao_lab")
 SKILL = {"getup": "get-up", "kick": "kick", "targeted_kick": "targeted kick"}
 
 
-def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False) -> WorldSpec:
-    """What every worker builds its world and task from; the config's mistakes are found here,
-    in one line, before any world is built."""
+def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: bool = False,
+               observe_action: bool = False) -> WorldSpec:
+    """What every worker builds its world and task from (``neural``: a policy's environment); the
+    config's mistakes are found here, in one line, before any world is built."""
     server = parts.server
     if evaluation:  # the evaluation noise replaces the search's
         e = settings(cfg.evaluate)
@@ -44,10 +45,10 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False) -> World
                          noise_joint=e.noise_joint, noise_command=e.noise_command)
     task, reward = settings(cfg.task), settings(cfg.reward)
     try:
-        tasks.check(task, reward, parts.robot)
+        tasks.check(task, reward, parts.robot, neural)
     except ValueError as err:
         raise NaoLabError(str(err)) from None
-    return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward)
+    return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward, neural, observe_action)
 
 
 def make_encoding(b, robot, task, init) -> SlotEncoding:
@@ -62,7 +63,7 @@ def make_encoding(b, robot, task, init) -> SlotEncoding:
         raise NaoLabError(str(err)) from None
 
 
-def _workers(n: int, key: str) -> int:
+def worker_count(n: int, key: str) -> int:
     """Worker processes for ``key`` (0: every core this job may use). In a grid the cores are
     shared (``job_cores``): 0 takes this job's share, and an explicit count beyond it, which would
     make jobs x workers exceed the cores, is refused in one line."""
@@ -135,6 +136,10 @@ def _interrupts():
 
 
 def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
+    if cfg.optimiser.name == "ppo" or (cfg.resume and (Path(cfg.resume) / "checkpoint.pt").is_file()):
+        from nao_lab.training import train_policy
+
+        return train_policy(cfg, out_dir)
     checkpoint = None
     if cfg.resume:  # the run's own config, the budget from this command line
         out_dir = Path(cfg.resume)
@@ -147,7 +152,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     init = _initial_behaviour(b, robot, out_dir, resumed=checkpoint is not None) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
     # Ray's workers are the cluster's CPUs (0: all of them); a local pool's are this job's cores
-    workers = o.workers if o.evaluator == "ray" else _workers(o.workers, "optimiser.workers")
+    workers = o.workers if o.evaluator == "ray" else worker_count(o.workers, "optimiser.workers")
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)
     run = CmaRun(encoding, None, o, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
@@ -183,7 +188,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
             log.warning("interrupted before the first checkpoint: nothing to resume in %s", out_dir)
         raise SystemExit(130) from None
     log.info("result (%s): %s; first success at generation %s, best at %s of %d", summary.figures.get("result"),
-             _figures_line(summary.figures), summary.first_success_generation, summary.best_generation,
+             figures_line(summary.figures), summary.first_success_generation, summary.best_generation,
              summary.total_generations)
     log.info("results in %s: the %s to use is %s (also %s); generations.csv, summary.json, best.xml, favourite.xml, "
              "checkpoint.pkl", out_dir, SKILL[cfg.task.name], out_dir / "result.xml", out_dir / "result_fcp.xml")
@@ -242,36 +247,51 @@ def _played(cfg: DictConfig, mode: str):
 
 
 def judge(cfg: DictConfig) -> Judged:
-    """Play ``behaviour.file`` in ``evaluate.trials`` noisy trials as mode=evaluate does."""
-    cfg, parts, behaviour, recorded = _played(cfg, "evaluate")
-    spec = world_spec(cfg, parts, evaluation=True)
+    """Play ``behaviour.file`` (or a policy, ``behaviour=neural``) in ``evaluate.trials`` noisy
+    trials as mode=evaluate does."""
+    if cfg.behaviour.name == "neural":
+        from nao_lab.training import played_policy
+
+        cfg, parts, behaviour, recorded = played_policy(cfg)
+        spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=behaviour.observe_action)
+    else:
+        cfg, parts, behaviour, recorded = _played(cfg, "evaluate")
+        spec = world_spec(cfg, parts, evaluation=True)
     e = settings(cfg.evaluate)
-    evaluator = make_evaluator(spec, _workers(e.workers, "evaluate.workers"))
+    evaluator = make_evaluator(spec, worker_count(e.workers, "evaluate.workers"))
     try:
-        if getattr(spec.task, "targeted", False):  # a fixed grid of targets, each as often
-            grid = target_grid(spec.task.target_box, *e.target_grid)
-            reps = max(1, -(-e.trials // len(grid)))
-            jobs = [EvalJob(behaviour, trial_seed(e.seed, 0, 0, k), target=t) for k, t in enumerate(grid * reps)]
-            outs = evaluator.evaluate(jobs, progress="trials")
-        else:
-            outs = evaluate_behaviour(evaluator, behaviour, e.trials, e.seed)
+        outs = play_trials(evaluator, behaviour, spec.task, e.trials, e.seed, e.target_grid)
     finally:
         evaluator.close()
     return Judged(cfg, spec, parts.robot.type_id, recorded, outs, summarise_trials(spec.task, outs).figures)
 
 
+def play_trials(evaluator, behaviour, task, trials: int, seed: int, grid: tuple[int, int]) -> list:
+    """``trials`` noisy trials of ``behaviour`` (slots or a policy), seeds from ``seed``; a targeted
+    kick plays a fixed grid of targets (``evaluate.target_grid``), each as often."""
+    if getattr(task, "targeted", False):
+        cells = target_grid(task.target_box, *grid)
+        reps = max(1, -(-trials // len(cells)))
+        jobs = [EvalJob(behaviour, trial_seed(seed, 0, 0, k), target=t) for k, t in enumerate(cells * reps)]
+        return evaluator.evaluate(jobs, progress="trials")
+    return evaluate_behaviour(evaluator, behaviour, trials, seed)
+
+
 def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
     j = judge(cfg)
     cfg, spec, outs, figures = j.cfg, j.spec, j.outs, j.figures
-    played = {k: to_attribute(OmegaConf.select(cfg, k)) for k in ("behaviour.profile", *recorded_settings(cfg))}
     b = settings(cfg.behaviour)
-    result = {"behaviour": str(b.file), "robot_type": j.robot_type, **figures,
+    neural = cfg.behaviour.name == "neural"
+    played = {k: to_attribute(OmegaConf.select(cfg, k))
+              for k in ((() if neural else ("behaviour.profile",)) + tuple(recorded_settings(cfg)))}
+    source = str(b.checkpoint if neural else b.file)
+    result = {"behaviour": source, "robot_type": j.robot_type, **figures,
               "fitness_mean": float(np.nanmean([o.fitness for o in outs])) if outs else None,
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
               "referee": asdict(spec.referee), "server": asdict(spec.server)}
     write_json(out_dir / "evaluation.json", result)
-    plot_distribution(out_dir / "evaluation.png", outs, Path(str(b.file)).name)
-    log.info("%s: %s", b.file, _figures_line(figures))
+    plot_distribution(out_dir / "evaluation.png", outs, Path(source).name)
+    log.info("%s: %s", source, figures_line(figures))
     log.info("results in %s", out_dir / "evaluation.json")
     return figures.get("success_rate", figures.get("distance_mean"))
 
@@ -303,13 +323,13 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
     figures = summarise_trials(spec.task, outs).figures
     write_json(out_dir / "replay.json", {"behaviour": str(cfg.behaviour.file), "noise": r.noise, "episodes": film.labels,
                                          "outcomes": [asdict(o) for o in outs], **figures})
-    log.info("%s: %s", cfg.behaviour.file, _figures_line(figures))
+    log.info("%s: %s", cfg.behaviour.file, figures_line(figures))
     log.info("results in %s (replay.json%s)", out_dir,
              f", {recorder.file}" if recorder.mode == "save" else f"; sent to the viewer ({recorder.mode})")
     return figures.get("success_rate", figures.get("distance_mean"))
 
 
-def _figures_line(f: dict) -> str:
+def figures_line(f: dict) -> str:
     """One log line of a task's figures."""
     if not f.get("trials"):
         return "no fresh trial judged it (optimiser.summary_trials=0)"

@@ -54,11 +54,13 @@ class WorldSpec:
     server: ServerSettings
     task: GetUpSettings | KickSettings
     reward: Any = None  # the task's reward settings (None: the task's own default)
+    neural: bool = False  # a policy's episodes (its environment task), not a slot behaviour's
+    observe_action: bool = False  # neural: the policy observes its previous action
 
 
 @dataclass(frozen=True)
 class EvalJob:
-    behaviour: SlotBehaviour
+    behaviour: SlotBehaviour  # or a NeuralBehaviour (spec.neural)
     seed: int
     target: tuple[float, float] | None = None  # targeted kick: this trial's target (None: the task's own)
 
@@ -77,6 +79,10 @@ class Evaluator(Protocol):
 
 
 def build_task(spec: WorldSpec):
+    if spec.neural:
+        from nao_lab.behaviours.neural import PolicyRunner, make_policy_env
+
+        return PolicyRunner(make_policy_env(spec, spec.observe_action))
     env = NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
                  start_pose=spec.task.start_pose, action_mode="targets_all", ball=tasks.needs_ball(spec.task))
     return tasks.make_task(env, spec.task, spec.reward)

@@ -190,6 +190,8 @@ class MujocoBackend:
         self.box_names = tuple(b.name for b in robot.bodies if b.collider and b.shape == "box")
         self._boxes = np.array([m.geom(n).id for n in self.box_names])
         self._robot_geom = {m.geom(b.name).id: b.name for b in robot.bodies if b.collider}
+        self._is_robot_geom = np.zeros(m.ngeom, bool)  # the same set as a mask: touching() in one array test
+        self._is_robot_geom[list(self._robot_geom)] = True
         self._feet = {name: m.body(name).id for name in robot.feet}
         self._ground = m.geom("ground").id
         self._ball = m.body("ball").id if ball else None
@@ -441,7 +443,15 @@ class MujocoBackend:
         return out
 
     def _touching(self) -> bool:
-        return bool(self._ground_contacts())
+        """Any robot geom on the ground: ``_ground_contacts`` without a Python loop over every contact
+        (a lying robot has dozens, and a task asks each cycle)."""
+        d = self.data
+        if d.ncon == 0:
+            return False
+        g = d.contact.geom
+        ground = g == self._ground
+        other = np.where(ground[:, 0], g[:, 1], g[:, 0])
+        return bool((ground.any(axis=1) & self._is_robot_geom[other]).any())
 
     def _contact_reading(self) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]], float]:
         """(foot -> (point, force) in the foot frame, lowest contact z) from the contacts now."""

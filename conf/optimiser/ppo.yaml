@@ -1,0 +1,32 @@
+# PPO via TorchRL (nao_lab/optimisers/ppo.py): a policy network acting every cycle, trained on the task's
+# environment. Defaults are the dissertation's Table 5.2 where it gives them.
+defaults:
+  - /schema/optimiser/ppo@_here_
+name: ppo               # the optimiser
+frames_per_batch: 2048  # frames collected per iteration (Table 5.2: batch 2048), over all workers
+total_frames: 1000000   # stop after this many frames
+max_wall_time: 0.0      # s; stop after this much wall time (0 = no limit)
+epochs: 10              # passes over each batch (Table 5.2)
+minibatch: 64           # frames per gradient step (Table 5.2)
+lr: 0.0001              # Adam's learning rate (Table 5.2: 1e-4)
+clip: 0.1               # PPO's clip range epsilon (Table 5.2)
+entropy: 0.0            # entropy bonus coefficient (Table 5.2: 0)
+gamma: 0.99             # discount (Table 5.2)
+lmbda: 0.95             # GAE's lambda (Table 5.2)
+critic_coeff: 0.5       # weight of the value loss (Baselines' vf_coef)
+max_grad_norm: 0.5      # gradients clipped to this norm (0 = off; Baselines' default)
+normalize_advantage: true  # advantages standardised per minibatch (Baselines does)
+hidden: [64, 64]        # hidden layer widths of the policy and the value networks (Baselines' MLP)
+activation: tanh        # tanh | relu | elu
+distribution: tanh_normal  # tanh_normal (squashed into [-1, 1]) | clipped_normal (a Normal, clipped by the environment)
+init_log_std: -0.5      # initial log standard deviation of the actions (state independent, learned)
+obs_clip: 10.0          # normalised observations are clipped to +-this
+observe_action: false   # the previous action joins the observation
+workers: 1              # collector processes, one environment each (MultiSyncCollector); 1 = in this process; 0 = all cores
+envs_per_worker: 8      # worlds stepped in turn by each worker, one batched TorchRL env (its per-step cost shared); batch = workers x envs x steps
+seed: 0                 # torch's seed and the environments' episode seeds
+eval_every: 10          # iterations between deterministic evaluations
+eval_episodes: 10       # episodes per evaluation, seeds 0.. of the training world
+checkpoint_every: 10    # iterations between checkpoints (also at the end and on Ctrl-C / SIGTERM)
+logger: csv             # TorchRL's logger beside progress.csv: csv | tensorboard | none
+summary_trials: 200     # fresh noisy trials of the final policy, with evaluate's noise, for summary.json

@@ -1,0 +1,527 @@
+"""PPO with TorchRL (``optimiser=ppo``): a policy network trained on a task's environment.
+
+One iteration: the collector (``Collector`` in this process for one worker, ``MultiSyncCollector``
+over ``workers`` processes otherwise) gathers ``frames_per_batch`` frames with the current
+policy; GAE (gamma, lambda) gives the advantages; ``ClipPPOLoss`` is minimised for ``epochs``
+passes over shuffled minibatches; the observation normaliser then takes in the batch's
+observations (after the update, so the update sees the statistics the batch was collected
+with) and the workers get the new weights. Defaults are the dissertation's Table 5.2.
+
+A run directory holds ``progress.csv`` (a row per iteration: frames, mean return, episode
+length, success rate, score, fouls, frames/s, losses; TorchRL's CSV logger writes its own
+``csv/`` scalars too, or TensorBoard's with ``logger=tensorboard``), ``evaluation.csv`` (the
+deterministic policy over a fixed set of seeds every ``eval_every`` iterations),
+``learning.png``, ``checkpoint.pt`` every ``checkpoint_every`` iterations (atomic), ``policy.pt``
+(the last policy) and ``best_policy.pt`` (the best evaluated), and ``summary.json`` at the end.
+
+Resuming: at each checkpoint boundary the environments are re-seeded (from the run's seed and
+the iteration) and reset, and the checkpoint keeps the networks, the normaliser, Adam's state,
+the counters and the RNG states, so ``resume=<run dir>`` on one worker continues exactly as the
+uninterrupted run would have (tested). An episode under way at a boundary is cut there (it
+counts as truncated: its value is bootstrapped).
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+import math
+import os
+import time
+from dataclasses import asdict, dataclass
+from enum import StrEnum
+from pathlib import Path
+
+import numpy as np
+
+from nao_lab.behaviours.neural import (Activation, Distribution, NeuralBehaviour, PolicyRunner, PolicyShape,
+                                       make_networks, make_policy_env, policy_record)
+from nao_lab.errors import NaoLabError
+from nao_lab.settings import coerce_fields
+
+log = logging.getLogger("nao_lab")
+CHECKPOINT = "checkpoint.pt"
+PROGRESS_KEYS = ("iteration", "frames", "episodes", "return_mean", "length_mean", "success_rate", "score_mean",
+                 "fouls_mean", "frames_per_s", "collect_s", "update_s", "loss_objective", "loss_critic",
+                 "loss_entropy", "entropy", "kl", "clip_fraction", "action_std", "wall_time")
+EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "score_mean", "fouls_mean")
+
+
+class Logger(StrEnum):
+    csv = "csv"
+    tensorboard = "tensorboard"
+    none = "none"
+
+
+@dataclass(frozen=True)
+class PpoSettings:
+    """The ``optimiser`` group's schema for ``optimiser=ppo``; defaults as ``conf/optimiser/ppo.yaml``
+    (which documents each), Table 5.2's where it gives them."""
+
+    name: str = "ppo"
+    frames_per_batch: int = 2048
+    total_frames: int = 1_000_000
+    max_wall_time: float = 0.0
+    epochs: int = 10
+    minibatch: int = 64
+    lr: float = 1e-4
+    clip: float = 0.1
+    entropy: float = 0.0
+    gamma: float = 0.99
+    lmbda: float = 0.95
+    critic_coeff: float = 0.5
+    max_grad_norm: float = 0.5
+    normalize_advantage: bool = True
+    hidden: tuple[int, ...] = (64, 64)
+    activation: Activation = Activation.tanh
+    distribution: Distribution = Distribution.tanh_normal
+    init_log_std: float = -0.5
+    obs_clip: float = 10.0
+    observe_action: bool = False
+    workers: int = 1
+    envs_per_worker: int = 8
+    seed: int = 0
+    eval_every: int = 10
+    eval_episodes: int = 10
+    checkpoint_every: int = 10
+    logger: Logger = Logger.csv
+    summary_trials: int = 200
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "optimiser")
+        for key in ("frames_per_batch", "total_frames", "epochs", "minibatch", "eval_every", "eval_episodes",
+                    "checkpoint_every"):
+            if getattr(self, key) < 1:
+                raise ValueError(f"optimiser.{key}={getattr(self, key)} must be >= 1")
+        if self.minibatch > self.frames_per_batch:
+            raise ValueError(f"optimiser.minibatch={self.minibatch} exceeds optimiser.frames_per_batch="
+                             f"{self.frames_per_batch}")
+        if not (self.lr > 0 and self.clip > 0 and 0 < self.gamma <= 1 and 0 <= self.lmbda <= 1):
+            raise ValueError("optimiser.lr and optimiser.clip must be > 0, optimiser.gamma in (0, 1], optimiser.lmbda in [0, 1]")
+        if min(self.entropy, self.critic_coeff, self.max_grad_norm, self.max_wall_time, self.summary_trials) < 0:
+            raise ValueError("optimiser.entropy, critic_coeff, max_grad_norm, max_wall_time and summary_trials must be >= 0")
+        if self.envs_per_worker < 1:
+            raise ValueError(f"optimiser.envs_per_worker={self.envs_per_worker} must be >= 1")
+        if self.frames_per_batch % (self.envs_per_worker * max(1, self.workers)):
+            raise ValueError(f"optimiser.frames_per_batch={self.frames_per_batch} must be a multiple of "
+                             f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")
+        if self.workers < 0:
+            raise ValueError(f"optimiser.workers={self.workers} must be >= 0 (0: all cores)")
+        if not self.hidden or min(self.hidden) < 1:
+            raise ValueError(f"optimiser.hidden={list(self.hidden)} must list layer widths >= 1")
+
+    def shape(self, observations: int, actions: int) -> PolicyShape:
+        return PolicyShape(observations, actions, tuple(self.hidden), self.activation, self.distribution,
+                           self.init_log_std, self.obs_clip)
+
+
+class EnvMaker:
+    """A picklable ``create_env_fn`` for the collector's workers: ``envs`` worlds in one batched env."""
+
+    def __init__(self, spec, observe_action: bool, seed: int, envs: int) -> None:
+        self.spec, self.observe_action, self.seed, self.envs = spec, observe_action, seed, envs
+
+    def __call__(self):
+        import torch
+
+        from nao_lab.optimisers.torch_env import NaoTorchEnv
+
+        torch.set_num_threads(1)  # a worker's policy is small: threads only contend for the 2 cores
+        return NaoTorchEnv(self.spec, self.observe_action, self.seed, self.envs)
+
+
+def sampling_policy(body, scale, squash: bool):
+    """The policy the collector runs: the actor's location plus state-independent noise, squashed
+    as ``TanhNormal`` samples are (or left for the environment to clip). Leaner per step than the
+    ``ProbabilisticActor`` (which the loss uses on whole minibatches); it shares the same modules,
+    so the weights sent to the workers are the actor's. The log-probabilities of the actions are
+    computed afterwards, for the whole batch, by the actor's own distribution."""
+    import torch
+    from tensordict.nn import TensorDictModuleBase
+    from torchrl.modules.distributions.continuous import SafeTanhTransform
+
+    class SamplingPolicy(TensorDictModuleBase):
+        in_keys = ["observation"]
+        out_keys = ["action"]
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.body, self.scale = body, scale
+            self._tanh = SafeTanhTransform() if squash else None
+
+        @torch.no_grad()
+        def forward(self, td):
+            loc, std = self.scale(self.body(td.get("observation")))
+            x = loc + std * torch.randn_like(loc)
+            td.set("action", self._tanh(x) if self._tanh is not None else x)
+            return td
+
+    return SamplingPolicy()
+
+
+def boundary_seed(seed: int, iteration: int) -> int:
+    """The environments' seed from checkpoint boundary ``iteration`` on (0: the start)."""
+    return int(np.random.SeedSequence([seed, iteration]).generate_state(1)[0] & 0x7FFFFFFF)
+
+
+@dataclass
+class PpoSummary:
+    figures: dict
+    iterations: int
+    frames: int
+
+
+class PpoRun:
+    """One training run in ``out_dir``; ``run(checkpoint)`` trains to the budget (or resumes)."""
+
+    def __init__(self, o: PpoSettings, spec, eval_spec, out_dir: Path, config_yaml: str, workers: int,
+                 skill: str) -> None:
+        import torch
+
+        self.o, self.spec, self.eval_spec, self.out_dir = o, spec, eval_spec, Path(out_dir)
+        self.config_yaml, self.workers, self.skill = config_yaml, workers, skill
+        torch.set_num_threads(1)
+        torch.manual_seed(o.seed)
+        probe = make_policy_env(spec, o.observe_action)
+        self.obs_dim, self.act_dim = probe.observation_space.shape[0], probe.action_space.shape[0]
+        probe.close()
+        self.shape = o.shape(self.obs_dim, self.act_dim)
+        self._build()
+        self.iteration = self.frames = 0
+        self.wall = 0.0
+        self.best_eval = -math.inf
+
+    # -- the networks and the loss ---------------------------------------------------------------
+    def _build(self) -> None:
+        import torch
+        from tensordict.nn import AddStateIndependentNormalScale, TensorDictModule
+        from torchrl.data import Bounded
+        from torchrl.modules import IndependentNormal, ProbabilisticActor, TanhNormal, ValueOperator
+        from torchrl.objectives import ClipPPOLoss
+        from torchrl.objectives.value import GAE
+
+        o = self.o
+        self.norm, self.actor_body, critic_body = make_networks(self.shape)
+        scale = AddStateIndependentNormalScale(self.act_dim, init_value=o.init_log_std)
+        module = TensorDictModule(torch.nn.Sequential(self.actor_body, scale), in_keys=["observation"],
+                                  out_keys=["loc", "scale"])
+        tanh = o.distribution == Distribution.tanh_normal
+        self.actor = ProbabilisticActor(
+            module, in_keys=["loc", "scale"], spec=Bounded(-1.0, 1.0, shape=(self.act_dim,)),
+            distribution_class=TanhNormal if tanh else IndependentNormal,
+            distribution_kwargs={"low": -1.0, "high": 1.0} if tanh else {}, return_log_prob=True)
+        self.scale = scale
+        self.sampler = sampling_policy(self.actor_body, scale, tanh)
+        self.critic = ValueOperator(critic_body, in_keys=["observation"])
+        self.loss = ClipPPOLoss(self.actor, self.critic, clip_epsilon=o.clip, entropy_bonus=o.entropy > 0,
+                                entropy_coeff=o.entropy if o.entropy > 0 else None, critic_coeff=o.critic_coeff,
+                                normalize_advantage=o.normalize_advantage, functional=False)
+        self.gae = GAE(gamma=o.gamma, lmbda=o.lmbda, value_network=self.critic, average_gae=False)
+        self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr)
+
+    def _collector(self, seed: int):
+        from torchrl.collectors import Collector, MultiSyncCollector
+
+        o = self.o
+        if self.workers <= 1:
+            return Collector(EnvMaker(self.spec, o.observe_action, seed, o.envs_per_worker), self.sampler,
+                             frames_per_batch=o.frames_per_batch, total_frames=-1)
+        makers = [EnvMaker(self.spec, o.observe_action, seed + k, o.envs_per_worker) for k in range(self.workers)]
+        return MultiSyncCollector(makers, self.sampler, frames_per_batch=o.frames_per_batch, total_frames=-1)
+
+    # -- checkpoints --------------------------------------------------------------------------
+    def _state(self) -> dict:
+        import torch
+
+        return {"iteration": self.iteration, "frames": self.frames, "wall": self.wall, "best_eval": self.best_eval,
+                "actor": self.actor.state_dict(), "critic": self.critic.state_dict(), "optim": self.optim.state_dict(),
+                "torch_rng": torch.get_rng_state(), "config": self.config_yaml, "settings": asdict(self.o),
+                "policy": self.policy(), "workers": self.workers}
+
+    def policy(self) -> dict:
+        return policy_record(self.shape, self.actor_body, self.config_yaml, self.o.observe_action)
+
+    def _save(self, name: str, data: dict) -> None:
+        """Atomic: written beside, then renamed over the old file."""
+        import torch
+
+        path = self.out_dir / name
+        tmp = path.with_suffix(".tmp")
+        torch.save(data, tmp)
+        os.replace(tmp, path)
+
+    def save_checkpoint(self) -> None:
+        self._save(CHECKPOINT, self._state())
+        self._save("policy.pt", {"policy": self.policy()})
+
+    @staticmethod
+    def load_checkpoint(run_dir: Path) -> dict:
+        import torch
+
+        path = Path(run_dir) / CHECKPOINT
+        if not path.is_file():
+            raise NaoLabError(f"resume={run_dir}: no {CHECKPOINT} there (a PPO run writes one every "
+                              "optimiser.checkpoint_every iterations)")
+        try:
+            return torch.load(path, map_location="cpu", weights_only=False)
+        except Exception as err:
+            raise NaoLabError(f"resume={run_dir}: {CHECKPOINT} cannot be read ({type(err).__name__}); "
+                              "it was not written by a finished checkpoint") from None
+
+    def restore(self, ck: dict) -> None:
+        import torch
+
+        if ck["settings"].get("hidden") and tuple(ck["settings"]["hidden"]) != tuple(self.o.hidden):
+            raise NaoLabError("resume: optimiser.hidden differs from the checkpoint's networks")
+        self.actor.load_state_dict(ck["actor"])
+        self.critic.load_state_dict(ck["critic"])
+        self.optim.load_state_dict(ck["optim"])
+        self.iteration, self.frames, self.wall = ck["iteration"], ck["frames"], ck["wall"]
+        self.best_eval = ck.get("best_eval", -math.inf)
+        self._rng = ck["torch_rng"]
+        for name, keys in (("progress.csv", PROGRESS_KEYS), ("evaluation.csv", EVAL_KEYS)):
+            _truncate_csv(self.out_dir / name, self.iteration)
+
+    # -- the loop -------------------------------------------------------------------------------
+    def run(self, checkpoint: dict | None = None) -> PpoSummary:
+        """Train to the budget. Ctrl-C or SIGTERM: the iteration under way finishes (its frames
+        are collected in a second or two), a checkpoint is written there and the run exits
+        (``KeyboardInterrupt``); a second one stops at once, keeping the last checkpoint."""
+        import torch
+
+        o = self.o
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        self._rng = None
+        if checkpoint is not None:
+            self.restore(checkpoint)
+        logger = self._logger()
+        collector = self._collector(boundary_seed(o.seed, self.iteration))
+        stop = None
+        with _StopRequest() as request:
+            try:
+                collector.set_seed(boundary_seed(o.seed, self.iteration))
+                collector.reset()
+                if self._rng is not None:
+                    torch.set_rng_state(self._rng)
+                t_start = time.perf_counter() - self.wall
+                batches = iter(collector)
+                while stop is None:
+                    t_batch = time.perf_counter()
+                    try:
+                        batch = next(batches)
+                    except Exception:
+                        if request.made:  # a worker took the Ctrl-C too: the finished iterations stand
+                            stop = "interrupted"
+                            break
+                        raise
+                    collect_s = time.perf_counter() - t_batch
+                    t_update = time.perf_counter()
+                    row = self._update(batch)
+                    update_s = time.perf_counter() - t_update
+                    self.iteration += 1
+                    n = batch.numel()
+                    self.frames += n
+                    self.wall = time.perf_counter() - t_start
+                    row.update(iteration=self.iteration, frames=self.frames,
+                               frames_per_s=n / max(collect_s + update_s, 1e-9), collect_s=collect_s,
+                               update_s=update_s, wall_time=self.wall)
+                    self._log(row, logger)
+                    if self.iteration % o.eval_every == 0:
+                        self.evaluate()
+                    stop = "interrupted" if request.made else self._stop()
+                    if self.iteration % o.checkpoint_every == 0 and stop is None:
+                        # the boundary: fresh, re-seeded episodes, what a resume starts from
+                        collector.set_seed(boundary_seed(o.seed, self.iteration))
+                        collector.reset()
+                        self.save_checkpoint()
+            finally:
+                try:
+                    collector.shutdown()
+                except Exception:  # a worker already gone: nothing more to shut
+                    pass
+            self.save_checkpoint()  # at the end, or where the interrupt came: a resume re-seeds from here
+        if stop == "interrupted":
+            self.finish(stop)
+            log.warning("interrupted after iteration %d (%d frames; checkpoint kept); resume with: nao-lab resume=%s",
+                        self.iteration, self.frames, self.out_dir)
+            raise KeyboardInterrupt
+        log.info("stopped after iteration %d (%d frames, %.0f s): %s", self.iteration, self.frames, self.wall, stop)
+        return self.finish(stop)
+
+    def _stop(self) -> str | None:
+        o = self.o
+        if self.frames >= o.total_frames:
+            return f"optimiser.total_frames={o.total_frames} reached"
+        if o.max_wall_time > 0 and self.wall >= o.max_wall_time:
+            return f"optimiser.max_wall_time={o.max_wall_time:g} s reached"
+        return None
+
+    def _update(self, batch) -> dict:
+        import torch
+
+        o = self.o
+        with torch.no_grad():
+            self.gae(batch)
+            flat = batch.reshape(-1)
+            flat.set("action_log_prob", self.actor.get_dist(flat).log_prob(flat["action"]))
+        sums: dict[str, float] = {}
+        steps = 0
+        for _ in range(o.epochs):
+            perm = torch.randperm(flat.numel())
+            for idx in perm.split(o.minibatch):
+                losses = self.loss(flat[idx])
+                total = losses["loss_objective"] + losses["loss_critic"]
+                if "loss_entropy" in losses.keys():
+                    total = total + losses["loss_entropy"]
+                self.optim.zero_grad()
+                total.backward()
+                if o.max_grad_norm > 0:
+                    torch.nn.utils.clip_grad_norm_(self.loss.parameters(), o.max_grad_norm)
+                self.optim.step()
+                for k in ("loss_objective", "loss_critic", "loss_entropy", "entropy", "kl_approx", "clip_fraction"):
+                    if k in losses.keys():
+                        sums[k] = sums.get(k, 0.0) + float(losses[k].detach().mean())
+                steps += 1
+        self.norm.update(flat["observation"])
+        return self._batch_figures(flat, {k: v / steps for k, v in sums.items()})
+
+    def _batch_figures(self, flat, losses: dict) -> dict:
+        import torch
+
+        done = flat["next", "done"].reshape(-1)
+        ended = int(done.sum())
+
+        def mean(key: str):
+            if not ended:
+                return None
+            v = flat["next", key].reshape(-1)[done]
+            v = v[torch.isfinite(v)]
+            return float(v.mean()) if len(v) else None
+
+        std = float(self.scale.scale.exp().mean()) if hasattr(self.scale, "scale") else None
+        return {"episodes": ended, "return_mean": mean("episode_return"), "length_mean": mean("episode_length"),
+                "success_rate": mean("success"), "score_mean": mean("score"), "fouls_mean": mean("fouls"),
+                "loss_objective": losses.get("loss_objective"), "loss_critic": losses.get("loss_critic"),
+                "loss_entropy": losses.get("loss_entropy"), "entropy": losses.get("entropy"),
+                "kl": losses.get("kl_approx"), "clip_fraction": losses.get("clip_fraction"), "action_std": std}
+
+    # -- records ------------------------------------------------------------------------------
+    def _logger(self):
+        if self.o.logger == Logger.none:
+            return None
+        if self.o.logger == Logger.tensorboard:
+            from torchrl.record.loggers.tensorboard import TensorboardLogger
+
+            return TensorboardLogger(exp_name="tensorboard", log_dir=str(self.out_dir))
+        from torchrl.record.loggers.csv import CSVLogger
+
+        return CSVLogger(exp_name="csv", log_dir=str(self.out_dir))
+
+    def _log(self, row: dict, logger) -> None:
+        _append_csv(self.out_dir / "progress.csv", PROGRESS_KEYS, row)
+        if logger is not None:
+            for k, v in row.items():
+                if v is not None and k not in ("iteration",):
+                    logger.log_scalar(k, float(v), step=self.frames)
+        log.info("iteration %d: %d frames, %d episodes, return %s, success %s, score %s, %.0f frames/s",
+                 self.iteration, self.frames, row["episodes"], _fmt(row["return_mean"]), _fmt(row["success_rate"]),
+                 _fmt(row["score_mean"]), row["frames_per_s"])
+
+    def behaviour(self) -> NeuralBehaviour:
+        p = self.policy()
+        return NeuralBehaviour(PolicyShape(**p["shape"]), p["weights"], p["config"], p["observe_action"])
+
+    def evaluate(self) -> dict:
+        """The deterministic policy over seeds 0..eval_episodes-1 of the training world."""
+        env = make_policy_env(self.spec, self.o.observe_action)
+        runner, b = PolicyRunner(env), self.behaviour()
+        try:
+            outs = [runner.run(b, seed) for seed in range(self.o.eval_episodes)]
+        finally:
+            env.close()
+        from nao_lab.optimisers.torch_env import outcome_figures
+
+        figs = np.array([outcome_figures(x) for x in outs], float)
+        score = figs[:, 1][np.isfinite(figs[:, 1])]
+        row = {"iteration": self.iteration, "frames": self.frames, "episodes": len(outs),
+               "return_mean": float(np.nanmean([x.fitness for x in outs])), "success_rate": float(figs[:, 0].mean()),
+               "score_mean": float(score.mean()) if len(score) else None, "fouls_mean": float(figs[:, 2].mean())}
+        _append_csv(self.out_dir / "evaluation.csv", EVAL_KEYS, row)
+        value = _eval_value(row, self.spec)
+        if value > self.best_eval:
+            self.best_eval = value
+            self._save("best_policy.pt", {"policy": self.policy(), "iteration": self.iteration, "evaluation": row})
+        log.info("evaluation at iteration %d: success %s, score %s, fitness %s", self.iteration,
+                 _fmt(row["success_rate"]), _fmt(row["score_mean"]), _fmt(row["return_mean"]))
+        return row
+
+    def finish(self, stop: str | None) -> PpoSummary:
+        from nao_lab.plots import plot_learning
+
+        plot_learning(self.out_dir / "learning.png", self.out_dir / "progress.csv", self.out_dir / "evaluation.csv",
+                      self.skill)
+        return PpoSummary({"stop": stop}, self.iteration, self.frames)
+
+
+class _StopRequest:
+    """SIGINT and SIGTERM ask the run to stop after the iteration under way (``made``); the second
+    one raises ``KeyboardInterrupt`` at once. In the main thread only (signals are its)."""
+
+    def __init__(self) -> None:
+        self.made = False
+        self._old: dict = {}
+
+    def _handle(self, signum, frame) -> None:
+        if self.made:
+            raise KeyboardInterrupt
+        self.made = True
+        log.warning("stopping after this iteration (a checkpoint is written); again to stop at once")
+
+    def __enter__(self) -> "_StopRequest":
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            self._old = {sig: signal.signal(sig, self._handle) for sig in (signal.SIGINT, signal.SIGTERM)}
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        for sig, handler in self._old.items():
+            signal.signal(sig, handler)
+
+
+def _eval_value(row: dict, spec) -> float:
+    """Which evaluated policy is best: the success rate, then the fitness (a kick: its fitness)."""
+    fit = row["return_mean"] if row["return_mean"] is not None and math.isfinite(row["return_mean"]) else -1e9
+    return (row["success_rate"] or 0.0) * 1e3 + fit
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.3f}"
+
+
+def _append_csv(path: Path, keys: tuple[str, ...], row: dict) -> None:
+    new = not path.exists()
+    with open(path, "a", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        if new:
+            w.writeheader()
+        w.writerow({k: ("" if row.get(k) is None else row[k]) for k in keys})
+
+
+def _truncate_csv(path: Path, iteration: int) -> None:
+    """Keep a resumed run's CSV rows up to its checkpoint's iteration (later ones are re-made)."""
+    if not path.exists():
+        return
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+        keys = rows[0].keys() if rows else None
+    if keys is None:
+        return
+    kept = [r for r in rows if int(r["iteration"]) <= iteration]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(keys))
+        w.writeheader()
+        w.writerows(kept)

@@ -1,0 +1,91 @@
+"""``optimiser=ppo`` from the command line: config -> the policy's world -> ``PpoRun`` -> records;
+and the policy file played by mode=evaluate (``behaviour=neural``), in the world it was made in."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+from nao_lab.behaviours.neural import NeuralBehaviour
+from nao_lab.config import project_path, settings, typed
+from nao_lab.errors import NaoLabError
+from nao_lab.experiment import build_parts
+from nao_lab.optimisers.cma_es import summarise_trials
+from nao_lab.optimisers.evaluator import make_evaluator
+from nao_lab.optimisers.ppo import PpoRun, PpoSettings
+from nao_lab.records import write_json
+from nao_lab.replay import command_line, override_keys, restore_run_config
+from nao_lab.skills import SKILL, figures_line, play_trials, world_spec, worker_count
+
+log = logging.getLogger("nao_lab")
+# what a policy's world is: taken from its file unless this command line sets it
+WORLD_GROUPS = ("robot", "sim", "server", "referee", "task", "reward")
+
+
+def train_policy(cfg: DictConfig, out_dir: Path) -> float:
+    checkpoint = None
+    if cfg.resume:  # the run's own config, the budget from this command line
+        out_dir = Path(cfg.resume)
+        checkpoint = PpoRun.load_checkpoint(out_dir)
+        cfg = restore_run_config(cfg, checkpoint.get("config", ""), cfg.resume, command_line())
+    o = settings(cfg.optimiser)
+    if not isinstance(o, PpoSettings):
+        raise NaoLabError(f"resume={cfg.resume}: a PPO run's checkpoint, but optimiser={o.name}")
+    parts = build_parts(cfg)
+    spec = world_spec(cfg, parts, neural=True, observe_action=o.observe_action)
+    eval_spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=o.observe_action)
+    workers = worker_count(o.workers, "optimiser.workers")
+    skill = SKILL[cfg.task.name]
+    log.info("training a %s policy (%s) with PPO on %s: %d frames per batch, %d worker(s), budget %d frames; results in %s",
+             skill, cfg.reward.name, cfg.sim.engine, o.frames_per_batch, workers, o.total_frames, out_dir)
+    run = PpoRun(o, spec, eval_spec, out_dir, OmegaConf.to_yaml(cfg), workers, skill)
+    if checkpoint is not None and checkpoint["frames"] >= o.total_frames:
+        log.info("resume=%s: the run has its %d frames (optimiser.total_frames=%d); nothing to train", out_dir,
+                 checkpoint["frames"], o.total_frames)
+        run.restore(checkpoint)
+        stop = "optimiser.total_frames reached"
+    else:
+        try:
+            stop = run.run(checkpoint).figures["stop"]
+        except KeyboardInterrupt:
+            raise SystemExit(130) from None
+    record = {}
+    e = settings(cfg.evaluate)
+    if o.summary_trials > 0:  # the final policy in fresh noisy trials, as a slot behaviour's result
+        evaluator = make_evaluator(eval_spec, workers)
+        try:
+            outs = play_trials(evaluator, run.behaviour(), spec.task, o.summary_trials, e.seed, e.target_grid)
+        finally:
+            evaluator.close()
+        record = summarise_trials(spec.task, outs).figures
+        record["result_fitness_mean"] = float(np.nanmean([x.fitness for x in outs]))
+        log.info("result (policy.pt): %s", figures_line(record))
+    record.update(result="policy.pt", total_iterations=run.iteration, frames=run.frames, wall_time=run.wall,
+                  stop=stop, best_evaluation=run.best_eval if np.isfinite(run.best_eval) else None)
+    write_json(out_dir / "summary.json", record)
+    log.info("results in %s: policy.pt (evaluate: nao-lab mode=evaluate behaviour=neural behaviour.checkpoint=%s), "
+             "best_policy.pt, progress.csv, evaluation.csv, learning.png, summary.json, checkpoint.pt",
+             out_dir, out_dir / "policy.pt")
+    return float(record.get("result_fitness_mean", np.nan))
+
+
+def played_policy(cfg: DictConfig):
+    """(cfg as the policy's world, its parts, the policy, what it records) for ``behaviour.checkpoint``:
+    the world groups come from the file's config unless this command line sets them."""
+    b = settings(cfg.behaviour)
+    if not b.checkpoint:
+        raise NaoLabError("behaviour=neural needs behaviour.checkpoint=<policy.pt>")
+    path = project_path(b.checkpoint)
+    policy = NeuralBehaviour.load(path)
+    made = OmegaConf.to_container(OmegaConf.create(policy.config), resolve=True)
+    mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    keys = override_keys(command_line())
+    for group in WORLD_GROUPS:
+        if group in made and not any(k == group or k.startswith(group + ".") for k in keys):
+            mine[group] = made[group]
+    played = typed(mine)
+    recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
+    return played, build_parts(played), policy, recorded
