@@ -11,7 +11,7 @@ defaults:
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
-  - optional task_optimiser: ${task}_${optimiser}  # the pair's own tweaks, if it has a file (getup_cma: refine the committed get-up)
+  - optional task_optimiser: ${task}_${optimiser}_${behaviour}  # the trio's own tweaks, if it has a file (getup_cma_slots: refine the committed get-up)
   - _self_
   - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma
   - override hydra/launcher: joblib  # -m grids run in parallel here; jobs x workers never exceed the cores (workers=0: a share each)

@@ -34,7 +34,8 @@ def test_every_option_builds_its_settings(compose, group, option):
 # (group, option) -> the class whose defaults that option's YAML must equal
 DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("sim", "mujoco"), ("server", "league"), ("referee", "penetration"),
             ("task", "getup"), ("task", "kick"), ("reward", "getup_discounted"), ("behaviour", "slots"),
-            ("optimiser", "cma"), ("recorder", "rerun"), ("recorder", "none")]
+            ("optimiser", "cma"), ("optimiser", "ppo"), ("behaviour", "neural"), ("recorder", "rerun"),
+            ("recorder", "none")]
 
 
 @pytest.mark.parametrize("group, option", DEFAULTS, ids=[f"{g}={o}" for g, o in DEFAULTS])
@@ -159,7 +160,7 @@ def test_nao_env_builds_its_backend_from_the_engine_registry():
 
 @pytest.mark.parametrize("experiment", EXPERIMENTS)
 def test_the_default_runs_pair_tweaks_change_no_experiment(compose, experiment):
-    """conf/task_optimiser/getup_cma.yaml shapes the default run only: an experiment says what it
+    """conf/task_optimiser/getup_cma_slots.yaml shapes the default run only: an experiment says what it
     needs itself, so the pair's file cannot move its results."""
     with_pair = OmegaConf.to_container(compose(f"experiment={experiment}"))
     without = OmegaConf.to_container(compose(f"experiment={experiment}", "~task_optimiser"))
@@ -198,6 +199,11 @@ def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(com
 @pytest.mark.parametrize("override, words", [
     ("recorder=rerun recorder.every=0", "recorder.every=0 must be >= 1"),
     ("replay.episodes=0", "replay.episodes=0 must be >= 1"),
+    ("optimiser=ppo optimiser.minibatch=4096", "optimiser.minibatch=4096 exceeds"),
+    ("optimiser=ppo optimiser.envs_per_worker=3", "must be a multiple of optimiser.workers x optimiser.envs_per_worker"),
+    ("optimiser=ppo optimiser.gamma=1.5", "optimiser.gamma in"),
+    ("optimiser=ppo optimiser.hidden=[]", "optimiser.hidden=\\[\\] must list"),
+    ("reward=getup_height reward.upright_weight=-1", "must be >= 0"),
 ])
 def test_the_new_settings_refuse_bad_values(compose, override, words):
     from nao_lab.errors import NaoLabError
@@ -215,3 +221,14 @@ def test_the_evaluator_and_recorder_choices_compose(compose):
     assert o.evaluator == "ray" and o.ray_address == "10.0.0.5:6379" and r.mode == "connect"
     with pytest.raises(ConfigCompositionException):
         compose("optimiser.evaluator=dask")
+
+
+def test_ppo_composes_with_table_5_2_and_every_task(compose):
+    """optimiser=ppo's defaults are the dissertation's Table 5.2; it needs none of the slot settings."""
+    o = settings(typed(compose("optimiser=ppo")).optimiser)
+    assert (o.frames_per_batch, o.clip, o.entropy, o.epochs, o.lr, o.minibatch, o.gamma, o.lmbda) == \
+        (2048, 0.1, 0.0, 10, 1e-4, 64, 0.99, 0.95)
+    for task, reward in (("getup", "getup_height"), ("getup", "getup_progress"), ("getup", "getup_progress_delta"),
+                         ("getup", "getup_discounted"), ("kick", "kick_sparse"), ("targeted_kick", "target_distance")):
+        cfg = typed(compose("optimiser=ppo", f"task={task}", f"reward={reward}", "behaviour=neural"))
+        assert settings(cfg.reward).name == reward and settings(cfg.behaviour).checkpoint is None

@@ -73,58 +73,11 @@ def _torch():
 
 
 def make_networks(shape: PolicyShape):
-    """(normaliser, actor body, critic body) as plain torch modules: the actor's body maps an
-    observation to the distribution's location, the critic's to a value; both share the
-    normaliser (its statistics are buffers: saved, and sent to collector workers, with the weights)."""
-    torch = _torch()
-    nn = torch.nn
+    """(normaliser, actor body, critic body): ``nao_lab.behaviours.networks`` (torch is imported
+    only where a network is built)."""
+    from nao_lab.behaviours.networks import make_networks as build
 
-    class ObsNorm(nn.Module):
-        """Running mean and variance of the observations (Chan's parallel update), applied and clipped."""
-
-        def __init__(self, n: int, clip: float) -> None:
-            super().__init__()
-            self.clip = clip
-            self.register_buffer("mean", torch.zeros(n, dtype=torch.float64))
-            self.register_buffer("var", torch.ones(n, dtype=torch.float64))
-            self.register_buffer("count", torch.zeros((), dtype=torch.float64))
-
-        @torch.no_grad()
-        def update(self, x) -> None:
-            x = x.reshape(-1, x.shape[-1]).to(torch.float64)
-            n = x.shape[0]
-            if n == 0:
-                return
-            mean, var = x.mean(0), x.var(0, unbiased=False)
-            total = self.count + n
-            delta = mean - self.mean
-            self.var.copy_((self.var * self.count + var * n + delta ** 2 * self.count * n / total) / total)
-            self.mean.add_(delta * n / total)
-            self.count.copy_(total)
-
-        def forward(self, x):
-            std = torch.sqrt(self.var + 1e-8).to(x.dtype)
-            return torch.clamp((x - self.mean.to(x.dtype)) / std, -self.clip, self.clip)
-
-    act = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU}[shape.activation]
-
-    def mlp(out: int, gain: float) -> nn.Sequential:
-        layers, width = [], shape.observations
-        for h in shape.hidden:
-            layers += [nn.Linear(width, h), act()]
-            width = h
-        last = nn.Linear(width, out)
-        layers.append(last)
-        for m in layers:  # orthogonal initialisation, a small last layer: the usual PPO start
-            if isinstance(m, nn.Linear):
-                nn.init.orthogonal_(m.weight, math.sqrt(2) if m is not last else gain)
-                nn.init.zeros_(m.bias)
-        return nn.Sequential(*layers)
-
-    norm = ObsNorm(shape.observations, shape.obs_clip)
-    actor = nn.Sequential(norm, mlp(shape.actions, 0.01))
-    critic = nn.Sequential(norm, mlp(1, 1.0))
-    return norm, actor, critic
+    return build(shape)
 
 
 @dataclass

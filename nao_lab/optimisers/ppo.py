@@ -130,35 +130,6 @@ class EnvMaker:
         return NaoTorchEnv(self.spec, self.observe_action, self.seed, self.envs)
 
 
-def sampling_policy(body, scale, squash: bool):
-    """The policy the collector runs: the actor's location plus state-independent noise, squashed
-    as ``TanhNormal`` samples are (or left for the environment to clip). Leaner per step than the
-    ``ProbabilisticActor`` (which the loss uses on whole minibatches); it shares the same modules,
-    so the weights sent to the workers are the actor's. The log-probabilities of the actions are
-    computed afterwards, for the whole batch, by the actor's own distribution."""
-    import torch
-    from tensordict.nn import TensorDictModuleBase
-    from torchrl.modules.distributions.continuous import SafeTanhTransform
-
-    class SamplingPolicy(TensorDictModuleBase):
-        in_keys = ["observation"]
-        out_keys = ["action"]
-
-        def __init__(self) -> None:
-            super().__init__()
-            self.body, self.scale = body, scale
-            self._tanh = SafeTanhTransform() if squash else None
-
-        @torch.no_grad()
-        def forward(self, td):
-            loc, std = self.scale(self.body(td.get("observation")))
-            x = loc + std * torch.randn_like(loc)
-            td.set("action", self._tanh(x) if self._tanh is not None else x)
-            return td
-
-    return SamplingPolicy()
-
-
 def boundary_seed(seed: int, iteration: int) -> int:
     """The environments' seed from checkpoint boundary ``iteration`` on (0: the start)."""
     return int(np.random.SeedSequence([seed, iteration]).generate_state(1)[0] & 0x7FFFFFFF)
@@ -211,7 +182,9 @@ class PpoRun:
             distribution_class=TanhNormal if tanh else IndependentNormal,
             distribution_kwargs={"low": -1.0, "high": 1.0} if tanh else {}, return_log_prob=True)
         self.scale = scale
-        self.sampler = sampling_policy(self.actor_body, scale, tanh)
+        from nao_lab.behaviours.networks import SamplingPolicy
+
+        self.sampler = SamplingPolicy(self.actor_body, scale, tanh)
         self.critic = ValueOperator(critic_body, in_keys=["observation"])
         self.loss = ClipPPOLoss(self.actor, self.critic, clip_epsilon=o.clip, entropy_bonus=o.entropy > 0,
                                 entropy_coeff=o.entropy if o.entropy > 0 else None, critic_coeff=o.critic_coeff,

@@ -1,0 +1,176 @@
+"""The policies' environments: one definition of a stand and of a kick with the slot episodes,
+rewards by ``reward=`` whose ``info`` terms sum to the reward, no degenerate optimum."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.neural import make_policy_env
+from nao_lab.behaviours.slots import PoseMove, SlotPlayer
+from nao_lab.config import preset
+from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+from nao_lab.rewards.getup import GetUpRewardSettings
+from nao_lab.rewards.kick import KickRewardSettings
+from nao_lab.sim.poses import named_joint_angles
+from nao_lab.tasks.getup import GetUpSettings, StandJudge
+from nao_lab.tasks.kick import KickSettings
+from tests.conftest import ROOT
+
+FAST = preset("sim", "pybullet_fast")
+
+
+def _spec(task, reward, sim=FAST, neural=True):
+    return WorldSpec(0, sim, preset("referee", "penetration"), preset("server", "league"), task, reward, neural)
+
+
+def _play(env, targets_of, seed=0, options=None):
+    """An open-loop "policy": ``targets_of(env, k)`` -> the controlled joints' targets (deg)."""
+    env.reset(seed=seed, options=options)
+    steps = []
+    for k in range(100000):
+        obs, r, te, tr, info = env.step(targets_of(env, k))
+        steps.append((r, info))
+        if te or tr:
+            return steps, te, tr
+    raise AssertionError("no end")
+
+
+def _slot_targets(behaviour, after_pose, after_move, hold_cycles=0, hold=None):
+    """A slot behaviour's targets as a policy would send them: ``hold`` for ``hold_cycles``, the
+    behaviour, then the move to ``after_pose`` (as the slot tasks do)."""
+    state = {}
+
+    def targets_of(env, k):
+        if k == 0:
+            state["after"] = PoseMove.for_robot(env.robot, np.degrees(named_joint_angles(env.robot, after_pose)),
+                                                env.sim.cycle, after_move)
+            state["player"] = None
+        idx = [env.robot.joint_names.index(n) for n in env.action_joints]
+        if k < hold_cycles:
+            return hold[idx]
+        if state["player"] is None:
+            state["player"] = SlotPlayer(behaviour, env.robot, env.sim.cycle)
+            state["player"].start(np.radians(env.sim.last.q))
+        p = state["player"]
+        full = np.degrees(p.targets()) if not p.done else state["after"].targets(env.sim.last.q, env.sim.in_flight_deg)
+        return np.clip(full[idx], env.action_space.low, env.action_space.high)
+
+    return targets_of
+
+
+def test_the_stand_judge_needs_the_hold_upright_and_ends_a_still_robot():
+    s = GetUpSettings(stand_hold=0.1, still_time=0.1)  # 5 cycles each
+    j = StandJudge(s, 0.02)
+    up, tilted = math.cos(math.radians(10)), math.cos(math.radians(40))
+    assert not any(j.observe(k, 0.53, up) for k in range(1, 5))
+    assert not j.observe(5, 0.53, tilted)  # tilted past 30 degrees: the run starts again
+    assert [j.observe(k, 0.53, up) for k in range(6, 11)] == [False] * 4 + [True]
+    assert j.stood_at == pytest.approx(6 * 0.02) and j.sway == pytest.approx(math.radians(10))
+    j.reset()
+    assert not j.observe(1, 0.51, up)  # below 0.54 - 0.02
+    assert [j.lying_still(0.2) for _ in range(6)] == [False] * 5 + [True]  # the first cycle sets where it lies
+
+
+def test_the_getup_environment_stands_where_the_slot_episode_stands():
+    """One definition of "stood up": the committed get-up, played as a policy would play it,
+    stands in the environment on the cycle the slot episode says."""
+    path = ROOT / "experiments" / "getup" / "best_getup_a.xml"
+    rec = xml_io.recorded(path)
+    task = GetUpSettings(fall=rec.get("task.fall", "back"), after_pose=rec.get("task.after_pose", "zero"),
+                         after_move=rec.get("task.after_move", "harmonised"))
+    sim = preset("sim", "pybullet")
+    slot = SerialEvaluator(_spec(task, GetUpRewardSettings(), sim, neural=False))
+    behaviour = xml_io.load(path, slot.task.env.robot)
+    expected = slot.task.run(behaviour, seed=3)
+    slot.close()
+    assert expected.stood
+    env = make_policy_env(_spec(task, GetUpRewardSettings(name="getup_height"), sim))
+    steps, terminated, truncated = _play(env, _slot_targets(behaviour, task.after_pose, task.after_move), seed=3)
+    got = env.task.outcome
+    env.close()
+    assert terminated and not truncated and got.stood
+    assert got.dt == pytest.approx(expected.dt, abs=0.021)  # within a cycle (the env holds the head at 0)
+    heights = [info["head_height"] for _, info in steps]
+    assert [info["reward_getup_height"] for _, info in steps] == pytest.approx([min(h, 0.54) / 0.54 for h in heights])
+
+
+@pytest.mark.parametrize("reward", ["getup_height", "getup_progress", "getup_progress_delta", "getup_discounted"])
+def test_a_getup_episodes_reward_terms_sum_to_its_reward(reward):
+    r = GetUpRewardSettings(name=reward, upright_weight=0.1, joint_speed_weight=0.01)
+    env = make_policy_env(_spec(GetUpSettings(fall="front", timeout=1.0), r))
+    rng = np.random.default_rng(0)
+    steps, terminated, truncated = _play(env, lambda e, k: rng.uniform(e.action_space.low, e.action_space.high))
+    env.close()
+    assert truncated and len(steps) == 50  # 1 s
+    for r_t, info in steps:
+        terms = {k: v for k, v in info.items() if k.startswith("reward_")}
+        assert r_t == pytest.approx(sum(terms.values())) and "reward_upright" in terms
+    last = {k for k in steps[-1][1] if k.startswith("reward_")}
+    if reward == "getup_discounted":  # sparse: paid once, on the truncating step
+        assert "reward_getup_discounted" in last and all("reward_getup_discounted" not in i for _, i in steps[:-1])
+        assert steps[-1][1]["reward_getup_discounted"] == pytest.approx(env.task.outcome.reward)
+    else:
+        assert all(f"reward_{reward}" in i for _, i in steps)
+
+
+def test_either_side_draws_both_falls_and_a_slot_behaviour_refuses_it():
+    env = make_policy_env(_spec(GetUpSettings(fall="either", timeout=0.1), GetUpRewardSettings(name="getup_height")))
+    ups = set()
+    for seed in range(8):
+        obs, _ = env.reset(seed=seed)
+        n = len(env.robot.joints) + 6 + 1  # the "up" term: the world's up axis in the torso frame
+        ups.add(float(np.sign(obs[n])))  # its forward component: + lying on the back, - on the front
+    env.close()
+    assert ups == {-1.0, 1.0}  # lying on its back and on its front
+    from nao_lab import tasks
+
+    with pytest.raises(ValueError, match="task.fall=either draws a side per episode"):
+        tasks.check(GetUpSettings(fall="either"), GetUpRewardSettings(), None)
+    with pytest.raises(ValueError, match="reward=getup_height is a per-step reward"):
+        tasks.check(GetUpSettings(), GetUpRewardSettings(name="getup_height"), None)
+
+
+def _kick_env(reward, sim=FAST, **task):
+    return make_policy_env(_spec(KickSettings(**task), reward, sim))
+
+
+def test_a_kick_toward_the_target_scores_above_doing_nothing():
+    """No degenerate optimum: the untouched ball is scored when its episode ends (``touch_time``, or
+    the timeout's truncation), and a real kick toward the target scores more; the kick is the slot
+    kick's definition."""
+    path = ROOT / "experiments" / "kick" / "best_kick.xml"
+    target = {"target": (4.0, 0.0)}
+    env = _kick_env(KickRewardSettings(name="target_distance"), preset("sim", "pybullet"), name="targeted_kick",
+                    timeout=4.0)  # the engine the committed kick was made on
+    stance = np.degrees(named_joint_angles(env.robot, "bent_knees"))
+    idx = [env.robot.joint_names.index(n) for n in env.action_joints]
+    still, ended, _ = _play(env, lambda e, k: stance[idx], options=target)
+    nothing = env.task.outcome
+    assert ended and len(still) == 150 and nothing.touch_slot == 0  # task.touch_time: 3 s untouched
+    assert still[-1][0] == pytest.approx(-nothing.error) and all(r == 0 for r, _ in still[:-1])
+    assert nothing.error == pytest.approx(math.hypot(4.0 - 0.2, 0.108), abs=0.02)
+    behaviour = xml_io.load(path, env.robot)
+    kicked, terminated, _ = _play(env, _slot_targets(behaviour, "bent_knees", "direct", 25, stance), options=target)
+    kick = env.task.outcome
+    env.close()
+    assert kick.touch_slot == 1 and kick.touched_by in ("rfoot", "lfoot") and kick.dx > 1.0
+    assert sum(r for r, _ in kicked) > sum(r for r, _ in still)
+    assert kicked[-1][0] == pytest.approx(-kick.error - 0.5 * kick.fell - kick.fouls)
+
+
+def test_kick_shaping_terms_sum_to_the_reward_and_the_untouched_ball_ends_the_episode():
+    r = KickRewardSettings(name="kick_sparse", approach_weight=1.0, progress_weight=1.0)
+    env = _kick_env(r, touch_time=0.5)
+    rng = np.random.default_rng(1)
+    steps, terminated, truncated = _play(env, lambda e, k: rng.uniform(e.action_space.low, e.action_space.high))
+    env.close()
+    assert terminated and len(steps) <= 25  # 0.5 s untouched (or a fall)
+    for r_t, info in steps:
+        assert r_t == pytest.approx(sum(v for k, v in info.items() if k.startswith("reward_")))
+    assert any("reward_approach" in i for _, i in steps) and "reward_kick_sparse" in steps[-1][1]
+    with pytest.raises(ValueError, match="kick_slot_gated gates on a behaviour's slots"):
+        _kick_env(KickRewardSettings(name="kick_slot_gated"))
