@@ -9,6 +9,8 @@ holding the bent-knee stance, and sine targets on every joint):
 Soundness (faithful to "physically sound"): 10 s standing in the zero pose stays upright
 (head above 0.5 m), no joint faster than its speed limit (5% slack), ground penetration
 below 5 mm. A sweep over time step, solver iterations and drag shows what each costs.
+PPO (``bench_ppo``): the collector's frames/s against the raw policy environment's cycles/s
+with the same worker count, the network's forward pass, an update's time, a training's memory.
 Writes ``bench/results.json`` (fields in the README) and prints a table.
 """
 
@@ -391,6 +393,94 @@ def sweep(cycles: int, presets: list[str]) -> list[dict]:
     return rows
 
 
+PPO_ENVS = 16  # worlds per collector worker (optimiser.envs_per_worker of the experiments)
+
+
+def _ppo_spec():
+    from nao_lab.optimisers.evaluator import WorldSpec
+    from nao_lab.rewards.getup import GetUpRewardSettings
+    from nao_lab.sim.simulator import ServerSettings
+    from nao_lab.tasks.getup import GetUpSettings
+
+    return WorldSpec(0, preset("sim", "mujoco"), preset("referee", "penetration"), ServerSettings(),
+                     GetUpSettings(fall="either"), GetUpRewardSettings(name="getup_height"), True)
+
+
+def _raw_policy_env(args) -> float:
+    """Cycles/s of the policy's environment alone, stepped with actions drawn as the untrained
+    policy draws them (tanh of a Normal of std exp(-0.5)), resetting when an episode ends."""
+    cycles, barrier = args
+    from nao_lab.behaviours.neural import make_policy_env, to_targets
+
+    env = make_policy_env(_ppo_spec())
+    rng = np.random.default_rng(0)
+    lo, hi = env.action_space.low.astype(float), env.action_space.high.astype(float)
+
+    def run(n: int) -> float:
+        env.reset(seed=0)
+        t0 = time.perf_counter()
+        for _ in range(n):
+            _, _, te, tr, _ = env.step(to_targets(np.tanh(rng.normal(0.0, 0.607, len(lo))), lo, hi))
+            if te or tr:
+                env.reset(seed=int(rng.integers(2 ** 31)))
+        return n / (time.perf_counter() - t0)
+
+    run(200)
+    if barrier is not None:
+        barrier.wait()
+    rate = run(cycles)
+    env.close()
+    return rate
+
+
+def bench_ppo(cycles: int = 16384) -> dict:
+    """The PPO pipeline on the get-up (MuJoCo, either side, eq. 5.8), one and two workers."""
+    from nao_lab.optimisers.ppo import PpoRun, PpoSettings
+
+    out: dict = {"envs_per_worker": PPO_ENVS, "engine": "mujoco", "task": "getup (fall=either, reward=getup_height)"}
+    ctx = mp.get_context("spawn")
+    for w in (1, 2):
+        with ctx.Manager() as manager:
+            barrier = manager.Barrier(w)
+            with ctx.Pool(w) as pool:
+                raw = float(sum(pool.map(_raw_policy_env, [(cycles, barrier)] * w)))
+        o = PpoSettings(workers=w, envs_per_worker=PPO_ENVS)
+        run = PpoRun(o, _ppo_spec(), _ppo_spec(), ROOT / "bench" / "ppo_run", "", w, "get-up")
+        collector = run._collector(0)
+        batches = iter(collector)
+        next(batches)  # workers started, worlds built
+        peak = 0
+        t0, frames = time.perf_counter(), 0
+        while frames < cycles:
+            frames += next(batches).numel()
+            procs = [psutil.Process()] + psutil.Process().children(recursive=True)
+            peak = max(peak, sum(p.memory_info().rss for p in procs if p.is_running()))
+        rate = frames / (time.perf_counter() - t0)
+        batch = next(batches)
+        collector.shutdown()
+        t0 = time.perf_counter()
+        run._update(batch)
+        update = time.perf_counter() - t0
+        obs = batch["observation"].reshape(-1, batch["observation"].shape[-1])
+        sampler = run.sampler
+        from tensordict import TensorDict
+
+        one = TensorDict({"observation": obs[:PPO_ENVS]}, [PPO_ENVS])
+        t0 = time.perf_counter()
+        for _ in range(500):
+            sampler(one.clone(False))
+        forward = (time.perf_counter() - t0) / 500
+        out[f"workers_{w}"] = {
+            "raw_env_cycles_per_s": raw, "collector_frames_per_s": rate, "collector_over_raw": rate / raw,
+            "forward_ms_per_step": 1e3 * forward, "update_s_per_batch": update,
+            "training_frames_per_s": o.frames_per_batch / (o.frames_per_batch / rate + update),
+            "memory_mb": peak / 2 ** 20}
+        log.info("ppo, %d worker(s): raw env %.0f c/s, collector %.0f frames/s (%.0f%%), forward %.2f ms a step of %d "
+                 "worlds, update %.2f s a batch of %d, memory %.0f MB", w, raw, rate, 100 * rate / raw, 1e3 * forward,
+                 PPO_ENVS, update, o.frames_per_batch, peak / 2 ** 20)
+    return out
+
+
 def table(results: dict) -> str:
     lines = ["preset         workload  raw c/s  env c/s  env/raw  2 workers  x1 worker",
              "-------------  --------  -------  -------  -------  ---------  ---------"]
@@ -415,6 +505,15 @@ def table(results: dict) -> str:
             a, b = ev[f"pool_{w}"], ev[f"ray_{w}"]
             lines.append(f"{w:7d}  {a['seconds_per_generation']:10.2f}  {a['episodes_per_s']:9.1f}  "
                          f"{b['seconds_per_generation']:9.2f}  {b['episodes_per_s']:8.1f}  {100 * ev[f'ray_overhead_{w}']:+11.1f}%")
+    ppo = results.get("ppo")
+    if ppo:
+        lines += ["", f"PPO collection ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker)",
+                  "workers  raw env c/s  collector f/s  collector/raw  forward ms  update s/batch  training f/s  memory MB"]
+        for w in (1, 2):
+            r = ppo[f"workers_{w}"]
+            lines.append(f"{w:7d}  {r['raw_env_cycles_per_s']:11.0f}  {r['collector_frames_per_s']:13.0f}  "
+                         f"{r['collector_over_raw']:13.2f}  {r['forward_ms_per_step']:10.2f}  {r['update_s_per_batch']:14.2f}  "
+                         f"{r['training_frames_per_s']:12.0f}  {r['memory_mb']:9.0f}")
     if results.get("sweep"):
         lines += ["", "preset    change                                          env sine c/s  head 10 s  speed/limit  pen mm  sound"]
         for r in results["sweep"]:
@@ -430,16 +529,28 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--presets", nargs="+", default=["pybullet", "pybullet_fast", "mujoco"])
     parser.add_argument("--no-sweep", action="store_true", help="skip the settings sweep")
     parser.add_argument("--no-evaluators", action="store_true", help="skip the pool-vs-Ray evaluation benchmark")
+    parser.add_argument("--no-ppo", action="store_true", help="skip the PPO collector benchmark")
+    parser.add_argument("--only-ppo", action="store_true", help="only the PPO collector benchmark (merged into --out)")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
+    if args.only_ppo:  # refresh the PPO figures of an existing results file
+        path = Path(args.out)
+        results = json.loads(path.read_text()) if path.exists() else {"presets": []}
+        results["ppo"] = bench_ppo()
+        _write(results, path)
+        return
     results = {"machine": {"cpus": os.cpu_count(), "python": os.sys.version.split()[0]},
                "cycles_per_measurement": args.cycles,
                "presets": [measure_preset(p, args.cycles) for p in args.presets],
                "server_cycles_per_s": SERVER_CYCLES_PER_S,
                "sweep": [] if args.no_sweep else sweep(args.cycles, args.presets),
-               "evaluators": None if args.no_evaluators else bench_evaluators()}
-    out = Path(args.out)
+               "evaluators": None if args.no_evaluators else bench_evaluators(),
+               "ppo": None if args.no_ppo else bench_ppo()}
+    _write(results, Path(args.out))
+
+
+def _write(results: dict, out: Path) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(results, indent=2))

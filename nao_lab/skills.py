@@ -246,24 +246,31 @@ def _played(cfg: DictConfig, mode: str):
     return cfg, parts, behaviour, recorded
 
 
-def judge(cfg: DictConfig) -> Judged:
-    """Play ``behaviour.file`` (or a policy, ``behaviour=neural``) in ``evaluate.trials`` noisy
-    trials as mode=evaluate does."""
+def _played_spec(cfg: DictConfig, mode: str, with_recorded: bool = False):
+    """(cfg as played, the evaluation's world, the behaviour[, what its file records]) for
+    ``behaviour.file`` (slots) or ``behaviour.checkpoint`` (``behaviour=neural``: its own world)."""
     if cfg.behaviour.name == "neural":
         from nao_lab.training import played_policy
 
         cfg, parts, behaviour, recorded = played_policy(cfg)
         spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=behaviour.observe_action)
     else:
-        cfg, parts, behaviour, recorded = _played(cfg, "evaluate")
+        cfg, parts, behaviour, recorded = _played(cfg, mode)
         spec = world_spec(cfg, parts, evaluation=True)
+    return (cfg, spec, behaviour, recorded) if with_recorded else (cfg, spec, behaviour)
+
+
+def judge(cfg: DictConfig) -> Judged:
+    """Play ``behaviour.file`` (or a policy, ``behaviour=neural``) in ``evaluate.trials`` noisy
+    trials as mode=evaluate does."""
+    cfg, spec, behaviour, recorded = _played_spec(cfg, "evaluate", with_recorded=True)
     e = settings(cfg.evaluate)
     evaluator = make_evaluator(spec, worker_count(e.workers, "evaluate.workers"))
     try:
         outs = play_trials(evaluator, behaviour, spec.task, e.trials, e.seed, e.target_grid)
     finally:
         evaluator.close()
-    return Judged(cfg, spec, parts.robot.type_id, recorded, outs, summarise_trials(spec.task, outs).figures)
+    return Judged(cfg, spec, spec.robot_type, recorded, outs, summarise_trials(spec.task, outs).figures)
 
 
 def play_trials(evaluator, behaviour, task, trials: int, seed: int, grid: tuple[int, int]) -> list:
@@ -304,12 +311,12 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
     if not isinstance(recorder, RerunSettings):
         log.info("mode=replay records with recorder=rerun's defaults (recorder=%s records nothing)", recorder.name)
         recorder = RerunSettings()
-    cfg, parts, behaviour, _ = _played(cfg, "replay")
-    spec = world_spec(cfg, parts, evaluation=True)
+    cfg, spec, behaviour = _played_spec(cfg, "replay")
     if not r.noise:  # the behaviour as designed: no server noise, the ball where the task puts it
         spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in NOISE_KEYS}),
                        task=replace(spec.task, ball_noise=0.0) if hasattr(spec.task, "ball_noise") else spec.task)
-    rec = open_stream(recorder, out_dir, f"replay {Path(str(cfg.behaviour.file)).name}")
+    source = str(cfg.behaviour.checkpoint if cfg.behaviour.name == "neural" else cfg.behaviour.file)
+    rec = open_stream(recorder, out_dir, f"replay {Path(source).name}")
     film = EpisodeFilm(rec, spec, recorder.joints)
     outs = []
     try:
@@ -321,9 +328,9 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
         rec.flush()
         rec.disconnect()
     figures = summarise_trials(spec.task, outs).figures
-    write_json(out_dir / "replay.json", {"behaviour": str(cfg.behaviour.file), "noise": r.noise, "episodes": film.labels,
+    write_json(out_dir / "replay.json", {"behaviour": source, "noise": r.noise, "episodes": film.labels,
                                          "outcomes": [asdict(o) for o in outs], **figures})
-    log.info("%s: %s", cfg.behaviour.file, figures_line(figures))
+    log.info("%s: %s", source, figures_line(figures))
     log.info("results in %s (replay.json%s)", out_dir,
              f", {recorder.file}" if recorder.mode == "save" else f"; sent to the viewer ({recorder.mode})")
     return figures.get("success_rate", figures.get("distance_mean"))

@@ -136,6 +136,12 @@ def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path):
     again = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "evaluate.trials=4",
                  "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval2'}")
     assert json.loads((tmp_path / "eval2" / "evaluation.json").read_text())["fitness_mean"] == result["fitness_mean"]
+    # and watched: mode=replay records the policy's episode for Rerun
+    r = _run("mode=replay", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}",
+             f"hydra.run.dir={tmp_path / 'replay'}")
+    assert r.returncode == 0, r.stderr[-2000:]
+    replay = json.loads((tmp_path / "replay" / "replay.json").read_text())
+    assert replay["episodes"] == ["replay_0"] and (tmp_path / "replay" / "recording.rrd").stat().st_size > 10000
 
 
 @pytest.mark.parametrize("args, words", [
