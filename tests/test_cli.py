@@ -57,7 +57,7 @@ def test_help_lists_the_groups(tmp_path):
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
     (["sim.time_step=0.003"], "must divide the control cycle"),
     (["sim.bogus=1"], "sim.bogus: Key 'bogus' not in 'PybulletSettings'; keys of sim: engine, cycle, time_step"),
-    (["task.fall=sideways"], "Invalid value 'sideways', expected one of [back, front]"),
+    (["task.fall=sideways"], "Invalid value 'sideways', expected one of [back, front, either]"),
     (["task.after_move=slowly", "mode=evaluate", "behaviour.file=x.xml"], "Invalid value 'slowly', expected one of [harmonised, direct, fcp]"),
     (["sim.drag=sometimes"], "Invalid value 'sometimes', expected one of [bodies, lumped, off]"),
     (["optimiser.sigma0=0"], "optimiser.sigma0=0.0 must be > 0"),

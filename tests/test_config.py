@@ -111,24 +111,36 @@ def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
 
 def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
     code = ("import gymnasium as gym, nao_lab; "
-            "print(*(gym.spec(i).kwargs['max_cycles'] for i in ('NaoLab/Nao-v0', 'NaoLab/Kick-v0', 'NaoLab/TargetedKick-v0')))")
+            "print(*(gym.spec(i).kwargs['max_cycles'] for i in ('NaoLab/Nao-v0', 'NaoLab/GetUp-v0', 'NaoLab/Kick-v0', 'NaoLab/TargetedKick-v0')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     from nao_lab.envs.registration import CYCLE, KICK_TIMEOUT
     from nao_lab.tasks.kick import KickSettings
 
+    from nao_lab.tasks.getup import GetUpSettings
+
     assert KICK_TIMEOUT == KickSettings().timeout and CYCLE == preset("sim", "pybullet").cycle
-    assert out.stdout.split() == ["500", "750", "750"]  # 10 s; the kick's 15 s
+    assert GetUpSettings().timeout == 10.0
+    assert out.stdout.split() == ["500", "500", "750", "750"]  # 10 s; the get-up's 10 s; the kick's 15 s
 
 
 def test_gymnasium_make_gives_the_faithful_preset_unless_told():
     import gymnasium as gym
+
+    from nao_lab.rewards.getup import GetUpRewardSettings
+    from nao_lab.tasks.getup import GetUpSettings
 
     import nao_lab  # noqa: F401
 
     env = gym.make("NaoLab/Nao-v0")
     fast = gym.make("NaoLab/Nao-v0", sim="pybullet_fast", referee="simspark")
     kick = gym.make("NaoLab/TargetedKick-v0", sim=preset("sim", "pybullet_fast"))
+    getup = gym.make("NaoLab/GetUp-v0", sim="mujoco", task=GetUpSettings(fall="either"),
+                     reward=GetUpRewardSettings(name="getup_progress"))
+    getup.reset(seed=0)
+    _, r, *_ , info = getup.step(getup.action_space.sample())
+    assert r == info["reward_getup_progress"] and getup.unwrapped.max_cycles == 500
+    getup.close()
     try:
         assert env.unwrapped.sim.backend.settings == preset("sim", "pybullet")
         assert env.unwrapped.sim.backend.settings.hold_gain == 0.1  # not the creeping motors

@@ -1,6 +1,7 @@
 # Slot behaviours (key frames): what is searched, how it is played, and which file to read.
 defaults:
   - /schema/behaviour@_here_
+name: slots             # the kind of behaviour (neural: a policy network, conf/behaviour/neural.yaml)
 slots: 5                # slots searched; with an init_file at least its count (more: copies of its last slot appended)
 symmetric: true         # search the 10 left joints + delta per slot, mirrored to the right (roll/yaw flip)
 profile: sinusoidal     # interpolation: sinusoidal (the dissertation) | linear (FC Portugal's engine)

@@ -22,9 +22,12 @@ class BehaviourSettings:
     delta_max: float = 1.0
     search_all_joints: bool = False
     file: Optional[str] = None
+    name: str = "slots"  # the kind of behaviour (behaviour=neural: a policy, NeuralBehaviourSettings)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "behaviour")
+        if self.name != "slots":
+            raise ValueError(f"behaviour.name={self.name!r}: these are the slot behaviours' settings")
         if self.slots < 1:
             raise ValueError(f"behaviour.slots={self.slots} must be >= 1")
         if not 0 < self.delta_min <= self.delta_max:

@@ -114,6 +114,16 @@ class ObservationTerm(Protocol):
     def __call__(self, perception: Perception) -> np.ndarray: ...
 
 
+class Term:
+    """An observation term as tasks build them: a name, bounds and a function of the perception."""
+
+    def __init__(self, name: str, low, high, fn) -> None:
+        self.name, self.low, self.high, self._fn = name, np.asarray(low, float), np.asarray(high, float), fn
+
+    def __call__(self, perception: Perception) -> np.ndarray:
+        return self._fn(perception)
+
+
 class EnvTask(Protocol):
     """What a task adds to the base environment."""
 

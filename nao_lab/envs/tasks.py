@@ -1,4 +1,5 @@
-"""The task environments (``NaoLab/Kick-v0``, ``NaoLab/TargetedKick-v0``): ``NaoEnv`` with a task."""
+"""The task environments (``NaoLab/GetUp-v0``, ``NaoLab/Kick-v0``, ``NaoLab/TargetedKick-v0``): ``NaoEnv``
+with a task's environment task, as a policy meets it."""
 
 from __future__ import annotations
 
@@ -6,7 +7,15 @@ from dataclasses import replace
 from typing import Any
 
 from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.tasks.getup import GetUpEnvTask, GetUpSettings
 from nao_lab.tasks.kick import KickEnvTask, KickName, KickSettings
+
+
+def make_getup_env(task: GetUpSettings | None = None, reward=None, **kwargs: Any) -> NaoEnv:
+    """The get-up for a policy (``GetUpEnvTask``): ``task`` a ``GetUpSettings`` (``fall="either"``:
+    a side drawn per episode), ``reward`` a ``GetUpRewardSettings`` (None: eq. 5.7 at the end)."""
+    settings = task or GetUpSettings()
+    return NaoEnv(start_pose=settings.start_pose, task=GetUpEnvTask(settings, reward), **kwargs)
 
 
 def _kick_env(name: KickName, task: KickSettings | None, reward=None, **kwargs: Any) -> NaoEnv:

@@ -290,6 +290,8 @@ class PpoRun:
                     collect_s = time.perf_counter() - t_batch
                     t_update = time.perf_counter()
                     row = self._update(batch)
+                    if self.workers > 1:  # the workers' copies take the new weights and statistics
+                        collector.update_policy_weights_()
                     update_s = time.perf_counter() - t_update
                     self.iteration += 1
                     n = batch.numel()

@@ -23,7 +23,7 @@ from typing import ClassVar
 import numpy as np
 
 from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
-from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.envs.nao_env import NaoEnv, Term
 from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, GetUpTrace, joint_speed_cost,
                                    upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
@@ -282,16 +282,6 @@ class GetUpTask:
         return outcome
 
 
-class _Term:
-    """An observation term: a name, bounds and a function of the perception."""
-
-    def __init__(self, name: str, low, high, fn) -> None:
-        self.name, self.low, self.high, self._fn = name, np.asarray(low, float), np.asarray(high, float), fn
-
-    def __call__(self, p) -> np.ndarray:
-        return self._fn(p)
-
-
 class GetUpEnvTask:
     """The get-up as a ``NaoEnv`` task, for neural behaviours (the PPO path).
 
@@ -309,8 +299,8 @@ class GetUpEnvTask:
     def __init__(self, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
         self.settings, self.reward_settings = settings, check_reward(reward or GetUpRewardSettings(), neural=True)
         self.observation_terms = [
-            _Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
-            _Term("up", [-1.0] * 3, [1.0] * 3, lambda p: np.asarray(p.torso_rot[2, :], float)),
+            Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
+            Term("up", [-1.0] * 3, [1.0] * 3, lambda p: np.asarray(p.torso_rot[2, :], float)),
         ]
         self.env: NaoEnv | None = None
         self.judge: StandJudge | None = None

@@ -31,7 +31,7 @@ from typing import ClassVar, Optional
 import numpy as np
 
 from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
-from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.envs.nao_env import NaoEnv, Term
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
@@ -405,16 +405,6 @@ def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> lis
     return [(x, y) for x in xs for y in ys]
 
 
-class _Term:
-    """An observation term: a name, bounds and a function of the environment."""
-
-    def __init__(self, name: str, low, high, fn) -> None:
-        self.name, self.low, self.high, self._fn = name, np.asarray(low, float), np.asarray(high, float), fn
-
-    def __call__(self, p: Perception) -> np.ndarray:
-        return self._fn(p)
-
-
 class KickEnvTask:
     """The kick scene as a ``NaoEnv`` task, for neural behaviours (the PPO path).
 
@@ -445,12 +435,12 @@ class KickEnvTask:
         self.env: NaoEnv | None = None
         big = 40.0
         self.observation_terms = [
-            _Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
-            _Term("ball", [-big, -big, -1.0], [big, big, 2.0], self._ball),
+            Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
+            Term("ball", [-big, -big, -1.0], [big, big, 2.0], self._ball),
         ]
         if settings.targeted:
-            self.observation_terms += [_Term("target", [-big, -big], [big, big], self._target),
-                                       _Term("target_from_ball", [-big, -big], [big, big], self._target_from_ball)]
+            self.observation_terms += [Term("target", [-big, -big], [big, big], self._target),
+                                       Term("target_from_ball", [-big, -big], [big, big], self._target_from_ball)]
         self._done = False
         self._k = 0
         self._touched_at = 0

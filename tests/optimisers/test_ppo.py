@@ -167,3 +167,35 @@ def test_two_workers_collect_with_the_multi_sync_collector(tmp_path):
     rows = _rows(run / "progress.csv")
     assert [int(row["frames"]) for row in rows] == [128, 256]
     assert "2 worker(s)" in (run / "nao-lab.log").read_text()
+
+
+def test_the_workers_act_with_the_weights_of_the_last_update(tmp_path):
+    """MultiSyncCollector's workers get the new weights (the normaliser's statistics included)
+    after every update: a near-deterministic policy's actions in a batch are the actor's of the
+    weights that update left, not the first ones."""
+    import copy
+
+    from nao_lab.behaviours.networks import make_networks  # noqa: F401  (the modules the workers unpickle)
+    from nao_lab.optimisers.ppo import PpoRun, PpoSettings
+
+    class Spy(PpoRun):
+        seen: list = []
+
+        def _update(self, batch):
+            self.seen.append((batch.clone(), copy.deepcopy(self.actor_body)))
+            return super()._update(batch)
+
+    o = PpoSettings(workers=2, envs_per_worker=2, frames_per_batch=64, minibatch=32, epochs=2, lr=1e-2,
+                    init_log_std=-10.0, total_frames=192, eval_every=100, checkpoint_every=100, summary_trials=0,
+                    logger="none")
+    spec = _spec(GetUpSettings(timeout=1.0), GetUpRewardSettings(name="getup_height"))
+    run = Spy(o, spec, spec, tmp_path, "", 2, "get-up")
+    run.run()
+    (b0, first), (b1, _), (b2, _) = run.seen
+    after_first_update = run.seen[1][1]
+    with torch.no_grad():
+        def acts(body, b):
+            return torch.tanh(body(b["observation"]))
+        assert torch.allclose(acts(first, b0), b0["action"], atol=1e-3)
+        assert torch.allclose(acts(after_first_update, b1), b1["action"], atol=1e-3)
+        assert not torch.allclose(acts(first, b1), b1["action"], atol=1e-3)
