@@ -190,7 +190,7 @@ class PpoRun:
                                 entropy_coeff=o.entropy if o.entropy > 0 else None, critic_coeff=o.critic_coeff,
                                 normalize_advantage=o.normalize_advantage, functional=False)
         self.gae = GAE(gamma=o.gamma, lmbda=o.lmbda, value_network=self.critic, average_gae=False)
-        self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr)
+        self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, foreach=True)  # 7% off an update here
 
     def _collector(self, seed: int):
         from torchrl.collectors import Collector, MultiSyncCollector
@@ -270,6 +270,7 @@ class PpoRun:
         logger = self._logger()
         collector = self._collector(boundary_seed(o.seed, self.iteration))
         stop = None
+        failure: BaseException | None = None
         with _StopRequest() as request:
             try:
                 collector.set_seed(boundary_seed(o.seed, self.iteration))
@@ -282,11 +283,13 @@ class PpoRun:
                     t_batch = time.perf_counter()
                     try:
                         batch = next(batches)
-                    except Exception:
+                    except Exception as err:
                         if request.made:  # a worker took the Ctrl-C too: the finished iterations stand
                             stop = "interrupted"
                             break
-                        raise
+                        failure = err  # a worker died (killed, out of memory): keep what is finished
+                        stop = "a collector worker failed"
+                        break
                     collect_s = time.perf_counter() - t_batch
                     t_update = time.perf_counter()
                     row = self._update(batch)
@@ -315,6 +318,10 @@ class PpoRun:
                 except Exception:  # a worker already gone: nothing more to shut
                     pass
             self.save_checkpoint()  # at the end, or where the interrupt came: a resume re-seeds from here
+        if failure is not None:
+            first = str(failure).strip().splitlines()
+            raise NaoLabError(f"a collector worker failed ({type(failure).__name__}: {first[0] if first else ''}); the "
+                              f"{self.iteration} finished iterations are checkpointed: nao-lab resume={self.out_dir}")
         if stop == "interrupted":
             self.finish(stop)
             log.warning("interrupted after iteration %d (%d frames; checkpoint kept); resume with: nao-lab resume=%s",

@@ -159,14 +159,15 @@ def test_bad_input_is_one_line(args, words, tmp_path):
     assert words in out and "Traceback" not in out
 
 
-def test_two_workers_collect_with_the_multi_sync_collector(tmp_path):
+def test_two_workers_collect_with_the_multi_sync_collector_and_tensorboard_logs(tmp_path):
     run = tmp_path / "run"
     r = _run(*SMALL, "optimiser.workers=2", "optimiser.total_frames=256", "optimiser.summary_trials=0",
-             f"hydra.run.dir={run}")
+             "optimiser.logger=tensorboard", f"hydra.run.dir={run}")
     assert r.returncode == 0, r.stderr[-2000:]
     rows = _rows(run / "progress.csv")
     assert [int(row["frames"]) for row in rows] == [128, 256]
     assert "2 worker(s)" in (run / "nao-lab.log").read_text()
+    assert list((run / "tensorboard").glob("events.out.tfevents.*"))  # TensorBoard's scalars, by config
 
 
 def test_the_workers_act_with_the_weights_of_the_last_update(tmp_path):
@@ -199,3 +200,24 @@ def test_the_workers_act_with_the_weights_of_the_last_update(tmp_path):
         assert torch.allclose(acts(first, b0), b0["action"], atol=1e-3)
         assert torch.allclose(acts(after_first_update, b1), b1["action"], atol=1e-3)
         assert not torch.allclose(acts(first, b1), b1["action"], atol=1e-3)
+
+
+def test_a_killed_collector_worker_is_one_line_and_the_finished_iterations_are_kept(tmp_path):
+    import psutil
+
+    run = tmp_path / "run"
+    proc = subprocess.Popen(NAO_LAB + SMALL + ["optimiser.workers=2", "optimiser.total_frames=1000000",
+                                               "optimiser.checkpoint_every=1000", f"hydra.run.dir={run}"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(_rows(run / "progress.csv") if (run / "progress.csv").exists() else []) < 3:
+        time.sleep(0.5)
+    # a worker: of the spawned children (workers, TorchRL's manager, the resource tracker) the busiest
+    worker = max(psutil.Process(proc.pid).children(), key=lambda c: c.cpu_times().user)
+    worker.kill()
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 2, out[-2000:]
+    line = [ln for ln in out.splitlines() if "[ERROR]" in ln]
+    assert len(line) == 1 and "a collector worker failed" in line[0] and "resume=" in line[0]
+    done = len(_rows(run / "progress.csv"))
+    assert torch.load(run / "checkpoint.pt", weights_only=False)["iteration"] == done >= 3

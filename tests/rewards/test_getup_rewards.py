@@ -73,3 +73,26 @@ def test_eq_5_10_progress_delta_per_step():
     assert getup_progress_delta(0.27, 0.378, standing=False) == pytest.approx(-1.2)
     assert getup_progress_delta(0.27, 0.27, standing=False) == pytest.approx(-1.0)
     assert getup_progress_delta(0.1, 0.5, standing=True) == 2.0
+
+
+def test_the_shaping_terms_by_hand():
+    import numpy as np
+
+    from nao_lab.rewards.getup import joint_speed_cost, upright
+
+    assert upright(0.5) == 0.5  # the torso 60 degrees off vertical
+    # two joints at 57.2958 deg/s (1 rad/s) and 0: mean of squares (1 + 0) / 2
+    assert joint_speed_cost(np.array([np.degrees(1.0), 0.0])) == pytest.approx(0.5)
+
+
+def test_a_reward_setting_is_per_step_or_scores_an_episode_never_both():
+    from nao_lab.rewards.getup import GetUpRewardSettings
+
+    r = GetUpRewardSettings(name="getup_progress_delta")
+    assert r.per_step and r.step(0.378, 0.27, False, 0.54) == pytest.approx(1.2)
+    assert GetUpRewardSettings(name="getup_height").step(0.27, 0.5, False, 0.54) == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="paid per step"):
+        r.score(GetUpTrace((0.3,), 0.3, False, 1.0), 0.54, 0.02, 10.0)
+    assert not GetUpRewardSettings().per_step  # eq. 5.7: one score for the episode
+    with pytest.raises(ValueError, match="must be >= 0"):
+        GetUpRewardSettings(upright_weight=-0.1)
