@@ -152,22 +152,41 @@ def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path):
     (["reward=getup_height"], "is a per-step reward, for a policy"),
     (["optimiser=ppo", "optimiser.minibatch=4096"], "exceeds optimiser.frames_per_batch"),
 ])
-def test_bad_input_is_one_line(args, words, tmp_path):
-    r = _run(*args, f"hydra.run.dir={tmp_path}", cwd=Path(__file__).resolve().parents[2])
-    out = r.stdout + r.stderr  # a config refusal on stderr, a run's on its log (stdout)
-    assert r.returncode == 2, out[-2000:]
-    assert words in out and "Traceback" not in out
+def test_bad_input_is_one_line(args, words, compose, tmp_path, monkeypatch):
+    """Each refusal is a NaoLabError, which the command line prints as one line with exit code 2
+    (tests/test_cli.py checks that path); here before any world or network is built."""
+    from nao_lab.errors import NaoLabError
+    from nao_lab.experiment import run_experiment
+
+    monkeypatch.chdir(Path(__file__).resolve().parents[2])
+    with pytest.raises(NaoLabError, match=words.replace("(", "\\(").replace(".", "\\.")):
+        run_experiment(compose(*args))
 
 
-def test_two_workers_collect_with_the_multi_sync_collector_and_tensorboard_logs(tmp_path):
+def test_two_workers_collect_log_to_tensorboard_and_a_killed_worker_is_one_line(tmp_path):
+    """MultiSyncCollector over 2 workers; TensorBoard's scalars by config; a worker killed mid-run
+    is one line (exit 2) with every finished iteration checkpointed."""
+    import psutil
+
     run = tmp_path / "run"
-    r = _run(*SMALL, "optimiser.workers=2", "optimiser.total_frames=256", "optimiser.summary_trials=0",
-             "optimiser.logger=tensorboard", f"hydra.run.dir={run}")
-    assert r.returncode == 0, r.stderr[-2000:]
+    proc = subprocess.Popen(NAO_LAB + SMALL + ["optimiser.workers=2", "optimiser.total_frames=1000000",
+                                               "optimiser.checkpoint_every=1000", "optimiser.logger=tensorboard",
+                                               f"hydra.run.dir={run}"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(_rows(run / "progress.csv") if (run / "progress.csv").exists() else []) < 3:
+        time.sleep(0.5)
+    # a worker: of the spawned children (workers, TorchRL's manager, the resource tracker) the busiest
+    worker = max(psutil.Process(proc.pid).children(), key=lambda c: c.cpu_times().user)
+    worker.kill()
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 2, out[-2000:]
+    line = [ln for ln in out.splitlines() if "[ERROR]" in ln]
+    assert len(line) == 1 and "a collector worker failed" in line[0] and "resume=" in line[0]
     rows = _rows(run / "progress.csv")
-    assert [int(row["frames"]) for row in rows] == [128, 256]
-    assert "2 worker(s)" in (run / "nao-lab.log").read_text()
-    assert list((run / "tensorboard").glob("events.out.tfevents.*"))  # TensorBoard's scalars, by config
+    assert [int(r["frames"]) for r in rows[:2]] == [128, 256] and "2 worker(s)" in out
+    assert torch.load(run / "checkpoint.pt", weights_only=False)["iteration"] == len(rows) >= 3
+    assert list((run / "tensorboard").glob("events.out.tfevents.*"))
 
 
 def test_the_workers_act_with_the_weights_of_the_last_update(tmp_path):
@@ -201,23 +220,3 @@ def test_the_workers_act_with_the_weights_of_the_last_update(tmp_path):
         assert torch.allclose(acts(after_first_update, b1), b1["action"], atol=1e-3)
         assert not torch.allclose(acts(first, b1), b1["action"], atol=1e-3)
 
-
-def test_a_killed_collector_worker_is_one_line_and_the_finished_iterations_are_kept(tmp_path):
-    import psutil
-
-    run = tmp_path / "run"
-    proc = subprocess.Popen(NAO_LAB + SMALL + ["optimiser.workers=2", "optimiser.total_frames=1000000",
-                                               "optimiser.checkpoint_every=1000", f"hydra.run.dir={run}"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline and len(_rows(run / "progress.csv") if (run / "progress.csv").exists() else []) < 3:
-        time.sleep(0.5)
-    # a worker: of the spawned children (workers, TorchRL's manager, the resource tracker) the busiest
-    worker = max(psutil.Process(proc.pid).children(), key=lambda c: c.cpu_times().user)
-    worker.kill()
-    out, _ = proc.communicate(timeout=120)
-    assert proc.returncode == 2, out[-2000:]
-    line = [ln for ln in out.splitlines() if "[ERROR]" in ln]
-    assert len(line) == 1 and "a collector worker failed" in line[0] and "resume=" in line[0]
-    done = len(_rows(run / "progress.csv"))
-    assert torch.load(run / "checkpoint.pt", weights_only=False)["iteration"] == done >= 3
