@@ -26,7 +26,7 @@ from nao_lab.behaviours.neural import NeuralBehaviourSettings
 from nao_lab.behaviours.settings import BehaviourSettings
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import CmaSettings
-from nao_lab.optimisers.ppo import PpoSettings
+from nao_lab.optimisers.ppo_settings import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings

@@ -29,15 +29,15 @@ import math
 import os
 import time
 from dataclasses import asdict, dataclass
-from enum import StrEnum
 from pathlib import Path
 
 import numpy as np
+import torch
 
-from nao_lab.behaviours.neural import (Activation, Distribution, NeuralBehaviour, PolicyRunner, PolicyShape,
-                                       make_networks, make_policy_env, policy_record)
+from nao_lab.behaviours.neural import (Distribution, NeuralBehaviour, PolicyRunner, PolicyShape, make_networks,
+                                       make_policy_env, policy_record)
 from nao_lab.errors import NaoLabError
-from nao_lab.settings import coerce_fields
+from nao_lab.optimisers.ppo_settings import Logger, PpoSettings  # noqa: F401  (PpoSettings: this optimiser's)
 
 log = logging.getLogger("nao_lab")
 CHECKPOINT = "checkpoint.pt"
@@ -47,74 +47,6 @@ PROGRESS_KEYS = ("iteration", "frames", "episodes", "return_mean", "length_mean"
 EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "score_mean", "fouls_mean")
 
 
-class Logger(StrEnum):
-    csv = "csv"
-    tensorboard = "tensorboard"
-    none = "none"
-
-
-@dataclass(frozen=True)
-class PpoSettings:
-    """The ``optimiser`` group's schema for ``optimiser=ppo``; defaults as ``conf/optimiser/ppo.yaml``
-    (which documents each), Table 5.2's where it gives them."""
-
-    name: str = "ppo"
-    frames_per_batch: int = 2048
-    total_frames: int = 1_000_000
-    max_wall_time: float = 0.0
-    epochs: int = 10
-    minibatch: int = 64
-    lr: float = 1e-4
-    clip: float = 0.1
-    entropy: float = 0.0
-    gamma: float = 0.99
-    lmbda: float = 0.95
-    critic_coeff: float = 0.5
-    max_grad_norm: float = 0.5
-    normalize_advantage: bool = True
-    hidden: tuple[int, ...] = (64, 64)
-    activation: Activation = Activation.tanh
-    distribution: Distribution = Distribution.tanh_normal
-    init_log_std: float = -0.5
-    obs_clip: float = 10.0
-    observe_action: bool = False
-    workers: int = 1
-    envs_per_worker: int = 8
-    seed: int = 0
-    eval_every: int = 10
-    eval_episodes: int = 10
-    checkpoint_every: int = 10
-    logger: Logger = Logger.csv
-    summary_trials: int = 200
-
-    def __post_init__(self) -> None:
-        coerce_fields(self, "optimiser")
-        for key in ("frames_per_batch", "total_frames", "epochs", "minibatch", "eval_every", "eval_episodes",
-                    "checkpoint_every"):
-            if getattr(self, key) < 1:
-                raise ValueError(f"optimiser.{key}={getattr(self, key)} must be >= 1")
-        if self.minibatch > self.frames_per_batch:
-            raise ValueError(f"optimiser.minibatch={self.minibatch} exceeds optimiser.frames_per_batch="
-                             f"{self.frames_per_batch}")
-        if not (self.lr > 0 and self.clip > 0 and 0 < self.gamma <= 1 and 0 <= self.lmbda <= 1):
-            raise ValueError("optimiser.lr and optimiser.clip must be > 0, optimiser.gamma in (0, 1], optimiser.lmbda in [0, 1]")
-        if min(self.entropy, self.critic_coeff, self.max_grad_norm, self.max_wall_time, self.summary_trials) < 0:
-            raise ValueError("optimiser.entropy, critic_coeff, max_grad_norm, max_wall_time and summary_trials must be >= 0")
-        if self.envs_per_worker < 1:
-            raise ValueError(f"optimiser.envs_per_worker={self.envs_per_worker} must be >= 1")
-        if self.frames_per_batch % (self.envs_per_worker * max(1, self.workers)):
-            raise ValueError(f"optimiser.frames_per_batch={self.frames_per_batch} must be a multiple of "
-                             f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")
-        if self.workers < 0:
-            raise ValueError(f"optimiser.workers={self.workers} must be >= 0 (0: all cores)")
-        if not self.hidden or min(self.hidden) < 1:
-            raise ValueError(f"optimiser.hidden={list(self.hidden)} must list layer widths >= 1")
-
-    def shape(self, observations: int, actions: int) -> PolicyShape:
-        return PolicyShape(observations, actions, tuple(self.hidden), self.activation, self.distribution,
-                           self.init_log_std, self.obs_clip)
-
-
 class EnvMaker:
     """A picklable ``create_env_fn`` for the collector's workers: ``envs`` worlds in one batched env."""
 
@@ -122,8 +54,6 @@ class EnvMaker:
         self.spec, self.observe_action, self.seed, self.envs = spec, observe_action, seed, envs
 
     def __call__(self):
-        import torch
-
         from nao_lab.optimisers.torch_env import NaoTorchEnv
 
         torch.set_num_threads(1)  # a worker's policy is small: threads only contend for the 2 cores
@@ -147,8 +77,6 @@ class PpoRun:
 
     def __init__(self, o: PpoSettings, spec, eval_spec, out_dir: Path, config_yaml: str, workers: int,
                  skill: str) -> None:
-        import torch
-
         self.o, self.spec, self.eval_spec, self.out_dir = o, spec, eval_spec, Path(out_dir)
         self.config_yaml, self.workers, self.skill = config_yaml, workers, skill
         torch.set_num_threads(1)
@@ -164,7 +92,6 @@ class PpoRun:
 
     # -- the networks and the loss ---------------------------------------------------------------
     def _build(self) -> None:
-        import torch
         from tensordict.nn import AddStateIndependentNormalScale, TensorDictModule
         from torchrl.data import Bounded
         from torchrl.modules import IndependentNormal, ProbabilisticActor, TanhNormal, ValueOperator
@@ -204,8 +131,6 @@ class PpoRun:
 
     # -- checkpoints --------------------------------------------------------------------------
     def _state(self) -> dict:
-        import torch
-
         return {"iteration": self.iteration, "frames": self.frames, "wall": self.wall, "best_eval": self.best_eval,
                 "actor": self.actor.state_dict(), "critic": self.critic.state_dict(), "optim": self.optim.state_dict(),
                 "torch_rng": torch.get_rng_state(), "config": self.config_yaml, "settings": asdict(self.o),
@@ -216,8 +141,6 @@ class PpoRun:
 
     def _save(self, name: str, data: dict) -> None:
         """Atomic: written beside, then renamed over the old file."""
-        import torch
-
         path = self.out_dir / name
         tmp = path.with_suffix(".tmp")
         torch.save(data, tmp)
@@ -229,8 +152,6 @@ class PpoRun:
 
     @staticmethod
     def load_checkpoint(run_dir: Path) -> dict:
-        import torch
-
         path = Path(run_dir) / CHECKPOINT
         if not path.is_file():
             raise NaoLabError(f"resume={run_dir}: no {CHECKPOINT} there (a PPO run writes one every "
@@ -242,17 +163,13 @@ class PpoRun:
                               "it was not written by a finished checkpoint") from None
 
     def restore(self, ck: dict) -> None:
-        import torch
-
-        if ck["settings"].get("hidden") and tuple(ck["settings"]["hidden"]) != tuple(self.o.hidden):
-            raise NaoLabError("resume: optimiser.hidden differs from the checkpoint's networks")
         self.actor.load_state_dict(ck["actor"])
         self.critic.load_state_dict(ck["critic"])
         self.optim.load_state_dict(ck["optim"])
         self.iteration, self.frames, self.wall = ck["iteration"], ck["frames"], ck["wall"]
         self.best_eval = ck.get("best_eval", -math.inf)
         self._rng = ck["torch_rng"]
-        for name, keys in (("progress.csv", PROGRESS_KEYS), ("evaluation.csv", EVAL_KEYS)):
+        for name in ("progress.csv", "evaluation.csv"):
             _truncate_csv(self.out_dir / name, self.iteration)
 
     # -- the loop -------------------------------------------------------------------------------
@@ -260,8 +177,6 @@ class PpoRun:
         """Train to the budget. Ctrl-C or SIGTERM: the iteration under way finishes (its frames
         are collected in a second or two), a checkpoint is written there and the run exits
         (``KeyboardInterrupt``); a second one stops at once, keeping the last checkpoint."""
-        import torch
-
         o = self.o
         self.out_dir.mkdir(parents=True, exist_ok=True)
         self._rng = None
@@ -339,8 +254,6 @@ class PpoRun:
         return None
 
     def _update(self, batch) -> dict:
-        import torch
-
         o = self.o
         with torch.no_grad():
             self.gae(batch)
@@ -368,8 +281,6 @@ class PpoRun:
         return self._batch_figures(flat, {k: v / steps for k, v in sums.items()})
 
     def _batch_figures(self, flat, losses: dict) -> dict:
-        import torch
-
         done = flat["next", "done"].reshape(-1)
         ended = int(done.sum())
 
@@ -429,7 +340,7 @@ class PpoRun:
                "return_mean": float(np.nanmean([x.fitness for x in outs])), "success_rate": float(figs[:, 0].mean()),
                "score_mean": float(score.mean()) if len(score) else None, "fouls_mean": float(figs[:, 2].mean())}
         _append_csv(self.out_dir / "evaluation.csv", EVAL_KEYS, row)
-        value = _eval_value(row, self.spec)
+        value = _eval_value(row)
         if value > self.best_eval:
             self.best_eval = value
             self._save("best_policy.pt", {"policy": self.policy(), "iteration": self.iteration, "evaluation": row})
@@ -474,7 +385,7 @@ class _StopRequest:
             signal.signal(sig, handler)
 
 
-def _eval_value(row: dict, spec) -> float:
+def _eval_value(row: dict) -> float:
     """Which evaluated policy is best: the success rate, then the fitness (a kick: its fitness)."""
     fit = row["return_mean"] if row["return_mean"] is not None and math.isfinite(row["return_mean"]) else -1e9
     return (row["success_rate"] or 0.0) * 1e3 + fit

@@ -1,0 +1,78 @@
+"""``optimiser=ppo``'s settings (the ``optimiser`` group's schema), apart from the trainer so that
+composing a config does not import torch."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+
+from nao_lab.behaviours.neural import Activation, Distribution, PolicyShape
+from nao_lab.settings import coerce_fields
+
+
+class Logger(StrEnum):
+    csv = "csv"
+    tensorboard = "tensorboard"
+    none = "none"
+
+
+@dataclass(frozen=True)
+class PpoSettings:
+    """The ``optimiser`` group's schema for ``optimiser=ppo``; defaults as ``conf/optimiser/ppo.yaml``
+    (which documents each), Table 5.2's where it gives them."""
+
+    name: str = "ppo"
+    frames_per_batch: int = 2048
+    total_frames: int = 1_000_000
+    max_wall_time: float = 0.0
+    epochs: int = 10
+    minibatch: int = 64
+    lr: float = 1e-4
+    clip: float = 0.1
+    entropy: float = 0.0
+    gamma: float = 0.99
+    lmbda: float = 0.95
+    critic_coeff: float = 0.5
+    max_grad_norm: float = 0.5
+    normalize_advantage: bool = True
+    hidden: tuple[int, ...] = (64, 64)
+    activation: Activation = Activation.tanh
+    distribution: Distribution = Distribution.tanh_normal
+    init_log_std: float = -0.5
+    obs_clip: float = 10.0
+    observe_action: bool = False
+    workers: int = 1
+    envs_per_worker: int = 8
+    seed: int = 0
+    eval_every: int = 10
+    eval_episodes: int = 10
+    checkpoint_every: int = 10
+    logger: Logger = Logger.csv
+    summary_trials: int = 200
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "optimiser")
+        for key in ("frames_per_batch", "total_frames", "epochs", "minibatch", "eval_every", "eval_episodes",
+                    "checkpoint_every"):
+            if getattr(self, key) < 1:
+                raise ValueError(f"optimiser.{key}={getattr(self, key)} must be >= 1")
+        if self.minibatch > self.frames_per_batch:
+            raise ValueError(f"optimiser.minibatch={self.minibatch} exceeds optimiser.frames_per_batch="
+                             f"{self.frames_per_batch}")
+        if not (self.lr > 0 and self.clip > 0 and 0 < self.gamma <= 1 and 0 <= self.lmbda <= 1):
+            raise ValueError("optimiser.lr and optimiser.clip must be > 0, optimiser.gamma in (0, 1], optimiser.lmbda in [0, 1]")
+        if min(self.entropy, self.critic_coeff, self.max_grad_norm, self.max_wall_time, self.summary_trials) < 0:
+            raise ValueError("optimiser.entropy, critic_coeff, max_grad_norm, max_wall_time and summary_trials must be >= 0")
+        if self.envs_per_worker < 1:
+            raise ValueError(f"optimiser.envs_per_worker={self.envs_per_worker} must be >= 1")
+        if self.frames_per_batch % (self.envs_per_worker * max(1, self.workers)):
+            raise ValueError(f"optimiser.frames_per_batch={self.frames_per_batch} must be a multiple of "
+                             f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")
+        if self.workers < 0:
+            raise ValueError(f"optimiser.workers={self.workers} must be >= 0 (0: all cores)")
+        if not self.hidden or min(self.hidden) < 1:
+            raise ValueError(f"optimiser.hidden={list(self.hidden)} must list layer widths >= 1")
+
+    def shape(self, observations: int, actions: int) -> PolicyShape:
+        return PolicyShape(observations, actions, tuple(self.hidden), self.activation, self.distribution,
+                           self.init_log_std, self.obs_clip)
