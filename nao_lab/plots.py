@@ -64,27 +64,51 @@ def plot_fitness(run_dir: Path, title: str = "") -> Path | None:
     return _save(fig, run_dir / "fitness.png")
 
 
+def _smooth(x: np.ndarray, y: np.ndarray, n: int = 20) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) where y is finite (an iteration with no finished episode has none), and y's running
+    mean over the last ``n`` such points."""
+    ok = np.isfinite(y)
+    x, y = x[ok], y[ok]
+    if not len(y):
+        return x, y
+    c = np.cumsum(np.insert(y, 0, 0.0))
+    k = np.arange(1, len(y) + 1)
+    lo = np.maximum(0, k - n)
+    return x, (c[k] - c[lo]) / (k - lo)
+
+
 def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "") -> Path | None:
-    """``learning.png`` of a PPO run: the mean episode return and the success rate (or score) of
-    the training episodes per frame, with the deterministic evaluations' on top."""
+    """``learning.png`` of a PPO run: the training episodes' mean return, and their success rate
+    (or score), per frame (each iteration's, faint, and a running mean over 20 iterations), with
+    the deterministic evaluations' fitness and success rate (or score) on top."""
     p, e = read_generations(progress, "iteration"), read_generations(evaluation, "iteration")
     if not p or not len(p.get("frames", ())):
         return None
     plt = _pyplot()
     fig, (ax, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     x = p["frames"] / 1e6
-    ax.plot(x, p["return_mean"], color="tab:blue", alpha=0.7, label="training episodes")
-    if e and len(e.get("frames", ())):
-        ax.plot(e["frames"] / 1e6, e["return_mean"], "o-", color="tab:red", ms=3, label="evaluation (fitness)")
+    rx, ry = _smooth(x, p["return_mean"], 1)
+    ax.plot(rx, ry, color="tab:blue", alpha=0.25)
+    ax.plot(*_smooth(x, p["return_mean"]), color="tab:blue", label="training episodes' return (running mean)")
     ax.set_xlabel("frames (millions)")
-    ax.set_ylabel("mean episode return")
+    ax.set_ylabel("mean episode return (the training reward)", color="tab:blue")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    evaluated = bool(e) and len(e.get("frames", ())) > 0
+    if evaluated:
+        twin = ax.twinx()
+        twin.plot(e["frames"] / 1e6, e["return_mean"], "o-", color="tab:red", ms=3, label="evaluation: fitness")
+        twin.set_ylabel("evaluation fitness (the slot episode's)", color="tab:red")
+        lines = ax.get_legend_handles_labels()[0] + twin.get_legend_handles_labels()[0]
+        ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="lower right")
+    else:
+        ax.legend(fontsize=8)
     has_success = np.nanmax(np.nan_to_num(p["success_rate"], nan=0.0)) > 0 or "kick" not in skill
     key, label = ("success_rate", "success rate (%)") if has_success else ("score_mean", "score (m)")
     scale = 100.0 if key == "success_rate" else 1.0
-    right.plot(x, scale * p[key], color="tab:green", alpha=0.7, label="training episodes")
-    if e and len(e.get("frames", ())):
+    sx, sy = _smooth(x, scale * p[key], 1)
+    right.plot(sx, sy, color="tab:green", alpha=0.25)
+    right.plot(*_smooth(x, scale * p[key]), color="tab:green", label="training episodes (running mean)")
+    if evaluated:
         right.plot(e["frames"] / 1e6, scale * e[key], "o-", color="tab:red", ms=3, label="evaluation")
     right.set_xlabel("frames (millions)")
     right.set_ylabel(label)

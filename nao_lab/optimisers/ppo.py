@@ -44,7 +44,8 @@ CHECKPOINT = "checkpoint.pt"
 PROGRESS_KEYS = ("iteration", "frames", "episodes", "return_mean", "length_mean", "success_rate", "score_mean",
                  "fouls_mean", "frames_per_s", "collect_s", "update_s", "loss_objective", "loss_critic",
                  "loss_entropy", "entropy", "kl", "clip_fraction", "action_std", "wall_time")
-EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "score_mean", "fouls_mean")
+EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "score_mean", "fouls_mean",
+             "final_height_mean")
 
 
 class EnvMaker:
@@ -338,7 +339,9 @@ class PpoRun:
         score = figs[:, 1][np.isfinite(figs[:, 1])]
         row = {"iteration": self.iteration, "frames": self.frames, "episodes": len(outs),
                "return_mean": float(np.nanmean([x.fitness for x in outs])), "success_rate": float(figs[:, 0].mean()),
-               "score_mean": float(score.mean()) if len(score) else None, "fouls_mean": float(figs[:, 2].mean())}
+               "score_mean": float(score.mean()) if len(score) else None, "fouls_mean": float(figs[:, 2].mean()),
+               # the get-up's head at the end: a policy that sits ends near 0.3 m, one that stands at 0.54
+               "final_height_mean": float(np.mean([x.final_height for x in outs])) if hasattr(outs[0], "final_height") else None}
         _append_csv(self.out_dir / "evaluation.csv", EVAL_KEYS, row)
         value = _eval_value(row)
         if value > self.best_eval:
@@ -397,6 +400,16 @@ def _fmt(v) -> str:
 
 def _append_csv(path: Path, keys: tuple[str, ...], row: dict) -> None:
     new = not path.exists()
+    if not new:  # a file begun by an older nao-lab with fewer columns: rewritten with them all
+        with open(path, newline="") as f:
+            header = next(csv.reader(f), [])
+        if tuple(header) != keys:
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+            with open(path, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+                w.writeheader()
+                w.writerows(rows)
     with open(path, "a", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         if new:
