@@ -1,0 +1,9 @@
+- optimiser=ppo
+- sim=mujoco
+- task.fall=either
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.total_frames=5000000
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- reward=getup_height

@@ -1,0 +1,9 @@
+- optimiser=ppo
+- sim=mujoco
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.total_frames=2000000
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- task=kick
+- reward=kick_sparse
