@@ -88,4 +88,22 @@ def played_policy(cfg: DictConfig):
             mine[group] = made[group]
     played = typed(mine)
     recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
-    return played, build_parts(played), policy, recorded
+    parts = build_parts(played)
+    _check_fits(policy, world_spec(played, parts, neural=True, observe_action=policy.observe_action), path)
+    return played, parts, policy, recorded
+
+
+def _check_fits(policy: NeuralBehaviour, spec, path) -> None:
+    """A policy plays only a world whose observations and actions it was made for (another task or
+    robot type set on the command line may not be)."""
+    from nao_lab.behaviours.neural import make_policy_env
+
+    env = make_policy_env(spec, policy.observe_action)
+    try:
+        n_obs, n_act = env.observation_space.shape[0], env.action_space.shape[0]
+    finally:
+        env.close()
+    if (n_obs, n_act) != (policy.shape.observations, policy.shape.actions):
+        raise NaoLabError(f"behaviour.checkpoint={path}: the policy takes {policy.shape.observations} observations and "
+                          f"gives {policy.shape.actions} actions; this world ({spec.task.name}, robot type "
+                          f"{spec.robot_type}) has {n_obs} and {n_act}")

@@ -136,6 +136,10 @@ def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path):
     again = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "evaluate.trials=4",
                  "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval2'}")
     assert json.loads((tmp_path / "eval2" / "evaluation.json").read_text())["fitness_mean"] == result["fitness_mean"]
+    # a world it was not made for (robot type 4 has two toe joints more) is one line
+    r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "robot=nao4",
+             f"hydra.run.dir={tmp_path / 'eval3'}")
+    assert r.returncode == 2 and "the policy takes 32 observations and gives 20 actions" in r.stdout + r.stderr
     # and watched: mode=replay records the policy's episode for Rerun
     r = _run("mode=replay", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}",
              f"hydra.run.dir={tmp_path / 'replay'}")
