@@ -1,0 +1,5 @@
+- mode=evaluate
+- behaviour=neural
+- behaviour.checkpoint=experiments/ppo/getup_height/policy.pt
+- evaluate.trials=200
+- evaluate.workers=2
