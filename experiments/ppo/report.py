@@ -16,7 +16,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
-from nao_lab.plots import _pyplot, read_generations  # noqa: E402
+from nao_lab.plots import _pyplot, _smooth, read_generations  # noqa: E402
 
 # run directory -> what it is (the dissertation's setup first, then the attempts)
 RUNS = {
@@ -72,14 +72,14 @@ def main() -> None:
         fig, (ax, right) = plt.subplots(1, 2, figsize=(12, 4.5))
         for name, p in curves.items():
             x = p["frames"] / 1e6
-            ret = p["return_mean"]
+            rx, ret = _smooth(x, p["return_mean"])  # a running mean over 20 iterations with episodes
             scale = np.nanmax(np.abs(ret)) or 1.0
-            ax.plot(x, ret / scale, label=f"{name} (/ {scale:.3g})", alpha=0.8)
-            right.plot(x, 100 * np.nan_to_num(p["success_rate"], nan=0.0), label=name, alpha=0.8)
+            ax.plot(rx, ret / scale, label=f"{name} (/ {scale:.3g})", alpha=0.8)
+            right.plot(*_smooth(x, 100 * p["success_rate"]), label=name, alpha=0.8)
         ax.set_xlabel("frames (millions)")
-        ax.set_ylabel("mean training return (scaled to its largest)")
+        ax.set_ylabel("mean training return, running mean (scaled to its largest)")
         right.set_xlabel("frames (millions)")
-        right.set_ylabel("training episodes successful (%)")
+        right.set_ylabel("successful training episodes (%, running mean)")
         for a in (ax, right):
             a.grid(alpha=0.3)
             a.legend(fontsize=7)
