@@ -35,8 +35,11 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
     if not isinstance(o, PpoSettings):
         raise NaoLabError(f"resume={cfg.resume}: a PPO run's checkpoint, but optimiser={o.name}")
     parts = build_parts(cfg)
-    spec = world_spec(cfg, parts, neural=True, observe_action=o.observe_action)
-    eval_spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=o.observe_action)
+    spec, eval_spec = policy_worlds(cfg, parts, o)
+    if o.teachers and checkpoint is None:  # their mistakes before any network is built
+        from nao_lab.optimisers.imitation import load_teachers
+
+        load_teachers(o.teachers, spec.task, parts.robot)
     workers = worker_count(o.workers, "optimiser.workers")
     skill = SKILL[cfg.task.name]
     log.info("training a %s policy (%s) with PPO on %s: %d frames per batch, %d worker(s), budget %d frames; results in %s",
@@ -64,12 +67,20 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
         record["result_fitness_mean"] = float(np.nanmean([x.fitness for x in outs]))
         log.info("result (policy.pt): %s", figures_line(record))
     record.update(result="policy.pt", total_iterations=run.iteration, frames=run.frames, wall_time=run.wall,
+                  imitation_frames=run.imitation_frames,
                   stop=stop, best_evaluation=run.best_eval if np.isfinite(run.best_eval) else None)
     write_json(out_dir / "summary.json", record)
     log.info("results in %s: policy.pt (evaluate: nao-lab mode=evaluate behaviour=neural behaviour.checkpoint=%s), "
              "best_policy.pt, progress.csv, evaluation.csv, learning.png, summary.json, checkpoint.pt",
              out_dir, out_dir / "policy.pt")
     return float(record.get("result_fitness_mean", np.nan))
+
+
+def policy_worlds(cfg: DictConfig, parts, o: PpoSettings):
+    """(the training world, the evaluation's): the training world has the search's noise, or the
+    evaluation's with ``optimiser.noisy_training`` (domain randomisation)."""
+    spec = world_spec(cfg, parts, evaluation=o.noisy_training, neural=True, observe_action=o.observe_action)
+    return spec, world_spec(cfg, parts, evaluation=True, neural=True, observe_action=o.observe_action)
 
 
 def played_policy(cfg: DictConfig):

@@ -22,6 +22,7 @@ distribution: tanh_normal  # tanh_normal (squashed into [-1, 1]) | clipped_norma
 init_log_std: -0.5      # initial log standard deviation of the actions (state independent, learned)
 obs_clip: 10.0          # normalised observations are clipped to +-this
 observe_action: false   # the previous action joins the observation
+noisy_training: false   # train in the evaluation's noisy world (evaluate.*: beam, joint and command noise): domain randomisation
 workers: 1              # collector processes, one environment each (MultiSyncCollector); 1 = in this process; 0 = all cores
 envs_per_worker: 8      # worlds stepped in turn by each worker, one batched TorchRL env (its per-step cost shared); batch = workers x envs x steps
 seed: 0                 # torch's seed and the environments' episode seeds
@@ -30,3 +31,12 @@ eval_episodes: 10       # episodes per evaluation, seeds 0.. of the training wor
 checkpoint_every: 10    # iterations between checkpoints (also at the end and on Ctrl-C / SIGTERM)
 logger: csv             # TorchRL's logger beside progress.csv: csv | tensorboard | none
 summary_trials: 200     # fresh noisy trials of the final policy, with evaluate's noise, for summary.json
+init_policy: null       # a policy.pt / checkpoint.pt of an earlier run (same networks) to start from: a curriculum's next stage
+# Behaviour cloning before PPO (nao_lab/optimisers/imitation.py): the policy first imitates slot get-ups
+teachers: []            # slot get-up XMLs (one per side; each file's task.fall says which); [] = start from random weights
+teacher_episodes: 32    # demonstration episodes per teacher, in the training world
+teacher_noise: 0.0      # std of noise added to a teacher's executed action (action units, [-1, 1]; the label stays clean): 0.02 already fells most get-ups
+imitation_epochs: 100   # passes over the demonstrations
+imitation_minibatch: 256  # demonstrations per gradient step
+imitation_lr: 0.001     # Adam's learning rate for cloning
+imitation_rounds: 0     # DAgger rounds: the clone plays, the teacher labels the states it reaches, the clone is refitted

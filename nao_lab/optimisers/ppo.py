@@ -44,6 +44,7 @@ CHECKPOINT = "checkpoint.pt"
 PROGRESS_KEYS = ("iteration", "frames", "episodes", "return_mean", "length_mean", "success_rate", "score_mean",
                  "fouls_mean", "frames_per_s", "collect_s", "update_s", "loss_objective", "loss_critic",
                  "loss_entropy", "entropy", "kl", "clip_fraction", "action_std", "wall_time")
+IMITATION_KEYS = ("round", "epoch", "episodes", "stood", "samples", "actor_mse", "critic_mse")
 EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "score_mean", "fouls_mean",
              "final_height_mean")
 
@@ -90,6 +91,7 @@ class PpoRun:
         self.iteration = self.frames = 0
         self.wall = 0.0
         self.best_eval = -math.inf
+        self.imitation_frames = 0  # the teachers' demonstrated cycles (optimiser.teachers), apart from the budget
 
     # -- the networks and the loss ---------------------------------------------------------------
     def _build(self) -> None:
@@ -100,7 +102,8 @@ class PpoRun:
         from torchrl.objectives.value import GAE
 
         o = self.o
-        self.norm, self.actor_body, critic_body = make_networks(self.shape)
+        self.norm, self.actor_body, self.critic_body = make_networks(self.shape)
+        critic_body = self.critic_body
         scale = AddStateIndependentNormalScale(self.act_dim, init_value=o.init_log_std)
         module = TensorDictModule(torch.nn.Sequential(self.actor_body, scale), in_keys=["observation"],
                                   out_keys=["loc", "scale"])
@@ -135,7 +138,8 @@ class PpoRun:
         return {"iteration": self.iteration, "frames": self.frames, "wall": self.wall, "best_eval": self.best_eval,
                 "actor": self.actor.state_dict(), "critic": self.critic.state_dict(), "optim": self.optim.state_dict(),
                 "torch_rng": torch.get_rng_state(), "config": self.config_yaml, "settings": asdict(self.o),
-                "policy": self.policy(), "workers": self.workers}
+                "policy": self.policy(), "workers": self.workers,
+                "imitation_frames": self.imitation_frames}
 
     def policy(self) -> dict:
         return policy_record(self.shape, self.actor_body, self.config_yaml, self.o.observe_action)
@@ -169,6 +173,7 @@ class PpoRun:
         self.optim.load_state_dict(ck["optim"])
         self.iteration, self.frames, self.wall = ck["iteration"], ck["frames"], ck["wall"]
         self.best_eval = ck.get("best_eval", -math.inf)
+        self.imitation_frames = ck.get("imitation_frames", 0)
         self._rng = ck["torch_rng"]
         for name in ("progress.csv", "evaluation.csv"):
             _truncate_csv(self.out_dir / name, self.iteration)
@@ -183,6 +188,10 @@ class PpoRun:
         self._rng = None
         if checkpoint is not None:
             self.restore(checkpoint)
+        elif o.init_policy:
+            self.start_from(o.init_policy)
+        elif o.teachers:
+            self.imitate()
         logger = self._logger()
         collector = self._collector(boundary_seed(o.seed, self.iteration))
         stop = None
@@ -245,6 +254,58 @@ class PpoRun:
             raise KeyboardInterrupt
         log.info("stopped after iteration %d (%d frames, %.0f s): %s", self.iteration, self.frames, self.wall, stop)
         return self.finish(stop)
+
+    def start_from(self, path: str) -> None:
+        """``optimiser.init_policy``: the networks of an earlier run (a checkpoint's critic too, and
+        the normaliser's statistics); one line if the file does not fit these networks."""
+        from nao_lab.config import project_path
+
+        file = project_path(path)
+        behaviour = NeuralBehaviour.load(file)  # one line for a missing or foreign file
+        if (behaviour.shape.observations, behaviour.shape.actions, tuple(behaviour.shape.hidden)) != \
+                (self.shape.observations, self.shape.actions, tuple(self.shape.hidden)):
+            raise NaoLabError(f"optimiser.init_policy={path}: its networks ({behaviour.shape.observations} observations, "
+                              f"hidden {list(behaviour.shape.hidden)}, {behaviour.shape.actions} actions) do not fit "
+                              f"this run's ({self.shape.observations}, {list(self.shape.hidden)}, {self.shape.actions})")
+        self.actor_body.load_state_dict({k: torch.as_tensor(v) for k, v in behaviour.weights.items()})
+        data = torch.load(file, map_location="cpu", weights_only=False)
+        if "critic" in data:  # a checkpoint: its value network too (the same shape: checked above)
+            self.critic.load_state_dict(data["critic"])
+            prefix = "module.0.module.1."  # the learned action noise (the policy file has only the body)
+            self.scale.load_state_dict({k[len(prefix):]: v for k, v in data["actor"].items() if k.startswith(prefix)})
+        log.info("starting from the networks of %s", path)
+
+    def imitate(self) -> None:
+        """The warm start (``optimiser.teachers``; nao_lab/optimisers/imitation.py): demonstrations,
+        cloning, DAgger rounds; ``imitation.csv`` gets a row per epoch, ``evaluation.csv`` the
+        clone's evaluation at iteration 0, and a checkpoint keeps the clone (a resume starts there)."""
+        from nao_lab.optimisers.imitation import clone, demonstrate, load_teachers
+        from nao_lab.robot.model import build_robot
+
+        o = self.o
+        teachers = load_teachers(o.teachers, self.spec.task, build_robot(self.spec.robot_type))
+        gen = torch.Generator().manual_seed(o.seed)
+        squash = o.distribution == Distribution.tanh_normal
+        demos = None
+        for rnd in range(o.imitation_rounds + 1):
+            t0 = time.perf_counter()
+            student = self.behaviour() if rnd else None
+            more = demonstrate(self.spec, o.observe_action, teachers, o.teacher_episodes, o.seed + rnd, o.gamma,
+                               o.teacher_noise, student)
+            log.info("imitation round %d: %d episodes, %d cycles (%s stood, %.0f s)", rnd, more.episodes, len(more.obs),
+                     f"{more.stood}/{more.episodes}", time.perf_counter() - t0)
+            demos = more if demos is None else demos.join(more)
+            self.norm.update(torch.as_tensor(more.obs))
+            rows = clone(self.actor_body, self.critic_body, squash, demos, o.imitation_epochs,
+                         o.imitation_lr, o.imitation_minibatch, gen)
+            for row in rows:
+                _append_csv(self.out_dir / "imitation.csv", IMITATION_KEYS,
+                            dict(row, round=rnd, episodes=demos.episodes, stood=more.stood))
+            log.info("imitation round %d: actor mse %.4f, critic mse %.4f after %d epochs", rnd, rows[-1]["actor_mse"],
+                     rows[-1]["critic_mse"], len(rows))
+        self.imitation_frames = len(demos.obs)
+        self.evaluate()
+        self.save_checkpoint()
 
     def _stop(self) -> str | None:
         o = self.o

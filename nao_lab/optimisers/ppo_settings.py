@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import Optional
 
 from nao_lab.behaviours.neural import Activation, Distribution, PolicyShape
 from nao_lab.settings import coerce_fields
@@ -41,6 +42,7 @@ class PpoSettings:
     init_log_std: float = -0.5
     obs_clip: float = 10.0
     observe_action: bool = False
+    noisy_training: bool = False
     workers: int = 1
     envs_per_worker: int = 8
     seed: int = 0
@@ -49,6 +51,14 @@ class PpoSettings:
     checkpoint_every: int = 10
     logger: Logger = Logger.csv
     summary_trials: int = 200
+    init_policy: Optional[str] = None
+    teachers: tuple[str, ...] = ()
+    teacher_episodes: int = 32
+    teacher_noise: float = 0.0
+    imitation_epochs: int = 100
+    imitation_minibatch: int = 256
+    imitation_lr: float = 1e-3
+    imitation_rounds: int = 0
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")
@@ -63,6 +73,12 @@ class PpoSettings:
             raise ValueError("optimiser.lr and optimiser.clip must be > 0, optimiser.gamma in (0, 1], optimiser.lmbda in [0, 1]")
         if min(self.entropy, self.critic_coeff, self.max_grad_norm, self.max_wall_time, self.summary_trials) < 0:
             raise ValueError("optimiser.entropy, critic_coeff, max_grad_norm, max_wall_time and summary_trials must be >= 0")
+        if min(self.teacher_episodes, self.imitation_epochs, self.imitation_minibatch) < 1 or \
+                min(self.teacher_noise, self.imitation_rounds) < 0 or not self.imitation_lr > 0:
+            raise ValueError("optimiser.teacher_episodes, imitation_epochs and imitation_minibatch must be >= 1, "
+                             "teacher_noise and imitation_rounds >= 0, imitation_lr > 0")
+        if self.init_policy and self.teachers:
+            raise ValueError("optimiser.init_policy and optimiser.teachers are two warm starts: choose one")
         if self.envs_per_worker < 1:
             raise ValueError(f"optimiser.envs_per_worker={self.envs_per_worker} must be >= 1")
         if self.frames_per_batch % (self.envs_per_worker * max(1, self.workers)):

@@ -148,6 +148,7 @@ class GetUpRewardSettings:
     gamma: float = 0.98  # eq. 5.7's discount (getup_discounted only)
     upright_weight: float = 0.0  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
     joint_speed_weight: float = 0.0  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
+    stand_to_timeout: bool = False  # per-step rewards: the stand that ends an episode pays standing's reward to the timeout
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
@@ -166,6 +167,15 @@ class GetUpRewardSettings:
         if self.name == GetUpReward.getup_height:
             return getup_height(h, standing_height)
         return STEP_REWARDS[self.name](h, h_best, standing, standing_height)
+
+    def rest_of_stand(self, cycles_left: int, standing_height: float) -> float:
+        """``stand_to_timeout`` (ours): what the cycles left to the timeout would have paid standing,
+        paid on the cycle a stable stand ends the episode. Without it a per-step reward makes standing
+        a loss: the stand ends the episode, and with it every later cycle's reward (eq. 5.8 pays
+        sitting on at about 0.5 a cycle; the dissertation's policy sat)."""
+        if not self.per_step:
+            raise ValueError(f"reward={self.name} is paid once: stand_to_timeout is for the per-step rewards")
+        return self.step(standing_height, standing_height, True, standing_height) * max(0, cycles_left)
 
     def score(self, trace: GetUpTrace, standing: float, tolerance: float, limit: float) -> float:
         """The reward of ``trace``, each parameter passed to the equation that takes it."""

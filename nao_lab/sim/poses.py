@@ -8,7 +8,7 @@ start from and end in these poses.
 Start poses: standing in the zero pose or FC Portugal's bent-knee stance, lying face up or
 face down (placed, then settled), and a real fall from standing forward or backward (FC
 Portugal's Fall_Front / Fall_Back targets tracked from its Zero pose until the robot lies
-still), optionally followed by FC Portugal's Get_Up state 0 (its Zero pose until reached and the
+still), crouching and sitting (a policy's easier get-up starts: placed upright, held until still), optionally followed by FC Portugal's Get_Up state 0 (its Zero pose until reached and the
 gyro calm: what its get-ups start from on the server, simspark_traces' ``getup_zero`` phase).
 The simulator builds each one the first time it is asked for and snapshots it.
 """
@@ -33,6 +33,10 @@ FCP_POSES: dict[str, dict[int, float]] = {
     "fall_front": {14: -90, 15: -90, 18: 90, 19: 90, 10: 45, 11: 45},
     # deep squat (for tests and the referee): thighs up, knees fully bent, arms down
     "squat": {14: -90, 15: -90, 18: 90, 19: 90, 6: 100, 7: 100, 8: -130, 9: -130, 10: 60, 11: 60},
+    # a policy's easier get-up starts: crouched on flat feet (hip + knee + ankle = 0), and sitting on the
+    # ground with the legs forward
+    "crouch": {14: -90, 15: -90, 18: 90, 19: 90, 6: 60, 7: 60, 8: -120, 9: -120, 10: 60, 11: 60},
+    "sitting": {14: -90, 15: -90, 18: 90, 19: 90, 6: 90, 7: 90, 8: -10, 9: -10},
 }
 
 
@@ -41,7 +45,7 @@ Pose = StrEnum("Pose", {name: name for name in FCP_POSES})
 # the start poses as a choice (``env.start_pose``)
 StartPoseName = StrEnum("StartPoseName", {name: name for name in (
     "standing_zero", "standing_bent_knees", "lying_face_up", "lying_face_down", "fall_back", "fall_forward",
-    "fall_back_zero", "fall_forward_zero")})
+    "fall_back_zero", "fall_forward_zero", "crouching", "sitting")})
 
 
 def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
@@ -99,6 +103,8 @@ START_POSES: dict[str, StartPose] = {
                                 max_time=4.0, ready_joints="fcp_zero"),
     "fall_forward_zero": StartPose("fall_forward_zero", "fcp_zero", settle_joints="fall_front", settle_time=1.0,
                                    until_still=True, max_time=4.0, ready_joints="fcp_zero"),
+    "crouching": StartPose("crouching", "crouch", settle_time=0.5, until_still=True, max_time=3.0),
+    "sitting": StartPose("sitting", "sitting", settle_time=0.5, until_still=True, max_time=3.0, drop=0.01),
 }
 
 

@@ -29,7 +29,7 @@ from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, G
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.recorders.records import outcome_terms
 from nao_lab.settings import choices, coerce_fields
-from nao_lab.sim.poses import Pose, named_joint_angles
+from nao_lab.sim.poses import Pose, StartPoseName, named_joint_angles
 from nao_lab.stats import wilson_interval
 
 
@@ -71,6 +71,9 @@ class GetUpSettings:
     near_foul_depth: float = 0.0  # m of self-penetration (beyond resting overlap) that is still free of near_foul_penalty
     near_foul_penalty: float = 0.0  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
     sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
+    observe_time: bool = False  # a policy's observation: the time since the episode began joins it
+    extra_starts: tuple[StartPoseName, ...] = ()  # a policy's other start poses (crouching, sitting), beside the fall
+    extra_share: float = 0.5  # the share of a policy's episodes that start from one of extra_starts
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("fall", "start", "after_pose", "after_move")
@@ -87,6 +90,11 @@ class GetUpSettings:
                 raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
         if not self.standing_height > 0:
             raise ValueError(f"task.standing_height={self.standing_height} must be > 0 m")
+        bad = [str(x) for x in self.extra_starts if str(x) not in StartPoseName.__members__]
+        if bad:
+            raise ValueError(f"task.extra_starts: {bad[0]!r} is no start pose: choose from {choices(StartPoseName)}")
+        if not 0 <= self.extra_share <= 1:
+            raise ValueError(f"task.extra_share={self.extra_share} must be within [0, 1]")
 
     @property
     def start_pose(self) -> str:
@@ -211,6 +219,8 @@ def check_reward(r, neural: bool = False) -> GetUpRewardSettings:
     its end, so the per-step rewards are the policy's); one line saying which are otherwise."""
     if not isinstance(r, GetUpRewardSettings):
         raise ValueError(f"reward={r.name} is not a get-up reward: choose one of {choices(GetUpReward)}")
+    if r.stand_to_timeout and not r.per_step:
+        raise ValueError(f"reward.stand_to_timeout is for the per-step rewards; reward={r.name} is paid once")
     if r.per_step and not neural:
         raise ValueError(f"reward={r.name} is a per-step reward, for a policy (optimiser=ppo); a slot behaviour is "
                          f"scored once: choose one of {', '.join(x.value for x in GetUpReward if x.value not in PER_STEP)}")
@@ -221,6 +231,8 @@ def check_settings(s: GetUpSettings, neural: bool = False) -> None:
     if s.fall == Fall.either and not neural:
         raise ValueError("task.fall=either draws a side per episode, for a policy (optimiser=ppo); a slot "
                          "behaviour gets up from one side: choose back or front")
+    if s.extra_starts and not neural:
+        raise ValueError("task.extra_starts are a policy's (optimiser=ppo); a slot behaviour starts from its fall")
 
 
 class GetUpTask:
@@ -290,7 +302,7 @@ class GetUpEnvTask:
     stood stably, or lies still for ``still_time`` (stuck), both judged by ``StandJudge`` as in the
     slot episode; the environment truncates it at ``timeout``. Observation terms (after the base
     environment's): the head height (m) and the world's up axis in the torso frame (what the
-    accelerometer estimates at rest). Reward (``reward``): a per-step equation every cycle, or a sparse one (a slot
+    accelerometer estimates at rest), and with ``observe_time`` the time since the episode began (s). Reward (``reward``): a per-step equation every cycle, or a sparse one (a slot
     episode's score, eq. 5.4-5.7) once, on the episode's last step (terminated or truncated);
     the foul penalty on the cycle a foul begins; the shaping terms with weight > 0. ``info``
     carries each term as ``reward_<name>``, summing to the reward.
@@ -302,6 +314,8 @@ class GetUpEnvTask:
             Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
             Term("up", [-1.0] * 3, [1.0] * 3, lambda p: np.asarray(p.torso_rot[2, :], float)),
         ]
+        if settings.observe_time:  # a clock: what lets a policy play a timed key-frame motion (a slot teacher's)
+            self.observation_terms.append(Term("time", [0.0], [settings.timeout], lambda p: np.array([p.time])))
         self.env: NaoEnv | None = None
         self.judge: StandJudge | None = None
         self._heights: list[float] = []
@@ -312,7 +326,10 @@ class GetUpEnvTask:
         self.outcome: GetUpOutcome | None = None  # the last finished episode's, as a slot episode's
 
     def start_pose(self, rng: np.random.Generator) -> str:
-        poses = self.settings.start_poses
+        """This episode's start: a fall (either side: drawn), or with ``extra_share`` one of ``extra_starts``."""
+        s = self.settings
+        extra = s.extra_starts and (s.extra_share >= 1 or rng.random() < s.extra_share)
+        poses = tuple(str(x) for x in s.extra_starts) if extra else s.start_poses
         return poses[int(rng.integers(len(poses)))] if len(poses) > 1 else poses[0]
 
     def on_reset(self, env: NaoEnv, p) -> None:
@@ -320,6 +337,7 @@ class GetUpEnvTask:
         if self.judge is None:
             self.judge = StandJudge(self.settings, env.sim.cycle)
         self.judge.reset()
+        self._limit = env.max_cycles or round(self.settings.timeout / env.sim.cycle)
         self._heights = [float(p.head_pos[2])]
         self._h_best = float(p.head_pos[2])
         self._done, self._k, self._airborne, self.outcome = False, 0, 0, None
@@ -345,6 +363,8 @@ class GetUpEnvTask:
             terms["joint_speed"] = -r.joint_speed_weight * joint_speed_cost(p.qd)
         if p.fouls:
             terms["fouls"] = -s.foul_penalty * len(p.fouls)
+        if stood and r.per_step and r.stand_to_timeout:
+            terms["stand_to_timeout"] = r.rest_of_stand(self._limit - self._k, s.standing_height)
         if self._done or truncating or p.sim_failed:
             self.outcome = self._finish(p)
             if not r.per_step:

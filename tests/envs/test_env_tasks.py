@@ -4,6 +4,7 @@ rewards by ``reward=`` whose ``info`` terms sum to the reward, no degenerate opt
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,6 +17,7 @@ from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
 from nao_lab.rewards.getup import GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.sim.poses import named_joint_angles
+from nao_lab.optimisers.imitation import SlotTeacher
 from nao_lab.tasks.getup import GetUpSettings, StandJudge
 from nao_lab.tasks.kick import KickSettings
 from tests.conftest import ROOT
@@ -88,14 +90,25 @@ def test_the_getup_environment_stands_where_the_slot_episode_stands():
     expected = slot.task.run(behaviour, seed=3)
     slot.close()
     assert expected.stood
-    env = make_policy_env(_spec(task, GetUpRewardSettings(name="getup_height"), sim))
-    steps, terminated, truncated = _play(env, _slot_targets(behaviour, task.after_pose, task.after_move), seed=3)
+    reward = GetUpRewardSettings(name="getup_height", stand_to_timeout=True)
+    env = make_policy_env(_spec(replace(task, observe_time=True), reward, sim))
+    teacher = SlotTeacher(behaviour, task.after_pose, task.after_move)  # the imitation's teacher (optimiser.teachers)
+
+    def targets_of(e, k):
+        if k == 0:
+            teacher.start(e)
+        return teacher.targets(e)
+
+    steps, terminated, truncated = _play(env, targets_of, seed=3)
     got = env.task.outcome
     env.close()
     assert terminated and not truncated and got.stood
     assert got.dt == pytest.approx(expected.dt, abs=0.021)  # within a cycle (the env holds the head at 0)
     heights = [info["head_height"] for _, info in steps]
     assert [info["reward_getup_height"] for _, info in steps] == pytest.approx([min(h, 0.54) / 0.54 for h in heights])
+    # the stand that ends the episode pays standing's reward for the cycles left to the 10 s timeout
+    rest = [info.get("reward_stand_to_timeout") for _, info in steps]
+    assert rest[:-1] == [None] * (len(steps) - 1) and rest[-1] == pytest.approx(500 - len(steps))
 
 
 @pytest.mark.parametrize("reward", ["getup_height", "getup_progress", "getup_progress_delta", "getup_discounted"])
@@ -174,3 +187,28 @@ def test_kick_shaping_terms_sum_to_the_reward_and_the_untouched_ball_ends_the_ep
     assert any("reward_approach" in i for _, i in steps) and "reward_kick_sparse" in steps[-1][1]
     with pytest.raises(ValueError, match="kick_slot_gated gates on a behaviour's slots"):
         _kick_env(KickRewardSettings(name="kick_slot_gated"))
+
+
+def test_a_policy_may_see_the_clock_and_start_crouching_or_sitting():
+    """``task.observe_time``: the last observation term is the episode's time; ``task.extra_starts``
+    with ``extra_share=1``: every episode starts from one of them (head at crouching's or sitting's
+    height, torso upright), and a slot behaviour refuses them in one line."""
+    from nao_lab.tasks import check
+    from nao_lab.robot.model import build_robot
+
+    task = GetUpSettings(fall="either", timeout=1.0, observe_time=True, extra_starts=("crouching", "sitting"),
+                         extra_share=1.0)
+    env = make_policy_env(_spec(task, GetUpRewardSettings(name="getup_height"), preset("sim", "mujoco")))
+    heights = set()
+    for seed in range(6):
+        obs, _ = env.reset(seed=seed)
+        assert obs[-1] == 0.0
+        heights.add(round(env.sim.last.head_pos[2], 2))
+        assert env.sim.last.torso_rot[2, 2] > math.cos(math.radians(20))
+        for k in range(1, 4):
+            obs, *_ = env.step(env.commanded)
+            assert obs[-1] == pytest.approx(0.02 * k)
+    env.close()
+    assert len(heights) == 2 and min(heights) > 0.25 and max(heights) < 0.5  # both drawn, neither lying nor standing
+    with pytest.raises(ValueError, match="task.extra_starts are a policy's"):
+        check(replace(task, fall="back"), GetUpRewardSettings(), build_robot(0), False)

@@ -96,3 +96,15 @@ def test_a_reward_setting_is_per_step_or_scores_an_episode_never_both():
     assert not GetUpRewardSettings().per_step  # eq. 5.7: one score for the episode
     with pytest.raises(ValueError, match="must be >= 0"):
         GetUpRewardSettings(upright_weight=-0.1)
+
+
+def test_the_rest_of_a_stand_is_paid_at_the_standing_rate():
+    """``stand_to_timeout`` (ours): a stand with 400 cycles left pays what 400 standing cycles
+    would have: eq. 5.8 1 each, eq. 5.9 / 5.10 2 each; a reward paid once has no rest to pay."""
+    from nao_lab.rewards.getup import GetUpRewardSettings
+
+    assert GetUpRewardSettings(name="getup_height").rest_of_stand(400, 0.54) == pytest.approx(400.0)
+    assert GetUpRewardSettings(name="getup_progress").rest_of_stand(3, 0.54) == pytest.approx(6.0)
+    assert GetUpRewardSettings(name="getup_progress_delta").rest_of_stand(0, 0.54) == 0.0
+    with pytest.raises(ValueError, match="stand_to_timeout is for the per-step rewards"):
+        GetUpRewardSettings().rest_of_stand(10, 0.54)

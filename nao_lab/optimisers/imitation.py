@@ -1,0 +1,180 @@
+"""Behaviour cloning before PPO (``optimiser.teachers``): a policy's warm start from slot behaviours.
+
+PPO from a random policy never found a stand (experiments/ppo/README.md). Here the policy first
+imitates slot get-ups that do stand (one per side, each file's recorded ``task.fall`` choosing
+its side), in the training world and with its observations: ``demonstrate`` plays each teacher
+through the policy's own environment (the slot task's targets, cycle by cycle: the behaviour,
+then the move to its after-pose), with ``teacher_noise`` added to what is executed but not to
+the label, so the states around the teacher's path are seen too. ``clone`` fits the actor's
+deterministic action to the labels and the critic to the demonstrations' discounted returns
+(the environment's own reward), once the normaliser has taken in their observations. Optional
+DAgger rounds (``imitation_rounds``) play the clone itself and label the states it reaches with
+the teacher's targets of the same cycle. PPO then starts from the clone.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.neural import make_policy_env, to_targets
+from nao_lab.behaviours.slots import PoseMove, SlotPlayer
+from nao_lab.errors import NaoLabError
+from nao_lab.sim.poses import named_joint_angles
+from nao_lab.tasks.getup import Fall, GetUpSettings
+
+log = logging.getLogger("nao_lab")
+
+
+class SlotTeacher:
+    """A slot get-up as a policy would send it in a policy environment: the behaviour's targets
+    cycle by cycle, then the move to ``after_pose`` as the slot task makes it (``GetUpTask.run``)."""
+
+    def __init__(self, behaviour, after_pose: str, after_move: str) -> None:
+        self.behaviour, self.after_pose, self.after_move = behaviour, after_pose, after_move
+        self._player: SlotPlayer | None = None
+        self._after: PoseMove | None = None
+
+    def start(self, env) -> None:
+        """At the episode's first cycle (after ``env.reset``)."""
+        robot = env.robot
+        if self._after is None:
+            self._after = PoseMove.for_robot(robot, np.degrees(named_joint_angles(robot, self.after_pose)),
+                                             env.sim.cycle, self.after_move)
+            self._idx = np.array([robot.joint_names.index(n) for n in env.action_joints])
+        self._after.reset()
+        self._player = SlotPlayer(self.behaviour, robot, env.sim.cycle)
+        self._player.start(np.radians(env.sim.last.q))
+
+    def targets(self, env) -> np.ndarray:
+        """This cycle's targets (deg) of the environment's action joints, within their ranges."""
+        p, sim = self._player, env.sim
+        full = np.degrees(p.targets()) if not p.done else self._after.targets(sim.last.q, sim.in_flight_deg)
+        return np.clip(full[self._idx], env.action_space.low, env.action_space.high)
+
+
+@dataclass
+class Teacher:
+    path: str
+    fall: Fall
+    player: SlotTeacher
+
+
+def load_teachers(paths, task: GetUpSettings, robot) -> list[Teacher]:
+    """The teachers of ``optimiser.teachers``, each with the side it gets up from; one line for a
+    missing file, a kick's teacher, or a side the task's falls do not include."""
+    if paths and not isinstance(task, GetUpSettings):
+        raise NaoLabError("optimiser.teachers: slot get-ups only (a kick's slot episode has a stance and a ball "
+                          "to place, not yet played as a policy's teacher)")
+    teachers = []
+    sides = {Fall.back, Fall.front} if task.fall == Fall.either else {task.fall}
+    from nao_lab.config import project_path
+
+    for path in paths:
+        p = project_path(path)
+        if not Path(p).is_file():
+            raise NaoLabError(f"optimiser.teachers: no such file {path}")
+        rec = xml_io.recorded(p)
+        fall = Fall(rec.get("task.fall", "back"))
+        if fall not in sides:
+            raise NaoLabError(f"optimiser.teachers: {path} gets up from the {fall.value}; this task falls "
+                              f"{task.fall.value}")
+        behaviour = xml_io.load(p, robot)
+        teachers.append(Teacher(str(path), fall, SlotTeacher(behaviour, rec.get("task.after_pose", "zero"),
+                                                             rec.get("task.after_move", "harmonised"))))
+    return teachers
+
+
+@dataclass
+class Demonstrations:
+    """Per cycle: the observation, the teacher's action in [-1, 1], the discounted return to go."""
+
+    obs: np.ndarray
+    actions: np.ndarray
+    returns: np.ndarray
+    episodes: int
+    stood: int  # episodes that ended standing
+
+    def join(self, other: "Demonstrations") -> "Demonstrations":
+        return Demonstrations(np.concatenate([self.obs, other.obs]), np.concatenate([self.actions, other.actions]),
+                              np.concatenate([self.returns, other.returns]), self.episodes + other.episodes,
+                              self.stood + other.stood)
+
+
+def to_action(targets: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """Joint targets within [low, high] -> a policy's action in [-1, 1] (``to_targets``' inverse)."""
+    return np.clip(2.0 * (targets - low) / (high - low) - 1.0, -1.0, 1.0)
+
+
+def demonstrate(spec, observe_action: bool, teachers: list[Teacher], episodes: int, seed: int, gamma: float,
+                noise: float, student=None) -> Demonstrations:
+    """``episodes`` episodes per teacher in ``spec``'s policy world, each from the teacher's side.
+    Executed: the teacher's action plus Gaussian ``noise`` (in action units), or the ``student``'s
+    (a ``NeuralBehaviour``: DAgger); labelled: the teacher's target of that cycle."""
+    obs_all, act_all, ret_all = [], [], []
+    n_eps = stood = 0
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0x1417]))
+    for t in teachers:
+        env = make_policy_env(replace(spec, task=replace(spec.task, fall=t.fall)), observe_action)
+        low, high = env.action_space.low.astype(float), env.action_space.high.astype(float)
+        try:
+            for _ in range(episodes):
+                obs, _ = env.reset(seed=int(rng.integers(2 ** 31)))
+                t.player.start(env)
+                rewards = []
+                while True:
+                    label = to_action(t.player.targets(env), low, high)
+                    obs_all.append(obs)
+                    act_all.append(label)
+                    act = student.act(obs) if student is not None else label + noise * rng.standard_normal(len(label))
+                    obs, r, terminated, truncated, _ = env.step(to_targets(act, low, high))
+                    rewards.append(r)
+                    if terminated or truncated:
+                        break
+                g, rtg = 0.0, []
+                for r in reversed(rewards):
+                    g = r + gamma * g
+                    rtg.append(g)
+                ret_all.extend(reversed(rtg))
+                n_eps += 1
+                stood += bool(env.task.outcome.stood)
+        finally:
+            env.close()
+    return Demonstrations(np.asarray(obs_all, np.float32), np.asarray(act_all, np.float32),
+                          np.asarray(ret_all, np.float32), n_eps, stood)
+
+
+def clone(actor_body, critic_body, squash: bool, demos: Demonstrations, epochs: int, lr: float,
+          minibatch: int, generator) -> list[dict]:
+    """Fit the actor's deterministic action (tanh of its location when ``squash``) to the
+    demonstrations' actions and the critic to their returns (mean squared errors, Adam; the
+    bodies' normaliser has taken the observations in). A row per epoch."""
+    import torch
+
+    obs = torch.as_tensor(demos.obs)
+    act = torch.as_tensor(demos.actions)
+    ret = torch.as_tensor(demos.returns).unsqueeze(-1)
+    params = [p for p in actor_body.parameters() if p.requires_grad] + \
+             [p for m in critic_body[1:] for p in m.parameters()]  # the critic's normaliser is the actor's
+    optim = torch.optim.Adam(params, lr=lr)
+    scale = float(ret.std()) + 1e-6  # the value loss in the returns' own units, beside the action's
+    rows = []
+    for epoch in range(1, epochs + 1):
+        perm = torch.randperm(len(obs), generator=generator)
+        sums = np.zeros(2)
+        for idx in perm.split(minibatch):
+            loc = actor_body(obs[idx])
+            a = torch.tanh(loc) if squash else loc
+            actor_loss = torch.mean((a - act[idx]) ** 2)
+            critic_loss = torch.mean(((critic_body(obs[idx]) - ret[idx]) / scale) ** 2)
+            optim.zero_grad()
+            (actor_loss + critic_loss).backward()
+            optim.step()
+            sums += [float(actor_loss.detach()) * len(idx), float(critic_loss.detach()) * len(idx)]
+        rows.append({"epoch": epoch, "samples": len(obs), "actor_mse": sums[0] / len(obs),
+                     "critic_mse": sums[1] / len(obs)})
+    return rows

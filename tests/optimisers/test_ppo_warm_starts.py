@@ -1,0 +1,110 @@
+"""PPO's warm starts and training worlds: behaviour cloning from slot get-ups (``optimiser.teachers``),
+an earlier run's networks (``optimiser.init_policy``), the evaluation's noise in training
+(``optimiser.noisy_training``)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from tests.optimisers.test_ppo import SMALL, _run
+
+ROOT = Path(__file__).resolve().parents[2]
+BACK = "experiments/getup/run_mujoco_back_margin/result.xml"
+FRONT = "experiments/getup/run_mujoco_front_margin/result.xml"
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_to_action_inverts_to_targets():
+    from nao_lab.behaviours.neural import to_targets
+    from nao_lab.optimisers.imitation import to_action
+
+    low, high = np.array([-90.0, 0.0, -45.0]), np.array([1.0, 130.0, 45.0])
+    targets = np.array([-30.0, 130.0, 0.0])
+    assert to_action(targets, low, high) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
+    assert to_targets(to_action(targets, low, high), low, high) == pytest.approx(targets)
+    assert to_action(np.array([-100.0, 200.0, 0.0]), low, high)[:2] == pytest.approx([-1.0, 1.0])  # clipped
+
+
+def test_a_run_clones_its_teachers_before_ppo_and_a_resume_does_not_clone_again(tmp_path):
+    """Both sides' teachers demonstrate in the training world; the clone's errors fall epoch by
+    epoch, it is evaluated at iteration 0 and checkpointed; a resume continues from PPO's
+    checkpoints without cloning again."""
+    run = tmp_path / "run"
+    args = SMALL + [f"optimiser.teachers=[{BACK},{FRONT}]", "optimiser.teacher_episodes=1",
+                    "optimiser.imitation_epochs=4", "optimiser.imitation_rounds=1", "optimiser.summary_trials=0",
+                    "task.observe_time=true", "optimiser.observe_action=true"]
+    r = _run(*args, "optimiser.total_frames=256", f"hydra.run.dir={run}", cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    rows = _rows(run / "imitation.csv")
+    assert [(row["round"], row["epoch"]) for row in rows] == [(str(k), str(e)) for k in (0, 1) for e in range(1, 5)]
+    assert int(rows[0]["episodes"]) == 2 and int(rows[-1]["episodes"]) == 4  # a teacher per side, each round
+    assert float(rows[3]["actor_mse"]) < float(rows[0]["actor_mse"])
+    assert int(rows[0]["samples"]) == 100  # two 1 s episodes of 50 cycles (task.timeout=1.0)
+    assert [row["iteration"] for row in _rows(run / "evaluation.csv")][:2] == ["0", "2"]
+    before = (run / "imitation.csv").read_text()
+    r = _run(f"resume={run}", "optimiser.total_frames=512", cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert (run / "imitation.csv").read_text() == before and "imitation round" not in r.stderr + r.stdout
+    assert torch.load(run / "checkpoint.pt", weights_only=False)["frames"] == 512
+
+
+def test_the_teachers_refusals_are_one_line(compose, monkeypatch):
+    from nao_lab.errors import NaoLabError
+    from nao_lab.experiment import run_experiment
+
+    monkeypatch.chdir(ROOT)
+    base = ["optimiser=ppo", "reward=getup_height"]
+    for args, words in [
+        (["task.fall=back", f"optimiser.teachers=[{FRONT}]"], "gets up from the front; this task falls back"),
+        (["optimiser.teachers=[nowhere.xml]"], "no such file nowhere.xml"),
+        (["task=kick", "reward=kick_sparse", f"optimiser.teachers=[{BACK}]"], "slot get-ups only"),
+        ([f"optimiser.teachers=[{BACK}]", "optimiser.init_policy=x.pt"], "two warm starts: choose one"),
+        (["reward=getup_discounted", "reward.stand_to_timeout=true"], "stand_to_timeout is for the per-step rewards"),
+    ]:
+        with pytest.raises(NaoLabError, match=words):
+            run_experiment(compose(*base, *args))
+
+
+def test_a_run_starts_from_an_earlier_runs_networks_and_refuses_others(tmp_path):
+    from nao_lab.optimisers.ppo import PpoRun, PpoSettings
+    from tests.optimisers.test_ppo import _spec
+    from nao_lab.rewards.getup import GetUpRewardSettings
+    from nao_lab.tasks.getup import GetUpSettings
+    from nao_lab.errors import NaoLabError
+
+    first = tmp_path / "first"
+    r = _run(*SMALL, "optimiser.total_frames=256", "optimiser.summary_trials=0", f"hydra.run.dir={first}")
+    assert r.returncode == 0, r.stderr[-2000:]
+    spec = _spec(GetUpSettings(fall="either", timeout=1.0), GetUpRewardSettings(name="getup_height"))
+    o = PpoSettings(envs_per_worker=2, frames_per_batch=128)
+    run = PpoRun(o, spec, spec, tmp_path / "second", "", 1, "get-up")
+    ck = torch.load(first / "checkpoint.pt", weights_only=False)
+    run.start_from(str(first / "checkpoint.pt"))
+    assert all(torch.equal(v, ck["actor"][k]) for k, v in run.actor.state_dict().items())  # the noise's scale too
+    assert all(torch.equal(v, ck["critic"][k]) for k, v in run.critic.state_dict().items())
+    wider = PpoRun(PpoSettings(envs_per_worker=2, frames_per_batch=128, hidden=(32,)), spec, spec, tmp_path / "third",
+                   "", 1, "get-up")
+    with pytest.raises(NaoLabError, match=r"do not fit this run's \(32, \[32\], 20\)"):
+        wider.start_from(str(first / "policy.pt"))
+
+
+def test_noisy_training_trains_in_the_evaluations_world(compose, monkeypatch):
+    from nao_lab.config import settings, typed
+    from nao_lab.experiment import build_parts
+    from nao_lab.training import policy_worlds
+
+    monkeypatch.chdir(ROOT)
+    for noisy in (False, True):
+        cfg = typed(compose("optimiser=ppo", "reward=getup_height", f"optimiser.noisy_training={str(noisy).lower()}"))
+        spec, eval_spec = policy_worlds(cfg, build_parts(cfg), settings(cfg.optimiser))
+        assert eval_spec.server.noise_joint > 0 and eval_spec.server.beam_noise_xy > 0
+        assert (spec.server == eval_spec.server) == noisy
