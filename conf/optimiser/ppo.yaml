@@ -21,6 +21,8 @@ activation: tanh        # tanh | relu | elu
 distribution: tanh_normal  # tanh_normal (squashed into [-1, 1]) | clipped_normal (a Normal, clipped by the environment)
 init_log_std: -0.5      # initial log standard deviation of the actions (state independent, learned)
 obs_clip: 10.0          # normalised observations are clipped to +-this
+action_mode: absolute   # absolute: the action spans each joint's range (0 = its middle) | delta: it moves last cycle's target (0 = hold)
+delta_max: 10.0         # deg per cycle at action +-1 (action_mode=delta; the league's speed limit moves a joint 7.0 deg a cycle)
 observe_action: false   # the previous action joins the observation
 noisy_training: false   # train in the evaluation's noisy world (evaluate.*: beam, joint and command noise): domain randomisation
 workers: 1              # collector processes, one environment each (MultiSyncCollector); 1 = in this process; 0 = all cores

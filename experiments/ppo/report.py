@@ -18,13 +18,18 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 from nao_lab.plots import _pyplot, _smooth, read_generations  # noqa: E402
 
-# run directory -> what it is (the dissertation's setup first, then the attempts)
+# run directory -> what it is: the dissertation's setup (curves.png), then the attempts to make it learn (attempts.png)
 RUNS = {
     "getup_height": "get-up, eq. 5.8 (height per step)",
     "getup_progress_delta": "get-up, eq. 5.10 (progress with its change, per step)",
     "getup_discounted": "get-up, eq. 5.7 (sparse, at the end)",
     "kick_sparse": "kick, eq. 6.4 (sparse)",
     "targeted_kick": "targeted kick, eq. 7.2 (sparse)",
+}
+ATTEMPTS = {
+    "attempt_easy_starts": "get-up 5.8, stand pays to the timeout, 75% crouching / sitting starts",
+    "attempt_delta": "as above, delta actions (7 deg a cycle), previous action observed, log std -1.5",
+    "attempt_imitation": "get-up 5.8, stand pays to the timeout, cloned from the slot get-ups (clock, noisy world, 256x256)",
 }
 
 
@@ -40,8 +45,14 @@ def _fmt(v, pct: bool = False) -> str:
 
 
 def main() -> None:
+    report(RUNS, "curves.png", "PPO (TorchRL), MuJoCo engine, Table 5.2's settings")
+    print()
+    report(ATTEMPTS, "attempts.png", "PPO (TorchRL), MuJoCo engine: the attempts to make the get-up learn")
+
+
+def report(runs: dict, png: str, title: str) -> None:
     rows, curves = [], {}
-    for name, what in RUNS.items():
+    for name, what in runs.items():
         d = HERE / name
         p = read_generations(d / "progress.csv", "iteration")
         if not p or not len(p.get("frames", ())):
@@ -83,9 +94,9 @@ def main() -> None:
         for a in (ax, right):
             a.grid(alpha=0.3)
             a.legend(fontsize=7)
-        fig.suptitle("PPO (TorchRL), MuJoCo engine, Table 5.2's settings", fontsize=10)
+        fig.suptitle(title, fontsize=10)
         fig.tight_layout()
-        fig.savefig(HERE / "curves.png", dpi=110)
+        fig.savefig(HERE / png, dpi=110)
         plt.close(fig)
 
 

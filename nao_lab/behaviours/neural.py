@@ -5,7 +5,8 @@ plain dict saved by ``torch.save``: the network's shape (``PolicyShape``), its w
 observation normaliser's statistics, and the config of the run that made it (robot, engine,
 server, task, reward), so that ``mode=evaluate behaviour=neural behaviour.checkpoint=<file>``
 plays it in the world it was trained in. The policy's actions are in [-1, 1], mapped linearly
-onto the controlled joints' league ranges (``to_targets``); played, it acts deterministically
+onto the controlled joints' league ranges (``to_targets``), or with ``action_mode=delta`` onto a
+step of at most ``delta_max`` degrees from last cycle's targets; played, it acts deterministically
 (the distribution's mode).
 """
 
@@ -39,6 +40,11 @@ class Activation(StrEnum):
     elu = "elu"
 
 
+class ActionMode(StrEnum):
+    absolute = "absolute"  # the action in [-1, 1] spans each joint's league range (0: the middle of it)
+    delta = "delta"  # the action moves each target from last cycle's by up to delta_max deg (0: hold)
+
+
 class Distribution(StrEnum):
     tanh_normal = "tanh_normal"  # a Normal squashed by tanh into [-1, 1]
     clipped_normal = "clipped_normal"  # a Normal whose samples are clipped to [-1, 1] by the environment
@@ -55,9 +61,25 @@ class PolicyShape:
     distribution: Distribution = Distribution.tanh_normal
     init_log_std: float = -0.5
     obs_clip: float = 10.0
+    action_mode: ActionMode = ActionMode.absolute
+    delta_max: float = 10.0  # deg per cycle (action_mode=delta)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")
+
+    def targets(self, action: np.ndarray, low: np.ndarray, high: np.ndarray, previous: np.ndarray) -> np.ndarray:
+        """The policy's action in [-1, 1] -> joint targets (deg) within [low, high]; ``previous``:
+        the targets commanded last cycle (``NaoEnv.commanded``)."""
+        if self.action_mode == ActionMode.delta:
+            a = np.clip(np.asarray(action, float), -1.0, 1.0)
+            return np.clip(previous + self.delta_max * a, low, high)
+        return to_targets(action, low, high)
+
+    def action_of(self, targets: np.ndarray, low: np.ndarray, high: np.ndarray, previous: np.ndarray) -> np.ndarray:
+        """The action that sends ``targets`` (``targets``' inverse, clipped to [-1, 1]): a teacher's label."""
+        if self.action_mode == ActionMode.delta:
+            return np.clip((np.asarray(targets, float) - previous) / self.delta_max, -1.0, 1.0)
+        return np.clip(2.0 * (targets - low) / (high - low) - 1.0, -1.0, 1.0)
 
 
 def to_targets(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -145,18 +167,20 @@ def policy_record(shape: PolicyShape, actor, config: str, observe_action: bool) 
 
 
 def make_policy_env(spec, observe_action: bool = False):
-    """The environment a policy acts in for ``spec`` (a ``WorldSpec``): ``NaoEnv`` with the task's
-    environment task, truncated at the task's timeout."""
-    from nao_lab.envs.nao_env import NaoEnv
+    """The environment a policy acts in for ``spec`` (a ``WorldSpec``): the task's environment
+    (``nao_lab.envs.tasks``) in the spec's world, truncated at the task's timeout."""
+    from nao_lab.envs.tasks import make_getup_env, make_kick_env, make_targeted_kick_env
     from nao_lab.robot.model import build_robot
-    from nao_lab.tasks.getup import GetUpEnvTask, GetUpSettings
-    from nao_lab.tasks.kick import KickEnvTask
+    from nao_lab.tasks.getup import GetUpSettings
+    from nao_lab.tasks.kick import KickName
 
-    task = GetUpEnvTask(spec.task, spec.reward) if isinstance(spec.task, GetUpSettings) else KickEnvTask(spec.task, spec.reward)
-    cycles = max(1, round(spec.task.timeout / spec.sim.cycle))
-    return NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
-                  start_pose=spec.task.start_pose, action_mode="targets", ball=spec.task.ball, task=task,
-                  max_cycles=cycles, observe_action=observe_action)
+    if isinstance(spec.task, GetUpSettings):
+        make = make_getup_env
+    else:
+        make = make_targeted_kick_env if spec.task.name == KickName.targeted_kick else make_kick_env
+    return make(spec.task, reward=spec.reward, robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee,
+                server=spec.server, action_mode="targets", max_cycles=max(1, round(spec.task.timeout / spec.sim.cycle)),
+                observe_action=observe_action)
 
 
 class PolicyRunner:
@@ -171,6 +195,7 @@ class PolicyRunner:
         env = self.env
         obs, _ = env.reset(seed=seed, options={"target": target} if target is not None else None)
         while True:
-            obs, _, terminated, truncated, _ = env.step(to_targets(behaviour.act(obs), self._low, self._high))
+            obs, _, terminated, truncated, _ = env.step(
+                behaviour.shape.targets(behaviour.act(obs), self._low, self._high, env.commanded))
             if terminated or truncated:
                 return env.task.outcome

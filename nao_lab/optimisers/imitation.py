@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.behaviours import xml_io
-from nao_lab.behaviours.neural import make_policy_env, to_targets
+from nao_lab.behaviours.neural import make_policy_env
 from nao_lab.behaviours.slots import PoseMove, SlotPlayer
 from nao_lab.errors import NaoLabError
 from nao_lab.sim.poses import named_joint_angles
@@ -105,16 +105,12 @@ class Demonstrations:
                               self.stood + other.stood)
 
 
-def to_action(targets: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-    """Joint targets within [low, high] -> a policy's action in [-1, 1] (``to_targets``' inverse)."""
-    return np.clip(2.0 * (targets - low) / (high - low) - 1.0, -1.0, 1.0)
-
-
-def demonstrate(spec, observe_action: bool, teachers: list[Teacher], episodes: int, seed: int, gamma: float,
+def demonstrate(spec, observe_action: bool, shape, teachers: list[Teacher], episodes: int, seed: int, gamma: float,
                 noise: float, student=None) -> Demonstrations:
     """``episodes`` episodes per teacher in ``spec``'s policy world, each from the teacher's side.
     Executed: the teacher's action plus Gaussian ``noise`` (in action units), or the ``student``'s
-    (a ``NeuralBehaviour``: DAgger); labelled: the teacher's target of that cycle."""
+    (a ``NeuralBehaviour``: DAgger); labelled: the action (``shape``'s mapping) that sends the
+    teacher's target of that cycle."""
     obs_all, act_all, ret_all = [], [], []
     n_eps = stood = 0
     rng = np.random.default_rng(np.random.SeedSequence([seed, 0x1417]))
@@ -127,11 +123,11 @@ def demonstrate(spec, observe_action: bool, teachers: list[Teacher], episodes: i
                 t.player.start(env)
                 rewards = []
                 while True:
-                    label = to_action(t.player.targets(env), low, high)
+                    label = shape.action_of(t.player.targets(env), low, high, env.commanded)
                     obs_all.append(obs)
                     act_all.append(label)
                     act = student.act(obs) if student is not None else label + noise * rng.standard_normal(len(label))
-                    obs, r, terminated, truncated, _ = env.step(to_targets(act, low, high))
+                    obs, r, terminated, truncated, _ = env.step(shape.targets(act, low, high, env.commanded))
                     rewards.append(r)
                     if terminated or truncated:
                         break

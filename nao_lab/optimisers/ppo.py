@@ -52,14 +52,14 @@ EVAL_KEYS = ("iteration", "frames", "episodes", "return_mean", "success_rate", "
 class EnvMaker:
     """A picklable ``create_env_fn`` for the collector's workers: ``envs`` worlds in one batched env."""
 
-    def __init__(self, spec, observe_action: bool, seed: int, envs: int) -> None:
-        self.spec, self.observe_action, self.seed, self.envs = spec, observe_action, seed, envs
+    def __init__(self, spec, observe_action: bool, seed: int, envs: int, shape=None) -> None:
+        self.spec, self.observe_action, self.seed, self.envs, self.shape = spec, observe_action, seed, envs, shape
 
     def __call__(self):
         from nao_lab.optimisers.torch_env import NaoTorchEnv
 
         torch.set_num_threads(1)  # a worker's policy is small: threads only contend for the 2 cores
-        return NaoTorchEnv(self.spec, self.observe_action, self.seed, self.envs)
+        return NaoTorchEnv(self.spec, self.observe_action, self.seed, self.envs, self.shape)
 
 
 def boundary_seed(seed: int, iteration: int) -> int:
@@ -128,9 +128,9 @@ class PpoRun:
 
         o = self.o
         if self.workers <= 1:
-            return Collector(EnvMaker(self.spec, o.observe_action, seed, o.envs_per_worker), self.sampler,
+            return Collector(EnvMaker(self.spec, o.observe_action, seed, o.envs_per_worker, self.shape), self.sampler,
                              frames_per_batch=o.frames_per_batch, total_frames=-1)
-        makers = [EnvMaker(self.spec, o.observe_action, seed + k, o.envs_per_worker) for k in range(self.workers)]
+        makers = [EnvMaker(self.spec, o.observe_action, seed + k, o.envs_per_worker, self.shape) for k in range(self.workers)]
         return MultiSyncCollector(makers, self.sampler, frames_per_batch=o.frames_per_batch, total_frames=-1)
 
     # -- checkpoints --------------------------------------------------------------------------
@@ -290,7 +290,7 @@ class PpoRun:
         for rnd in range(o.imitation_rounds + 1):
             t0 = time.perf_counter()
             student = self.behaviour() if rnd else None
-            more = demonstrate(self.spec, o.observe_action, teachers, o.teacher_episodes, o.seed + rnd, o.gamma,
+            more = demonstrate(self.spec, o.observe_action, self.shape, teachers, o.teacher_episodes, o.seed + rnd, o.gamma,
                                o.teacher_noise, student)
             log.info("imitation round %d: %d episodes, %d cycles (%s stood, %.0f s)", rnd, more.episodes, len(more.obs),
                      f"{more.stood}/{more.episodes}", time.perf_counter() - t0)

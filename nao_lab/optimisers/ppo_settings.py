@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Optional
 
-from nao_lab.behaviours.neural import Activation, Distribution, PolicyShape
+from nao_lab.behaviours.neural import ActionMode, Activation, Distribution, PolicyShape
 from nao_lab.settings import coerce_fields
 
 
@@ -41,6 +41,8 @@ class PpoSettings:
     distribution: Distribution = Distribution.tanh_normal
     init_log_std: float = -0.5
     obs_clip: float = 10.0
+    action_mode: ActionMode = ActionMode.absolute
+    delta_max: float = 10.0
     observe_action: bool = False
     noisy_training: bool = False
     workers: int = 1
@@ -86,9 +88,11 @@ class PpoSettings:
                              f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")
         if self.workers < 0:
             raise ValueError(f"optimiser.workers={self.workers} must be >= 0 (0: all cores)")
+        if not self.delta_max > 0:
+            raise ValueError(f"optimiser.delta_max={self.delta_max} must be > 0 deg")
         if not self.hidden or min(self.hidden) < 1:
             raise ValueError(f"optimiser.hidden={list(self.hidden)} must list layer widths >= 1")
 
     def shape(self, observations: int, actions: int) -> PolicyShape:
         return PolicyShape(observations, actions, tuple(self.hidden), self.activation, self.distribution,
-                           self.init_log_std, self.obs_clip)
+                           self.init_log_std, self.obs_clip, self.action_mode, self.delta_max)

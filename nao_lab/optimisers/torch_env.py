@@ -3,7 +3,7 @@
 Native rather than ``GymWrapper``, and batched: one ``NaoTorchEnv`` steps ``envs`` worlds in
 turn, so TorchRL's per-step machinery (the policy's forward pass, the tensordicts, the specs) is
 paid once for all of them; each world resets alone when its episode ends (``_reset`` mask).
-Actions are in [-1, 1] (``to_targets`` maps them onto the league ranges). Besides the
+Actions are in [-1, 1] (the policy's ``PolicyShape.targets`` maps them onto joint targets). Besides the
 observation, every step carries each world's running episode return and length and, on an
 episode's last step, the task's outcome: ``success`` (a stand; a clean kick), ``score`` (the
 get-up's time to stand, the kick's distance dx, the targeted kick's error) and ``fouls``; the
@@ -24,7 +24,7 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from nao_lab.behaviours.neural import make_policy_env, to_targets
+from nao_lab.behaviours.neural import PolicyShape, make_policy_env
 
 EPISODE_KEYS = ("episode_return", "episode_length", "success", "score", "fouls")
 
@@ -42,12 +42,16 @@ def outcome_figures(outcome) -> tuple[float, float, float]:
 class NaoTorchEnv(EnvBase):
     """``envs`` copies of ``make_policy_env(spec, observe_action)`` under TorchRL, batch size [envs]."""
 
-    def __init__(self, spec, observe_action: bool = False, seed: int = 0, envs: int = 1) -> None:
+    def __init__(self, spec, observe_action: bool = False, seed: int = 0, envs: int = 1,
+                 shape: PolicyShape | None = None) -> None:
         super().__init__(device="cpu", batch_size=torch.Size([envs]))
+        self._map = shape  # the policy's action mapping (None: onto the ranges, as PolicyShape's default)
         self.envs = [make_policy_env(spec, observe_action) for _ in range(envs)]
         first = self.envs[0]
         n_obs, n_act = first.observation_space.shape[0], first.action_space.shape[0]
         self._low = first.action_space.low.astype(float)
+        if self._map is None:
+            self._map = PolicyShape(n_obs, n_act)
         self._high = first.action_space.high.astype(float)
         b = (envs,)
         scalar = {k: Unbounded(shape=b + (1,), dtype=torch.float32) for k in EPISODE_KEYS}
@@ -90,7 +94,7 @@ class NaoTorchEnv(EnvBase):
         s = self._scalars
         s[:, 2:] = 0.0
         for i, env in enumerate(self.envs):
-            obs, r, te, tr, _ = env.step(to_targets(actions[i], self._low, self._high))
+            obs, r, te, tr, _ = env.step(self._map.targets(actions[i], self._low, self._high, env.commanded))
             self._obs[i], rewards[i, 0], term[i, 0], trunc[i, 0] = obs, r, te, tr
             s[i, 0] += r
             s[i, 1] += 1

@@ -23,15 +23,19 @@ def _rows(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-def test_to_action_inverts_to_targets():
-    from nao_lab.behaviours.neural import to_targets
-    from nao_lab.optimisers.imitation import to_action
+def test_an_action_maps_onto_the_ranges_or_steps_from_the_last_targets_and_back():
+    from nao_lab.behaviours.neural import PolicyShape
 
     low, high = np.array([-90.0, 0.0, -45.0]), np.array([1.0, 130.0, 45.0])
+    previous = np.array([-80.0, 125.0, 0.0])
+    absolute, delta = PolicyShape(3, 3), PolicyShape(3, 3, action_mode="delta", delta_max=10.0)
     targets = np.array([-30.0, 130.0, 0.0])
-    assert to_action(targets, low, high) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
-    assert to_targets(to_action(targets, low, high), low, high) == pytest.approx(targets)
-    assert to_action(np.array([-100.0, 200.0, 0.0]), low, high)[:2] == pytest.approx([-1.0, 1.0])  # clipped
+    assert absolute.action_of(targets, low, high, previous) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
+    assert absolute.targets(absolute.action_of(targets, low, high, previous), low, high, previous) == pytest.approx(targets)
+    # a step of at most 10 deg from last cycle's, within the ranges: -80 - 10, 125 + 10 -> 130, 0 + 5
+    assert delta.targets(np.array([-1.0, 1.0, 0.5]), low, high, previous) == pytest.approx([-90.0, 130.0, 5.0])
+    assert delta.action_of(np.array([-85.0, 130.0, 30.0]), low, high, previous) == pytest.approx([-0.5, 0.5, 1.0])
+    assert delta.targets(np.zeros(3), low, high, previous) == pytest.approx(previous)  # 0 holds
 
 
 def test_a_run_clones_its_teachers_before_ppo_and_a_resume_does_not_clone_again(tmp_path):
@@ -108,3 +112,19 @@ def test_noisy_training_trains_in_the_evaluations_world(compose, monkeypatch):
         spec, eval_spec = policy_worlds(cfg, build_parts(cfg), settings(cfg.optimiser))
         assert eval_spec.server.noise_joint > 0 and eval_spec.server.beam_noise_xy > 0
         assert (spec.server == eval_spec.server) == noisy
+
+
+def test_a_delta_policy_trains_and_is_played_as_it_was_trained(tmp_path):
+    """``optimiser.action_mode=delta`` is part of the policy file: mode=evaluate plays its actions
+    as steps from the last targets."""
+    from nao_lab.behaviours.neural import NeuralBehaviour
+
+    run = tmp_path / "run"
+    r = _run(*SMALL, "optimiser.action_mode=delta", "optimiser.delta_max=5", "optimiser.observe_action=true",
+             "optimiser.total_frames=128", "optimiser.summary_trials=0", f"hydra.run.dir={run}")
+    assert r.returncode == 0, r.stderr[-2000:]
+    policy = NeuralBehaviour.load(run / "policy.pt")
+    assert policy.shape.action_mode == "delta" and policy.shape.delta_max == 5.0
+    r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "evaluate.trials=2",
+             "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval'}")
+    assert r.returncode == 0, r.stderr[-2000:]
