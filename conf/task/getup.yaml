@@ -20,5 +20,5 @@ near_foul_depth: 0.0     # m of self-penetration beyond a pair's resting overlap
 near_foul_penalty: 0.0   # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
 sway_penalty: 0.0        # fitness lost per radian of the torso's largest tilt while held standing: prefers stands that settle (0 = off)
 observe_time: false      # a policy's observation (optimiser=ppo): the time since the episode began (s) joins it; slot behaviours ignore it
-extra_starts: []         # a policy's other start poses beside the fall, each episode drawing one: crouching | sitting (slot behaviours refuse them)
+extra_starts: []         # a policy's other start poses beside the fall, each episode drawing one: crouching | half_crouching | sitting (slot behaviours refuse them)
 extra_share: 0.5         # the share of a policy's episodes that start from one of extra_starts

@@ -36,6 +36,7 @@ FCP_POSES: dict[str, dict[int, float]] = {
     # a policy's easier get-up starts: crouched on flat feet (hip + knee + ankle = 0), and sitting on the
     # ground with the legs forward
     "crouch": {14: -90, 15: -90, 18: 90, 19: 90, 6: 60, 7: 60, 8: -120, 9: -120, 10: 60, 11: 60},
+    "half_crouch": {14: -90, 15: -90, 18: 90, 19: 90, 6: 45, 7: 45, 8: -90, 9: -90, 10: 45, 11: 45},
     "sitting": {14: -90, 15: -90, 18: 90, 19: 90, 6: 90, 7: 90, 8: -10, 9: -10},
 }
 
@@ -45,7 +46,7 @@ Pose = StrEnum("Pose", {name: name for name in FCP_POSES})
 # the start poses as a choice (``env.start_pose``)
 StartPoseName = StrEnum("StartPoseName", {name: name for name in (
     "standing_zero", "standing_bent_knees", "lying_face_up", "lying_face_down", "fall_back", "fall_forward",
-    "fall_back_zero", "fall_forward_zero", "crouching", "sitting")})
+    "fall_back_zero", "fall_forward_zero", "crouching", "half_crouching", "sitting")})
 
 
 def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
@@ -104,6 +105,7 @@ START_POSES: dict[str, StartPose] = {
     "fall_forward_zero": StartPose("fall_forward_zero", "fcp_zero", settle_joints="fall_front", settle_time=1.0,
                                    until_still=True, max_time=4.0, ready_joints="fcp_zero"),
     "crouching": StartPose("crouching", "crouch", settle_time=0.5, until_still=True, max_time=3.0),
+    "half_crouching": StartPose("half_crouching", "half_crouch", settle_time=0.5, until_still=True, max_time=3.0),
     "sitting": StartPose("sitting", "sitting", settle_time=0.5, until_still=True, max_time=3.0, drop=0.01),
 }
 

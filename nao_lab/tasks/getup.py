@@ -72,7 +72,7 @@ class GetUpSettings:
     near_foul_penalty: float = 0.0  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
     sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
     observe_time: bool = False  # a policy's observation: the time since the episode began joins it
-    extra_starts: tuple[StartPoseName, ...] = ()  # a policy's other start poses (crouching, sitting), beside the fall
+    extra_starts: tuple[StartPoseName, ...] = ()  # a policy's other start poses (crouching, half_crouching, sitting), beside the fall
     extra_share: float = 0.5  # the share of a policy's episodes that start from one of extra_starts
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)

@@ -1,0 +1,12 @@
+- optimiser=ppo
+- sim=mujoco
+- task.fall=either
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- reward=getup_height
+- reward.stand_to_timeout=true
+- task.extra_starts=[crouching,sitting]
+- task.extra_share=0.75
+- optimiser.total_frames=2000000
