@@ -30,6 +30,11 @@ ATTEMPTS = {
     "attempt_easy_starts": "get-up 5.8, stand pays to the timeout, 75% crouching / sitting starts",
     "attempt_delta": "as above, delta actions (7 deg a cycle), previous action observed, log std -1.5",
     "attempt_imitation": "get-up 5.8, stand pays to the timeout, cloned from the slot get-ups (clock, noisy world, 256x256)",
+    "attempt_crouch": "get-up 5.8, stand pays to the timeout, delta actions, every start crouching",
+    "attempt_half_crouch": "as above, every start half crouching",
+    "attempt_half_crouch_no_freeze": "as above, fouls counted and penalised but not frozen (referee.penalty=record)",
+    "attempt_half_crouch_progress": "half crouching, eq. 5.9 (progress), stand pays to the timeout, delta actions",
+    "attempt_kick_shaped": "kick 6.4 with the foot-approach and ball-progress terms (1 a metre), delta actions",
 }
 
 

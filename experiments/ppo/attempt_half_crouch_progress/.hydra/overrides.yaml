@@ -1,0 +1,16 @@
+- optimiser=ppo
+- sim=mujoco
+- task.fall=either
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- reward=getup_progress
+- reward.stand_to_timeout=true
+- task.extra_starts=[half_crouching]
+- task.extra_share=1.0
+- optimiser.action_mode=delta
+- optimiser.delta_max=7
+- optimiser.observe_action=true
+- optimiser.init_log_std=-1.5
+- optimiser.total_frames=1000000

@@ -1,0 +1,15 @@
+- optimiser=ppo
+- sim=mujoco
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- task=kick
+- reward=kick_sparse
+- reward.approach_weight=1.0
+- reward.progress_weight=1.0
+- optimiser.action_mode=delta
+- optimiser.delta_max=7
+- optimiser.observe_action=true
+- optimiser.init_log_std=-1.5
+- optimiser.total_frames=2000000
