@@ -353,7 +353,8 @@ class PpoRun:
             v = v[torch.isfinite(v)]
             return float(v.mean()) if len(v) else None
 
-        std = float(self.scale.scale.exp().mean()) if hasattr(self.scale, "scale") else None
+        with torch.no_grad():  # the action noise's mean standard deviation, through the module's own mapping
+            std = float(self.scale(torch.zeros(self.act_dim))[1].mean())
         return {"episodes": ended, "return_mean": mean("episode_return"), "length_mean": mean("episode_length"),
                 "success_rate": mean("success"), "score_mean": mean("score"), "fouls_mean": mean("fouls"),
                 "loss_objective": losses.get("loss_objective"), "loss_critic": losses.get("loss_critic"),

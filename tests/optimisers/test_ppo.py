@@ -91,6 +91,7 @@ def test_a_run_leaves_its_records_and_resume_continues_as_the_uninterrupted_run(
     assert [row["iteration"] for row in a] == [str(i) for i in range(1, 7)]
     same = ("frames", "episodes", "return_mean", "success_rate", "loss_objective", "loss_critic", "action_std")
     assert [[row[k] for k in same] for row in a] == [[row[k] for k in same] for row in b]
+    assert 0.5 < float(a[0]["action_std"]) < 0.7  # exp(-0.5) = 0.61 at the start, moved by one update
     wa, wb = (torch.load(d / "policy.pt", weights_only=False)["policy"]["weights"] for d in (whole, part))
     assert all(np.array_equal(wa[k], wb[k]) for k in wa)
     assert [row["iteration"] for row in _rows(whole / "evaluation.csv")] == ["2", "4", "6"]

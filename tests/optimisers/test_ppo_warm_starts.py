@@ -78,25 +78,36 @@ def test_the_teachers_refusals_are_one_line(compose, monkeypatch):
             run_experiment(compose(*base, *args))
 
 
-def test_a_run_starts_from_an_earlier_runs_networks_and_refuses_others(tmp_path):
+def test_a_delta_policy_is_played_as_trained_and_a_run_starts_from_its_networks(tmp_path):
+    """``optimiser.action_mode=delta`` is part of the policy file (mode=evaluate plays it so);
+    ``optimiser.init_policy`` takes a run's networks (a checkpoint's critic and action noise too)
+    and refuses networks of another shape in one line."""
     from nao_lab.optimisers.ppo import PpoRun, PpoSettings
     from tests.optimisers.test_ppo import _spec
     from nao_lab.rewards.getup import GetUpRewardSettings
     from nao_lab.tasks.getup import GetUpSettings
     from nao_lab.errors import NaoLabError
 
+    from nao_lab.behaviours.neural import NeuralBehaviour
+
     first = tmp_path / "first"
-    r = _run(*SMALL, "optimiser.total_frames=256", "optimiser.summary_trials=0", f"hydra.run.dir={first}")
+    r = _run(*SMALL, "optimiser.action_mode=delta", "optimiser.delta_max=5", "optimiser.total_frames=256",
+             "optimiser.summary_trials=0", f"hydra.run.dir={first}")
+    assert r.returncode == 0, r.stderr[-2000:]
+    policy = NeuralBehaviour.load(first / "policy.pt")
+    assert policy.shape.action_mode == "delta" and policy.shape.delta_max == 5.0
+    r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={first / 'policy.pt'}", "evaluate.trials=2",
+             "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval'}")
     assert r.returncode == 0, r.stderr[-2000:]
     spec = _spec(GetUpSettings(fall="either", timeout=1.0), GetUpRewardSettings(name="getup_height"))
-    o = PpoSettings(envs_per_worker=2, frames_per_batch=128)
+    o = PpoSettings(envs_per_worker=2, frames_per_batch=128, action_mode="delta", delta_max=5.0)
     run = PpoRun(o, spec, spec, tmp_path / "second", "", 1, "get-up")
     ck = torch.load(first / "checkpoint.pt", weights_only=False)
     run.start_from(str(first / "checkpoint.pt"))
     assert all(torch.equal(v, ck["actor"][k]) for k, v in run.actor.state_dict().items())  # the noise's scale too
     assert all(torch.equal(v, ck["critic"][k]) for k, v in run.critic.state_dict().items())
-    wider = PpoRun(PpoSettings(envs_per_worker=2, frames_per_batch=128, hidden=(32,)), spec, spec, tmp_path / "third",
-                   "", 1, "get-up")
+    narrow = PpoSettings(envs_per_worker=2, frames_per_batch=128, hidden=(32,), action_mode="delta")
+    wider = PpoRun(narrow, spec, spec, tmp_path / "third", "", 1, "get-up")
     with pytest.raises(NaoLabError, match=r"do not fit this run's \(32, \[32\], 20\)"):
         wider.start_from(str(first / "policy.pt"))
 
@@ -113,18 +124,3 @@ def test_noisy_training_trains_in_the_evaluations_world(compose, monkeypatch):
         assert eval_spec.server.noise_joint > 0 and eval_spec.server.beam_noise_xy > 0
         assert (spec.server == eval_spec.server) == noisy
 
-
-def test_a_delta_policy_trains_and_is_played_as_it_was_trained(tmp_path):
-    """``optimiser.action_mode=delta`` is part of the policy file: mode=evaluate plays its actions
-    as steps from the last targets."""
-    from nao_lab.behaviours.neural import NeuralBehaviour
-
-    run = tmp_path / "run"
-    r = _run(*SMALL, "optimiser.action_mode=delta", "optimiser.delta_max=5", "optimiser.observe_action=true",
-             "optimiser.total_frames=128", "optimiser.summary_trials=0", f"hydra.run.dir={run}")
-    assert r.returncode == 0, r.stderr[-2000:]
-    policy = NeuralBehaviour.load(run / "policy.pt")
-    assert policy.shape.action_mode == "delta" and policy.shape.delta_max == 5.0
-    r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "evaluate.trials=2",
-             "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval'}")
-    assert r.returncode == 0, r.stderr[-2000:]
