@@ -54,11 +54,15 @@ task:
   near_foul_depth: 0.0
   near_foul_penalty: 0.0
   sway_penalty: 0.0
+  observe_time: false
+  extra_starts: []
+  extra_share: 0.5
 reward:
   name: getup_discounted
   gamma: 0.98
   upright_weight: 0.0
   joint_speed_weight: 0.0
+  stand_to_timeout: false
 behaviour:
   name: neural
   checkpoint: experiments/ppo/targeted_kick/policy.pt
