@@ -67,12 +67,12 @@ class PolicyShape:
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")
 
-    def targets(self, action: np.ndarray, low: np.ndarray, high: np.ndarray, previous: np.ndarray) -> np.ndarray:
-        """The policy's action in [-1, 1] -> joint targets (deg) within [low, high]; ``previous``:
-        the targets commanded last cycle (``NaoEnv.commanded``)."""
+    def targets(self, action: np.ndarray, low: np.ndarray, high: np.ndarray, env) -> np.ndarray:
+        """The policy's action in [-1, 1] -> joint targets (deg) within [low, high] in ``env`` (a
+        ``NaoEnv``: a delta is taken from its ``commanded`` targets, read only then)."""
         if self.action_mode == ActionMode.delta:
             a = np.clip(np.asarray(action, float), -1.0, 1.0)
-            return np.clip(previous + self.delta_max * a, low, high)
+            return np.clip(env.commanded + self.delta_max * a, low, high)
         return to_targets(action, low, high)
 
     def action_of(self, targets: np.ndarray, low: np.ndarray, high: np.ndarray, previous: np.ndarray) -> np.ndarray:
@@ -138,23 +138,24 @@ class NeuralBehaviour:
         return np.tanh(loc) if self.shape.distribution == Distribution.tanh_normal else np.clip(loc, -1.0, 1.0)
 
     @staticmethod
-    def load(path: str | Path) -> "NeuralBehaviour":
-        """A policy file (or a checkpoint holding one); a missing or malformed one is one line."""
+    def load(path: str | Path, key: str = "behaviour.checkpoint") -> "NeuralBehaviour":
+        """A policy file (or a checkpoint holding one); a missing or malformed one is one line
+        naming the setting ``key`` that gave it."""
         torch = _torch()
         p = Path(path)
         if not p.is_file():
-            raise NaoLabError(f"behaviour.checkpoint={path}: no such file (a policy.pt or checkpoint.pt of an "
+            raise NaoLabError(f"{key}={path}: no such file (a policy.pt or checkpoint.pt of an "
                               "optimiser=ppo run)")
         try:
             data = torch.load(p, map_location="cpu", weights_only=False)
         except Exception as err:  # a truncated or foreign file: torch says why in many ways
-            raise NaoLabError(f"behaviour.checkpoint={path}: not a policy file ({type(err).__name__}: "
+            raise NaoLabError(f"{key}={path}: not a policy file ({type(err).__name__}: "
                               f"{str(err).splitlines()[0] if str(err) else ''})") from None
         policy = data.get("policy") if isinstance(data, dict) else None
         if not isinstance(policy, dict) or "shape" not in policy:
-            raise NaoLabError(f"behaviour.checkpoint={path}: not a policy file (no policy in it)")
+            raise NaoLabError(f"{key}={path}: not a policy file (no policy in it)")
         if policy.get("format", 0) > POLICY_FORMAT:
-            raise NaoLabError(f"behaviour.checkpoint={path}: made by a newer nao-lab (policy format "
+            raise NaoLabError(f"{key}={path}: made by a newer nao-lab (policy format "
                               f"{policy['format']}; this one reads {POLICY_FORMAT})")
         return NeuralBehaviour(PolicyShape(**policy["shape"]), {k: np.asarray(v) for k, v in policy["weights"].items()},
                                policy["config"], bool(policy.get("observe_action", False)), str(path))
@@ -196,6 +197,6 @@ class PolicyRunner:
         obs, _ = env.reset(seed=seed, options={"target": target} if target is not None else None)
         while True:
             obs, _, terminated, truncated, _ = env.step(
-                behaviour.shape.targets(behaviour.act(obs), self._low, self._high, env.commanded))
+                behaviour.shape.targets(behaviour.act(obs), self._low, self._high, env))
             if terminated or truncated:
                 return env.task.outcome

@@ -127,7 +127,7 @@ def demonstrate(spec, observe_action: bool, shape, teachers: list[Teacher], epis
                     obs_all.append(obs)
                     act_all.append(label)
                     act = student.act(obs) if student is not None else label + noise * rng.standard_normal(len(label))
-                    obs, r, terminated, truncated, _ = env.step(shape.targets(act, low, high, env.commanded))
+                    obs, r, terminated, truncated, _ = env.step(shape.targets(act, low, high, env))
                     rewards.append(r)
                     if terminated or truncated:
                         break

@@ -261,7 +261,7 @@ class PpoRun:
         from nao_lab.config import project_path
 
         file = project_path(path)
-        behaviour = NeuralBehaviour.load(file)  # one line for a missing or foreign file
+        behaviour = NeuralBehaviour.load(file, "optimiser.init_policy")  # one line for a missing or foreign file
         if (behaviour.shape.observations, behaviour.shape.actions, tuple(behaviour.shape.hidden)) != \
                 (self.shape.observations, self.shape.actions, tuple(self.shape.hidden)):
             raise NaoLabError(f"optimiser.init_policy={path}: its networks ({behaviour.shape.observations} observations, "

@@ -94,7 +94,7 @@ class NaoTorchEnv(EnvBase):
         s = self._scalars
         s[:, 2:] = 0.0
         for i, env in enumerate(self.envs):
-            obs, r, te, tr, _ = env.step(self._map.targets(actions[i], self._low, self._high, env.commanded))
+            obs, r, te, tr, _ = env.step(self._map.targets(actions[i], self._low, self._high, env))
             self._obs[i], rewards[i, 0], term[i, 0], trunc[i, 0] = obs, r, te, tr
             s[i, 0] += r
             s[i, 1] += 1

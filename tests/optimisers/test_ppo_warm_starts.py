@@ -5,6 +5,7 @@ an earlier run's networks (``optimiser.init_policy``), the evaluation's noise in
 from __future__ import annotations
 
 import csv
+from types import SimpleNamespace
 from pathlib import Path
 
 import numpy as np
@@ -31,11 +32,12 @@ def test_an_action_maps_onto_the_ranges_or_steps_from_the_last_targets_and_back(
     absolute, delta = PolicyShape(3, 3), PolicyShape(3, 3, action_mode="delta", delta_max=10.0)
     targets = np.array([-30.0, 130.0, 0.0])
     assert absolute.action_of(targets, low, high, previous) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
-    assert absolute.targets(absolute.action_of(targets, low, high, previous), low, high, previous) == pytest.approx(targets)
+    assert absolute.targets(absolute.action_of(targets, low, high, previous), low, high, None) == pytest.approx(targets)
     # a step of at most 10 deg from last cycle's, within the ranges: -80 - 10, 125 + 10 -> 130, 0 + 5
-    assert delta.targets(np.array([-1.0, 1.0, 0.5]), low, high, previous) == pytest.approx([-90.0, 130.0, 5.0])
+    held = SimpleNamespace(commanded=previous)  # an environment's last targets
+    assert delta.targets(np.array([-1.0, 1.0, 0.5]), low, high, held) == pytest.approx([-90.0, 130.0, 5.0])
     assert delta.action_of(np.array([-85.0, 130.0, 30.0]), low, high, previous) == pytest.approx([-0.5, 0.5, 1.0])
-    assert delta.targets(np.zeros(3), low, high, previous) == pytest.approx(previous)  # 0 holds
+    assert delta.targets(np.zeros(3), low, high, held) == pytest.approx(previous)  # 0 holds
 
 
 def test_a_run_clones_its_teachers_before_ppo_and_a_resume_does_not_clone_again(tmp_path):
@@ -110,6 +112,8 @@ def test_a_delta_policy_is_played_as_trained_and_a_run_starts_from_its_networks(
     wider = PpoRun(narrow, spec, spec, tmp_path / "third", "", 1, "get-up")
     with pytest.raises(NaoLabError, match=r"do not fit this run's \(32, \[32\], 20\)"):
         wider.start_from(str(first / "policy.pt"))
+    with pytest.raises(NaoLabError, match=r"^optimiser\.init_policy=.*README\.md: not a policy file"):
+        run.start_from(str(ROOT / "README.md"))
 
 
 def test_noisy_training_trains_in_the_evaluations_world(compose, monkeypatch):
