@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from nao_lab.behaviours.neural import NeuralBehaviour
+from nao_lab.behaviours.neural import ActionMode, NeuralBehaviour
 from nao_lab.config import project_path, settings, typed
 from nao_lab.errors import NaoLabError
 from nao_lab.experiment import build_parts
@@ -39,7 +39,14 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
     if o.teachers and checkpoint is None:  # their mistakes before any network is built
         from nao_lab.optimisers.imitation import load_teachers
 
-        load_teachers(o.teachers, spec.task, parts.robot)
+        teachers = load_teachers(o.teachers, spec.task, parts.robot)
+        if o.action_mode == ActionMode.residual:
+            from nao_lab.optimisers.imitation import references
+
+            references(teachers, spec.task)
+            if spec.task.extra_starts:
+                raise NaoLabError("optimiser.action_mode=residual: task.extra_starts have no reference get-up "
+                                  "(a residual policy corrects a get-up from a fall)")
     workers = worker_count(o.workers, "optimiser.workers")
     skill = SKILL[cfg.task.name]
     log.info("training a %s policy (%s) with PPO on %s: %d frames per batch, %d worker(s), budget %d frames; results in %s",

@@ -21,8 +21,8 @@ activation: tanh        # tanh | relu | elu
 distribution: tanh_normal  # tanh_normal (squashed into [-1, 1]) | clipped_normal (a Normal, clipped by the environment)
 init_log_std: -0.5      # initial log standard deviation of the actions (state independent, learned)
 obs_clip: 10.0          # normalised observations are clipped to +-this
-action_mode: absolute   # absolute: the action spans each joint's range (0 = its middle) | delta: it moves last cycle's target (0 = hold)
-delta_max: 10.0         # deg per cycle at action +-1 (action_mode=delta; the league's speed limit moves a joint 7.0 deg a cycle)
+action_mode: absolute   # absolute: the action spans each joint's range (0 = its middle) | delta: it moves last cycle's target (0 = hold) | residual: it moves the teachers' get-up target of this cycle (0 = play the teacher)
+delta_max: 10.0         # deg at action +-1: per cycle (delta; the league's speed limit moves a joint 7.0 deg a cycle), or from the teacher's target (residual)
 observe_action: false   # the previous action joins the observation
 noisy_training: false   # train in the evaluation's noisy world (evaluate.*: beam, joint and command noise): domain randomisation
 workers: 1              # collector processes, one environment each (MultiSyncCollector); 1 = in this process; 0 = all cores
@@ -35,7 +35,7 @@ logger: csv             # TorchRL's logger beside progress.csv: csv | tensorboar
 summary_trials: 200     # fresh noisy trials of the final policy, with evaluate's noise, for summary.json
 init_policy: null       # a policy.pt / checkpoint.pt of an earlier run (same networks) to start from: a curriculum's next stage
 # Behaviour cloning before PPO (nao_lab/optimisers/imitation.py): the policy first imitates slot get-ups
-teachers: []            # slot get-up XMLs (one per side; each file's task.fall says which); [] = start from random weights
+teachers: []            # slot get-up XMLs (one per side; each file's task.fall says which); [] = start from random weights; with action_mode=residual also the references (carried in the policy file)
 teacher_episodes: 32    # demonstration episodes per teacher, in the training world
 teacher_noise: 0.0      # std of noise added to a teacher's executed action (action units, [-1, 1]; the label stays clean): 0.02 already fells most get-ups
 imitation_epochs: 100   # passes over the demonstrations

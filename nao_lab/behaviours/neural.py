@@ -5,9 +5,10 @@ plain dict saved by ``torch.save``: the network's shape (``PolicyShape``), its w
 observation normaliser's statistics, and the config of the run that made it (robot, engine,
 server, task, reward), so that ``mode=evaluate behaviour=neural behaviour.checkpoint=<file>``
 plays it in the world it was trained in. The policy's actions are in [-1, 1], mapped linearly
-onto the controlled joints' league ranges (``to_targets``), or with ``action_mode=delta`` onto a
-step of at most ``delta_max`` degrees from last cycle's targets; played, it acts deterministically
-(the distribution's mode).
+onto the controlled joints' league ranges (``to_targets``), with ``action_mode=delta`` onto a
+step of at most ``delta_max`` degrees from last cycle's targets, or with ``residual`` from a
+reference slot get-up's targets of the cycle (the file carries the references' text); all through
+``ActionMap``. Played, it acts deterministically (the distribution's mode).
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import numpy as np
 from nao_lab.errors import NaoLabError
 from nao_lab.settings import coerce_fields
 
-POLICY_FORMAT = 1  # the policy file's layout; a newer one is refused in one line
+POLICY_FORMAT = 2  # the policy file's layout; a newer one is refused in one line (2: a residual policy's references)
 
 
 @dataclass(frozen=True)
@@ -43,6 +44,7 @@ class Activation(StrEnum):
 class ActionMode(StrEnum):
     absolute = "absolute"  # the action in [-1, 1] spans each joint's league range (0: the middle of it)
     delta = "delta"  # the action moves each target from last cycle's by up to delta_max deg (0: hold)
+    residual = "residual"  # the action moves each target from a reference get-up's by up to delta_max deg (0: play it)
 
 
 class Distribution(StrEnum):
@@ -62,24 +64,72 @@ class PolicyShape:
     init_log_std: float = -0.5
     obs_clip: float = 10.0
     action_mode: ActionMode = ActionMode.absolute
-    delta_max: float = 10.0  # deg per cycle (action_mode=delta)
+    delta_max: float = 10.0  # deg per cycle (action_mode=delta), or from the reference (residual)
+    references: tuple[tuple[str, str], ...] = ()  # residual: (side, behaviour file's text) per side the task falls to
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")
 
-    def targets(self, action: np.ndarray, low: np.ndarray, high: np.ndarray, env) -> np.ndarray:
-        """The policy's action in [-1, 1] -> joint targets (deg) within [low, high] in ``env`` (a
-        ``NaoEnv``: a delta is taken from its ``commanded`` targets, read only then)."""
-        if self.action_mode == ActionMode.delta:
-            a = np.clip(np.asarray(action, float), -1.0, 1.0)
-            return np.clip(env.commanded + self.delta_max * a, low, high)
-        return to_targets(action, low, high)
 
-    def action_of(self, targets: np.ndarray, low: np.ndarray, high: np.ndarray, previous: np.ndarray) -> np.ndarray:
-        """The action that sends ``targets`` (``targets``' inverse, clipped to [-1, 1]): a teacher's label."""
-        if self.action_mode == ActionMode.delta:
-            return np.clip((np.asarray(targets, float) - previous) / self.delta_max, -1.0, 1.0)
-        return np.clip(2.0 * (targets - low) / (high - low) - 1.0, -1.0, 1.0)
+class ActionMap:
+    """A policy's actions in [-1, 1] -> joint targets (deg) of one environment (a ``NaoEnv``), by
+    its shape's ``action_mode``: across the league ranges; a step from last cycle's targets (the
+    environment's ``commanded``, read only then); or a step from the reference motion's target of
+    this cycle (residual: the reference of the side the episode falls to, begun by ``start``).
+    Call ``start()`` after each reset, then ``targets`` once a cycle."""
+
+    def __init__(self, shape: PolicyShape, env) -> None:
+        self.shape, self.env = shape, env
+        self.low, self.high = env.action_space.low.astype(float), env.action_space.high.astype(float)
+        self._references: dict[str, Any] = {}
+        if shape.action_mode == ActionMode.residual:
+            from nao_lab.behaviours.reference import SlotTeacher
+
+            self._references = {side: SlotTeacher.from_xml(text, env.robot, f"the policy's {side} reference")
+                                for side, text in shape.references}
+        self._reference = None
+        self._base: np.ndarray | None = None  # the reference's target this cycle, until sent
+
+    def start(self) -> None:
+        """The episode has begun (after ``env.reset``): a residual policy's reference starts with it."""
+        if not self._references:
+            return
+        side = getattr(self.env.task, "side", None)
+        self._reference = self._references.get(None if side is None else str(side))
+        if self._reference is None:
+            raise NaoLabError(f"a residual policy's references get up from the {' and '.join(self._references)}; "
+                              f"this episode starts {side if side is not None else 'from no fall'}")
+        self._reference.start(self.env)
+        self._base = None
+
+    def _reference_targets(self) -> np.ndarray:
+        if self._reference is None:
+            raise NaoLabError("a residual policy's action map needs start() after each reset")
+        if self._base is None:  # once a cycle: the reference's clock advances with it
+            self._base = self._reference.targets(self.env)
+        return self._base
+
+    def targets(self, action: np.ndarray) -> np.ndarray:
+        """This cycle's targets for ``action`` (clipped to [-1, 1]), within the ranges."""
+        a = np.clip(np.asarray(action, float), -1.0, 1.0)
+        mode = self.shape.action_mode
+        if mode == ActionMode.absolute:
+            return to_targets(a, self.low, self.high)
+        if mode == ActionMode.delta:
+            base = self.env.commanded
+        else:
+            base, self._base = self._reference_targets(), None
+        return np.clip(base + self.shape.delta_max * a, self.low, self.high)
+
+    def action_of(self, targets: np.ndarray) -> np.ndarray:
+        """The action that sends ``targets`` this cycle (``targets``' inverse, clipped to [-1, 1]): a
+        teacher's label. Call it before this cycle's ``targets``."""
+        mode = self.shape.action_mode
+        t = np.asarray(targets, float)
+        if mode == ActionMode.absolute:
+            return np.clip(2.0 * (t - self.low) / (self.high - self.low) - 1.0, -1.0, 1.0)
+        base = self.env.commanded if mode == ActionMode.delta else self._reference_targets()
+        return np.clip((t - base) / self.shape.delta_max, -1.0, 1.0)
 
 
 def to_targets(action: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -163,7 +213,8 @@ class NeuralBehaviour:
 
 def policy_record(shape: PolicyShape, actor, config: str, observe_action: bool) -> dict:
     """What a policy file holds (``NeuralBehaviour.load`` reads it)."""
-    return {"format": POLICY_FORMAT, "shape": asdict(shape), "config": config, "observe_action": observe_action,
+    # format 1 where it suffices, so that files without references stay readable by older versions
+    return {"format": POLICY_FORMAT if shape.references else 1, "shape": asdict(shape), "config": config, "observe_action": observe_action,
             "weights": {k: v.detach().cpu().numpy().copy() for k, v in actor.state_dict().items()}}
 
 
@@ -190,13 +241,16 @@ class PolicyRunner:
 
     def __init__(self, env) -> None:
         self.env = env
-        self._low, self._high = env.action_space.low.astype(float), env.action_space.high.astype(float)
+        self._maps: dict[PolicyShape, ActionMap] = {}  # per policy shape played: its references built once
 
     def run(self, behaviour: NeuralBehaviour, seed: int, target: tuple[float, float] | None = None):
         env = self.env
         obs, _ = env.reset(seed=seed, options={"target": target} if target is not None else None)
+        actions = self._maps.get(behaviour.shape)
+        if actions is None:
+            actions = self._maps[behaviour.shape] = ActionMap(behaviour.shape, env)
+        actions.start()
         while True:
-            obs, _, terminated, truncated, _ = env.step(
-                behaviour.shape.targets(behaviour.act(obs), self._low, self._high, env))
+            obs, _, terminated, truncated, _ = env.step(actions.targets(behaviour.act(obs)))
             if terminated or truncated:
                 return env.task.outcome

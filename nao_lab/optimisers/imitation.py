@@ -21,40 +21,12 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.behaviours import xml_io
-from nao_lab.behaviours.neural import make_policy_env
-from nao_lab.behaviours.slots import PoseMove, SlotPlayer
+from nao_lab.behaviours.neural import ActionMap, make_policy_env
+from nao_lab.behaviours.reference import SlotTeacher
 from nao_lab.errors import NaoLabError
-from nao_lab.sim.poses import named_joint_angles
 from nao_lab.tasks.getup import Fall, GetUpSettings
 
 log = logging.getLogger("nao_lab")
-
-
-class SlotTeacher:
-    """A slot get-up as a policy would send it in a policy environment: the behaviour's targets
-    cycle by cycle, then the move to ``after_pose`` as the slot task makes it (``GetUpTask.run``)."""
-
-    def __init__(self, behaviour, after_pose: str, after_move: str) -> None:
-        self.behaviour, self.after_pose, self.after_move = behaviour, after_pose, after_move
-        self._player: SlotPlayer | None = None
-        self._after: PoseMove | None = None
-
-    def start(self, env) -> None:
-        """At the episode's first cycle (after ``env.reset``)."""
-        robot = env.robot
-        if self._after is None:
-            self._after = PoseMove.for_robot(robot, np.degrees(named_joint_angles(robot, self.after_pose)),
-                                             env.sim.cycle, self.after_move)
-            self._idx = np.array([robot.joint_names.index(n) for n in env.action_joints])
-        self._after.reset()
-        self._player = SlotPlayer(self.behaviour, robot, env.sim.cycle)
-        self._player.start(np.radians(env.sim.last.q))
-
-    def targets(self, env) -> np.ndarray:
-        """This cycle's targets (deg) of the environment's action joints, within their ranges."""
-        p, sim = self._player, env.sim
-        full = np.degrees(p.targets()) if not p.done else self._after.targets(sim.last.q, sim.in_flight_deg)
-        return np.clip(full[self._idx], env.action_space.low, env.action_space.high)
 
 
 @dataclass
@@ -62,6 +34,7 @@ class Teacher:
     path: str
     fall: Fall
     player: SlotTeacher
+    text: str  # the file's text: a residual policy's file carries its references (PolicyShape.references)
 
 
 def load_teachers(paths, task: GetUpSettings, robot) -> list[Teacher]:
@@ -83,10 +56,23 @@ def load_teachers(paths, task: GetUpSettings, robot) -> list[Teacher]:
         if fall not in sides:
             raise NaoLabError(f"optimiser.teachers: {path} gets up from the {fall.value}; this task falls "
                               f"{task.fall.value}")
-        behaviour = xml_io.load(p, robot)
-        teachers.append(Teacher(str(path), fall, SlotTeacher(behaviour, rec.get("task.after_pose", "zero"),
-                                                             rec.get("task.after_move", "harmonised"))))
+        text = Path(p).read_text()
+        teachers.append(Teacher(str(path), fall, SlotTeacher.from_xml(text, robot, str(path)), text))
     return teachers
+
+
+def references(teachers: list[Teacher], task: GetUpSettings) -> tuple[tuple[str, str], ...]:
+    """A residual policy's reference motions (side, file text), one per side the task falls to;
+    one line when a side has none or two."""
+    sides = [Fall.back, Fall.front] if task.fall == Fall.either else [task.fall]
+    refs = []
+    for side in sides:
+        mine = [t for t in teachers if t.fall == side]
+        if len(mine) != 1:
+            raise NaoLabError(f"optimiser.action_mode=residual: optimiser.teachers needs exactly one get-up from the "
+                              f"{side.value} (the reference a residual policy corrects); it has {len(mine)}")
+        refs.append((side.value, mine[0].text))
+    return tuple(refs)
 
 
 @dataclass
@@ -116,18 +102,19 @@ def demonstrate(spec, observe_action: bool, shape, teachers: list[Teacher], epis
     rng = np.random.default_rng(np.random.SeedSequence([seed, 0x1417]))
     for t in teachers:
         env = make_policy_env(replace(spec, task=replace(spec.task, fall=t.fall)), observe_action)
-        low, high = env.action_space.low.astype(float), env.action_space.high.astype(float)
+        actions = ActionMap(shape, env)
         try:
             for _ in range(episodes):
                 obs, _ = env.reset(seed=int(rng.integers(2 ** 31)))
                 t.player.start(env)
+                actions.start()
                 rewards = []
                 while True:
-                    label = shape.action_of(t.player.targets(env), low, high, env.commanded)
+                    label = actions.action_of(t.player.targets(env))
                     obs_all.append(obs)
                     act_all.append(label)
                     act = student.act(obs) if student is not None else label + noise * rng.standard_normal(len(label))
-                    obs, r, terminated, truncated, _ = env.step(shape.targets(act, low, high, env))
+                    obs, r, terminated, truncated, _ = env.step(actions.targets(act))
                     rewards.append(r)
                     if terminated or truncated:
                         break

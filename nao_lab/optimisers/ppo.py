@@ -28,13 +28,13 @@ import logging
 import math
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from nao_lab.behaviours.neural import (Distribution, NeuralBehaviour, PolicyRunner, PolicyShape, make_networks,
+from nao_lab.behaviours.neural import (ActionMode, Distribution, NeuralBehaviour, PolicyRunner, PolicyShape, make_networks,
                                        make_policy_env, policy_record)
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.ppo_settings import Logger, PpoSettings  # noqa: F401  (PpoSettings: this optimiser's)
@@ -86,12 +86,23 @@ class PpoRun:
         probe = make_policy_env(spec, o.observe_action)
         self.obs_dim, self.act_dim = probe.observation_space.shape[0], probe.action_space.shape[0]
         probe.close()
-        self.shape = o.shape(self.obs_dim, self.act_dim)
+        self.shape = o.shape(self.obs_dim, self.act_dim, self._references())
         self._build()
         self.iteration = self.frames = 0
         self.wall = 0.0
         self.best_eval = -math.inf
         self.imitation_frames = 0  # the teachers' demonstrated cycles (optimiser.teachers), apart from the budget
+
+    def _references(self) -> tuple[tuple[str, str], ...]:
+        """A residual policy's reference get-ups (the teachers' files, one per side), carried in
+        its policy file."""
+        if self.o.action_mode != ActionMode.residual:
+            return ()
+        from nao_lab.optimisers.imitation import load_teachers, references
+        from nao_lab.robot.model import build_robot
+
+        return references(load_teachers(self.o.teachers, self.spec.task, build_robot(self.spec.robot_type)),
+                          self.spec.task)
 
     # -- the networks and the loss ---------------------------------------------------------------
     def _build(self) -> None:
@@ -175,6 +186,11 @@ class PpoRun:
         self.best_eval = ck.get("best_eval", -math.inf)
         self.imitation_frames = ck.get("imitation_frames", 0)
         self._rng = ck["torch_rng"]
+        refs = tuple(tuple(r) for r in ck["policy"]["shape"].get("references", ()))
+        if refs != self.shape.references:  # a residual run goes on with the references it began with
+            log.warning("the teachers' files have changed since this run began: it continues with the references "
+                        "its checkpoint carries")
+            self.shape = replace(self.shape, references=refs)
         for name in ("progress.csv", "evaluation.csv"):
             _truncate_csv(self.out_dir / name, self.iteration)
 

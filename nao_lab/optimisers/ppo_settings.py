@@ -88,11 +88,14 @@ class PpoSettings:
                              f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")
         if self.workers < 0:
             raise ValueError(f"optimiser.workers={self.workers} must be >= 0 (0: all cores)")
+        if self.action_mode == ActionMode.residual and not self.teachers:
+            raise ValueError("optimiser.action_mode=residual corrects reference get-ups: give them as optimiser.teachers "
+                             "(slot get-up XMLs, one per side)")
         if not self.delta_max > 0:
             raise ValueError(f"optimiser.delta_max={self.delta_max} must be > 0 deg")
         if not self.hidden or min(self.hidden) < 1:
             raise ValueError(f"optimiser.hidden={list(self.hidden)} must list layer widths >= 1")
 
-    def shape(self, observations: int, actions: int) -> PolicyShape:
+    def shape(self, observations: int, actions: int, references: tuple[tuple[str, str], ...] = ()) -> PolicyShape:
         return PolicyShape(observations, actions, tuple(self.hidden), self.activation, self.distribution,
-                           self.init_log_std, self.obs_clip, self.action_mode, self.delta_max)
+                           self.init_log_std, self.obs_clip, self.action_mode, self.delta_max, references)

@@ -3,7 +3,7 @@
 Native rather than ``GymWrapper``, and batched: one ``NaoTorchEnv`` steps ``envs`` worlds in
 turn, so TorchRL's per-step machinery (the policy's forward pass, the tensordicts, the specs) is
 paid once for all of them; each world resets alone when its episode ends (``_reset`` mask).
-Actions are in [-1, 1] (the policy's ``PolicyShape.targets`` maps them onto joint targets). Besides the
+Actions are in [-1, 1] (the policy's ``ActionMap`` maps them onto each world's joint targets). Besides the
 observation, every step carries each world's running episode return and length and, on an
 episode's last step, the task's outcome: ``success`` (a stand; a clean kick), ``score`` (the
 get-up's time to stand, the kick's distance dx, the targeted kick's error) and ``fouls``; the
@@ -24,7 +24,7 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from nao_lab.behaviours.neural import PolicyShape, make_policy_env
+from nao_lab.behaviours.neural import ActionMap, PolicyShape, make_policy_env
 
 EPISODE_KEYS = ("episode_return", "episode_length", "success", "score", "fouls")
 
@@ -45,14 +45,11 @@ class NaoTorchEnv(EnvBase):
     def __init__(self, spec, observe_action: bool = False, seed: int = 0, envs: int = 1,
                  shape: PolicyShape | None = None) -> None:
         super().__init__(device="cpu", batch_size=torch.Size([envs]))
-        self._map = shape  # the policy's action mapping (None: onto the ranges, as PolicyShape's default)
         self.envs = [make_policy_env(spec, observe_action) for _ in range(envs)]
         first = self.envs[0]
         n_obs, n_act = first.observation_space.shape[0], first.action_space.shape[0]
-        self._low = first.action_space.low.astype(float)
-        if self._map is None:
-            self._map = PolicyShape(n_obs, n_act)
-        self._high = first.action_space.high.astype(float)
+        shape = shape or PolicyShape(n_obs, n_act)  # the policy's action mapping (None: onto the ranges)
+        self._maps = [ActionMap(shape, env) for env in self.envs]
         b = (envs,)
         scalar = {k: Unbounded(shape=b + (1,), dtype=torch.float32) for k in EPISODE_KEYS}
         self.observation_spec = Composite(observation=Unbounded(shape=b + (n_obs,), dtype=torch.float32), **scalar,
@@ -82,6 +79,7 @@ class NaoTorchEnv(EnvBase):
         which = range(len(self.envs)) if mask is None else np.nonzero(mask.reshape(-1).numpy())[0]
         for i in which:  # in order: the episode seeds follow the worlds' index
             self._obs[i], _ = self.envs[i].reset(seed=int(self._seeds.integers(2 ** 31)))
+            self._maps[i].start()
             self._scalars[i] = 0.0
         zero = np.zeros((len(self.envs), 1), bool)
         return self._out(done=zero, terminated=zero.copy(), truncated=zero.copy())
@@ -94,7 +92,7 @@ class NaoTorchEnv(EnvBase):
         s = self._scalars
         s[:, 2:] = 0.0
         for i, env in enumerate(self.envs):
-            obs, r, te, tr, _ = env.step(self._map.targets(actions[i], self._low, self._high, env))
+            obs, r, te, tr, _ = env.step(self._maps[i].targets(actions[i]))
             self._obs[i], rewards[i, 0], term[i, 0], trunc[i, 0] = obs, r, te, tr
             s[i, 0] += r
             s[i, 1] += 1

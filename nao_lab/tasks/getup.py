@@ -48,6 +48,7 @@ class Start(StrEnum):
 FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
          ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down",
          ("fall_zero", "back"): "fall_back_zero", ("fall_zero", "front"): "fall_forward_zero"}
+FALL_OF_POSE = {pose: Fall(side) for (_, side), pose in FALLS.items()}
 
 
 @dataclass(frozen=True)
@@ -323,6 +324,7 @@ class GetUpEnvTask:
         self._k = 0
         self._h_best = 0.0
         self._airborne = 0
+        self.pose: str | None = None  # this episode's start pose (start_pose)
         self.outcome: GetUpOutcome | None = None  # the last finished episode's, as a slot episode's
 
     def start_pose(self, rng: np.random.Generator) -> str:
@@ -330,7 +332,14 @@ class GetUpEnvTask:
         s = self.settings
         extra = s.extra_starts and (s.extra_share >= 1 or rng.random() < s.extra_share)
         poses = tuple(str(x) for x in s.extra_starts) if extra else s.start_poses
-        return poses[int(rng.integers(len(poses)))] if len(poses) > 1 else poses[0]
+        self.pose = poses[int(rng.integers(len(poses)))] if len(poses) > 1 else poses[0]
+        return self.pose
+
+    @property
+    def side(self) -> Fall | None:
+        """The side this episode's robot fell to (None for an extra start): what a residual policy's
+        reference is chosen by."""
+        return FALL_OF_POSE.get(self.pose)
 
     def on_reset(self, env: NaoEnv, p) -> None:
         self.env = env

@@ -10,14 +10,14 @@ import numpy as np
 import pytest
 
 from nao_lab.behaviours import xml_io
-from nao_lab.behaviours.neural import make_policy_env
+from nao_lab.behaviours.neural import NeuralBehaviour, PolicyRunner, PolicyShape, make_networks, make_policy_env
 from nao_lab.behaviours.slots import PoseMove, SlotPlayer
 from nao_lab.config import preset
 from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
 from nao_lab.rewards.getup import GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.sim.poses import named_joint_angles
-from nao_lab.optimisers.imitation import SlotTeacher
+from nao_lab.behaviours.reference import SlotTeacher
 from nao_lab.tasks.getup import GetUpSettings, StandJudge
 from nao_lab.tasks.kick import KickSettings
 from tests.conftest import ROOT
@@ -109,6 +109,17 @@ def test_the_getup_environment_stands_where_the_slot_episode_stands():
     # the stand that ends the episode pays standing's reward for the cycles left to the 10 s timeout
     rest = [info.get("reward_stand_to_timeout") for _, info in steps]
     assert rest[:-1] == [None] * (len(steps) - 1) and rest[-1] == pytest.approx(500 - len(steps))
+    # a residual policy that outputs 0 plays its reference: the same stand on the same cycle
+    shape = PolicyShape(env.observation_space.shape[0], env.action_space.shape[0], action_mode="residual",
+                        references=((task.fall.value, path.read_text()),))
+    _, actor, _ = make_networks(shape)
+    for param in actor.parameters():
+        param.data.zero_()
+    zero = NeuralBehaviour(shape, {k: v.numpy() for k, v in actor.state_dict().items()}, "")
+    env = make_policy_env(_spec(replace(task, observe_time=True), reward, sim))
+    played = PolicyRunner(env).run(zero, seed=3)
+    env.close()
+    assert played.stood and played.dt == pytest.approx(got.dt, abs=1e-9) and played.fouls == got.fouls
 
 
 @pytest.mark.parametrize("reward", ["getup_height", "getup_progress", "getup_progress_delta", "getup_discounted"])

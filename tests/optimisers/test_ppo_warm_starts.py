@@ -25,19 +25,66 @@ def _rows(path: Path) -> list[dict]:
 
 
 def test_an_action_maps_onto_the_ranges_or_steps_from_the_last_targets_and_back():
-    from nao_lab.behaviours.neural import PolicyShape
+    from nao_lab.behaviours.neural import ActionMap, PolicyShape
 
     low, high = np.array([-90.0, 0.0, -45.0]), np.array([1.0, 130.0, 45.0])
     previous = np.array([-80.0, 125.0, 0.0])
-    absolute, delta = PolicyShape(3, 3), PolicyShape(3, 3, action_mode="delta", delta_max=10.0)
+    env = SimpleNamespace(action_space=SimpleNamespace(low=low, high=high), commanded=previous)  # last targets
+    absolute = ActionMap(PolicyShape(3, 3), env)
+    delta = ActionMap(PolicyShape(3, 3, action_mode="delta", delta_max=10.0), env)
     targets = np.array([-30.0, 130.0, 0.0])
-    assert absolute.action_of(targets, low, high, previous) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
-    assert absolute.targets(absolute.action_of(targets, low, high, previous), low, high, None) == pytest.approx(targets)
+    assert absolute.action_of(targets) == pytest.approx([2 * 60 / 91 - 1, 1.0, 0.0])
+    assert absolute.targets(absolute.action_of(targets)) == pytest.approx(targets)
     # a step of at most 10 deg from last cycle's, within the ranges: -80 - 10, 125 + 10 -> 130, 0 + 5
-    held = SimpleNamespace(commanded=previous)  # an environment's last targets
-    assert delta.targets(np.array([-1.0, 1.0, 0.5]), low, high, held) == pytest.approx([-90.0, 130.0, 5.0])
-    assert delta.action_of(np.array([-85.0, 130.0, 30.0]), low, high, previous) == pytest.approx([-0.5, 0.5, 1.0])
-    assert delta.targets(np.zeros(3), low, high, held) == pytest.approx(previous)  # 0 holds
+    assert delta.targets(np.array([-1.0, 1.0, 0.5])) == pytest.approx([-90.0, 130.0, 5.0])
+    assert delta.action_of(np.array([-85.0, 130.0, 30.0])) == pytest.approx([-0.5, 0.5, 1.0])
+    assert delta.targets(np.zeros(3)) == pytest.approx(previous)  # 0 holds
+
+
+def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_carries_it(tmp_path):
+    """``action_mode=residual``: each cycle's targets are the reference get-up's of the side the
+    episode fell to, plus up to ``delta_max``; 0 plays the reference. The policy file carries the
+    reference's text; an episode from no fall is refused in one line."""
+    from dataclasses import replace
+
+    from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape, make_networks, make_policy_env, \
+        policy_record
+    from nao_lab.behaviours.reference import SlotTeacher
+    from nao_lab.errors import NaoLabError
+    from nao_lab.rewards.getup import GetUpRewardSettings
+    from nao_lab.robot.model import build_robot
+    from nao_lab.tasks.getup import GetUpSettings
+    from tests.optimisers.test_ppo import _spec
+
+    text = (ROOT / BACK).read_text()
+    spec = _spec(GetUpSettings(fall="back", timeout=1.0), GetUpRewardSettings(name="getup_height"))
+    env = make_policy_env(spec)
+    shape = PolicyShape(env.observation_space.shape[0], env.action_space.shape[0], action_mode="residual",
+                        delta_max=4.0, references=(("back", text),))
+    actions, teacher = ActionMap(shape, env), SlotTeacher.from_xml(text, env.robot, BACK)
+    low, high = env.action_space.low, env.action_space.high
+    env.reset(seed=1)
+    actions.start()
+    teacher.start(env)
+    for k in range(40):  # through the first slots: the reference's clock runs with the episode's
+        reference = teacher.targets(env)
+        assert actions.action_of(reference) == pytest.approx(np.zeros(len(reference)), abs=1e-9)
+        a = np.full(len(reference), 0.5 if k % 2 else -1.0)
+        sent = actions.targets(a)
+        assert sent == pytest.approx(np.clip(reference + 4.0 * a, low, high))
+        env.step(sent)
+    env.close()
+    _, actor, _ = make_networks(shape)
+    path = tmp_path / "policy.pt"
+    torch.save({"policy": policy_record(shape, actor, "", False)}, path)
+    loaded = NeuralBehaviour.load(path)
+    assert loaded.shape == shape and loaded.shape.references[0] == ("back", text)
+    assert torch.load(path, weights_only=False)["policy"]["format"] == 2
+    crouched = make_policy_env(replace(spec, task=replace(spec.task, extra_starts=("crouching",), extra_share=1.0)))
+    crouched.reset(seed=0)
+    with pytest.raises(NaoLabError, match="references get up from the back; this episode starts from no fall"):
+        ActionMap(shape, crouched).start()
+    crouched.close()
 
 
 def test_a_run_clones_its_teachers_before_ppo_and_a_resume_does_not_clone_again(tmp_path):
@@ -75,6 +122,11 @@ def test_the_teachers_refusals_are_one_line(compose, monkeypatch):
         (["task=kick", "reward=kick_sparse", f"optimiser.teachers=[{BACK}]"], "slot get-ups only"),
         ([f"optimiser.teachers=[{BACK}]", "optimiser.init_policy=x.pt"], "two warm starts: choose one"),
         (["reward=getup_discounted", "reward.stand_to_timeout=true"], "stand_to_timeout is for the per-step rewards"),
+        (["optimiser.action_mode=residual"], "give them as optimiser.teachers"),
+        (["task.fall=either", "optimiser.action_mode=residual", f"optimiser.teachers=[{BACK}]"],
+         "exactly one get-up from the front"),
+        (["task.fall=back", "optimiser.action_mode=residual", f"optimiser.teachers=[{BACK}]",
+          "task.extra_starts=[crouching]"], "extra_starts have no reference get-up"),
     ]:
         with pytest.raises(NaoLabError, match=words):
             run_experiment(compose(*base, *args))
