@@ -92,7 +92,8 @@ def policy_worlds(cfg: DictConfig, parts, o: PpoSettings):
 
 def played_policy(cfg: DictConfig):
     """(cfg as the policy's world, its parts, the policy, what it records) for ``behaviour.checkpoint``:
-    the world groups come from the file's config unless this command line sets them."""
+    the world groups come from the file's config, with the keys this command line sets on top
+    (``task.fall=back``); a group this command line chooses (``sim=pybullet``) is its own."""
     b = settings(cfg.behaviour)
     if not b.checkpoint:
         raise NaoLabError("behaviour=neural needs behaviour.checkpoint=<policy.pt>")
@@ -101,9 +102,13 @@ def played_policy(cfg: DictConfig):
     made = OmegaConf.to_container(OmegaConf.create(policy.config), resolve=True)
     mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     keys = override_keys(command_line())
+    given = OmegaConf.create(mine)
     for group in WORLD_GROUPS:
-        if group in made and not any(k == group or k.startswith(group + ".") for k in keys):
-            mine[group] = made[group]
+        if group in made and group not in keys:  # a group chosen anew (task=kick) is the command line's
+            theirs = OmegaConf.create(made[group])
+            for key in sorted(k for k in keys if k.startswith(group + ".")):  # a key set on top of the file's
+                OmegaConf.update(theirs, key[len(group) + 1:], OmegaConf.select(given, key), merge=False)
+            mine[group] = OmegaConf.to_container(theirs)
     played = typed(mine)
     recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
     parts = build_parts(played)

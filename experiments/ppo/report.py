@@ -35,6 +35,8 @@ ATTEMPTS = {
     "attempt_half_crouch_no_freeze": "as above, fouls counted and penalised but not frozen (referee.penalty=record)",
     "attempt_half_crouch_progress": "half crouching, eq. 5.9 (progress), stand pays to the timeout, delta actions",
     "attempt_kick_shaped": "kick 6.4 with the foot-approach and ball-progress terms (1 a metre), delta actions",
+    "attempt_upright_still": "get-up 5.8, stand pays to the timeout, upright (0.5) and joint-speed (0.01) terms, previous action observed",
+    "attempt_residual": "residual over the two slot get-ups (5 deg, log std -2.3), 5.8 with the stand paid, clock, noisy world",
 }
 
 
@@ -52,7 +54,7 @@ def _fmt(v, pct: bool = False) -> str:
 def main() -> None:
     report(RUNS, "curves.png", "PPO (TorchRL), MuJoCo engine, Table 5.2's settings")
     print()
-    report(ATTEMPTS, "attempts.png", "PPO (TorchRL), MuJoCo engine: the attempts to make the get-up learn")
+    report(ATTEMPTS, "attempts.png", "PPO (TorchRL), MuJoCo engine: the attempts to make it learn")
 
 
 def report(runs: dict, png: str, title: str) -> None:

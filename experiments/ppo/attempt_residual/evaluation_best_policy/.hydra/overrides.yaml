@@ -1,0 +1,5 @@
+- mode=evaluate
+- behaviour=neural
+- behaviour.checkpoint=experiments/ppo/attempt_residual/best_policy.pt
+- evaluate.trials=200
+- evaluate.workers=2

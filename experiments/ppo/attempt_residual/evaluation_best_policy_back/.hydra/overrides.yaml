@@ -1,0 +1,6 @@
+- mode=evaluate
+- behaviour=neural
+- behaviour.checkpoint=experiments/ppo/attempt_residual/best_policy.pt
+- task.fall=back
+- evaluate.trials=200
+- evaluate.workers=2

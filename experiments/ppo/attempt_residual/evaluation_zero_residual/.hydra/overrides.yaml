@@ -1,0 +1,5 @@
+- mode=evaluate
+- behaviour=neural
+- behaviour.checkpoint=experiments/ppo/attempt_residual/zero_residual.pt
+- evaluate.trials=200
+- evaluate.workers=2

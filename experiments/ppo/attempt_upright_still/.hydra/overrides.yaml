@@ -1,0 +1,13 @@
+- optimiser=ppo
+- sim=mujoco
+- task.fall=either
+- optimiser.workers=1
+- optimiser.envs_per_worker=16
+- optimiser.eval_every=25
+- optimiser.checkpoint_every=25
+- reward=getup_height
+- reward.stand_to_timeout=true
+- reward.upright_weight=0.5
+- reward.joint_speed_weight=0.01
+- optimiser.observe_action=true
+- optimiser.total_frames=600000
