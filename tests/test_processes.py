@@ -89,12 +89,20 @@ def _summary(run_dir: Path) -> dict:
     return {k: v for k, v in json.loads((run_dir / "summary.json").read_text()).items() if k != "wall_time"}
 
 
+SUMMARY_RUN = ("optimiser.max_generations=2", "optimiser.summary_trials=30")
+
+
+@pytest.fixture(scope="module")
+def whole(tmp_path_factory) -> Path:
+    """The uninterrupted run both signals are compared with (run once: the same args, the same result)."""
+    run_dir = tmp_path_factory.mktemp("whole")
+    assert _start(run_dir, *SUMMARY_RUN).wait(timeout=300) == 0
+    return run_dir
+
+
 @pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
-def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_path, sig):
-    args = ("optimiser.max_generations=2", "optimiser.summary_trials=30")
-    whole = _start(tmp_path / "whole", *args)
-    assert whole.wait(timeout=300) == 0
-    cut = _start(tmp_path / "cut", *args)
+def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_path, sig, whole):
+    cut = _start(tmp_path / "cut", *SUMMARY_RUN)
     _until(lambda: "summary:" in _log(tmp_path / "cut"))
     cut.send_signal(getattr(signal, sig))
     out, err = cut.communicate(timeout=60)
@@ -104,9 +112,9 @@ def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_pa
     assert not (tmp_path / "cut" / "summary.json").exists()
     again = subprocess.run([*NAO_LAB, f"resume={tmp_path / 'cut'}"], cwd=ROOT, capture_output=True, text=True)
     assert again.returncode == 0, again.stderr[-3000:]
-    assert _rows(tmp_path / "whole" / "generations.csv") == _rows(tmp_path / "cut" / "generations.csv")  # no extra generation
-    assert _summary(tmp_path / "whole") == _summary(tmp_path / "cut")
-    assert (tmp_path / "whole" / "result.xml").read_text() == (tmp_path / "cut" / "result.xml").read_text()
+    assert _rows(whole / "generations.csv") == _rows(tmp_path / "cut" / "generations.csv")  # no extra generation
+    assert _summary(whole) == _summary(tmp_path / "cut")
+    assert (whole / "result.xml").read_text() == (tmp_path / "cut" / "result.xml").read_text()
 
 
 def test_a_grids_jobs_stop_and_checkpoint_when_its_launcher_is_killed(tmp_path):

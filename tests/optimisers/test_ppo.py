@@ -121,7 +121,7 @@ def test_sigterm_checkpoints_after_the_iteration_and_exits(tmp_path):
     assert "resume with: nao-lab resume=" in out
 
 
-def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path):
+def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path, compose, monkeypatch):
     run = tmp_path / "run"
     r = _run(*SMALL, "optimiser.total_frames=128", "optimiser.summary_trials=0", f"hydra.run.dir={run}")
     assert r.returncode == 0, r.stderr[-2000:]
@@ -138,11 +138,12 @@ def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path):
                  "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval2'}")
     assert json.loads((tmp_path / "eval2" / "evaluation.json").read_text())["fitness_mean"] == result["fitness_mean"]
     # a key set on the command line goes on top of the policy's world, which keeps the rest
-    r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "task.fall=front",
-             "evaluate.trials=2", "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'front'}")
-    assert r.returncode == 0, r.stderr[-2000:]
-    front = json.loads((tmp_path / "front" / "evaluation.json").read_text())["task"]
-    assert front["fall"] == "front" and front["timeout"] == 1.0
+    import nao_lab.training as training
+
+    given = ["mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "task.fall=front"]
+    monkeypatch.setattr(training, "command_line", lambda: given)
+    played = training.played_policy(compose(*given))[0]
+    assert played.task.fall == "front" and played.task.timeout == 1.0 and played.sim.engine == "mujoco"
     # a world it was not made for (robot type 4 has two toe joints more) is one line
     r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "robot=nao4",
              f"hydra.run.dir={tmp_path / 'eval3'}")
