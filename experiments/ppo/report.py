@@ -36,6 +36,7 @@ ATTEMPTS = {
     "attempt_half_crouch_progress": "half crouching, eq. 5.9 (progress), stand pays to the timeout, delta actions",
     "attempt_kick_shaped": "kick 6.4 with the foot-approach and ball-progress terms (1 a metre), delta actions",
     "attempt_upright_still": "get-up 5.8, stand pays to the timeout, upright (0.5) and joint-speed (0.01) terms, previous action observed",
+    "attempt_curriculum": "curriculum stage 2: the no-freeze half crouch's networks, half the starts crouching / half crouching, half falls",
     "attempt_residual": "residual over the two slot get-ups (5 deg, log std -2.3), 5.8 with the stand paid, clock, noisy world",
 }
 
