@@ -64,29 +64,64 @@ reward:
   joint_speed_weight: 0.0
   stand_to_timeout: false
 behaviour:
-  name: neural
-  checkpoint: experiments/ppo/getup_discounted/policy.pt
+  slots: 5
+  symmetric: true
+  profile: sinusoidal
+  init_file: null
+  search_radius: 45.0
+  delta_min: 0.06
+  delta_max: 1.0
+  search_all_joints: false
+  file: null
+  name: slots
 optimiser:
-  name: cma
-  popsize: 16
-  sigma0: 0.25
-  seed: 1
-  max_generations: 30
-  max_wall_time: 240.0
-  target_fitness: null
-  trials: 2
-  workers: 0
-  checkpoint_every: 5
+  name: ppo
+  frames_per_batch: 2048
+  total_frames: 1000000
+  max_wall_time: 0.0
+  epochs: 10
+  minibatch: 64
+  lr: 0.0001
+  clip: 0.1
+  entropy: 0.0
+  gamma: 0.99
+  lmbda: 0.95
+  critic_coeff: 0.5
+  max_grad_norm: 0.5
+  normalize_advantage: true
+  hidden:
+  - 64
+  - 64
+  activation: tanh
+  distribution: tanh_normal
+  init_log_std: -0.5
+  obs_clip: 10.0
+  action_mode: absolute
+  delta_max: 10.0
+  observe_action: false
+  noisy_training: false
+  workers: 1
+  envs_per_worker: 8
+  seed: 0
+  eval_every: 10
+  eval_episodes: 10
+  checkpoint_every: 10
+  logger: csv
   summary_trials: 200
-  evaluator: process
-  ray_address: null
-  options: {}
+  init_policy: null
+  teachers: []
+  teacher_episodes: 32
+  teacher_noise: 0.0
+  imitation_epochs: 100
+  imitation_minibatch: 256
+  imitation_lr: 0.001
+  imitation_rounds: 0
 recorder:
   name: none
 evaluate:
   trials: 200
   seed: 7
-  workers: 2
+  workers: 0
   beam_noise_xy: 0.01
   beam_noise_angle: 2.0
   noise_joint: 0.2
@@ -111,6 +146,6 @@ summarise:
   seed_keys:
   - optimiser.seed
   - evaluate.seed
-mode: evaluate
+mode: run
 seed: 0
-resume: null
+resume: experiments/ppo/getup_discounted

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: experiments/ppo/getup_discounted/evaluation_last
+    dir: experiments/ppo/getup_progress_delta
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -114,21 +114,19 @@ hydra:
   mode: RUN
   searchpath: []
   callbacks: {}
-  output_subdir: .hydra
+  output_subdir: .hydra/resumed-20261218-055109
   overrides:
     hydra:
-    - hydra.run.dir=experiments/ppo/getup_discounted/evaluation_last
+    - hydra.run.dir=experiments/ppo/getup_progress_delta
+    - hydra.output_subdir=.hydra/resumed-20261218-055109
     - hydra.mode=RUN
     task:
-    - mode=evaluate
-    - behaviour=neural
-    - behaviour.checkpoint=experiments/ppo/getup_discounted/policy.pt
-    - evaluate.trials=200
-    - evaluate.workers=2
+    - optimiser=ppo
+    - resume=experiments/ppo/getup_progress_delta
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.checkpoint=experiments/ppo/getup_discounted/policy.pt,behaviour=neural,evaluate.trials=200,evaluate.workers=2,mode=evaluate
+    override_dirname: optimiser=ppo,resume=experiments/ppo/getup_progress_delta
     id: ???
     num: ???
     config_name: config
@@ -147,24 +145,24 @@ hydra:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /work/wt/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/ppo/getup_discounted/evaluation_last
+    output_dir: /work/main/experiments/ppo/getup_progress_delta
     choices:
       experiment: null
       recorder: none
-      optimiser: cma
-      behaviour: neural
+      optimiser: ppo
+      behaviour: slots
       task: getup
       referee: penetration
       server: league
       sim: pybullet
       robot: nao0
-      task_optimiser: getup_cma_neural
+      task_optimiser: getup_ppo_slots
       reward: getup
       hydra/env: default
       hydra/callbacks: null

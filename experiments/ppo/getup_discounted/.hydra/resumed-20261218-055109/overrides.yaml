@@ -1,0 +1,2 @@
+- optimiser=ppo
+- resume=experiments/ppo/getup_discounted

@@ -1,5 +1,0 @@
-- mode=evaluate
-- behaviour=neural
-- behaviour.checkpoint=experiments/ppo/getup_height/policy.pt
-- evaluate.trials=200
-- evaluate.workers=2

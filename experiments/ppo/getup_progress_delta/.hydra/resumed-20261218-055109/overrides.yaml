@@ -1,0 +1,2 @@
+- optimiser=ppo
+- resume=experiments/ppo/getup_progress_delta
