@@ -185,13 +185,23 @@ def test_two_workers_collect_log_to_tensorboard_and_a_killed_worker_is_one_line(
                                                "optimiser.checkpoint_every=1000", "optimiser.logger=tensorboard",
                                                f"hydra.run.dir={run}"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    deadline = time.time() + 120
+    deadline = time.time() + 300
     while time.time() < deadline and len(_rows(run / "progress.csv") if (run / "progress.csv").exists() else []) < 3:
         time.sleep(0.5)
-    # a worker: of the spawned children (workers, TorchRL's manager, the resource tracker) the busiest
-    worker = max(psutil.Process(proc.pid).children(), key=lambda c: c.cpu_times().user)
+    if len(_rows(run / "progress.csv") if (run / "progress.csv").exists() else []) < 3:
+        proc.kill()  # not a worker killed in the collector's start-up: that hangs TorchRL (see the note of 2026-12-18)
+        pytest.fail("the two-worker run made no 3 iterations in 300 s")
+    # a worker: of the spawned collector processes (not the resource tracker) the busiest
+    workers = [c for c in psutil.Process(proc.pid).children() if "spawn_main" in " ".join(c.cmdline())]
+    worker = max(workers, key=lambda c: c.cpu_times().user)
     worker.kill()
-    out, _ = proc.communicate(timeout=120)
+    try:
+        out, _ = proc.communicate(timeout=120)
+    finally:  # a run that hangs is a failure, not an orphan left running
+        if proc.poll() is None:
+            for child in psutil.Process(proc.pid).children(recursive=True):
+                child.kill()
+            proc.kill()
     assert proc.returncode == 2, out[-2000:]
     line = [ln for ln in out.splitlines() if "[ERROR]" in ln]
     assert len(line) == 1 and "a collector worker failed" in line[0] and "resume=" in line[0]
