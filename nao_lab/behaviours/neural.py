@@ -111,10 +111,10 @@ class ActionMap:
 
     def targets(self, action: np.ndarray) -> np.ndarray:
         """This cycle's targets for ``action`` (clipped to [-1, 1]), within the ranges."""
-        a = np.clip(np.asarray(action, float), -1.0, 1.0)
         mode = self.shape.action_mode
-        if mode == ActionMode.absolute:
-            return to_targets(a, self.low, self.high)
+        if mode == ActionMode.absolute:  # to_targets clips the action itself
+            return to_targets(action, self.low, self.high)
+        a = np.clip(np.asarray(action, float), -1.0, 1.0)
         if mode == ActionMode.delta:
             base = self.env.commanded
         else:
