@@ -13,7 +13,9 @@ commands open loop through our league emulation (one-cycle delay, speed clamp):
 - get-ups (back, front): from the start of the fall (standing in Zero) and from the start of
   the get-up (lying); the head-height curve's RMS error and the outcome (standing or not);
 - kick: from the bent-knee stance just before the kick, the ball where the trainer put it; ball
-  distance and direction;
+  distance and direction, the ball's top speed;
+- kick_long (type 0; ``r0_kick_long``): the same for the server's own long kick (a 3-slot kick
+  CMA-ES found on the server: 5.28 m, standing);
 - ball (type 0; ``r0_ball_contact``): the server's calibration shots repeated here, the robot
   standing in the bent-knee stance: roll-outs set sliding without spin (distance, speed after
   the first cycle), a drop from 0.5 m (bounce apexes), launches at an elevation (distance,
@@ -23,6 +25,11 @@ Closed loop (``getup_closed``): FC Portugal's get-ups played as on the server, f
 through ``mode=evaluate experiment=fcp_getup`` (its Get_Up state 0, slot engine and Zero_Bent_Knees,
 the server's self-collision test): stands or not without noise, and the success rate over
 ``--trials`` trials with the evaluation's noise.
+
+Closed loop (``kick_closed``): the server's kicks played here as on the server, through ``mode=evaluate``
+without the referee's freeze (the traces were made without the rule): FC Portugal's Kick_Motion
+from the trace's start (``experiment=fcp_kick_r<N>``) and ``r0_kick_long.xml`` with its episode's
+0.2 s in the stance; distance, direction and fall without noise, and over ``--trials`` noisy trials.
 
 ``make fidelity`` measures every engine (``--sim pybullet mujoco``), writes ``bench/fidelity.json``
 and prints each engine's table, then the figures side by side. Setting overrides
@@ -227,12 +234,20 @@ def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
 
     server = dist_dir(trace.ball[end])
     mine = dist_dir(ours["ball"][-1])
-    return {"server_ball_decay_s": ball_decay_time(trace.ball[first + 5:]),
+    n = len(ours["ball"])
+    return {"server_ball_speed_max_mps": _top_speed(trace.ball[first:first + n]), "ours_ball_speed_max_mps": _top_speed(ours["ball"]),
+            "server_ball_decay_s": ball_decay_time(trace.ball[first + 5:]),
             "ours_ball_decay_s": ball_decay_time(ours["ball"][5:]),
             "server_distance_m": server[0], "server_direction_deg": server[1],
             "ours_distance_m": mine[0], "ours_direction_deg": mine[1],
             "distance_ratio": mine[0] / server[0] if server[0] > 0 else float("nan"),
             "server_fell": bool(trace.head[end, 2] < 0.3), "ours_fell": bool(ours["head"][-1, 2] < 0.3)}
+
+
+def _top_speed(ball: np.ndarray, cycle: float = 0.02) -> float:
+    """The ball's largest speed over one cycle (m/s)."""
+    v = np.linalg.norm(np.diff(ball, axis=0), axis=1) / cycle
+    return float(np.nanmax(v)) if len(v) else float("nan")
 
 
 BALL_SPOT = np.array([3.0, 6.0])  # where the server's shots were made, from the robot: (-10, 6) - (-13, 0)
@@ -290,6 +305,14 @@ def fidelity_ball(sim: Simulator, folder: Path = TRACES) -> dict:
                        "first_landing_m": [float(d[low[0] + 1]) if low.size else float("nan"), r["first_landing_m"]],
                        "apex_m": [float(traj[:, 2].max()), r["apex_m"]]})
     out["launch"] = launch
+    out["foot"] = foot_shots(sim, ref, rest)
+    return out
+
+
+def foot_shots(sim: Simulator, ref: dict, rest: float) -> list[dict]:
+    """The server's shots at the standing right foot's front face (r0_ball_contact.json's "foot"):
+    the ball set rolling at it from 2 cm (contact.py's gap), its fastest approach and its fastest
+    rebound within 8 cycles (the server's measure), each as [ours, server]."""
     foot_box = sim.box_names.index("rfoot")
     half = sim.robot.body["rfoot"].size[0] / 2
     foot = []
@@ -304,15 +327,21 @@ def fidelity_ball(sim: Simulator, folder: Path = TRACES) -> dict:
         along = np.diff(traj[:, :2], axis=0) @ ahead[:2] / sim.cycle  # + = away from the foot
         incoming = float(-along.min())
         rebound = float(along[int(np.argmin(along)) + 1:].max(initial=0.0))
-        foot.append({"v_shot_mps": v, "rebound_over_incoming": [rebound / incoming if incoming > 0 else float("nan"),
-                                                                 r["rebound_over_incoming"]]})
-    out["foot"] = foot
-    return out
+        foot.append({"v_shot_mps": v, "incoming_mps": [incoming, r["incoming_mps_before_contact"]],
+                     "rebound_mps": [rebound, r["rebound_mps"]],
+                     "rebound_over_incoming": [rebound / incoming if incoming > 0 else float("nan"),
+                                               r["rebound_over_incoming"]]})
+    return foot
+
+
+def rebound_errors(shots: list[dict]) -> list[float]:
+    """Each shot's rebound speed over the server's, minus 1."""
+    return [s["rebound_mps"][0] / s["rebound_mps"][1] - 1 for s in shots]
 
 
 EXPERIMENTS = {"stand": fidelity_stand, "sweep": fidelity_sweep, "getup_back": fidelity_getup,
-               "getup_front": fidelity_getup, "kick": fidelity_kick, "ball": fidelity_ball}
-ONE_TYPE = {"ball": 0}  # experiments recorded for one robot type only
+               "getup_front": fidelity_getup, "kick": fidelity_kick, "kick_long": fidelity_kick, "ball": fidelity_ball}
+ONE_TYPE = {"ball": 0, "kick_long": 0}  # experiments recorded for one robot type only
 
 
 def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Path = TRACES) -> dict:
@@ -322,9 +351,10 @@ def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Pa
         sim = Simulator(robot, make_backend(robot, settings, ball=True),
                         RefereeSettings(penalty="off"), ServerSettings())
         for name in experiments:
-            if name in ONE_TYPE:
-                if ONE_TYPE[name] == t:
-                    results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, folder)
+            if name in ONE_TYPE and ONE_TYPE[name] != t:
+                continue
+            if name == "ball":  # the calibration shots: no trace to replay
+                results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, folder)
                 continue
             results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, load_trace(t, name, folder))
         sim.close()
@@ -358,6 +388,48 @@ def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: i
                     "server_stands": bool(trace.head[-1, 2] > STANDING_HEAD),
                     "noiseless_stands": bool(calm.figures["success_rate"] > 0),
                     "success_rate": noisy.figures["success_rate"], "trials": trials}
+    return out
+
+
+KICK_LONG = TRACES / "r0_kick_long.xml"
+QUIET = ["evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0", "evaluate.noise_joint=0", "evaluate.noise_command=0"]
+
+
+def _server_kick(meta: dict) -> tuple[float, float, bool]:
+    r = meta["result"]
+    return r["distance_m"], r["direction_deg"], bool(r["fell"])
+
+
+def closed_loop_kicks(sim: str, overrides: list[str], types=range(5), trials: int = 20) -> dict:
+    """The server's kicks played closed loop here through ``mode=evaluate``: FC Portugal's Kick_Motion
+    from the trace's start (``experiment=fcp_kick_r<N>``) and the server-optimised long kick
+    (``r0_kick_long.xml``, its episode's 0.2 s with the ball in place), without the referee's
+    freeze (the traces were made without the rule), noiseless and over ``trials`` noisy trials."""
+    from hydra import compose, initialize_config_dir
+
+    from nao_lab.cli import CONF_DIR
+    from nao_lab.config import typed
+    from nao_lab.skills import judge
+
+    def play(base: list[str], server: tuple[float, float, bool]) -> dict:
+        calm = judge(typed(compose(config_name="config", overrides=[*base, "evaluate.trials=1", *QUIET]))).figures
+        noisy = judge(typed(compose(config_name="config", overrides=[*base, f"evaluate.trials={trials}"]))).figures
+        return {"server_distance_m": server[0], "server_direction_deg": server[1], "server_fell": server[2],
+                "noiseless_distance_m": calm["travel_mean"], "noiseless_direction_deg": calm["direction_mean_deg"],
+                "noiseless_fell": bool(calm["fall_rate"]), "noiseless_touch": calm["touched_by_counts"],
+                "distance_ratio": calm["travel_mean"] / server[0],
+                "noisy_distance_m": noisy["travel_mean"], "noisy_fall_rate": noisy["fall_rate"], "trials": trials}
+
+    out: dict = {"fcp": {}}
+    common = ["mode=evaluate", f"sim={sim}", *overrides, "referee.penalty=off", "evaluate.workers=0"]
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        for t in types:
+            server = _server_kick(json.loads((TRACES / f"r{t}_kick.json").read_text()))
+            out["fcp"][f"r{t}"] = play([*common, f"experiment=fcp_kick_r{t}"], server)
+        if 0 in types:
+            server = _server_kick(json.loads((TRACES / "r0_kick_long.json").read_text()))
+            out["long"] = play([*common, "task=kick", "robot=nao0", f"behaviour.file={KICK_LONG}", "behaviour.profile=linear",
+                                "task.settle_time=0.2"], server)
     return out
 
 
@@ -395,14 +467,27 @@ def table(results: dict) -> str:
                 f"{r['v0_mps']:g}:{r['distance_m'][0] / r['distance_m'][1]:.2f}" for r in ro))
             lines.append("  launch distance ratio " + " ".join(
                 f"{r['v0_mps']:g}@{r['elevation_deg']:g}:{r['distance_m'][0] / r['distance_m'][1]:.2f}" for r in v["launch"]))
-            lines.append("  foot rebound / incoming " + " ".join(
-                f"{r['v_shot_mps']:g}:{r['rebound_over_incoming'][0]:.2f}/{r['rebound_over_incoming'][1]:.2f}" for r in v["foot"]))
-    if "kick" in results:
-        lines.append("kick from ZBK (distance m, direction deg; ours / server):")
-        for k, v in results["kick"].items():
+            lines.append("  foot shots: rebound m/s (ours/server, error) " + "  ".join(
+                f"{r['v_shot_mps']:g}: {r['rebound_mps'][0]:.3f}/{r['rebound_mps'][1]:.3f} ({100 * e:+.0f}%)"
+                for r, e in zip(v["foot"], rebound_errors(v["foot"]))))
+    for name, title in (("kick", "kick from ZBK"), ("kick_long", "the server's long kick (r0_kick_long)")):
+        if name not in results:
+            continue
+        lines.append(f"{title}, open loop (distance m, direction deg; ours / server):")
+        for k, v in results[name].items():
             lines.append(f"  {k}: {v['ours_distance_m']:.2f} / {v['server_distance_m']:.2f} m (ratio {v['distance_ratio']:.2f}), "
                          f"{v['ours_direction_deg']:+.0f} / {v['server_direction_deg']:+.0f} deg, fell {v['ours_fell']}/{v['server_fell']}, "
-                         f"rolling decay {v['ours_ball_decay_s']:.2f} / {v['server_ball_decay_s']:.2f} s")
+                         f"rolling decay {v['ours_ball_decay_s']:.2f} / {v['server_ball_decay_s']:.2f} s, "
+                         f"top ball speed {v['ours_ball_speed_max_mps']:.2f} / {v['server_ball_speed_max_mps']:.2f} m/s")
+    if "kick_closed" in results:
+        c = results["kick_closed"]
+        lines.append("the server's kicks closed loop, no referee (ours noiseless / server: distance m, direction deg, fell; "
+                     "ours over noisy trials):")
+        rows = [(f"FC Portugal {k}", v) for k, v in c["fcp"].items()] + ([("r0_kick_long", c["long"])] if "long" in c else [])
+        for name, v in rows:
+            lines.append(f"  {name}: {v['noiseless_distance_m']:.2f} / {v['server_distance_m']:.2f} m (ratio {v['distance_ratio']:.2f}), "
+                         f"{v['noiseless_direction_deg']:+.0f} / {v['server_direction_deg']:+.0f} deg, fell {v['noiseless_fell']}/{v['server_fell']}, "
+                         f"first touch {v['noiseless_touch']}; noisy {v['noisy_distance_m']:.2f} m, falls {100 * v['noisy_fall_rate']:.0f}% of {v['trials']}")
     return "\n".join(lines)
 
 
@@ -435,11 +520,23 @@ def summary(engines: dict) -> dict:
             f["closed_loop_success_when_server_stands"] = _span(x for s, _, x in c if s)
         if "kick" in r:
             f["kick_distance_ratio"] = [v["distance_ratio"] for v in r["kick"].values()]
+        if "kick_long" in r:
+            v = r["kick_long"]["r0"]
+            f["kick_long_open_distance_ratio"] = v["distance_ratio"]
+            f["kick_long_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
+        if "kick_closed" in r:
+            c = r["kick_closed"]
+            f["fcp_kick_closed_distance_ratio"] = [v["distance_ratio"] for v in c["fcp"].values()]
+            if "long" in c:
+                f["kick_long_closed_distance_ratio"] = c["long"]["distance_ratio"]
+                f["kick_long_closed_direction_error_deg"] = (c["long"]["noiseless_direction_deg"]
+                                                             - c["long"]["server_direction_deg"])
         if "ball" in r:
             b = r["ball"]["r0"]
             f["ball_drop_apex_error_m"] = max(abs(a - s) for a, s in zip(*b["drop_apex_m"]))
             f["ball_rollout_ratio"] = _span(x["distance_m"][0] / x["distance_m"][1] for x in b["rollout"])
             f["ball_launch_ratio"] = _span(x["distance_m"][0] / x["distance_m"][1] for x in b["launch"])
+            f["ball_foot_rebound_error"] = rebound_errors(b["foot"])  # per shot (1, 2, 4, 8 m/s): ours / server - 1
         out[name] = f
     return out
 
@@ -465,7 +562,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--sim", nargs="+", default=["pybullet", "mujoco"], help="sim presets (conf/sim/<name>.yaml)")
     parser.add_argument("--set", nargs="*", default=[], help="setting overrides of every --sim, e.g. friction=2")
     parser.add_argument("--types", nargs="*", type=int, default=list(range(5)))
-    parser.add_argument("--experiments", nargs="*", default=[*EXPERIMENTS, "getup_closed"])
+    parser.add_argument("--experiments", nargs="*", default=[*EXPERIMENTS, "getup_closed", "kick_closed"])
     parser.add_argument("--trials", type=int, default=20, help="noisy trials of each closed-loop get-up")
     parser.add_argument("--out", default=str(ROOT / "bench" / "fidelity.json"))
     args = parser.parse_args(argv)
@@ -486,6 +583,8 @@ def main(argv: list[str] | None = None) -> None:
         results = measure(settings, args.types, [e for e in args.experiments if e in EXPERIMENTS])
         if "getup_closed" in args.experiments:
             results["getup_closed"] = closed_loop_getups(name, [f"sim.{x}" for x in args.set], args.types, args.trials)
+        if "kick_closed" in args.experiments:
+            results["kick_closed"] = closed_loop_kicks(name, [f"sim.{x}" for x in args.set], args.types, args.trials)
         engines[name] = {"settings": asdict(settings), "results": results}
         log.info("== sim=%s\n%s\n", name, table(results))
     summ = summary(engines)

@@ -2,8 +2,8 @@
 
 A behaviour file written by nao-lab carries, as attributes of its root element, the config keys
 that decide how its episode is played (``behaviour.profile``, ``robot.type_id``, ``task.name``,
-``sim.engine`` and the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall,
-after pose and after move). ``mode=evaluate`` plays the file with them unless the command line
+``sim.engine``, the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall,
+after pose and after move, and the engine's: its fitted ball-robot contact). ``mode=evaluate`` plays the file with them unless the command line
 sets a key itself (then the command line wins, and a differing value is logged). ``task.name``,
 ``robot.type_id`` and ``sim.engine`` are the file's identity: a mismatch that the command line did
 not ask for is one line saying how to ask (``sim=pybullet`` plays a MuJoCo-made file on pybullet). Files without them (FC Portugal's, older ones) play with the config.
@@ -21,7 +21,7 @@ import logging
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from nao_lab.config import from_attribute, settings, to_attribute, typed
+from nao_lab.config import SCHEMAS, from_attribute, settings, to_attribute, typed
 from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
@@ -64,6 +64,8 @@ def recorded_settings(cfg: DictConfig) -> dict[str, str]:
     out = {"robot.type_id": to_attribute(cfg.robot.type_id), "task.name": to_attribute(task.name),
            "sim.engine": to_attribute(cfg.sim.engine)}
     out.update({f"task.{k}": to_attribute(getattr(task, k)) for k in type(task).RECORDED})
+    sim = settings(cfg.sim)  # the engine's fitted contacts (a ball's bounce off the robot), where it has them
+    out.update({f"sim.{k}": to_attribute(getattr(sim, k)) for k in getattr(type(sim), "RECORDED", ())})
     return out
 
 
@@ -73,8 +75,15 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         return cfg
     keys = override_keys(overrides)
     cfg = copy.deepcopy(cfg)
+    if "sim.engine" in recorded:  # a file older than its engine's newer settings was made with their old values
+        old = made_before({"engine": from_attribute(recorded["sim.engine"])})
+        recorded = {**{f"sim.{k}": to_attribute(v) for k, v in old.items() if k != "engine"}, **recorded}
+        recorded = {"sim.engine": recorded.pop("sim.engine"), **recorded}  # the engine first: it decides the rest
+    other_engine = False  # played on another engine than its own: the file's engine settings are not this one's
     for key, text in recorded.items():
         value = from_attribute(text)
+        if other_engine and key.startswith("sim."):
+            continue
         if OmegaConf.select(cfg, key, default="<absent>") == "<absent>":
             log.info("%s records %s=%s, which this version does not know: ignored", where, key, text)
             continue
@@ -85,6 +94,7 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
                 continue
             if _set_by(key, keys):
                 log.warning("%s was made with %s=%s; played with %s, as the command line says", where, key, text, current)
+                other_engine = other_engine or key == "sim.engine"
                 continue
             group = IDENTITY[key]
             hint = f"robot=nao{value}" if group == "robot" else f"{group}={value}"  # the engines' presets are named so
@@ -102,6 +112,16 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         except OmegaConfBaseException as err:
             raise NaoLabError(f"{where}: recorded {key}={text} is not valid here ({str(err).splitlines()[0]})") from None
     return cfg
+
+
+def made_before(sim: dict) -> dict:
+    """A stored ``sim`` group (a run's or a policy's config) completed with the values its engine's
+    newer settings had before they were settings (``BEFORE``: MuJoCo's ball-robot contact was the
+    server's mix), so an artefact made then replays as made, not with today's defaults."""
+    cls = SCHEMAS.get(f"sim/{sim.get('engine')}")
+    for key, value in getattr(cls, "BEFORE", {}).items():
+        sim.setdefault(key, value)
+    return sim
 
 
 # -- resumed runs ---------------------------------------------------------------------------
@@ -123,6 +143,8 @@ def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, override
     stored = OmegaConf.create(stored_yaml)
     mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     theirs = OmegaConf.to_container(stored, resolve=True, enum_to_str=True)
+    if isinstance(theirs.get("sim"), dict):
+        made_before(theirs["sim"])
     own = f"optimiser={(theirs.get('optimiser') or {}).get('name')}"  # naming the run's own optimiser changes nothing
     keys = override_keys([o for o in overrides if o != own])
     ignored = {"resume", "mode", "hydra", *BUDGET_KEYS, *WATCH_GROUPS}

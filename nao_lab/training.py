@@ -105,7 +105,7 @@ def played_policy(cfg: DictConfig):
     given = OmegaConf.create(mine)
     for group in WORLD_GROUPS:
         if group in made and group not in keys:  # a group chosen anew (task=kick) is the command line's
-            theirs = OmegaConf.create(made[group])
+            theirs = OmegaConf.create(made_before(made[group]) if group == "sim" else made[group])
             for key in sorted(k for k in keys if k.startswith(group + ".")):  # a key set on top of the file's
                 OmegaConf.update(theirs, key[len(group) + 1:], OmegaConf.select(given, key), merge=False)
             mine[group] = OmegaConf.to_container(theirs)

@@ -38,6 +38,35 @@ def test_mujoco_replays_the_stand_both_r0_get_ups_and_the_servers_ball():
         assert ours == pytest.approx(server, abs=0.005)  # bounces within 1 mm measured
     for r in ball["rollout"]:
         assert r["distance_m"][0] == pytest.approx(r["distance_m"][1], rel=0.06)  # 0.96-0.97 measured
+    # the fitted ball-robot contact (conf/sim/mujoco.yaml): the shots that bounce on the server
+    # rebound within 10% (2-3% measured); the server's own mix was 36% slow at 2 m/s
+    for shot in ball["foot"][1:]:
+        assert shot["rebound_mps"][0] == pytest.approx(shot["rebound_mps"][1], rel=0.10), shot["v_shot_mps"]
+
+
+def test_the_servers_mix_of_the_ball_contact_misses_the_foot_shots():
+    """The fit is needed: MuJoCo with the server's own ball-robot parameters (``BEFORE``: what
+    older artefacts were made with) rebounds the 2 m/s shot over 30% slow."""
+    from dataclasses import replace
+
+    from nao_lab.fidelity import TRACES, _rest_height, foot_shots
+    from nao_lab.robot import build_robot
+    from nao_lab.sim.engines import make_backend
+    from nao_lab.sim.mujoco_backend import MujocoSettings
+    from nao_lab.sim.referee import RefereeSettings
+    from nao_lab.sim.simulator import ServerSettings, Simulator
+    import json
+
+    ref = json.loads(shared_file("reference", "simspark_traces", "r0_ball_contact.json").read_text())
+    server_mix = MujocoSettings(**MujocoSettings.BEFORE)
+    assert replace(preset("sim", "mujoco"), ball_robot_erp=0.55, ball_robot_cfm=0.02505, ball_robot_slip=0.3025,
+                   ball_robot_bounce=0.8) == server_mix
+    robot = build_robot(0)
+    sim = Simulator(robot, make_backend(robot, server_mix, ball=True), RefereeSettings(penalty="off"), ServerSettings())
+    sim.reset("standing_bent_knees")
+    two = foot_shots(sim, ref, _rest_height(sim))[1]
+    assert two["rebound_mps"][0] < 0.7 * two["rebound_mps"][1]  # 0.48 against 0.76 m/s measured
+    assert TRACES.exists()
 
 
 def test_mujoco_stands_fc_portugals_r0_get_ups_closed_loop():
@@ -47,3 +76,17 @@ def test_mujoco_stands_fc_portugals_r0_get_ups_closed_loop():
 
     r0 = closed_loop_getups("mujoco", [], types=[0], trials=2)["r0"]
     assert r0["back"]["noiseless_stands"] and r0["front"]["noiseless_stands"]
+
+
+def test_mujoco_kicks_the_ball_with_fc_portugals_r0_kick_closed_loop():
+    """FC Portugal's r0 Kick_Motion from the server trace's start, closed loop without noise, on
+    the fitted contact: it touches the ball and sends it within 30% of the server's 1.62 m
+    (1.66 m measured); the server's long kick is played too (it falls here: README)."""
+    shared_file("fcp", "behaviors", "slot", "r0", "Kick_Motion.xml")
+    from nao_lab.fidelity import closed_loop_kicks
+
+    c = closed_loop_kicks("mujoco", [], types=[0], trials=1)
+    r0 = c["fcp"]["r0"]
+    assert r0["noiseless_touch"] == {"rfoot": 1}
+    assert r0["distance_ratio"] == pytest.approx(1.0, abs=0.3)
+    assert c["long"]["server_distance_m"] == pytest.approx(5.28, abs=0.01) and c["long"]["noiseless_distance_m"] > 0

@@ -17,7 +17,7 @@ from omegaconf import OmegaConf
 
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
-from nao_lab.config import typed
+from nao_lab.config import to_attribute, typed
 from nao_lab.errors import NaoLabError
 from nao_lab.replay import apply_recorded, recorded_settings, restore_run_config
 from tests.conftest import ROOT
@@ -88,6 +88,8 @@ def test_the_committed_files_record_how_their_figures_were_made():
     assert getup["task.after_move"] == "harmonised" and getup["task.fall"] == "back"
     assert getup["behaviour.profile"] == "sinusoidal"
     for path in (ROOT / "experiments").rglob("*.xml"):  # every file nao-lab wrote there
+        if path.name == "init.xml":  # a run's copy of the file it started from, made wherever that was
+            continue
         rec = xml_io.recorded(path)
         assert "behaviour.profile" in rec and rec["sim.engine"] == ("mujoco" if "mujoco" in str(path) else "pybullet"), path
 
@@ -170,3 +172,29 @@ def test_a_run_keeps_the_init_file_it_started_from(tmp_path):
     more = _run(run, f"resume={run}", "optimiser.max_generations=2")
     assert more.returncode == 0, more.stderr
     assert len(_rows(run / "generations.csv")) == 2
+
+
+def test_a_mujoco_kick_records_its_ball_contact_and_another_engine_ignores_it(compose):
+    cfg = typed(compose("task=kick", "sim=mujoco", "sim.ball_robot_bounce=0.5"))
+    rec = recorded_settings(cfg)
+    assert rec["sim.ball_robot_bounce"] == "0.5" and rec["sim.ball_robot_cfm"] == to_attribute(cfg.sim.ball_robot_cfm)
+    mujoco = typed(compose("task=kick", "sim=mujoco"))
+    assert apply_recorded(mujoco, rec, "m.xml", ["sim=mujoco"]).sim.ball_robot_bounce == 0.5  # played as made
+    mine = typed(compose("task=kick", "sim=mujoco", "sim.ball_robot_bounce=0.7"))
+    assert apply_recorded(mine, rec, "m.xml", ["sim=mujoco", "sim.ball_robot_bounce=0.7"]).sim.ball_robot_bounce == 0.7
+    on_pybullet = apply_recorded(typed(compose("task=kick")), rec, "m.xml", ["task=kick", "sim=pybullet"])
+    assert on_pybullet.sim.engine == "pybullet" and on_pybullet.sim.ball_robot_bounce == 0.0  # pybullet's own, not MuJoCo's
+
+
+def test_artefacts_older_than_the_contact_fit_replay_with_the_servers_mix(compose):
+    """MuJoCo files and runs made before the ball-robot settings existed were made with the
+    server's mix (MujocoSettings.BEFORE), not with today's fit."""
+    from nao_lab.replay import made_before
+    from nao_lab.sim.mujoco_backend import MujocoSettings
+
+    mujoco = typed(compose("task=kick", "sim=mujoco"))
+    assert mujoco.sim.ball_robot_bounce == pytest.approx(0.846)  # today's fit
+    old = apply_recorded(mujoco, {"sim.engine": "mujoco", "task.name": "kick"}, "old.xml", ["sim=mujoco"])
+    assert {k: old.sim[k] for k in MujocoSettings.BEFORE} == MujocoSettings.BEFORE
+    stored = made_before({"engine": "mujoco", "cycle": 0.02})
+    assert stored["ball_robot_cfm"] == 0.02505 and made_before({"engine": "pybullet"}) == {"engine": "pybullet"}

@@ -5,6 +5,7 @@ name: kick              # the task
 robot_position: [-12.0, 0.0]  # m, field coordinates of the robot's torso, facing +x (room for a 27 m kick)
 field_size: [30.0, 20.0]      # m, the league field, centred on its origin
 kicking_foot: rfoot     # the ball lies in front of this foot (FC Portugal's kicks use the right)
+touch_by: feet          # whose first touch of the ball is a kick: feet (either) | kicking_foot (a ball first met by the other foot scores s_b = 0)
 ball_offset: [0.168, -0.053]  # m, ball centre from the foot centre, robot frame: type 0's FC Portugal ball window
 ball_noise: 0.0         # m, std per axis of the ball offset (the walk's imprecision; nao-lab places the robot)
 stance: bent_knees      # pose held before and after the behaviour: bent_knees (Zero_Bent_Knees) | zero

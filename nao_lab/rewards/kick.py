@@ -48,6 +48,14 @@ def kick_slot_gated(t: KickTrace) -> float:
     return 1.0 + kick_distance(t) / 256.0
 
 
+def kick_gated_linear(t: KickTrace, weight: float) -> float:
+    """Eq. 6.3 plus ``weight`` per metre of dx - |dy| once the gate is passed (ours): eq. 6.3
+    pays 2 dx / 256 per metre, 0.023 at 3 m, so a search buys safety (a fall costs 0.5) with
+    distance; a linear term keeps a metre's worth at short range."""
+    f = kick_slot_gated(t)
+    return f if t.touch_slot < t.slots else f + weight * (t.dx - abs(t.dy))
+
+
 def kick_sparse(t: KickTrace) -> float:
     """Eq. 6.4: f = (dx^2 - dy^2) / 256 at the episode's end (the neural behaviours' sparse reward)."""
     return kick_distance(t) / 256.0
@@ -68,15 +76,17 @@ def target_distance(t: KickTrace) -> float:
 REWARDS = {
     "kick_distance": kick_distance,
     "kick_slot_gated": kick_slot_gated,
+    "kick_gated_linear": kick_gated_linear,
     "kick_sparse": kick_sparse,
     "target_distance": target_distance,
 }
-SENSE = {"kick_distance": 1.0, "kick_slot_gated": 1.0, "kick_sparse": 1.0, "target_distance": -1.0}
+SENSE = {"kick_distance": 1.0, "kick_slot_gated": 1.0, "kick_gated_linear": 1.0, "kick_sparse": 1.0, "target_distance": -1.0}
 
 
 class KickReward(StrEnum):
     kick_distance = "kick_distance"  # eq. 6.2
     kick_slot_gated = "kick_slot_gated"  # eq. 6.3
+    kick_gated_linear = "kick_gated_linear"  # eq. 6.3 + a linear distance term (ours)
     kick_sparse = "kick_sparse"  # eq. 6.4
     target_distance = "target_distance"  # eq. 7.2 (minimised)
 
@@ -89,13 +99,16 @@ class KickRewardSettings:
     name: KickReward = KickReward.kick_slot_gated
     approach_weight: float = 0.0  # a policy's episodes: per-step weight of the kicking foot's approach to the ball (m; ours, 0 = off)
     progress_weight: float = 0.0  # a policy's episodes: per-step weight of the ball's progress toward the target or forward (m; ours, 0 = off)
+    linear_weight: float = 0.1  # kick_gated_linear: fitness per metre of dx - |dy| beyond eq. 6.3's
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
-        if min(self.approach_weight, self.progress_weight) < 0:
-            raise ValueError("reward.approach_weight and reward.progress_weight must be >= 0")
+        if min(self.approach_weight, self.progress_weight, self.linear_weight) < 0:
+            raise ValueError("reward.approach_weight, reward.progress_weight and reward.linear_weight must be >= 0")
 
     def score(self, trace: KickTrace) -> float:
+        if self.name == KickReward.kick_gated_linear:
+            return kick_gated_linear(trace, self.linear_weight)
         return REWARDS[self.name](trace)
 
     @property

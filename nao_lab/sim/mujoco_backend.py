@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 from enum import StrEnum
 
 import mujoco
@@ -59,6 +60,19 @@ class MujocoSettings:
     friction: float = 7.0  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
     drag: Drag = Drag.bodies  # the server's drag: bodies | lumped | off
     contacts: Contacts = Contacts.ode  # the contact law: ode (the server's) | soft (MuJoCo's own)
+    # the ball-robot contact with contacts=ode, fitted to the server's shots at the foot
+    # (experiments/kick/fit_contact.py; conf/sim/mujoco.yaml says what it gives)
+    ball_robot_erp: float = 0.0678  # share of the penetration corrected per step
+    ball_robot_cfm: float = 0.00459  # constraint force mixing of the normal row (softness)
+    ball_robot_slip: float = 0.0282  # force-dependent slip of the friction rows
+    ball_robot_bounce: float = 0.846  # restitution above the ball's minimum bounce speed (0.8 m/s)
+
+    # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
+    RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce")
+    # what artefacts made before these settings existed were made with: the server's mix of the
+    # two surfaces (ERP (0.5 + 0.6) / 2, CFM (0.05 + 1e-4) / 2, slip (0.6 + 5e-3) / 2, the ball's bounce)
+    BEFORE: ClassVar[dict[str, float]] = {"ball_robot_erp": 0.55, "ball_robot_cfm": 0.02505, "ball_robot_slip": 0.3025,
+                                          "ball_robot_bounce": 0.8}
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")
@@ -67,6 +81,12 @@ class MujocoSettings:
         self.substeps  # noqa: B018  (validates the time step now)
         if self.solver_iterations < 1 or not self.friction >= 0:
             raise ValueError("sim.solver_iterations must be >= 1 and sim.friction >= 0")
+        for key in ("ball_robot_erp", "ball_robot_bounce"):
+            if not 0.0 <= getattr(self, key) <= 1.0:
+                raise ValueError(f"sim.{key}={getattr(self, key)} must be within [0, 1]")
+        for key in ("ball_robot_cfm", "ball_robot_slip"):
+            if not getattr(self, key) > 0:
+                raise ValueError(f"sim.{key}={getattr(self, key)} must be > 0")
 
     @property
     def substeps(self) -> int:
@@ -81,8 +101,9 @@ _ROLL_SURFACES = np.array([_FIELD, _BALL])  # the roll-out world's geoms: the gr
 _ELLIPTIC = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
 
 
-def _pair_table() -> np.ndarray:
-    """(surface, surface) -> (ERP, CFM, slip, bounce, minimum bounce speed) of their contacts."""
+def _pair_table(settings: MujocoSettings) -> np.ndarray:
+    """(surface, surface) -> (ERP, CFM, slip, bounce, minimum bounce speed) of their contacts: the
+    server's mix of the two surfaces, the ball-robot pair as ``settings`` fit it."""
     surfaces = (F.SURFACE_FIELD, F.SURFACE_ROBOT, F.SURFACE_BALL)
     table = np.zeros((3, 3, 5))
     for a in range(3):
@@ -90,6 +111,9 @@ def _pair_table() -> np.ndarray:
             ball = _BALL in (a, b)  # only the ball's surface enables bounce: ODE then takes its values
             table[a, b] = (*F.mix_surfaces(surfaces[a], surfaces[b]),
                            F.BALL_BOUNCE if ball else 0.0, F.BALL_MIN_BOUNCE_SPEED if ball else math.inf)
+    s = settings
+    table[_ROBOT, _BALL] = table[_BALL, _ROBOT] = (s.ball_robot_erp, s.ball_robot_cfm, s.ball_robot_slip,
+                                                   s.ball_robot_bounce, F.BALL_MIN_BOUNCE_SPEED)
     return table
   # (w x r)_i = w[a_i] r[b_i] - w[b_i] r[a_i]
 
@@ -208,7 +232,7 @@ class MujocoBackend:
         surface[self._ground] = _FIELD
         if ball:
             surface[self._ball_geom] = _BALL
-        self._surface, self._pairs = surface, _pair_table()
+        self._surface, self._pairs = surface, _pair_table(settings)
         self._ode = settings.contacts == Contacts.ode
         self._snapshots: dict[int, tuple] = {}
         self._state: RawState | None = None

@@ -24,6 +24,7 @@ import math
 import os
 import tempfile
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -69,6 +70,9 @@ class PybulletSettings:
     hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
     ball_rolling_friction: float = 0.0  # rolling resistance of the ball
     ball_robot_bounce: float = 0.0  # restitution between ball and robot (the ground's is the fact sheet's)
+
+    # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
+    RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_bounce",)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")

@@ -60,6 +60,13 @@ class Foot(StrEnum):
     lfoot = "lfoot"
 
 
+class TouchBy(StrEnum):
+    """Which first touch of the ball makes a kick (s_b, the distance's credit)."""
+
+    feet = "feet"  # either foot's
+    kicking_foot = "kicking_foot"  # the kicking foot's only: a ball first met by the other foot is not kicked
+
+
 @dataclass(frozen=True)
 class KickSettings:
     """Knobs of the kick tasks: the ``task`` group's schema for ``task=kick`` and
@@ -69,6 +76,7 @@ class KickSettings:
     robot_position: tuple[float, float] = (-12.0, 0.0)  # m, field coordinates of the robot's torso
     field_size: tuple[float, float] = (30.0, 20.0)  # m, length x width, centred on the field's origin
     kicking_foot: Foot = Foot.rfoot  # the foot the ball lies in front of
+    touch_by: TouchBy = TouchBy.feet  # whose first touch is a kick: feet (either) | kicking_foot
     ball_offset: tuple[float, float] = (0.168, -0.053)  # m, ball centre from the foot's centre, robot frame
     ball_noise: float = 0.0  # m, std of the ball offset per axis
     stance: Stance = Stance.bent_knees  # pose held before and after the behaviour
@@ -89,7 +97,7 @@ class KickSettings:
     sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt (0: off)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
-    RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time")
+    RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by")
 
     def __post_init__(self) -> None:
         coerce_fields(self, "task")
@@ -329,7 +337,7 @@ class KickTask:
             if player.done:
                 done_at = k if done_at is None else done_at
                 waited = (k - done_at) * cycle
-                if watch.stopped(p) and (watch.touch_slot > 0 or waited >= 0.5) and waited >= 2 * cycle:
+                if watch.stopped(p) and (watch.touched or waited >= 0.5) and waited >= 2 * cycle:
                     break
                 if waited >= s.fall_watch and watch.rolls_alone(sim, p):
                     rolled_to, rolled = env.roll_ball(s.stop_speed, limit - k)
@@ -353,6 +361,7 @@ class KickWatch:
         self.lowest = torso_height
         self.sway = 0.0
         self.touch_slot, self.touched_by = 0, ""
+        self.touched = False  # a foot met the ball (touch_slot stays 0 if it was not the foot that counts)
 
     def body(self, p: Perception, tilt_counts: bool) -> None:
         self.lowest = min(self.lowest, float(p.torso_pos[2]))
@@ -360,11 +369,15 @@ class KickWatch:
             self.sway = max(self.sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
 
     def touch(self, sim, slot: int) -> None:
-        """The first contact of a foot with the ball, during ``slot`` (1-based)."""
-        if self.touch_slot == 0:
+        """The first contact of a foot with the ball, during ``slot`` (1-based); with
+        ``touch_by=kicking_foot`` a first contact of the other foot leaves s_b at 0 (no kick)."""
+        if not self.touched:
             hit = [b for b in sim.ball_contacts() if b in self.feet]
             if hit:
-                self.touch_slot, self.touched_by = slot, hit[0]
+                s = self.settings
+                by = str(s.kicking_foot) if s.kicking_foot in hit else hit[0]
+                counts = s.touch_by == TouchBy.feet or by == s.kicking_foot
+                self.touched, self.touched_by, self.touch_slot = True, by, slot if counts else 0
 
     @property
     def fell(self) -> bool:
@@ -376,7 +389,7 @@ class KickWatch:
     def rolls_alone(self, sim, p: Perception) -> bool:
         """Touched, ``rollout_distance`` from the torso and touching nothing: the ball may roll on alone."""
         s = self.settings
-        return (s.rollout_distance > 0 and self.touch_slot > 0
+        return (s.rollout_distance > 0 and self.touched
                 and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance and not sim.ball_contacts())
 
     def outcome(self, scene: KickScene, ball_start: np.ndarray, ball: np.ndarray, n_slots: int, fouls: int,
@@ -506,12 +519,12 @@ class KickEnvTask:
         cycle = env.sim.cycle
         watch.body(p, True)
         watch.touch(env.sim, 1)
-        if watch.touch_slot and not self._touched_at:
+        if watch.touched and not self._touched_at:
             self._touched_at = self._k
         terms: dict[str, float] = {}
         if r.approach_weight > 0:
             now = self._foot_to_ball(p)
-            if not watch.touch_slot:  # the approach counts until the touch
+            if not watch.touched:  # the approach counts until the touch
                 terms["approach"] = r.approach_weight * (self._foot_ball - now)
             self._foot_ball = now
         if r.progress_weight > 0:
@@ -520,7 +533,7 @@ class KickEnvTask:
             self._ball_goal = now
         ball = None
         end = p.sim_failed or watch.fell
-        if not end and watch.touch_slot:
+        if not end and watch.touched:
             after = (self._k - self._touched_at) * cycle
             if watch.stopped(p) and after >= 2 * cycle:
                 end = True
@@ -553,9 +566,11 @@ def summarise(outs: list[KickOutcome]) -> dict:
     dx = np.array([o.dx for o in ok]) if ok else np.zeros(0)
     dy = np.array([o.dy for o in ok]) if ok else np.zeros(0)
     slots: dict[str, int] = {}
+    hitters: dict[str, int] = {}
     for o in ok:
         key = str(o.touch_slot)
         slots[key] = slots.get(key, 0) + 1
+        hitters[o.touched_by or "none"] = hitters.get(o.touched_by or "none", 0) + 1
     out = {
         "trials": n,
         "distance_mean": float(dx.mean()) if len(dx) else None,
@@ -567,7 +582,8 @@ def summarise(outs: list[KickOutcome]) -> dict:
         "fall_rate": float(np.mean([o.fell for o in ok])) if ok else None,
         "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
         "clean_rate": float(np.mean([o.success for o in outs])) if n else 0.0,
-        "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched)
+        "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched, or not by the foot that counts)
+        "touched_by_counts": dict(sorted(hitters.items())),  # the foot that met the ball first -> trials
         # how close the trials came to a foul (the 2019 rule fouls beyond 4 mm) and to a fall
         "penetration_max_mm": round(1000 * max(o.deepest for o in ok), 2) if ok else None,
         "sway_mean_deg": float(np.degrees(np.mean([o.sway for o in ok]))) if ok else None,

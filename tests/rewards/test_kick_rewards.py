@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from nao_lab.rewards.kick import KickTrace, SENSE, kick_distance, kick_slot_gated, kick_sparse, target_distance
+from nao_lab.rewards.kick import (KickReward, KickRewardSettings, KickTrace, SENSE, kick_distance, kick_gated_linear,
+                                  kick_slot_gated, kick_sparse, target_distance)
 
 STRAIGHT = KickTrace(dx=18.0, dy=1.0, touch_slot=2, slots=2)  # swung in the last slot
 EARLY = KickTrace(dx=3.0, dy=0.5, touch_slot=1, slots=3)  # touched while leaning back
@@ -36,3 +37,15 @@ def test_eq_7_2_target_distance_is_minimised():
     assert SENSE["target_distance"] == -1.0 and SENSE["kick_slot_gated"] == 1.0
     with pytest.raises(ValueError, match="needs a target"):
         target_distance(STRAIGHT)
+
+
+def test_eq_6_3_with_a_linear_distance_term():
+    """Ours beside eq. 6.3: past the gate each metre of dx - |dy| adds the weight."""
+    short = KickTrace(dx=3.0, dy=0.5, touch_slot=3, slots=3)
+    assert kick_slot_gated(short) == pytest.approx(1 + 8.75 / 256)  # 1.0342: 0.023 a metre at 3 m
+    assert kick_gated_linear(short, 0.1) == pytest.approx(1 + 8.75 / 256 + 0.25)  # + 0.1 x (3 - 0.5)
+    assert kick_gated_linear(EARLY, 0.1) == pytest.approx(1 / 3)  # before the gate: eq. 6.3's s_b / S only
+    assert kick_gated_linear(AFTER, 0.1) == pytest.approx(1.0)  # 1 + 0 / 256 + 0.1 x (2 - 2)
+    assert KickRewardSettings(KickReward.kick_gated_linear, linear_weight=0.2).score(short) == pytest.approx(1.0342 + 0.5, abs=1e-4)
+    with pytest.raises(ValueError, match="linear_weight"):
+        KickRewardSettings(KickReward.kick_gated_linear, linear_weight=-1)

@@ -164,3 +164,43 @@ def test_the_ball_rolling_on_alone_ends_where_the_whole_world_takes_it():
     assert a.touch_slot == b.touch_slot and a.fell == b.fell and a.fouls == b.fouls
     assert b.dx == pytest.approx(a.dx, abs=0.02) and b.dy == pytest.approx(a.dy, abs=0.02)
     assert a.dx > 1.0  # it really rolled
+
+
+class _Contacts:
+    """A world whose ball touches the given bodies (KickWatch reads only that)."""
+
+    def __init__(self, *bodies):
+        self.bodies = bodies
+
+    def ball_contacts(self):
+        return self.bodies
+
+
+def test_only_the_kicking_foots_first_touch_is_a_kick_when_asked():
+    from nao_lab.tasks.kick import KickWatch, TouchBy
+
+    feet = {"lfoot", "rfoot"}
+    either = KickWatch(KickSettings(), feet, 0.36)
+    either.touch(_Contacts("lfoot"), 2)
+    assert (either.touch_slot, either.touched_by, either.touched) == (2, "lfoot", True)
+    strict = KickWatch(KickSettings(touch_by=TouchBy.kicking_foot), feet, 0.36)
+    strict.touch(_Contacts("rtibia"), 1)  # not a foot: nothing yet
+    assert not strict.touched
+    strict.touch(_Contacts("lfoot"), 2)  # the support foot first: no kick, and it stays so
+    strict.touch(_Contacts("rfoot"), 3)
+    assert (strict.touch_slot, strict.touched_by, strict.touched) == (0, "lfoot", True)
+    both = KickWatch(KickSettings(touch_by="kicking_foot"), feet, 0.36)
+    both.touch(_Contacts("lfoot", "rfoot"), 4)  # both at once: the kicking foot's
+    assert (both.touch_slot, both.touched_by) == (4, "rfoot")
+    with pytest.raises(ValueError, match="touch_by"):
+        KickSettings(touch_by="shin")
+
+
+def test_the_summary_counts_which_foot_met_the_ball():
+    from nao_lab.tasks.kick import KickOutcome
+    outs = [KickOutcome(1.0, 1.0, 2.0, 0.0, 3, False, 0, 100, False, touched_by="rfoot"),
+            KickOutcome(0.0, 0.0, 1.0, 0.0, 0, True, 0, 100, False, touched_by="lfoot"),
+            KickOutcome(0.0, 0.0, 0.0, 0.0, 0, False, 0, 100, False)]
+    f = summarise(KickSettings(), outs)
+    assert f["touched_by_counts"] == {"lfoot": 1, "none": 1, "rfoot": 1}
+    assert f["clean_rate"] == pytest.approx(1 / 3)  # the left-foot kick scored s_b = 0: not clean

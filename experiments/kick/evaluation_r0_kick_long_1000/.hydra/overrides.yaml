@@ -1,0 +1,9 @@
+- mode=evaluate
+- task=kick
+- sim=mujoco
+- behaviour.file=../shared/reference/simspark_traces/r0_kick_long.xml
+- behaviour.profile=linear
+- task.ball_noise=0.01
+- evaluate.trials=1000
+- evaluate.seed=5000
+- evaluate.workers=1
