@@ -3,17 +3,17 @@
 defaults:
   - nao_lab_schema        # typed schema (nao_lab/config.py): typos, wrong types and unknown choices fail at compose time
   - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes); the league's heterogeneous types
-  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (not yet calibrated)
+  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (fast, closest to the server; ball contact fitted)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
   - task: getup           # the skill: getup | kick | targeted_kick
-  - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_sparse (6.4) | target_distance (7.2)
+  - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2)
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
   - optional task_optimiser: ${task}_${optimiser}_${behaviour}  # the trio's own tweaks, if it has a file (getup_cma_slots: refine the committed get-up)
   - _self_
-  - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma
+  - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma | kick_mujoco (conf/experiment/)
   - override hydra/launcher: joblib  # -m grids run in parallel here; jobs x workers never exceed the cores (workers=0: a share each)
 
 mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | replay: play it and record it | summarise: a multirun's table | check: robot summary + passive episode | demo: wave the arms

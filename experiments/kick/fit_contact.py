@@ -56,9 +56,8 @@ def shots(settings, ref: dict) -> list[dict]:
 def scored(settings, ref: dict, keys: tuple[str, ...]) -> dict:
     out = shots(settings, ref)
     errors = rebound_errors(out)
-    return {**{k: getattr(settings, k) for k in keys}, "errors": errors,
-            "score": max(abs(e) for e in errors[BOUNCING]),
-            "rebound_mps": [s["rebound_mps"][0] for s in out], "server_rebound_mps": [s["rebound_mps"][1] for s in out]}
+    return {**{k: getattr(settings, k) for k in keys}, "errors": [round(e, 4) for e in errors],
+            "score": round(max(abs(e) for e in errors[BOUNCING]), 4), "rebound_mps": [round(s["rebound_mps"][0], 4) for s in out]}
 
 
 def fit_mujoco(ref: dict, samples: int, seed: int) -> list[dict]:
@@ -112,13 +111,14 @@ def main() -> None:
     args = ap.parse_args()
     ref = json.loads((TRACES / "r0_ball_contact.json").read_text())
     result: dict = {"shots_mps": [r["v_shot_mps"] for r in ref["foot"]],
+                    "server_rebound_mps": [r["rebound_mps"] for r in ref["foot"]],
                     "score": "largest |rebound / server's - 1| of the 2, 4, 8 m/s shots"}
     for engine in args.engines:
         rows = fit_mujoco(ref, args.samples, args.seed) if engine == "mujoco" else fit_pybullet(ref)
         best = choose(rows)
         result[engine] = {"best": best, "current": rows[0] if engine == "mujoco" else None, "candidates": rows}
-        print(f"{engine}: best {json.dumps({k: v for k, v in best.items() if k != 'server_rebound_mps'})}")
-    (HERE / "contact_fit.json").write_text(json.dumps(result, indent=1))
+        print(f"{engine}: best {json.dumps(best)}")
+    (HERE / "contact_fit.json").write_text(json.dumps(result))
     print(f"written to {HERE / 'contact_fit.json'}")
 
 
