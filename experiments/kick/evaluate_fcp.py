@@ -4,7 +4,11 @@ fcp_kick_r<N>), as one multirun grid, beside the server's result. Needs ../share
 experiments/kick/fcp/r<N>/evaluation.json, the grid's summary.md, and a table on stdout (pasted
 into experiments/kick/README.md).
 
-    .venv/bin/python experiments/kick/evaluate_fcp.py [trials]
+    .venv/bin/python experiments/kick/evaluate_fcp.py [trials] [key=value ...] [--out NAME]
+
+Extra ``key=value`` arguments go to every job (``sim=mujoco referee.penalty=off``: the calibrated
+engine, without the 2019 rule's freeze, as the server's traces were made); ``--out NAME`` writes
+to experiments/kick/NAME instead of fcp/.
 """
 
 from __future__ import annotations
@@ -19,12 +23,18 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 SHARED = ROOT.parent / "shared"
-TRIALS = int(sys.argv[1]) if len(sys.argv) > 1 else 20
+args = sys.argv[1:]
 OUT = ROOT / "experiments" / "kick" / "fcp"
+if "--out" in args:
+    k = args.index("--out")
+    OUT = ROOT / "experiments" / "kick" / args[k + 1]
+    del args[k:k + 2]
+TRIALS = int(args[0]) if args and "=" not in args[0] else 20
+EXTRA = [a for a in args if "=" in a]
 NAO_LAB = str(ROOT / ".venv" / "bin" / "nao-lab")
 
 subprocess.run([NAO_LAB, "-m", "mode=evaluate", "experiment=" + ",".join(f"fcp_kick_r{t}" for t in range(5)),
-                f"evaluate.trials={TRIALS}", f"hydra.sweep.dir={OUT}", "hydra.sweep.subdir=r${robot.type_id}"],
+                f"evaluate.trials={TRIALS}", *EXTRA, f"hydra.sweep.dir={OUT}", "hydra.sweep.subdir=r${robot.type_id}"],
                check=True, cwd=ROOT, capture_output=True)
 subprocess.run([NAO_LAB, "mode=summarise", f"summarise.dir={OUT}", f"hydra.run.dir={OUT / '.summarise'}"],
                check=True, cwd=ROOT, capture_output=True)

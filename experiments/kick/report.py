@@ -1,4 +1,5 @@
-"""Print the kick experiment's Table 6.1 row (Markdown) from the committed run and evaluation.
+"""Print the kick experiments' tables (Markdown) from the committed runs and evaluations: Table 6.1's
+rows (pybullet) and the kicks on the calibrated MuJoCo contact (issue 15).
 
     .venv/bin/python experiments/kick/report.py
 
@@ -65,5 +66,39 @@ def table_6_1() -> str:
     return "\n".join(lines + [""] + notes)
 
 
+# issue 15: on sim=mujoco with the fitted ball contact, the kicking foot's touch only, 1 cm ball noise
+MUJOCO_RUNS = (("run_kick_mujoco", "kick_mujoco (eq. 6.3)"), ("run_kick_mujoco_linear", "kick_mujoco_linear (6.3 + 0.1/m)"),
+               ("run_kick_mujoco_far", "kick_mujoco_far (stage two, 6.3 + 0.3/m)"))
+MUJOCO_EVALUATIONS = (("evaluation_kick_mujoco_1000", "kick_mujoco's result"),
+                      ("evaluation_kick_mujoco_linear_1000", "kick_mujoco_linear's result"),
+                      ("evaluation_kick_mujoco_far_1000", "kick_mujoco_far's result"),
+                      ("evaluation_best_kick_mujoco_1000", "best_kick.xml (pybullet's kick) on MuJoCo"),
+                      ("evaluation_r0_kick_long_1000_nofreeze", "r0_kick_long.xml (the server's), no freeze"))
+
+
+def _row_mujoco(label: str, f: dict, extra: str) -> str:
+    return (f"| {label} | {f['distance_mean']:.2f} (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}) | "
+            f"{f['lateral_mean']:.2f} | {f['direction_mean_deg']:+.1f} | {100 * f['fall_rate']:.1f}% | {f['fouls_mean']:.2f} | "
+            f"{f['penetration_max_mm']:.1f} | {f['touched_by_counts']} | {f['touch_slot_counts']} | {extra} |")
+
+
+def table_mujoco() -> str:
+    lines = ["| sim=mujoco, fitted contact | distance dx, m | lateral abs(dy), m | direction, deg | falls | fouls/trial "
+             "| deepest penetration, mm | first touch by | first touch: slot -> trials | generations, wall time |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for folder, label in MUJOCO_RUNS:
+        s = _json(HERE / folder / "summary.json")
+        if s:
+            lines.append(_row_mujoco(f"{label}, summary ({s['result']}, {s['trials']} fresh trials)", s,
+                                     f"{s['total_generations']} gens ({s['evaluations']} episodes), {s['wall_time'] / 60:.0f} min"))
+    for folder, label in MUJOCO_EVALUATIONS:
+        ev = _json(HERE / folder / "evaluation.json")
+        if ev:
+            lines.append(_row_mujoco(f"{label}, mode=evaluate ({ev['trials']} trials)", ev, ""))
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
     print(table_6_1())
+    print()
+    print(table_mujoco())

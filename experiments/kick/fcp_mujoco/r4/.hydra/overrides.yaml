@@ -1,0 +1,5 @@
+- mode=evaluate
+- experiment=fcp_kick_r4
+- evaluate.trials=20
+- sim=mujoco
+- referee.penalty=off
