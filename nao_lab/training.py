@@ -17,7 +17,7 @@ from nao_lab.optimisers.cma_es import summarise_trials
 from nao_lab.optimisers.evaluator import make_evaluator
 from nao_lab.optimisers.ppo import PpoRun, PpoSettings
 from nao_lab.records import write_json
-from nao_lab.replay import command_line, override_keys, restore_run_config
+from nao_lab.replay import command_line, made_before, override_keys, restore_run_config
 from nao_lab.skills import SKILL, figures_line, play_trials, world_spec, worker_count
 
 log = logging.getLogger("nao_lab")

@@ -1,0 +1,8 @@
+- mode=evaluate
+- task=kick
+- sim=mujoco
+- behaviour.file=experiments/kick/run_kick_mujoco_far/result.xml
+- task.ball_noise=0.01
+- evaluate.trials=1000
+- evaluate.seed=5000
+- evaluate.workers=2
