@@ -212,7 +212,7 @@ class PpoRun:
         collector = self._collector(boundary_seed(o.seed, self.iteration))
         stop = None
         failure: BaseException | None = None
-        with _StopRequest() as request:
+        with _StopRequest() as request, _Watchdog(collector) as watchdog:
             try:
                 collector.set_seed(boundary_seed(o.seed, self.iteration))
                 collector.reset()
@@ -253,7 +253,10 @@ class PpoRun:
                         collector.set_seed(boundary_seed(o.seed, self.iteration))
                         collector.reset()
                         self.save_checkpoint()
+            except _WorkerLost as err:  # a worker died where TorchRL would have waited for it for ever
+                failure, stop = err, "a collector worker failed"
             finally:
+                watchdog.stop()
                 try:
                     collector.shutdown()
                 except Exception:  # a worker already gone: nothing more to shut
@@ -435,6 +438,60 @@ class PpoRun:
         plot_learning(self.out_dir / "learning.png", self.out_dir / "progress.csv", self.out_dir / "evaluation.csv",
                       self.skill)
         return PpoSummary({"stop": stop}, self.iteration, self.frames)
+
+
+class _WorkerLost(Exception):
+    """A collector worker's process ended while the run needed it (killed, out of memory)."""
+
+
+class _Watchdog:
+    """Watches a multi-worker collector's processes (``procs``) once a second: if one has ended,
+    the main thread is interrupted (SIGUSR1, whose handler raises ``_WorkerLost``), which breaks a
+    read TorchRL would otherwise block in for ever (it checks its workers in some waits, not all:
+    a worker killed at the wrong moment hung the run). Main thread only; nothing for one worker."""
+
+    def __init__(self, collector) -> None:
+        import threading
+
+        self.procs = list(getattr(collector, "procs", None) or [])
+        self._done = threading.Event()
+        self._old = None
+        self.lost = ""
+
+    def __enter__(self) -> "_Watchdog":
+        import signal
+        import threading
+
+        if self.procs and threading.current_thread() is threading.main_thread():
+            self._old = signal.signal(signal.SIGUSR1, self._raise)
+            main = threading.main_thread().ident
+            threading.Thread(target=self._watch, args=(main,), daemon=True, name="collector-watchdog").start()
+        return self
+
+    def _raise(self, signum, frame) -> None:
+        if not self._done.is_set():
+            raise _WorkerLost(self.lost)
+
+    def _watch(self, main: int) -> None:
+        import signal
+
+        while not self._done.wait(1.0):
+            ended = [p for p in self.procs if not p.is_alive()]
+            if ended:
+                self.lost = f"worker process {ended[0].pid} ended with exit code {ended[0].exitcode}"
+                signal.pthread_kill(main, signal.SIGUSR1)
+                return
+
+    def stop(self) -> None:
+        """Before the collector is shut down (its workers then end on purpose)."""
+        self._done.set()
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        self._done.set()
+        if self._old is not None:
+            signal.signal(signal.SIGUSR1, self._old)
 
 
 class _StopRequest:
