@@ -361,6 +361,8 @@ def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Pa
     return results
 
 
+QUIET = ["evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0", "evaluate.noise_joint=0",
+         "evaluate.noise_command=0"]  # a closed-loop play without noise, as the server's traces
 FCP_GETUPS = ROOT.parent / "shared" / "fcp" / "behaviors" / "slot"
 
 
@@ -373,15 +375,13 @@ def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: i
     from nao_lab.config import typed
     from nao_lab.skills import judge
 
-    quiet = ["evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0", "evaluate.noise_joint=0",
-             "evaluate.noise_command=0"]
     out: dict = {}
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         for t in types:
             for fall, name in (("back", "Get_Up_Back"), ("front", "Get_Up_Front")):
                 base = ["mode=evaluate", "experiment=fcp_getup", f"robot=nao{t}", f"task.fall={fall}", f"sim={sim}",
                         *overrides, f"behaviour.file={FCP_GETUPS / f'r{t}' / f'{name}.xml'}", "evaluate.workers=0"]
-                calm = judge(typed(compose(config_name="config", overrides=[*base, "evaluate.trials=1", *quiet])))
+                calm = judge(typed(compose(config_name="config", overrides=[*base, "evaluate.trials=1", *QUIET])))
                 noisy = judge(typed(compose(config_name="config", overrides=[*base, f"evaluate.trials={trials}"])))
                 trace = load_trace(t, f"getup_{fall}")
                 out.setdefault(f"r{t}", {})[fall] = {
@@ -392,7 +392,6 @@ def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: i
 
 
 KICK_LONG = TRACES / "r0_kick_long.xml"
-QUIET = ["evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0", "evaluate.noise_joint=0", "evaluate.noise_command=0"]
 
 
 def _server_kick(meta: dict) -> tuple[float, float, bool]:

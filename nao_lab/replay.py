@@ -75,10 +75,11 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         return cfg
     keys = override_keys(overrides)
     cfg = copy.deepcopy(cfg)
-    if "sim.engine" in recorded:  # a file older than its engine's newer settings was made with their old values
-        old = made_before({"engine": from_attribute(recorded["sim.engine"])})
-        recorded = {**{f"sim.{k}": to_attribute(v) for k, v in old.items() if k != "engine"}, **recorded}
-        recorded = {"sim.engine": recorded.pop("sim.engine"), **recorded}  # the engine first: it decides the rest
+    if "sim.engine" in recorded:  # a file older than its engine's newer settings was made with their old values;
+        engine = recorded["sim.engine"]  # the engine first: it decides whether the rest apply
+        old = made_before({"engine": from_attribute(engine)})
+        recorded = {"sim.engine": engine, **{f"sim.{k}": to_attribute(v) for k, v in old.items() if k != "engine"},
+                    **recorded}
     other_engine = False  # played on another engine than its own: the file's engine settings are not this one's
     for key, text in recorded.items():
         value = from_attribute(text)
