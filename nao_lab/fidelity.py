@@ -16,6 +16,8 @@ commands open loop through our league emulation (one-cycle delay, speed clamp):
   distance and direction, the ball's top speed;
 - kick_long (type 0; ``r0_kick_long``): the same for the server's own long kick (a 3-slot kick
   CMA-ES found on the server: 5.28 m, standing);
+- kick_ours (type 0): the same for our own committed kick as the server played it
+  (``experiments/kick/server/r0_best_kick_mujoco``, recorded with ``../shared/simspark/record.py long``);
 - ball (type 0; ``r0_ball_contact``): the server's calibration shots repeated here, the robot
   standing in the bent-knee stance: roll-outs set sliding without spin (distance, speed after
   the first cycle), a drop from 0.5 m (bounce apexes), launches at an elevation (distance,
@@ -28,8 +30,9 @@ the server's self-collision test): stands or not without noise, and the success 
 
 Closed loop (``kick_closed``): the server's kicks played here as on the server, through ``mode=evaluate``
 without the referee's freeze (the traces were made without the rule): FC Portugal's Kick_Motion
-from the trace's start (``experiment=fcp_kick_r<N>``) and ``r0_kick_long.xml`` with its episode's
-0.2 s in the stance; distance, direction and fall without noise, and over ``--trials`` noisy trials.
+from the trace's start (``experiment=fcp_kick_r<N>``), ``r0_kick_long.xml`` after its server
+episode's 0.2 s in the stance, and our ``best_kick_mujoco.xml`` as the file records (on the engine
+it was made on); distance, direction and fall without noise, and over ``--trials`` noisy trials.
 
 ``make fidelity`` measures every engine (``--sim pybullet mujoco``), writes ``bench/fidelity.json``
 and prints each engine's table, then the figures side by side. Setting overrides
@@ -340,8 +343,13 @@ def rebound_errors(shots: list[dict]) -> list[float]:
 
 
 EXPERIMENTS = {"stand": fidelity_stand, "sweep": fidelity_sweep, "getup_back": fidelity_getup,
-               "getup_front": fidelity_getup, "kick": fidelity_kick, "kick_long": fidelity_kick, "ball": fidelity_ball}
-ONE_TYPE = {"ball": 0, "kick_long": 0}  # experiments recorded for one robot type only
+               "getup_front": fidelity_getup, "kick": fidelity_kick, "kick_long": fidelity_kick,
+               "kick_ours": fidelity_kick, "ball": fidelity_ball}
+ONE_TYPE = {"ball": 0, "kick_long": 0, "kick_ours": 0}  # experiments recorded for one robot type only
+# our own kick played on the server (../shared/simspark/record.py long; experiments/kick/server/README.md)
+SERVER_RUNS = ROOT / "experiments" / "kick" / "server"
+OUR_KICK = "best_kick_mujoco"  # its trace: SERVER_RUNS / r0_<name>.csv, .json; the file: experiments/kick/<name>.xml
+TRACE_OF = {"kick_ours": (SERVER_RUNS, OUR_KICK)}  # experiments whose trace is not <folder>/r<N>_<name>
 
 
 def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Path = TRACES) -> dict:
@@ -356,7 +364,8 @@ def measure(settings, types=range(5), experiments=tuple(EXPERIMENTS), folder: Pa
             if name == "ball":  # the calibration shots: no trace to replay
                 results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, folder)
                 continue
-            results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, load_trace(t, name, folder))
+            where, trace = TRACE_OF.get(name, (folder, name))
+            results.setdefault(name, {})[f"r{t}"] = EXPERIMENTS[name](sim, load_trace(t, trace, where))
         sim.close()
     return results
 
@@ -406,8 +415,9 @@ def closed_loop_kicks(sim: str, overrides: list[str], types=range(5), trials: in
     freeze (the traces were made without the rule), noiseless and over ``trials`` noisy trials."""
     from hydra import compose, initialize_config_dir
 
+    from nao_lab.behaviours import xml_io
     from nao_lab.cli import CONF_DIR
-    from nao_lab.config import typed
+    from nao_lab.config import preset, typed
     from nao_lab.skills import judge
 
     def play(base: list[str], server: tuple[float, float, bool]) -> dict:
@@ -429,6 +439,11 @@ def closed_loop_kicks(sim: str, overrides: list[str], types=range(5), trials: in
             server = _server_kick(json.loads((TRACES / "r0_kick_long.json").read_text()))
             out["long"] = play([*common, "task=kick", "robot=nao0", f"behaviour.file={KICK_LONG}", "behaviour.profile=linear",
                                 "task.settle_time=0.2"], server)
+            ours = ROOT / "experiments" / "kick" / f"{OUR_KICK}.xml"
+            if xml_io.recorded(ours).get("sim.engine") == preset("sim", sim).engine:  # played where it was made
+                server = _server_kick(json.loads((SERVER_RUNS / f"r0_{OUR_KICK}.json").read_text()))
+                # as the file records (its 0.5 s in the stance; the server gives 2.87 m after 0.2 or 0.5 s)
+                out["ours"] = play([*common, "task=kick", f"behaviour.file={ours}"], server)
     return out
 
 
@@ -469,7 +484,8 @@ def table(results: dict) -> str:
             lines.append("  foot shots: rebound m/s (ours/server, error) " + "  ".join(
                 f"{r['v_shot_mps']:g}: {r['rebound_mps'][0]:.3f}/{r['rebound_mps'][1]:.3f} ({100 * e:+.0f}%)"
                 for r, e in zip(v["foot"], rebound_errors(v["foot"]))))
-    for name, title in (("kick", "kick from ZBK"), ("kick_long", "the server's long kick (r0_kick_long)")):
+    for name, title in (("kick", "kick from ZBK"), ("kick_long", "the server's long kick (r0_kick_long)"),
+                        ("kick_ours", f"our kick on the server ({OUR_KICK})")):
         if name not in results:
             continue
         lines.append(f"{title}, open loop (distance m, direction deg; ours / server):")
@@ -482,7 +498,8 @@ def table(results: dict) -> str:
         c = results["kick_closed"]
         lines.append("the server's kicks closed loop, no referee (ours noiseless / server: distance m, direction deg, fell; "
                      "ours over noisy trials):")
-        rows = [(f"FC Portugal {k}", v) for k, v in c["fcp"].items()] + ([("r0_kick_long", c["long"])] if "long" in c else [])
+        rows = [(f"FC Portugal {k}", v) for k, v in c["fcp"].items()]
+        rows += [(name, c[key]) for key, name in (("long", "r0_kick_long"), ("ours", OUR_KICK)) if key in c]
         for name, v in rows:
             lines.append(f"  {name}: {v['noiseless_distance_m']:.2f} / {v['server_distance_m']:.2f} m (ratio {v['distance_ratio']:.2f}), "
                          f"{v['noiseless_direction_deg']:+.0f} / {v['server_direction_deg']:+.0f} deg, fell {v['noiseless_fell']}/{v['server_fell']}, "
@@ -523,6 +540,10 @@ def summary(engines: dict) -> dict:
             v = r["kick_long"]["r0"]
             f["kick_long_open_distance_ratio"] = v["distance_ratio"]
             f["kick_long_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
+        if "kick_ours" in r:
+            v = r["kick_ours"]["r0"]
+            f["kick_ours_open_distance_ratio"] = v["distance_ratio"]
+            f["kick_ours_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
         if "kick_closed" in r:
             c = r["kick_closed"]
             f["fcp_kick_closed_distance_ratio"] = [v["distance_ratio"] for v in c["fcp"].values()]
@@ -530,6 +551,10 @@ def summary(engines: dict) -> dict:
                 f["kick_long_closed_distance_ratio"] = c["long"]["distance_ratio"]
                 f["kick_long_closed_direction_error_deg"] = (c["long"]["noiseless_direction_deg"]
                                                              - c["long"]["server_direction_deg"])
+            if "ours" in c:
+                f["kick_ours_closed_distance_ratio"] = c["ours"]["distance_ratio"]
+                f["kick_ours_closed_direction_error_deg"] = (c["ours"]["noiseless_direction_deg"]
+                                                             - c["ours"]["server_direction_deg"])
         if "ball" in r:
             b = r["ball"]["r0"]
             f["ball_drop_apex_error_m"] = max(abs(a - s) for a, s in zip(*b["drop_apex_m"]))

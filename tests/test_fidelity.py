@@ -90,3 +90,20 @@ def test_mujoco_kicks_the_ball_with_fc_portugals_r0_kick_closed_loop():
     assert r0["noiseless_touch"] == {"rfoot": 1}
     assert r0["distance_ratio"] == pytest.approx(1.0, abs=0.3)
     assert c["long"]["server_distance_m"] == pytest.approx(5.28, abs=0.01) and c["long"]["noiseless_distance_m"] > 0
+    # our committed MuJoCo kick against its own run on the server (2.87 m, -1.2 deg, standing):
+    # 2.41 m, -1.6 deg measured, the right foot's touch (it falls here after the kick)
+    ours = c["ours"]
+    assert ours["noiseless_touch"] == {"rfoot": 1} and ours["server_distance_m"] == pytest.approx(2.87, abs=0.01)
+    assert ours["distance_ratio"] == pytest.approx(1.0, abs=0.2)
+    assert abs(ours["noiseless_direction_deg"] - ours["server_direction_deg"]) < 10
+
+
+def test_mujoco_replays_our_kicks_server_run_open_loop():
+    """The server's recorded commands of our committed kick (experiments/kick/server, a project
+    file: no shared folder needed) sent open loop on MuJoCo: the ball within 20% and 10 degrees
+    of where the server sent it (0.84, -0.4 deg measured); pybullet misses it (0.03)."""
+    r = measure(preset("sim", "mujoco"), types=[0], experiments=("kick_ours",))["kick_ours"]["r0"]
+    assert r["server_distance_m"] == pytest.approx(2.87, abs=0.01) and not r["server_fell"]
+    assert r["distance_ratio"] == pytest.approx(1.0, abs=0.2)
+    assert abs(r["ours_direction_deg"] - r["server_direction_deg"]) < 10
+    assert r["ours_ball_speed_max_mps"] == pytest.approx(r["server_ball_speed_max_mps"], rel=0.15)  # 3.45 / 3.24

@@ -17,3 +17,9 @@ ball_robot_erp: 0.0678     # share of the ball's penetration into the robot corr
 ball_robot_cfm: 0.00459    # softness of the ball-robot normal row (constraint force mixing)
 ball_robot_slip: 0.0282    # force-dependent slip of the ball-robot friction rows
 ball_robot_bounce: 0.846   # ball-robot restitution above the ball's minimum bounce speed (0.8 m/s)
+# the robot-ground contact (contacts=ode): the server's mix of the robot's and the field's surfaces
+# (ERP (0.6 + 0.2) / 2, the robot's CFM and slip). Not fitted: the long kick's outcome swings 0-4.6 m
+# over settings near these without a trend (experiments/kick/long_kick_replay.py --scan).
+ground_robot_erp: 0.4      # share of a body's penetration into the ground corrected per step
+ground_robot_cfm: 0.0001   # softness of the robot-ground normal row
+ground_robot_slip: 0.005   # force-dependent slip of the robot-ground friction rows, m/(N*s)

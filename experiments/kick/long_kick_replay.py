@@ -6,13 +6,21 @@ by row (the feet from the monitor stream, every other row: the trace's ``lfoot_*
 the foot model's origin, 3.9 mm below our box centre when standing). Prints the rows around the
 behaviour and the first row where the head or a foot is 2 cm off.
 
+``--scan`` replays the kick (MuJoCo) over a grid of robot-ground contacts around the server's
+(``sim.ground_robot_erp`` x0.5-2, ``_cfm`` x0.1-10, ``_slip`` x0.2-4) and the ball 5 mm nearer or
+farther: the row the left (support) foot lands on after its flight (the server's: 73), the
+ball's distance and direction, and whether the robot falls: how much the outcome hangs on them.
+
     .venv/bin/python experiments/kick/long_kick_replay.py [--sim mujoco pybullet]   # a few seconds
+    .venv/bin/python experiments/kick/long_kick_replay.py --scan                    # about a minute
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import itertools
+from dataclasses import replace
 
 import numpy as np
 
@@ -65,10 +73,55 @@ def compare(engine: str) -> None:
     sim.close()
 
 
+GRID = {"ground_robot_erp": (0.2, 0.4, 0.8), "ground_robot_cfm": (1e-5, 1e-4, 1e-3),
+        "ground_robot_slip": (1e-3, 5e-3, 2e-2)}  # the server's mix in the middle
+FLIGHT = 69  # the server's left foot is off the ground in rows 69-72 (its toe pushes off until 68)
+BALL_SHIFTS = (-0.005, 0.005)  # m along x: the ball nearer / farther, the server's contact
+
+
+def kick(settings, ball_dx: float = 0.0) -> tuple[int | None, float, float, bool]:
+    """The long kick open loop to the trace's end: (landing row, distance m, direction deg, fell)."""
+    trace = fi.load_trace(0, "kick_long")
+    robot = build_robot(0)
+    sim = Simulator(robot, make_backend(robot, settings, ball=True), RefereeSettings(penalty="off"), ServerSettings())
+    first = trace.phase("kick_slot")[0] - 5
+    sim.start_from(fi.state_at(trace, first), realised=trace.cmd[first - 2], in_flight=trace.cmd[first - 1])
+    ball0 = trace.ball[first] + np.array([ball_dx, 0.0, 0.0])
+    sim.backend.place_ball(tuple(ball0))
+    landed, flight = None, False
+    for row in range(first, len(trace.cmd) - 1):
+        p = sim.step(trace.cmd[row])
+        touching = "lfoot" in p.frp
+        flight = flight or (row + 1 >= FLIGHT and not touching)
+        if landed is None and flight and touching:
+            landed = row + 1
+    d = p.ball_pos[:2] - ball0[:2]
+    sim.close()
+    return landed, float(np.hypot(*d)), float(np.degrees(np.arctan2(d[1], d[0]))), bool(p.head_pos[2] < 0.3)
+
+
+def scan() -> None:
+    base = preset("sim", "mujoco")
+    print("sim=mujoco: robot-ground ERP, CFM, slip; ball shift mm: left foot lands at row, distance m, "
+          "direction deg, fell (the server: row 73, 5.28 m, -7 deg, stands)")
+    cases = [dict(zip(GRID, v)) for v in itertools.product(*GRID.values())]
+    cases = [(c, 0.0) for c in cases] + [({}, dx) for dx in BALL_SHIFTS]
+    for keys, dx in cases:
+        s = replace(base, **keys)
+        landed, dist, direction, fell = kick(s, dx)
+        print(f"  {s.ground_robot_erp:g} {s.ground_robot_cfm:g} {s.ground_robot_slip:g}; {1000 * dx:+.0f}: "
+              f"{landed}, {dist:.2f} m, {direction:+.0f} deg, {'falls' if fell else 'stands'}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sim", nargs="+", default=["mujoco", "pybullet"])
-    for engine in ap.parse_args().sim:
+    ap.add_argument("--scan", action="store_true", help="the outcome over robot-ground contacts near the server's")
+    args = ap.parse_args()
+    if args.scan:
+        scan()
+        return
+    for engine in args.sim:
         compare(engine)
 
 

@@ -190,6 +190,11 @@ def _read(path: Path) -> str:
         raise BehaviourFileError(f"{path}: cannot be read ({err})") from None
 
 
+def read(path: str | Path) -> str:
+    """A behaviour file's text, checked as ``load`` checks it (one line for a missing, odd or huge file)."""
+    return _read(Path(path))
+
+
 def load(path: str | Path, robot: RobotModel | None = None, fmt: str | None = None) -> SlotBehaviour:
     path = Path(path)
     return loads(_read(path), robot, str(path), fmt)

@@ -31,10 +31,6 @@ from typing import Any, Optional
 
 import numpy as np
 
-with warnings.catch_warnings():  # pycma warns that matplotlib (its plots) is absent
-    warnings.simplefilter("ignore")
-    import cma
-
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
@@ -46,6 +42,16 @@ from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab import tasks
 from nao_lab.tasks.getup import GetUpSettings
+
+
+def _cma():
+    """pycma, imported when a search starts: it imports matplotlib's pyplot (a second of every
+    command line's start, an error's included)."""
+    with warnings.catch_warnings():  # pycma warns that matplotlib (its plots) is absent
+        warnings.simplefilter("ignore")
+        import cma
+    return cma
+
 
 log = logging.getLogger("nao_lab")
 CSV_FIELDS = ["generation", "evaluations", "best", "mean", "median", "std", "sem_best", "success_rate", "fouls", "wall_time"]
@@ -198,17 +204,17 @@ class CmaRun:
         if resume is None:
             opts = {"popsize": s.popsize, "seed": s.seed, "bounds": [0.0, 1.0], "verbose": -9}
             opts.update(s.options)
-            es = cma.CMAEvolutionStrategy(self.encoding.initial(), s.sigma0, opts)
+            es = _cma().CMAEvolutionStrategy(self.encoding.initial(), s.sigma0, opts)
             state = _State()
             self._write_csv_header()
-            self._cma_log = cma.CMADataLogger(self.cma_prefix).register(es)
+            self._cma_log = _cma().CMADataLogger(self.cma_prefix).register(es)
         else:
             es, state = resume["es"], resume["state"]
             state.finished, state.stop = False, ""  # an old checkpoint's state has neither; a finished one goes on
             np.random.set_state(resume["np_random"])
             self._truncate_csv(state.generation)
             _truncate_cma_log(Path(self.cma_prefix), state.generation)
-            self._cma_log = cma.CMADataLogger(self.cma_prefix, append=True).register(es, append=True)
+            self._cma_log = _cma().CMADataLogger(self.cma_prefix, append=True).register(es, append=True)
             log.info("resumed at generation %d (%d evaluations)", state.generation, state.evaluations)
         started = time.time() - state.wall_time
         bar = _progress(s, state)

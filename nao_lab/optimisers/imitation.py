@@ -51,13 +51,13 @@ def load_teachers(paths, task: GetUpSettings, robot) -> list[Teacher]:
         p = project_path(path)
         if not Path(p).is_file():
             raise NaoLabError(f"optimiser.teachers: no such file {path}")
-        rec = xml_io.recorded(p)
-        fall = Fall(rec.get("task.fall", "back"))
+        text = xml_io.read(p)  # read once: the teacher and the policy file's copy are the same text
+        teacher = SlotTeacher.from_xml(text, robot, str(path))
+        fall = Fall((teacher.behaviour.recorded or {}).get("task.fall", "back"))
         if fall not in sides:
             raise NaoLabError(f"optimiser.teachers: {path} gets up from the {fall.value}; this task falls "
                               f"{task.fall.value}")
-        text = Path(p).read_text()
-        teachers.append(Teacher(str(path), fall, SlotTeacher.from_xml(text, robot, str(path)), text))
+        teachers.append(Teacher(str(path), fall, teacher, text))
     return teachers
 
 

@@ -66,13 +66,21 @@ class MujocoSettings:
     ball_robot_cfm: float = 0.00459  # constraint force mixing of the normal row (softness)
     ball_robot_slip: float = 0.0282  # force-dependent slip of the friction rows
     ball_robot_bounce: float = 0.846  # restitution above the ball's minimum bounce speed (0.8 m/s)
+    # the robot-ground contact with contacts=ode: the server's mix of the two surfaces (a knob for
+    # measuring how much an outcome hangs on it: experiments/kick/long_kick_replay.py --scan)
+    ground_robot_erp: float = 0.4  # share of a body's penetration into the ground corrected per step
+    ground_robot_cfm: float = 1e-4  # softness of the normal row
+    ground_robot_slip: float = 5e-3  # force-dependent slip of the friction rows, m/(N*s)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
-    RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce")
+    RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce",
+                                           "ground_robot_erp", "ground_robot_cfm", "ground_robot_slip")
     # what artefacts made before these settings existed were made with: the server's mix of the
-    # two surfaces (ERP (0.5 + 0.6) / 2, CFM (0.05 + 1e-4) / 2, slip (0.6 + 5e-3) / 2, the ball's bounce)
+    # two surfaces (ERP (0.5 + 0.6) / 2, CFM (0.05 + 1e-4) / 2, slip (0.6 + 5e-3) / 2, the ball's bounce),
+    # and the robot-ground pair the server's mix as today
     BEFORE: ClassVar[dict[str, float]] = {"ball_robot_erp": 0.55, "ball_robot_cfm": 0.02505, "ball_robot_slip": 0.3025,
-                                          "ball_robot_bounce": 0.8}
+                                          "ball_robot_bounce": 0.8, "ground_robot_erp": 0.4, "ground_robot_cfm": 1e-4,
+                                          "ground_robot_slip": 5e-3}
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")
@@ -81,10 +89,10 @@ class MujocoSettings:
         self.substeps  # noqa: B018  (validates the time step now)
         if self.solver_iterations < 1 or not self.friction >= 0:
             raise ValueError("sim.solver_iterations must be >= 1 and sim.friction >= 0")
-        for key in ("ball_robot_erp", "ball_robot_bounce"):
+        for key in ("ball_robot_erp", "ball_robot_bounce", "ground_robot_erp"):
             if not 0.0 <= getattr(self, key) <= 1.0:
                 raise ValueError(f"sim.{key}={getattr(self, key)} must be within [0, 1]")
-        for key in ("ball_robot_cfm", "ball_robot_slip"):
+        for key in ("ball_robot_cfm", "ball_robot_slip", "ground_robot_cfm", "ground_robot_slip"):
             if not getattr(self, key) > 0:
                 raise ValueError(f"sim.{key}={getattr(self, key)} must be > 0")
 
@@ -103,7 +111,7 @@ _ELLIPTIC = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
 
 def _pair_table(settings: MujocoSettings) -> np.ndarray:
     """(surface, surface) -> (ERP, CFM, slip, bounce, minimum bounce speed) of their contacts: the
-    server's mix of the two surfaces, the ball-robot pair as ``settings`` fit it."""
+    server's mix of the two surfaces, the ball-robot and robot-ground pairs as ``settings`` set them."""
     surfaces = (F.SURFACE_FIELD, F.SURFACE_ROBOT, F.SURFACE_BALL)
     table = np.zeros((3, 3, 5))
     for a in range(3):
@@ -114,6 +122,8 @@ def _pair_table(settings: MujocoSettings) -> np.ndarray:
     s = settings
     table[_ROBOT, _BALL] = table[_BALL, _ROBOT] = (s.ball_robot_erp, s.ball_robot_cfm, s.ball_robot_slip,
                                                    s.ball_robot_bounce, F.BALL_MIN_BOUNCE_SPEED)
+    table[_ROBOT, _FIELD, :3] = table[_FIELD, _ROBOT, :3] = (s.ground_robot_erp, s.ground_robot_cfm,
+                                                             s.ground_robot_slip)
     return table
   # (w x r)_i = w[a_i] r[b_i] - w[b_i] r[a_i]
 

@@ -317,6 +317,27 @@ def test_a_standing_robot_rests_a_little_into_the_ground(engine):
         assert -0.002 < lowest < -0.0009
 
 
+def test_mujocos_robot_ground_contact_is_its_settings():
+    """``sim.ground_robot_*`` are the robot-ground pair's rows: by default the server's mix of the
+    robot's and the field's surfaces; a softer normal row (CFM x100) rests deeper, by about what
+    ODE's law gives (CFM f h / ERP: some 3 mm at a standing foot corner's 6 N)."""
+    s = preset("sim", "mujoco")
+    assert (s.ground_robot_erp, s.ground_robot_cfm, s.ground_robot_slip) == F.mix_surfaces(F.SURFACE_ROBOT, F.SURFACE_FIELD)
+    lowest = {}
+    for cfm in (s.ground_robot_cfm, 100 * s.ground_robot_cfm):
+        r, b = _backend("mujoco", ground_robot_cfm=cfm)
+        sim = Simulator(r, b, RefereeSettings(penalty="off"), ServerSettings())
+        try:
+            sim.reset("standing_zero")
+            for _ in range(50):
+                p = sim.step(np.zeros(len(r.joints)))
+            lowest[cfm] = p.raw.min_ground_z
+        finally:
+            sim.close()
+    soft, stiff = lowest[100 * s.ground_robot_cfm], lowest[s.ground_robot_cfm]
+    assert -0.006 < soft < stiff - 0.0015
+
+
 @pytest.mark.parametrize("pose", ["fall_back_zero", "fall_forward_zero"])
 def test_after_the_fall_fc_portugals_get_up_state_zero_brings_its_zero_pose(engine, pose):
     """FC Portugal's Get_Up state 0 (task.start=fall_zero): lying after the fall, the joints move
