@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -51,7 +52,7 @@ def test_help_lists_the_groups(tmp_path):
         assert f"{group}:" in out.stdout
 
 
-@pytest.mark.parametrize("args, words", [
+MISTAKES = [
     (["robot=nao7"], "Could not find 'robot/nao7'; available options in 'robot': nao0, nao1, nao2, nao3, nao4"),
     (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo, replay, summarise]"),
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
@@ -88,9 +89,24 @@ def test_help_lists_the_groups(tmp_path):
     (["task=kick", "task.ball_offset=[0.05,0.0]"], "puts the ball inside the robot's"),
     (["task=kick", "task.robot_position=[20.0,0.0]"], "is off the 30 x 20 m field"),
     (["task=kick", "reward=target_distance"], "needs task=targeted_kick"),
-])
-def test_user_mistakes_get_a_clear_error_and_no_traceback(tmp_path, args, words):
-    out = _run(tmp_path, *args)
+]
+
+
+@pytest.fixture(scope="module")
+def mistakes(tmp_path_factory):
+    """Every mistake's command line run once, all of them side by side (each is a process start
+    and a refusal: run one after another they cost a minute of the suite)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    root = tmp_path_factory.mktemp("mistakes")
+    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
+        runs = pool.map(lambda item: _run(root / str(item[0]), *item[1][0]), enumerate(MISTAKES))
+        return {tuple(args): out for (args, _), out in zip(MISTAKES, runs)}
+
+
+@pytest.mark.parametrize("args, words", MISTAKES)
+def test_user_mistakes_get_a_clear_error_and_no_traceback(mistakes, args, words):
+    out = mistakes[tuple(args)]
     assert out.returncode == 2, out.stderr[-2000:]
     text = out.stderr + out.stdout
     errors = [ln for ln in text.splitlines() if "[ERROR]" in ln or ln.startswith("error:")]
