@@ -17,7 +17,7 @@ commands open loop through our league emulation (one-cycle delay, speed clamp):
 - kick_long (type 0; ``r0_kick_long``): the same for the server's own long kick (a 3-slot kick
   CMA-ES found on the server: 5.28 m, standing);
 - kick_ours (type 0): the same for our own committed kick as the server played it
-  (``experiments/kick/server/r0_best_kick_mujoco``, recorded with ``../shared/simspark/record.py long``);
+  (``experiments/kick/server/r0_best_kick``, recorded with ``../shared/simspark/record.py long``);
 - ball (type 0; ``r0_ball_contact``): the server's calibration shots repeated here, the robot
   standing in the bent-knee stance: roll-outs set sliding without spin (distance, speed after
   the first cycle), a drop from 0.5 m (bounce apexes), launches at an elevation (distance,
@@ -31,7 +31,7 @@ the server's self-collision test): stands or not without noise, and the success 
 Closed loop (``kick_closed``): the server's kicks played here as on the server, through ``mode=evaluate``
 without the referee's freeze (the traces were made without the rule): FC Portugal's Kick_Motion
 from the trace's start (``experiment=fcp_kick_r<N>``), ``r0_kick_long.xml`` after its server
-episode's 0.2 s in the stance, and our ``best_kick_mujoco.xml`` as the file records (on the engine
+episode's 0.2 s in the stance, and our ``best_kick.xml`` as the file records (on the engine
 it was made on); distance, direction and fall without noise, and over ``--trials`` noisy trials.
 
 ``make fidelity`` measures every engine (``--sim pybullet mujoco``), writes ``bench/fidelity.json``
@@ -348,7 +348,7 @@ EXPERIMENTS = {"stand": fidelity_stand, "sweep": fidelity_sweep, "getup_back": f
 ONE_TYPE = {"ball": 0, "kick_long": 0, "kick_ours": 0}  # experiments recorded for one robot type only
 # our own kick played on the server (../shared/simspark/record.py long; experiments/kick/server/README.md)
 SERVER_RUNS = ROOT / "experiments" / "kick" / "server"
-OUR_KICK = "best_kick_mujoco"  # its trace: SERVER_RUNS / r0_<name>.csv, .json; the file: experiments/kick/<name>.xml
+OUR_KICK = "best_kick"  # its trace: SERVER_RUNS / r0_<name>.csv, .json; the file: experiments/kick/<name>.xml
 TRACE_OF = {"kick_ours": (SERVER_RUNS, OUR_KICK)}  # experiments whose trace is not <folder>/r<N>_<name>
 
 

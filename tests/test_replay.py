@@ -81,8 +81,11 @@ def test_a_file_made_for_another_task_or_robot_says_how_to_play_it(compose):
     assert on_pybullet.sim.engine == "pybullet"
 
 
+MUJOCO_MADE = ("best_kick.xml", "best_kick_fcp.xml")  # the committed kick (kick_mujoco_linear's) and its export
+
+
 def test_the_committed_files_record_how_their_figures_were_made():
-    kick = xml_io.recorded(ROOT / "experiments" / "kick" / "best_kick.xml")
+    kick = xml_io.recorded(ROOT / "experiments" / "kick" / "best_kick_pybullet.xml")
     assert kick["behaviour.profile"] == "linear" and kick["task.name"] == "kick" and kick["task.after_move"] == "direct"
     getup = xml_io.recorded(ROOT / "experiments" / "getup" / "best_getup_a.xml")
     assert getup["task.after_move"] == "harmonised" and getup["task.fall"] == "back"
@@ -91,19 +94,20 @@ def test_the_committed_files_record_how_their_figures_were_made():
         if path.name == "init.xml":  # a run's copy of the file it started from, made wherever that was
             continue
         rec = xml_io.recorded(path)
-        assert "behaviour.profile" in rec and rec["sim.engine"] == ("mujoco" if "mujoco" in str(path) else "pybullet"), path
+        made_on = "mujoco" if "mujoco" in str(path) or path.name in MUJOCO_MADE else "pybullet"
+        assert "behaviour.profile" in rec and rec["sim.engine"] == made_on, path
 
 
 def test_evaluate_plays_a_kick_as_its_file_says(tmp_path):
-    """best_kick.xml was searched with the linear profile: played without saying so, it is
+    """best_kick_pybullet.xml was searched with the linear profile: played without saying so, it is
     played linear (the README's command; before, it played sinusoidal and fell in 74%)."""
-    out = _run(tmp_path, "mode=evaluate", "task=kick", "behaviour.file=experiments/kick/best_kick.xml",
+    out = _run(tmp_path, "mode=evaluate", "task=kick", "behaviour.file=experiments/kick/best_kick_pybullet.xml",
                "evaluate.trials=2", "evaluate.workers=1")
     assert out.returncode == 0, out.stderr
     result = json.loads((tmp_path / "evaluation.json").read_text())
     assert result["played_with"]["behaviour.profile"] == "linear"
     assert result["distance_mean"] > 1.5  # played sinusoidal it stays near 0.7 m
-    wrong = _run(tmp_path / "as_getup", "mode=evaluate", "behaviour.file=experiments/kick/best_kick.xml")
+    wrong = _run(tmp_path / "as_getup", "mode=evaluate", "behaviour.file=experiments/kick/best_kick_pybullet.xml")
     assert wrong.returncode == 2 and "was made for task.name=kick" in wrong.stdout + wrong.stderr
 
 

@@ -3,7 +3,7 @@ the kicking foot's fastest front-face speed in the 4 cycles up to its touch of t
 ball's top speed in the 3 cycles after, their ratio, and where the ball ends; beside the server's long kick's record (its left
 foot 3.4 m/s, the ball 5.98 m/s: 1.76x, 5.24 m).
 
-    .venv/bin/python experiments/kick/hit.py experiments/kick/best_kick_mujoco.xml [more.xml ...]
+    .venv/bin/python experiments/kick/hit.py experiments/kick/best_kick.xml [more.xml ...]
 """
 
 from __future__ import annotations

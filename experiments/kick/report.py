@@ -33,9 +33,9 @@ RUNS = (("run_kick_cma", "kick_cma"), ("run_kick_cma_margin", "kick_cma_margin")
 EVALUATIONS = (("evaluation_best_kick_cma", "best_kick_cma.xml (kick_cma)"),
                ("evaluation_best_kick_cma_1000", "best_kick_cma.xml, seed 5000"),
                ("evaluation_best_kick_cma_bounce08", "best_kick_cma.xml, sim.ball_robot_bounce=0.8"),
-               ("evaluation_best_kick", "best_kick.xml (kick_cma_noisy, committed)"),
-               ("evaluation_best_kick_1000", "best_kick.xml, seed 5000"),
-               ("evaluation_best_kick_bounce08", "best_kick.xml, sim.ball_robot_bounce=0.8"))
+               ("evaluation_best_kick", "best_kick_pybullet.xml (kick_cma_noisy, committed)"),
+               ("evaluation_best_kick_1000", "best_kick_pybullet.xml, seed 5000"),
+               ("evaluation_best_kick_bounce08", "best_kick_pybullet.xml, sim.ball_robot_bounce=0.8"))
 
 
 def table_6_1() -> str:
@@ -68,11 +68,12 @@ def table_6_1() -> str:
 
 # issue 15: on sim=mujoco with the fitted ball contact, the kicking foot's touch only, 1 cm ball noise
 MUJOCO_RUNS = (("run_kick_mujoco", "kick_mujoco (eq. 6.3)"), ("run_kick_mujoco_linear", "kick_mujoco_linear (6.3 + 0.1/m)"),
-               ("run_kick_mujoco_far", "kick_mujoco_far (stage two, 6.3 + 0.3/m)"))
+               ("run_kick_mujoco_far", "kick_mujoco_far (stage two, 6.3 + 0.3/m)"),
+               ("run_kick_mujoco_slots4", "kick_mujoco_slots4 (stage three, 4 slots, 6.3 + 0.2/m)"))
 MUJOCO_EVALUATIONS = (("evaluation_kick_mujoco_1000", "kick_mujoco's result"),
                       ("evaluation_kick_mujoco_linear_1000", "kick_mujoco_linear's result"),
                       ("evaluation_kick_mujoco_far_1000", "kick_mujoco_far's result"),
-                      ("evaluation_best_kick_mujoco_1000", "best_kick.xml (pybullet's kick) on MuJoCo"),
+                      ("evaluation_best_kick_mujoco_1000", "best_kick_pybullet.xml (pybullet's kick) on MuJoCo"),
                       ("evaluation_r0_kick_long_1000_nofreeze", "r0_kick_long.xml (the server's), no freeze"))
 
 

@@ -9,7 +9,7 @@ deterministic, so the start is varied rather than repeated), as the server's own
 summary (mean dx, |dy|, falls) to ``--out``.
 
     ROOT=/path/to/simspark .venv/bin/python experiments/kick/server_robustness.py \\
-        experiments/kick/best_kick_mujoco.xml ../shared/reference/simspark_traces/r0_kick_long.xml \\
+        experiments/kick/best_kick.xml ../shared/reference/simspark_traces/r0_kick_long.xml \\
         --out experiments/kick/server/robustness.json      # about 1 minute a file
 """
 

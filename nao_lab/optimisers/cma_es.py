@@ -230,6 +230,7 @@ class CmaRun:
                 stop = self._stop_reason(es, state, started)
             bar(state, done=True)
         except KeyboardInterrupt:
+            bar.close()  # now, not in tqdm's __del__ at the interpreter's exit
             es, state, rng = pickle.loads(last_good)
             np.random.set_state(rng)
             self._checkpoint(es, state)
@@ -437,4 +438,5 @@ def _progress(s: CmaSettings, start: _State):
         if done:
             bar.close()
 
+    update.close = bar.close
     return update

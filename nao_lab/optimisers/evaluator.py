@@ -105,13 +105,15 @@ class SerialEvaluator:
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         bar = progress_bar(len(jobs), progress)
         out = []
-        for j in jobs:
-            try:
-                out.append(run_job(self.task, j))
-            except Exception as err:  # the job's own failure, not the run's
-                out.append(raised_outcome(self.spec, err, f"the trial with seed {j.seed}"))
-            bar.update(1)
-        bar.close()
+        try:
+            for j in jobs:
+                try:
+                    out.append(run_job(self.task, j))
+                except Exception as err:  # the job's own failure, not the run's
+                    out.append(raised_outcome(self.spec, err, f"the trial with seed {j.seed}"))
+                bar.update(1)
+        finally:
+            bar.close()  # an interrupted evaluation's too (see progress_bar)
         return out
 
     def close(self) -> None:
@@ -245,34 +247,36 @@ def schedule(jobs: list[EvalJob], workers: int, submit, wait_any, collect, repla
     free = list(range(workers))
     bar = progress_bar(len(jobs), progress)
     finished_any, deaths = False, 0
-    while queue or running:
-        while queue and free:
-            k, i = free.pop(), queue.popleft()
-            running[submit(k, jobs[i])] = (i, k)
-        for handle in wait_any(list(running)):
-            i, k = running.pop(handle)
-            free.append(k)
-            try:
-                results[i], finished_any = collect(handle), True
-            except WorkerDied:
-                deaths += 1
-                replace(k)
-                tries[i] += 1
-                if not finished_any and deaths >= max_retries * workers:
-                    evaluator.close()
-                    raise NaoLabError(f"the {noun}s die before finishing any trial ({deaths} deaths): they cannot "
-                                      f"build their world ({hint})") from None
-                if tries[i] < max_retries:
-                    log.warning("a %s died running the trial with seed %d (%d of %d): re-running it on a new one",
-                                noun, jobs[i].seed, tries[i], max_retries)
-                    queue.appendleft(i)
-                    continue
-                log.error("the trial with seed %d killed its %s %d times: scored as failed", jobs[i].seed, noun, tries[i])
-                results[i] = tasks.failed_outcome(spec.task)
-            except Exception as err:  # the job raised in its worker
-                results[i] = raised_outcome(spec, err, f"the trial with seed {jobs[i].seed}")
-            bar.update(1)
-    bar.close()
+    try:
+        while queue or running:
+            while queue and free:
+                k, i = free.pop(), queue.popleft()
+                running[submit(k, jobs[i])] = (i, k)
+            for handle in wait_any(list(running)):
+                i, k = running.pop(handle)
+                free.append(k)
+                try:
+                    results[i], finished_any = collect(handle), True
+                except WorkerDied:
+                    deaths += 1
+                    replace(k)
+                    tries[i] += 1
+                    if not finished_any and deaths >= max_retries * workers:
+                        evaluator.close()
+                        raise NaoLabError(f"the {noun}s die before finishing any trial ({deaths} deaths): they cannot "
+                                          f"build their world ({hint})") from None
+                    if tries[i] < max_retries:
+                        log.warning("a %s died running the trial with seed %d (%d of %d): re-running it on a new one",
+                                    noun, jobs[i].seed, tries[i], max_retries)
+                        queue.appendleft(i)
+                        continue
+                    log.error("the trial with seed %d killed its %s %d times: scored as failed", jobs[i].seed, noun, tries[i])
+                    results[i] = tasks.failed_outcome(spec.task)
+                except Exception as err:  # the job raised in its worker
+                    results[i] = raised_outcome(spec, err, f"the trial with seed {jobs[i].seed}")
+                bar.update(1)
+    finally:
+        bar.close()  # an interrupted evaluation's too (see progress_bar)
     return results
 
 
@@ -285,7 +289,9 @@ class _NoBar:
 
 
 def progress_bar(total: int, unit: str | None):
-    """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing."""
+    """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing. Close it in
+    a ``finally``: a bar left open by an interrupt is closed by tqdm's ``__del__`` at the
+    interpreter's exit, which can fail there and print a traceback after the run's one line."""
     if unit is None:
         return _NoBar()
     from tqdm import tqdm

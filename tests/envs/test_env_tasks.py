@@ -166,7 +166,7 @@ def test_a_kick_toward_the_target_scores_above_doing_nothing():
     """No degenerate optimum: the untouched ball is scored when its episode ends (``touch_time``, or
     the timeout's truncation), and a real kick toward the target scores more; the kick is the slot
     kick's definition."""
-    path = ROOT / "experiments" / "kick" / "best_kick.xml"
+    path = ROOT / "experiments" / "kick" / "best_kick_pybullet.xml"
     target = {"target": (4.0, 0.0)}
     env = _kick_env(KickRewardSettings(name="target_distance"), preset("sim", "pybullet"), name="targeted_kick",
                     timeout=4.0)  # the engine the committed kick was made on

@@ -46,7 +46,7 @@ def _run(task, xml: str, engine: str = "pybullet_fast", seed: int = 0):
 
 
 def test_a_kick_is_seen_cycle_by_cycle_to_its_ball_rolling_on():
-    events, outcome, _ = _run(KickSettings(), "experiments/kick/best_kick.xml")
+    events, outcome, _ = _run(KickSettings(), "experiments/kick/best_kick_pybullet.xml")
     kinds = [k for k, _ in events]
     assert kinds[0] == "reset" and kinds[-1] == "end" and kinds.count("reset") == kinds.count("end") == 1
     steps = [r for k, r in events if k == "step"]

@@ -29,7 +29,7 @@ def _rows(path):
 
 
 def test_a_replayed_kick_is_recorded_cycle_by_cycle(tmp_path):
-    out = _run(tmp_path, "mode=replay", "task=kick", "behaviour.file=experiments/kick/best_kick.xml", "sim=pybullet_fast")
+    out = _run(tmp_path, "mode=replay", "task=kick", "behaviour.file=experiments/kick/best_kick_pybullet.xml", "sim=pybullet_fast")
     assert out.returncode == 0, out.stderr
     replay = json.loads((tmp_path / "replay.json").read_text())
     (outcome,) = replay["outcomes"]

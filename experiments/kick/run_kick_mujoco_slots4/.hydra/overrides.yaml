@@ -1,0 +1,1 @@
+- experiment=kick_mujoco_slots4
