@@ -536,25 +536,18 @@ def summary(engines: dict) -> dict:
             f["closed_loop_success_when_server_stands"] = _span(x for s, _, x in c if s)
         if "kick" in r:
             f["kick_distance_ratio"] = [v["distance_ratio"] for v in r["kick"].values()]
-        if "kick_long" in r:
-            v = r["kick_long"]["r0"]
-            f["kick_long_open_distance_ratio"] = v["distance_ratio"]
-            f["kick_long_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
-        if "kick_ours" in r:
-            v = r["kick_ours"]["r0"]
-            f["kick_ours_open_distance_ratio"] = v["distance_ratio"]
-            f["kick_ours_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
+        for exp in ("kick_long", "kick_ours"):  # the server's long kick, ours: open loop
+            if exp in r:
+                v = r[exp]["r0"]
+                f[f"{exp}_open_distance_ratio"] = v["distance_ratio"]
+                f[f"{exp}_open_direction_error_deg"] = v["ours_direction_deg"] - v["server_direction_deg"]
         if "kick_closed" in r:
             c = r["kick_closed"]
             f["fcp_kick_closed_distance_ratio"] = [v["distance_ratio"] for v in c["fcp"].values()]
-            if "long" in c:
-                f["kick_long_closed_distance_ratio"] = c["long"]["distance_ratio"]
-                f["kick_long_closed_direction_error_deg"] = (c["long"]["noiseless_direction_deg"]
-                                                             - c["long"]["server_direction_deg"])
-            if "ours" in c:
-                f["kick_ours_closed_distance_ratio"] = c["ours"]["distance_ratio"]
-                f["kick_ours_closed_direction_error_deg"] = (c["ours"]["noiseless_direction_deg"]
-                                                             - c["ours"]["server_direction_deg"])
+            for key, exp in (("long", "kick_long"), ("ours", "kick_ours")):
+                if key in c:
+                    f[f"{exp}_closed_distance_ratio"] = c[key]["distance_ratio"]
+                    f[f"{exp}_closed_direction_error_deg"] = c[key]["noiseless_direction_deg"] - c[key]["server_direction_deg"]
         if "ball" in r:
             b = r["ball"]["r0"]
             f["ball_drop_apex_error_m"] = max(abs(a - s) for a, s in zip(*b["drop_apex_m"]))

@@ -202,3 +202,16 @@ def test_artefacts_older_than_the_contact_fit_replay_with_the_servers_mix(compos
     assert {k: old.sim[k] for k in MujocoSettings.BEFORE} == MujocoSettings.BEFORE
     stored = made_before({"engine": "mujoco", "cycle": 0.02})
     assert stored["ball_robot_cfm"] == 0.02505 and made_before({"engine": "pybullet"}) == {"engine": "pybullet"}
+
+
+def test_the_robot_ground_contact_is_recorded_and_the_command_line_still_sets_it(compose):
+    """``sim.ground_robot_*``: composed from the command line, written into a file made with them,
+    played as made; a file older than them gets the server's mix, unless the command line says."""
+    cfg = typed(compose("task=kick", "sim=mujoco", "sim.ground_robot_slip=0.01"))
+    rec = recorded_settings(cfg)
+    assert rec["sim.ground_robot_slip"] == "0.01" and rec["sim.ground_robot_erp"] == "0.4"
+    assert apply_recorded(typed(compose("task=kick", "sim=mujoco")), rec, "m.xml", ["sim=mujoco"]).sim.ground_robot_slip == 0.01
+    older = {"sim.engine": "mujoco", "task.name": "kick"}
+    assert apply_recorded(typed(compose("task=kick", "sim=mujoco")), older, "o.xml", ["sim=mujoco"]).sim.ground_robot_slip == 5e-3
+    mine = apply_recorded(cfg, older, "o.xml", ["sim=mujoco", "sim.ground_robot_slip=0.01"])
+    assert mine.sim.ground_robot_slip == 0.01

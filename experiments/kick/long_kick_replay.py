@@ -35,15 +35,22 @@ ROWS = 36  # rows compared: the behaviour (23) and the hit (row 86)
 OFF = 0.02  # m: "parted"
 
 
-def compare(engine: str) -> None:
-    rows = list(csv.DictReader((fi.TRACES / "r0_kick_long.csv").open()))
+def _start(settings, ball_dx: float = 0.0):
+    """A world in the server's state 5 rows before the behaviour (as ``make fidelity``'s kick_long),
+    the ball where the trainer put it, moved ``ball_dx`` along x: (simulator, trace, row, ball)."""
     trace = fi.load_trace(0, "kick_long")
     robot = build_robot(0)
-    sim = Simulator(robot, make_backend(robot, preset("sim", engine), ball=True), RefereeSettings(penalty="off"),
-                    ServerSettings())
+    sim = Simulator(robot, make_backend(robot, settings, ball=True), RefereeSettings(penalty="off"), ServerSettings())
     first = trace.phase("kick_slot")[0] - 5
     sim.start_from(fi.state_at(trace, first), realised=trace.cmd[first - 2], in_flight=trace.cmd[first - 1])
-    sim.backend.place_ball(tuple(trace.ball[first]))
+    ball0 = trace.ball[first] + np.array([ball_dx, 0.0, 0.0])
+    sim.backend.place_ball(tuple(ball0))
+    return sim, trace, first, ball0
+
+
+def compare(engine: str) -> None:
+    rows = list(csv.DictReader((fi.TRACES / "r0_kick_long.csv").open()))
+    sim, trace, first, _ = _start(preset("sim", engine))
     feet = {f: sim.box_names.index(f) for f in ("lfoot", "rfoot")}
     standing = {f: sim.last.box_pos[i].copy() for f, i in feet.items()}
     server_standing = {f: np.array([float(rows[first][f"{f}_{a}_m"] or rows[first + 1][f"{f}_{a}_m"]) for a in "xyz"])
@@ -81,13 +88,7 @@ BALL_SHIFTS = (-0.005, 0.005)  # m along x: the ball nearer / farther, the serve
 
 def kick(settings, ball_dx: float = 0.0) -> tuple[int | None, float, float, bool]:
     """The long kick open loop to the trace's end: (landing row, distance m, direction deg, fell)."""
-    trace = fi.load_trace(0, "kick_long")
-    robot = build_robot(0)
-    sim = Simulator(robot, make_backend(robot, settings, ball=True), RefereeSettings(penalty="off"), ServerSettings())
-    first = trace.phase("kick_slot")[0] - 5
-    sim.start_from(fi.state_at(trace, first), realised=trace.cmd[first - 2], in_flight=trace.cmd[first - 1])
-    ball0 = trace.ball[first] + np.array([ball_dx, 0.0, 0.0])
-    sim.backend.place_ball(tuple(ball0))
+    sim, trace, first, ball0 = _start(settings, ball_dx)
     landed, flight = None, False
     for row in range(first, len(trace.cmd) - 1):
         p = sim.step(trace.cmd[row])

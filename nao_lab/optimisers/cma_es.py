@@ -17,6 +17,7 @@ uninterrupted run.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import logging
@@ -220,17 +221,18 @@ class CmaRun:
         bar = _progress(s, state)
         last_good = pickle.dumps((es, state, np.random.get_state()))
         try:
-            stop = self._stop_reason(es, state, started)  # before any generation: a budget already spent runs none
-            while not stop:
-                self._generation(es, state, started)
-                last_good = pickle.dumps((es, state, np.random.get_state()))
-                bar(state)
-                if state.generation % s.checkpoint_every == 0:
-                    self._checkpoint(es, state)
-                stop = self._stop_reason(es, state, started)
-            bar(state, done=True)
+            # closed when the loop ends whichever way, before the lines below (not in tqdm's __del__ at exit)
+            with contextlib.closing(bar):
+                stop = self._stop_reason(es, state, started)  # before any generation: a budget already spent runs none
+                while not stop:
+                    self._generation(es, state, started)
+                    last_good = pickle.dumps((es, state, np.random.get_state()))
+                    bar(state)
+                    if state.generation % s.checkpoint_every == 0:
+                        self._checkpoint(es, state)
+                    stop = self._stop_reason(es, state, started)
+                bar(state, done=True)
         except KeyboardInterrupt:
-            bar.close()  # now, not in tqdm's __del__ at the interpreter's exit
             es, state, rng = pickle.loads(last_good)
             np.random.set_state(rng)
             self._checkpoint(es, state)
@@ -435,8 +437,6 @@ def _progress(s: CmaSettings, start: _State):
         bar.update((1000 if done else spent(state)) - bar.n)
         bar.set_postfix(gen=state.generation, best=f"{state.best_fitness:.3f}", success=f"{state.last_success_rate:.0%}",
                         first_success=state.first_success_generation)
-        if done:
-            bar.close()
 
     update.close = bar.close
     return update

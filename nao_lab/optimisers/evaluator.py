@@ -103,17 +103,14 @@ class SerialEvaluator:
         self.task = build_task(spec)
 
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
-        bar = progress_bar(len(jobs), progress)
         out = []
-        try:
+        with progress_bar(len(jobs), progress) as bar:
             for j in jobs:
                 try:
                     out.append(run_job(self.task, j))
                 except Exception as err:  # the job's own failure, not the run's
                     out.append(raised_outcome(self.spec, err, f"the trial with seed {j.seed}"))
                 bar.update(1)
-        finally:
-            bar.close()  # an interrupted evaluation's too (see progress_bar)
         return out
 
     def close(self) -> None:
@@ -245,9 +242,8 @@ def schedule(jobs: list[EvalJob], workers: int, submit, wait_any, collect, repla
     queue = deque(range(len(jobs)))
     running: dict = {}  # handle -> (job index, slot)
     free = list(range(workers))
-    bar = progress_bar(len(jobs), progress)
     finished_any, deaths = False, 0
-    try:
+    with progress_bar(len(jobs), progress) as bar:
         while queue or running:
             while queue and free:
                 k, i = free.pop(), queue.popleft()
@@ -275,23 +271,24 @@ def schedule(jobs: list[EvalJob], workers: int, submit, wait_any, collect, repla
                 except Exception as err:  # the job raised in its worker
                     results[i] = raised_outcome(spec, err, f"the trial with seed {jobs[i].seed}")
                 bar.update(1)
-    finally:
-        bar.close()  # an interrupted evaluation's too (see progress_bar)
     return results
 
 
 class _NoBar:
-    def update(self, n: int) -> None:
+    def __enter__(self) -> "_NoBar":
+        return self
+
+    def __exit__(self, *exc) -> None:
         pass
 
-    def close(self) -> None:
+    def update(self, n: int) -> None:
         pass
 
 
 def progress_bar(total: int, unit: str | None):
-    """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing. Close it in
-    a ``finally``: a bar left open by an interrupt is closed by tqdm's ``__del__`` at the
-    interpreter's exit, which can fail there and print a traceback after the run's one line."""
+    """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing; use it in a
+    ``with``: a bar left open by an interrupt is closed by tqdm's ``__del__`` at the interpreter's
+    exit, which can fail there and print a traceback after the run's one line."""
     if unit is None:
         return _NoBar()
     from tqdm import tqdm

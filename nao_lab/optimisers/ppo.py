@@ -27,6 +27,8 @@ import csv
 import logging
 import math
 import os
+import signal
+import threading
 import time
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
@@ -451,17 +453,12 @@ class _Watchdog:
     a worker killed at the wrong moment hung the run). Main thread only; nothing for one worker."""
 
     def __init__(self, collector) -> None:
-        import threading
-
         self.procs = list(getattr(collector, "procs", None) or [])
         self._done = threading.Event()
         self._old = None
         self.lost = ""
 
     def __enter__(self) -> "_Watchdog":
-        import signal
-        import threading
-
         if self.procs and threading.current_thread() is threading.main_thread():
             self._old = signal.signal(signal.SIGUSR1, self._raise)
             main = threading.main_thread().ident
@@ -473,8 +470,6 @@ class _Watchdog:
             raise _WorkerLost(self.lost)
 
     def _watch(self, main: int) -> None:
-        import signal
-
         while not self._done.wait(1.0):
             ended = [p for p in self.procs if not p.is_alive()]
             if ended:
@@ -487,8 +482,6 @@ class _Watchdog:
         self._done.set()
 
     def __exit__(self, *exc) -> None:
-        import signal
-
         self._done.set()
         if self._old is not None:
             signal.signal(signal.SIGUSR1, self._old)
@@ -509,16 +502,11 @@ class _StopRequest:
         log.warning("stopping after this iteration (a checkpoint is written); again to stop at once")
 
     def __enter__(self) -> "_StopRequest":
-        import signal
-        import threading
-
         if threading.current_thread() is threading.main_thread():
             self._old = {sig: signal.signal(sig, self._handle) for sig in (signal.SIGINT, signal.SIGTERM)}
         return self
 
     def __exit__(self, *exc) -> None:
-        import signal
-
         for sig, handler in self._old.items():
             signal.signal(sig, handler)
 

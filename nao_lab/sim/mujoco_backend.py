@@ -49,6 +49,9 @@ class Contacts(StrEnum):
     soft = "soft"  # MuJoCo's soft contacts with Coulomb friction (``friction``)
 
 
+_GROUND = F.mix_surfaces(F.SURFACE_ROBOT, F.SURFACE_FIELD)  # the server's robot-ground pair: (ERP, CFM, slip)
+
+
 @dataclass(frozen=True)
 class MujocoSettings:
     """Physics knobs of one MuJoCo world: the ``sim`` group's schema for ``sim=mujoco``."""
@@ -68,9 +71,9 @@ class MujocoSettings:
     ball_robot_bounce: float = 0.846  # restitution above the ball's minimum bounce speed (0.8 m/s)
     # the robot-ground contact with contacts=ode: the server's mix of the two surfaces (a knob for
     # measuring how much an outcome hangs on it: experiments/kick/long_kick_replay.py --scan)
-    ground_robot_erp: float = 0.4  # share of a body's penetration into the ground corrected per step
-    ground_robot_cfm: float = 1e-4  # softness of the normal row
-    ground_robot_slip: float = 5e-3  # force-dependent slip of the friction rows, m/(N*s)
+    ground_robot_erp: float = _GROUND[0]  # share of a body's penetration into the ground corrected per step (0.4)
+    ground_robot_cfm: float = _GROUND[1]  # softness of the normal row (1e-4)
+    ground_robot_slip: float = _GROUND[2]  # force-dependent slip of the friction rows, m/(N*s) (5e-3)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce",
@@ -79,8 +82,8 @@ class MujocoSettings:
     # two surfaces (ERP (0.5 + 0.6) / 2, CFM (0.05 + 1e-4) / 2, slip (0.6 + 5e-3) / 2, the ball's bounce),
     # and the robot-ground pair the server's mix as today
     BEFORE: ClassVar[dict[str, float]] = {"ball_robot_erp": 0.55, "ball_robot_cfm": 0.02505, "ball_robot_slip": 0.3025,
-                                          "ball_robot_bounce": 0.8, "ground_robot_erp": 0.4, "ground_robot_cfm": 1e-4,
-                                          "ground_robot_slip": 5e-3}
+                                          "ball_robot_bounce": 0.8,
+                                          **dict(zip(("ground_robot_erp", "ground_robot_cfm", "ground_robot_slip"), _GROUND))}
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")
