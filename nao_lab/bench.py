@@ -17,7 +17,6 @@ Writes ``bench/results.json`` (fields in the README) and prints a table.
 from __future__ import annotations
 
 import argparse
-import json
 import logging
 import multiprocessing as mp
 import os
@@ -29,6 +28,8 @@ import numpy as np
 import psutil
 
 from nao_lab.config import preset
+from nao_lab.plain_files import read_json
+from nao_lab.records import write_json
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.referee import RefereeSettings
@@ -536,7 +537,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     if args.only_ppo:  # refresh the PPO figures of an existing results file
         path = Path(args.out)
-        results = json.loads(path.read_text()) if path.exists() else {"presets": []}
+        results = read_json(path, "--only-ppo") if path.exists() else {"presets": []}
         results["ppo"] = bench_ppo()
         _write(results, path)
         return
@@ -552,9 +553,7 @@ def main(argv: list[str] | None = None) -> None:
 
 def _write(results: dict, out: Path) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(results, indent=2))
-    tmp.replace(out)
+    write_json(out, results)  # strict JSON: a figure with no finite value is null
     log.info("%s\n\nwritten to %s", table(results), out)
 
 

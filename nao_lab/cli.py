@@ -42,7 +42,7 @@ def _resume_into_its_run(argv: list[str]) -> list[str]:
     this invocation's config goes beside the run's (.hydra/resumed-<time>/), which it keeps."""
     resume = [a.split("=", 1)[1] for a in argv if a.startswith("resume=")]
     run = Path(resume[-1]) if resume else None
-    cma, ppo = run is not None and (run / "checkpoint.pkl").is_file(), run is not None and (run / "checkpoint.pt").is_file()
+    cma, ppo = run is not None and (run / "checkpoint.pkl").exists(), run is not None and (run / "checkpoint.pt").exists()
     if not (cma or ppo) or any(a in ("-m", "--multirun") for a in argv):
         return argv  # nothing to resume there: run_experiment says so
     kept = [a for a in argv if not a.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir="))]
@@ -127,7 +127,26 @@ def main() -> None:
     if not any(a.startswith("-") for a in argv):
         _check_run_dir(argv)
     sys.argv = [sys.argv[0], *argv]
-    _main()
+    try:
+        _main()
+    except SystemExit as done:
+        _leave(done.code)
+        raise
+    _leave(0)
+
+
+def _leave(code) -> None:
+    """Exit now if a Rerun stream could not be closed: the SDK's shutdown at exit would wait on it
+    for ever (the run's files and log are written by then)."""
+    rerun = sys.modules.get("nao_lab.recorders.rerun")
+    if rerun is None or not rerun.stuck():
+        return
+    import os
+
+    logging.shutdown()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code if isinstance(code, int) else (0 if code is None else 1))
 
 
 if __name__ == "__main__":

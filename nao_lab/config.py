@@ -31,7 +31,7 @@ from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
 from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.robot.model import RobotSettings
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import check_bounds, coerce_fields, within
 from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
 from nao_lab.sim.mujoco_backend import MujocoSettings
@@ -79,9 +79,9 @@ class Mode(StrEnum):
 class EvaluateSettings:
     """mode=evaluate and the fresh trials of a run's summary (``conf/config.yaml`` documents each)."""
 
-    trials: int = 200
-    seed: int = 7
-    workers: int = 0
+    trials: int = within(200, 1, 1_000_000)
+    seed: int = within(7, 0, 2**32 - 1)
+    workers: int = within(0, 0, 4096)
     beam_noise_xy: float = 0.01
     beam_noise_angle: float = 2.0
     noise_joint: float = 0.2
@@ -90,10 +90,6 @@ class EvaluateSettings:
 
     def __post_init__(self) -> None:
         coerce_fields(self, "evaluate")
-        if self.trials < 1:
-            raise ValueError(f"evaluate.trials={self.trials} must be >= 1")
-        if self.workers < 0:
-            raise ValueError(f"evaluate.workers={self.workers} must be >= 0 (0: all cores)")
         if min(self.target_grid) < 1:
             raise ValueError(f"evaluate.target_grid={list(self.target_grid)} must be two counts >= 1")
         for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command"):
@@ -111,34 +107,22 @@ class EnvSettings:
 
 @dataclass
 class DemoSettings:
-    seconds: float = 3.0
+    seconds: float = within(3.0, 0.0, 600.0, open_lo=True)
     amplitude_deg: float = 40.0
     frequency_hz: float = 0.5
-
-    def __post_init__(self) -> None:
-        if not self.seconds > 0:
-            raise ValueError(f"demo.seconds={self.seconds} must be > 0")
 
 
 @dataclass
 class CheckSettings:
-    cycles: int = 100
-
-    def __post_init__(self) -> None:
-        if self.cycles < 1:
-            raise ValueError(f"check.cycles={self.cycles} must be >= 1")
+    cycles: int = within(100, 1, 1_000_000)
 
 
 @dataclass
 class ReplaySettings:
     """mode=replay (``conf/config.yaml`` documents each)."""
 
-    episodes: int = 1
+    episodes: int = within(1, 1, 10_000)
     noise: bool = False
-
-    def __post_init__(self) -> None:
-        if self.episodes < 1:
-            raise ValueError(f"replay.episodes={self.episodes} must be >= 1")
 
 
 @dataclass
@@ -161,7 +145,7 @@ class Config:
     replay: ReplaySettings = field(default_factory=ReplaySettings)
     summarise: SummariseSettings = field(default_factory=SummariseSettings)
     mode: Mode = Mode.run
-    seed: int = 0
+    seed: int = within(0, 0, 2**32 - 1)
     resume: Optional[str] = None
 
 
@@ -214,6 +198,11 @@ def _group_class(group: str, node: dict) -> type:
     return optimisers[name]
 
 
+def task_schema(name: str) -> type:
+    """The settings class of ``task.name`` (the get-up's, or the kicks' shared one)."""
+    return _group_class("task", {"name": name})
+
+
 # keys that older versions wrote into a run's config and that no longer exist (a resumed old run)
 REMOVED_KEYS = ("task.lying_height", "env.action_mode")
 
@@ -252,6 +241,10 @@ def settings(node: DictConfig):
         raise NaoLabError(str(err)) from None
     if isinstance(obj, dict):
         raise NaoLabError(f"{node._key()}: not a typed node (its file must extend a /schema/ entry)")
+    try:  # finite numbers within their ranges, whichever class (nao_lab.settings)
+        check_bounds(obj, str(node._key()))
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
     return obj
 
 

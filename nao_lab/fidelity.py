@@ -51,6 +51,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nao_lab.records import write_json
 from nao_lab.robot import build_robot
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import axis_angle, body_poses, lowest_point
@@ -607,7 +608,7 @@ def main(argv: list[str] | None = None) -> None:
     summ = summary(engines)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"engines": engines, "summary": summ}, indent=2))
+    write_json(out, {"engines": engines, "summary": summ})  # strict JSON: a figure with no finite value is null
     log.info("side by side:\n%s\n\nwritten to %s", side_by_side(summ), out)
 
 

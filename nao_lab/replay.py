@@ -5,8 +5,10 @@ that decide how its episode is played (``behaviour.profile``, ``robot.type_id``,
 ``sim.engine``, the task's ``RECORDED`` keys: a kick's stance and after move, a get-up's fall,
 after pose and after move, and the engine's: its fitted ball-robot contact). ``mode=evaluate`` plays the file with them unless the command line
 sets a key itself (then the command line wins, and a differing value is logged). ``task.name``,
-``robot.type_id`` and ``sim.engine`` are the file's identity: a mismatch that the command line did
-not ask for is one line saying how to ask (``sim=pybullet`` plays a MuJoCo-made file on pybullet). Files without them (FC Portugal's, older ones) play with the config.
+``robot.type_id`` and ``sim.engine`` are the file's identity. A file is played as the task it was
+made for or refused in one line (a get-up's slots judged as a kick measure nothing); a robot
+type or engine other than the file's is one line saying how to ask for it, and played where the
+command line asks (``sim=pybullet`` plays a MuJoCo-made file on pybullet: a transfer check). Files without them (FC Portugal's, older ones) play with the config.
 
 A resumed run (``resume=<dir>``) runs the config stored in its checkpoint. The command line may
 change only the budget (``BUDGET_KEYS``: a run that stopped on its budget goes on with a larger
@@ -21,7 +23,7 @@ import logging
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from nao_lab.config import SCHEMAS, from_attribute, settings, to_attribute, typed
+from nao_lab.config import SCHEMAS, from_attribute, settings, task_schema, to_attribute, typed
 from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
@@ -74,6 +76,10 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
     if not recorded:
         return cfg
     keys = override_keys(overrides)
+    if "task.name" in recorded and task_schema(recorded["task.name"]) is not task_schema(to_attribute(cfg.task.name)):
+        # a get-up's slots played as a kick (or the other way) judge nothing; a kick is a targeted kick's start
+        raise NaoLabError(f"{where} was made for task.name={recorded['task.name']} (this run has "
+                          f"{to_attribute(cfg.task.name)}): add task={recorded['task.name']} to play it")
     cfg = copy.deepcopy(cfg)
     if "sim.engine" in recorded:  # a file older than its engine's newer settings was made with their old values;
         engine = recorded["sim.engine"]  # the engine first: it decides whether the rest apply
@@ -86,7 +92,12 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         if other_engine and key.startswith("sim."):
             continue
         if OmegaConf.select(cfg, key, default="<absent>") == "<absent>":
-            log.info("%s records %s=%s, which this version does not know: ignored", where, key, text)
+            group = key.split(".")[0]
+            if group in ("task", "sim") and group in cfg:  # another task's or engine's setting, not an unknown one
+                log.info("%s records %s=%s, which %s=%s does not have: ignored", where, key, text,
+                         "task" if group == "task" else "sim", to_attribute(cfg[group].get("name", cfg[group].get("engine"))))
+            else:
+                log.info("%s records %s=%s, which this version does not know: ignored", where, key, text)
             continue
         current = OmegaConf.select(cfg, key)
         same = to_attribute(current) == to_attribute(value)
@@ -134,6 +145,34 @@ def _leaves(node, prefix: str = "") -> dict[str, object]:
     else:
         out[prefix[:-1]] = node
     return out
+
+
+def check_own_run(run_dir, stored_yaml: str, what: str) -> None:
+    """The checkpoint (``what``) is this directory's run: its config agrees with the one Hydra wrote
+    when the directory's run began (``.hydra/config.yaml``; a resume writes its own beside it),
+    budget and recorder aside. A checkpoint copied in from another run is refused in one line."""
+    from pathlib import Path
+
+    from nao_lab.plain_files import read_bounded
+
+    path = Path(run_dir) / ".hydra" / "config.yaml"
+    if not path.exists():  # a run not started by the command line (a test's, a script's): nothing to hold it to
+        return
+    try:
+        first = OmegaConf.to_container(OmegaConf.create(read_bounded(path, f"resume={run_dir}").decode()), resolve=True)
+    except (OmegaConfBaseException, UnicodeDecodeError, ValueError) as err:
+        raise NaoLabError(f"resume={run_dir}: {path} is not a config ({str(err).splitlines()[0]})") from None
+    theirs = OmegaConf.to_container(OmegaConf.create(stored_yaml or "{}"), resolve=True, enum_to_str=True)
+    if not isinstance(first, dict) or not isinstance(theirs, dict):
+        raise NaoLabError(f"resume={run_dir}: {path} or {what}'s config is not a mapping")
+    a, b = _leaves(first), _leaves(theirs)
+    ignored = {"resume", "mode", "hydra", *BUDGET_KEYS, *WATCH_GROUPS}
+    differ = sorted(k for k in set(a) & set(b)  # keys one version knows and the other not: not a difference
+                    if to_attribute(a[k]) != to_attribute(b[k]) and k not in ignored and k.split(".")[0] not in ignored)
+    if differ:
+        k = "task.name" if "task.name" in differ else differ[0]
+        raise NaoLabError(f"resume={run_dir}: {what} is not this directory's run: it has {k}={to_attribute(b[k])}, "
+                          f"the run begun here {to_attribute(a[k])} ({path}); {len(differ)} key(s) differ")
 
 
 def restore_run_config(cfg: DictConfig, stored_yaml: str, run_dir: str, overrides: list[str]) -> DictConfig:

@@ -7,11 +7,17 @@ choice is a ``StrEnum``: OmegaConf checks it at compose time, and a settings obj
 code from a plain string (``RefereeSettings(mode="simspark")``, ``gymnasium.make`` kwargs) is
 checked here, in one line naming the key. OmegaConf hands sequences over as lists; a field
 declared as a tuple becomes one, of the declared length.
+
+Numbers are bounded here too: every float (alone, or in a tuple) must be finite, and a field
+declared with ``within(default, lo, hi)`` must lie in its range, the range in the message
+(sizes, counts and times have caps, so a slip of the keyboard is one line, not a run that
+allocates until memory runs out or never ends).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import types
 import typing
 from enum import Enum
@@ -23,6 +29,34 @@ def _unwrap_optional(tp):
         if len(args) == 1:
             return args[0]
     return tp
+
+
+def within(default, lo=None, hi=None, *, open_lo: bool = False):
+    """A dataclass field whose value must lie in [lo, hi] ((lo, hi] with ``open_lo``; None: no bound)."""
+    return dataclasses.field(default=default, metadata={"range": (lo, hi, open_lo)})
+
+
+def _number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def check_bounds(obj, key: str) -> None:
+    """Every float field finite, every ``within`` field in its range; one line naming the key."""
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        values = value if isinstance(value, (tuple, list)) else (value,)
+        for v in values:
+            if isinstance(v, float) and not math.isfinite(v):
+                raise ValueError(f"{key}.{f.name}={value} must be a finite number")
+        lo, hi, open_lo = f.metadata.get("range", (None, None, False))
+        for v in values:
+            if not _number(v):
+                continue
+            low = lo is not None and (v <= lo if open_lo else v < lo)
+            if low or (hi is not None and v > hi):
+                left = "(" if open_lo else "["
+                span = f"{left}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}]"
+                raise ValueError(f"{key}.{f.name}={value} must be in {span}")
 
 
 def coerce_fields(obj, key: str) -> None:
@@ -47,6 +81,7 @@ def coerce_fields(obj, key: str) -> None:
             if args and args[-1] is not Ellipsis and len(value) != len(args):
                 raise ValueError(f"{key}.{f.name}={list(value)} must have {len(args)} values")
         object.__setattr__(obj, f.name, value)
+    check_bounds(obj, key)
 
 
 def choices(enum: type[Enum]) -> str:

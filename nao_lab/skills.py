@@ -15,17 +15,17 @@ from omegaconf import DictConfig, OmegaConf
 
 from nao_lab import tasks
 from nao_lab.behaviours import xml_io
-from nao_lab.config import project_path, settings, to_attribute
+from nao_lab.config import project_path, settings, task_schema, to_attribute
 from nao_lab.errors import NaoLabError
 from nao_lab.experiment import Parts, build_parts
-from nao_lab.optimisers.cma_es import CmaRun, evaluate_behaviour, summarise_trials, trial_seed
+from nao_lab.optimisers.cma_es import CmaRun, check_options, evaluate_behaviour, summarise_trials, trial_seed
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec, machine_cores, make_evaluator
 from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
-from nao_lab.recorders.rerun import RerunSettings, open_stream, send_blueprint
+from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream, send_blueprint
 from nao_lab.plots import plot_distribution
 from nao_lab.records import write_json
-from nao_lab.replay import apply_recorded, command_line, recorded_settings, restore_run_config
+from nao_lab.replay import apply_recorded, check_own_run, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
 from nao_lab.tasks.kick import target_grid
@@ -136,7 +136,7 @@ def _interrupts():
 
 
 def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
-    if cfg.optimiser.name == "ppo" or (cfg.resume and (Path(cfg.resume) / "checkpoint.pt").is_file()):
+    if cfg.optimiser.name == "ppo" or (cfg.resume and (Path(cfg.resume) / "checkpoint.pt").exists()):
         from nao_lab.training import train_policy
 
         return train_policy(cfg, out_dir)
@@ -144,12 +144,14 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     if cfg.resume:  # the run's own config, the budget from this command line
         out_dir = Path(cfg.resume)
         checkpoint = CmaRun.load_checkpoint(out_dir)
+        check_own_run(out_dir, checkpoint.get("config", ""), "checkpoint.pkl")
         cfg = restore_run_config(cfg, checkpoint.get("config", ""), cfg.resume, command_line())
     o, b = settings(cfg.optimiser), settings(cfg.behaviour)
+    check_options(o)
     parts = build_parts(cfg)
     robot = parts.robot
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
-    init = _initial_behaviour(b, robot, out_dir, resumed=checkpoint is not None) if b.init_file else None
+    init = _initial_behaviour(b, robot, out_dir, checkpoint is not None, str(cfg.task.name)) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
     # Ray's workers are the cluster's CPUs (0: all of them); a local pool's are this job's cores
     workers = o.workers if o.evaluator == "ray" else worker_count(o.workers, "optimiser.workers")
@@ -202,12 +204,16 @@ def _objective(summary) -> float:
     return float(fresh) if fresh is not None else float(summary.best_fitness)
 
 
-def _initial_behaviour(b, robot, out_dir: Path, resumed: bool):
+def _initial_behaviour(b, robot, out_dir: Path, resumed: bool, task_name: str):
     """The search's initial behaviour. A run keeps the file it started from (``init.xml``): a
     resume reads that copy, not the file as it may have changed since."""
     kept = out_dir / "init.xml"
     path = kept if resumed and kept.exists() else project_path(b.init_file)
     init = xml_io.load(path, robot)
+    made_for = init.recorded.get("task.name")
+    if made_for and task_schema(made_for) is not task_schema(task_name):  # a kick's slots do not start a get-up
+        raise NaoLabError(f"behaviour.init_file={b.init_file} was made for task.name={made_for}; this run's task is "
+                          f"{task_name}: start from a {task_name} behaviour, or behaviour.init_file=null")
     if init.recorded.get("behaviour.profile", b.profile) != b.profile:
         log.warning("%s was made with behaviour.profile=%s; searched with %s", b.init_file,
                     init.recorded["behaviour.profile"], b.profile)
@@ -325,8 +331,7 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
         send_blueprint(rec, film.labels, False)
     finally:
         film.close()
-        rec.flush()
-        rec.disconnect()
+        close_stream(rec, recorder.flush_timeout)
     figures = summarise_trials(spec.task, outs).figures
     write_json(out_dir / "replay.json", {"behaviour": source, "noise": r.noise, "episodes": film.labels,
                                          "outcomes": [asdict(o) for o in outs], **figures})
@@ -339,7 +344,7 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
 def figures_line(f: dict) -> str:
     """One log line of a task's figures."""
     if not f.get("trials"):
-        return "no fresh trial judged it (optimiser.summary_trials=0)"
+        return f"no fresh trial judged it ({f.get('unjudged', 'no trial')})"
     if "success_rate" in f:  # get-up
         lo, hi = f["success_ci95"]
         dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"

@@ -13,7 +13,6 @@ running, crashed) is listed as missing, never averaged in.
 from __future__ import annotations
 
 import csv
-import json
 import logging
 import math
 from dataclasses import dataclass, field
@@ -22,10 +21,11 @@ from typing import Optional
 
 import numpy as np
 import yaml  # OmegaConf's parser: its errors are PyYAML's
-from omegaconf import OmegaConf
+from omegaconf import ListConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from nao_lab.errors import NaoLabError
+from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_grid, read_generations
 
 log = logging.getLogger("nao_lab")
@@ -75,18 +75,28 @@ def read_jobs(sweep: Path) -> list[Job]:
     jobs = []
     for d in sorted((p for p in sweep.iterdir() if _is_job(p)),
                     key=lambda p: (not p.name.isdigit(), int(p.name) if p.name.isdigit() else 0, p.name)):
+        where = d / ".hydra" / "overrides.yaml"
         try:
-            items = list(OmegaConf.load(d / ".hydra" / "overrides.yaml") or [])
-        except (OmegaConfBaseException, yaml.YAMLError, ValueError, TypeError) as err:  # not a YAML list
-            raise NaoLabError(f"{d / '.hydra' / 'overrides.yaml'}: not a list of overrides ({str(err).splitlines()[0]})") from None
-        overrides = dict(str(o).lstrip("+~").split("=", 1) for o in items if "=" in str(o))
+            loaded = OmegaConf.load(where)
+        except (OmegaConfBaseException, yaml.YAMLError, ValueError, TypeError) as err:  # not YAML
+            raise NaoLabError(f"{where}: not a list of overrides ({str(err).splitlines()[0]})") from None
+        if loaded is not None and not isinstance(loaded, ListConfig):  # Hydra writes a list: key=value strings
+            raise NaoLabError(f"{where}: not a list of overrides (a {type(loaded).__name__.removesuffix('Config').lower()})")
+        items = list(loaded or [])
+        if not all(isinstance(o, str) for o in items):
+            raise NaoLabError(f"{where}: not a list of overrides (an entry is not a key=value string)")
+        overrides = dict(o.lstrip("+~").split("=", 1) for o in items if "=" in o)
         record = None
         for name in ("summary.json", "evaluation.json"):
             if (d / name).is_file():
                 try:
-                    record = json.loads((d / name).read_text())
-                except ValueError:
-                    log.warning("%s: not JSON; the job is counted as missing", d / name)
+                    record = read_json(d / name, "mode=summarise")
+                except NaoLabError as err:
+                    log.warning("%s; the job is counted as missing", err)
+                if record is not None and not isinstance(record, dict):
+                    log.warning("%s: not a record (a JSON %s); the job is counted as missing", d / name,
+                                type(record).__name__)
+                    record = None
                 break
         gens = read_generations(d / "generations.csv") if (d / "generations.csv").is_file() else {}
         jobs.append(Job(d, overrides, record, gens))

@@ -17,7 +17,7 @@ from nao_lab.optimisers.cma_es import summarise_trials
 from nao_lab.optimisers.evaluator import make_evaluator
 from nao_lab.optimisers.ppo import PpoRun, PpoSettings
 from nao_lab.records import write_json
-from nao_lab.replay import command_line, made_before, override_keys, restore_run_config
+from nao_lab.replay import check_own_run, command_line, made_before, override_keys, restore_run_config
 from nao_lab.skills import SKILL, figures_line, play_trials, world_spec, worker_count
 
 log = logging.getLogger("nao_lab")
@@ -30,6 +30,7 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
     if cfg.resume:  # the run's own config, the budget from this command line
         out_dir = Path(cfg.resume)
         checkpoint = PpoRun.load_checkpoint(out_dir)
+        check_own_run(out_dir, checkpoint.get("config", ""), "checkpoint.pt")
         cfg = restore_run_config(cfg, checkpoint.get("config", ""), cfg.resume, command_line())
     o = settings(cfg.optimiser)
     if not isinstance(o, PpoSettings):

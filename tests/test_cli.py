@@ -18,8 +18,9 @@ PLAIN_GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml"))
                 for g in ("task", "reward", "behaviour", "optimiser", "experiment")}
 
 
-def _run(tmp_path: Path, *args: str):
-    return subprocess.run([*NAO_LAB, f"hydra.run.dir={tmp_path}", *args], capture_output=True, text=True, cwd=ROOT)
+def _run(tmp_path: Path, *args: str, timeout: float = 600):
+    return subprocess.run([*NAO_LAB, f"hydra.run.dir={tmp_path}", *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=timeout)  # a hang fails the test instead of the suite
 
 
 def test_every_key_has_a_comment():
@@ -61,23 +62,23 @@ MISTAKES = [
     (["task.fall=sideways"], "Invalid value 'sideways', expected one of [back, front, either]"),
     (["task.after_move=slowly", "mode=evaluate", "behaviour.file=x.xml"], "Invalid value 'slowly', expected one of [harmonised, direct, fcp]"),
     (["sim.drag=sometimes"], "Invalid value 'sometimes', expected one of [bodies, lumped, off]"),
-    (["optimiser.sigma0=0"], "optimiser.sigma0=0.0 must be > 0"),
-    (["evaluate.trials=0", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=0 must be >= 1"),
-    (["task.timeout=-1"], "task.timeout=-1.0 must be > 0 s"),
+    (["optimiser.sigma0=0"], "optimiser.sigma0=0.0 must be in (0.0, 1.0]"),
+    (["evaluate.trials=0", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=0 must be in [1, 1000000]"),
+    (["task.timeout=-1"], "task.timeout=-1.0 must be in (0.0, 600.0]"),
     (["server.blowup_speed=-1"], "server.blowup_speed=-1.0 must be > 0 m/s"),
     (["sim.time_step=0"], "sim.time_step=0.0 and sim.cycle=0.02 must be > 0"),
     (["sim.time_step=abc"], "sim.time_step: Value 'abc' of type 'str' could not be converted to Float"),
     (["experiment=nope"], "Could not find 'experiment/nope'; available options in 'experiment': fcp_getup"),
     (["+optimiser.popsizee=4"], "Key 'popsizee' not in 'CmaSettings'"),
     (["sim.lateral_friction=-5"], "sim.lateral_friction=-5.0 must be >= 0"),
-    (["optimiser.sigma0=-1"], "optimiser.sigma0=-1.0 must be > 0"),
-    (["optimiser.workers=-3"], "must be >= 0"),
-    (["optimiser.summary_trials=-1"], "must be >= 0"),
-    (["task.timeout=0"], "task.timeout=0.0 must be > 0 s"),
-    (["evaluate.trials=-5", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=-5 must be >= 1"),
+    (["optimiser.sigma0=-1"], "optimiser.sigma0=-1.0 must be in (0.0, 1.0]"),
+    (["optimiser.workers=-3"], "optimiser.workers=-3 must be in [0, 4096]"),
+    (["optimiser.summary_trials=-1"], "optimiser.summary_trials=-1 must be in [0, 1000000]"),
+    (["task.timeout=0"], "task.timeout=0.0 must be in (0.0, 600.0]"),
+    (["evaluate.trials=-5", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=-5 must be in [1, 1000000]"),
     (["evaluate.target_grid=[0,3]", "mode=evaluate", "behaviour.file=x.xml"], "must be two counts >= 1"),
     (["evaluate.target_grid=[4]", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.target_grid=[4] must have 2 values"),
-    (["mode=check", "check.cycles=0"], "check.cycles=0 must be >= 1"),
+    (["mode=check", "check.cycles=0"], "check.cycles=0 must be in [1, 1000000]"),
     (["mode=check", "hydra.run.dir=/proc/nao-lab"], "/proc/nao-lab: the run directory cannot be made or written"),
     (["mode=evaluate", "behaviour.file=/dev/zero"], "/dev/zero: not a regular file"),
     (["mode=evaluate", "behaviour.file=/tmp"], "/tmp: not a regular file"),
@@ -89,6 +90,26 @@ MISTAKES = [
     (["task=kick", "task.ball_offset=[0.05,0.0]"], "puts the ball inside the robot's"),
     (["task=kick", "task.robot_position=[20.0,0.0]"], "is off the 30 x 20 m field"),
     (["task=kick", "reward=target_distance"], "needs task=targeted_kick"),
+    # issue 25: values that were a traceback, or silently accepted; each a typed range, its cap in the message
+    (["optimiser.sigma0=inf"], "optimiser.sigma0=inf must be a finite number"),
+    (["optimiser.sigma0=1e308"], "optimiser.sigma0=1e+308 must be in (0.0, 1.0]"),
+    (["optimiser.seed=-1"], "optimiser.seed=-1 must be in [0, 4294967295]"),
+    (["optimiser.seed=99999999999999999999"], "optimiser.seed=99999999999999999999 must be in [0, 4294967295]"),
+    (["+optimiser.options.bogus_option=1"], "optimiser.options.bogus_option: not a pycma option"),
+    (["+optimiser.options.popsize=3"], "optimiser.options.popsize: set by optimiser.popsize"),
+    (["task.timeout=inf"], "task.timeout=inf must be a finite number"),
+    (["task.timeout=1e308"], "task.timeout=1e+308 must be in (0.0, 600.0]"),
+    (["optimiser.popsize=100000000"], "optimiser.popsize=100000000 must be in [2, 10000]"),
+    (["behaviour.slots=1000"], "behaviour.slots=1000 must be in [1, 64]"),
+    (["behaviour.slots=2"], "behaviour.slots=2 is fewer than the 5 slots of the initial behaviour"),
+    (["optimiser.max_wall_time=nan"], "optimiser.max_wall_time=nan must be a finite number"),
+    (["optimiser.target_fitness=nan"], "optimiser.target_fitness=nan must be a finite number"),
+    (["sim.lateral_friction=inf"], "sim.lateral_friction=inf must be a finite number"),
+    (["optimiser=ppo", "optimiser.hidden=[64,100000]"], "optimiser.hidden=(64, 100000) must be in [1, 4096]"),
+    (["behaviour.init_file=experiments/kick/best_kick.xml"], "was made for task.name=kick; this run's task is getup"),
+    (["mode=evaluate", "behaviour.file=experiments/kick/best_kick.xml"], "was made for task.name=kick (this run has getup)"),
+    (["mode=evaluate", "task=kick", "behaviour.file=experiments/getup/best_getup_a.xml"],
+     "was made for task.name=getup (this run has kick)"),
 ]
 
 
@@ -277,7 +298,7 @@ def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
 
 def test_a_grid_that_would_oversubscribe_the_cores_is_one_line(tmp_path):
     out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=1", "optimiser.workers=2",
-                          "behaviour.slots=2,3", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}"],
+                          "behaviour.slots=5,6", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}"],
                          capture_output=True, text=True, cwd=ROOT)
     import os
 

@@ -210,7 +210,7 @@ def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(com
 
 @pytest.mark.parametrize("override, words", [
     ("recorder=rerun recorder.every=0", "recorder.every=0 must be >= 1"),
-    ("replay.episodes=0", "replay.episodes=0 must be >= 1"),
+    ("replay.episodes=0", "replay.episodes=0 must be in [1, 10000]"),
     ("optimiser=ppo optimiser.minibatch=4096", "optimiser.minibatch=4096 exceeds"),
     ("optimiser=ppo optimiser.envs_per_worker=3", "must be a multiple of optimiser.workers x optimiser.envs_per_worker"),
     ("optimiser=ppo optimiser.gamma=1.5", "optimiser.gamma in"),

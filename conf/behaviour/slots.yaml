@@ -2,7 +2,7 @@
 defaults:
   - /schema/behaviour@_here_
 name: slots             # the kind of behaviour (neural: a policy network, conf/behaviour/neural.yaml)
-slots: 5                # slots searched; with an init_file at least its count (more: copies of its last slot appended)
+slots: 5                # slots searched (1-64); with an init_file at least its count (fewer is refused; more: copies of its last slot appended)
 symmetric: true         # search the 10 left joints + delta per slot, mirrored to the right (roll/yaw flip)
 profile: sinusoidal     # interpolation: sinusoidal (the dissertation) | linear (FC Portugal's engine)
 init_file: null         # XML of an initial solution (either format); null: search the joint ranges

@@ -7,3 +7,4 @@ file: recording.rrd     # save: the file, relative to the run directory (open it
 url: rerun+http://127.0.0.1:9876/proxy  # connect: the viewer's gRPC address (a remote one: rerun --serve-web on that host)
 every: 5                # CMA-ES: record the generation's best candidate every this many generations (and the result)
 joints: true            # record each joint's angle and target as time series (44 series; false: lighter files)
+flush_timeout: 20.0     # s the recording's last data may take to reach the viewer (connect) before it is dropped with a warning

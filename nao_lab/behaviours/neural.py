@@ -1,9 +1,10 @@
 """Neural behaviours: a policy network from observation to joint targets, and what plays it.
 
 A policy file (``policy.pt``, written by ``optimiser=ppo``; its checkpoints hold the same) is a
-plain dict saved by ``torch.save``: the network's shape (``PolicyShape``), its weights with the
-observation normaliser's statistics, and the config of the run that made it (robot, engine,
-server, task, reward), so that ``mode=evaluate behaviour=neural behaviour.checkpoint=<file>``
+dict of plain data saved by ``torch.save`` and read back by torch's weights-only unpickler
+(``nao_lab.plain_files``: a file holding any other object is refused unread): the network's
+shape (``PolicyShape``), its weights (tensors) with the observation normaliser's statistics, and
+the config of the run that made it (robot, engine, server, task, reward), so that ``mode=evaluate behaviour=neural behaviour.checkpoint=<file>``
 plays it in the world it was trained in. The policy's actions are in [-1, 1], mapped linearly
 onto the controlled joints' league ranges (``to_targets``), with ``action_mode=delta`` onto a
 step of at most ``delta_max`` degrees from last cycle's targets, or with ``residual`` from a
@@ -24,7 +25,9 @@ import numpy as np
 from nao_lab.errors import NaoLabError
 from nao_lab.settings import coerce_fields
 
-POLICY_FORMAT = 2  # the policy file's layout; a newer one is refused in one line (2: a residual policy's references)
+# the policy file's layout; a newer one is refused in one line (2: a residual policy's references;
+# 3: plain data only, read weights-only: older files held numpy arrays and enums as pickled objects)
+POLICY_FORMAT = 3
 
 
 @dataclass(frozen=True)
@@ -189,33 +192,44 @@ class NeuralBehaviour:
 
     @staticmethod
     def load(path: str | Path, key: str = "behaviour.checkpoint") -> "NeuralBehaviour":
-        """A policy file (or a checkpoint holding one); a missing or malformed one is one line
-        naming the setting ``key`` that gave it."""
-        torch = _torch()
+        """A policy file (or a checkpoint holding one); a missing, malformed or unsafe one is one
+        line naming the setting ``key`` that gave it."""
+        from nao_lab.plain_files import NotPlain, load_tensors
+
         p = Path(path)
-        if not p.is_file():
+        if not p.exists():
             raise NaoLabError(f"{key}={path}: no such file (a policy.pt or checkpoint.pt of an "
                               "optimiser=ppo run)")
         try:
-            data = torch.load(p, map_location="cpu", weights_only=False)
-        except Exception as err:  # a truncated or foreign file: torch says why in many ways
-            raise NaoLabError(f"{key}={path}: not a policy file ({type(err).__name__}: "
-                              f"{str(err).splitlines()[0] if str(err) else ''})") from None
-        policy = data.get("policy") if isinstance(data, dict) else None
-        if not isinstance(policy, dict) or "shape" not in policy:
-            raise NaoLabError(f"{key}={path}: not a policy file (no policy in it)")
-        if policy.get("format", 0) > POLICY_FORMAT:
-            raise NaoLabError(f"{key}={path}: made by a newer nao-lab (policy format "
-                              f"{policy['format']}; this one reads {POLICY_FORMAT})")
-        return NeuralBehaviour(PolicyShape(**policy["shape"]), {k: np.asarray(v) for k, v in policy["weights"].items()},
-                               policy["config"], bool(policy.get("observe_action", False)), str(path))
+            data = load_tensors(p, f"{key}={path}")
+        except NotPlain as err:
+            raise NaoLabError(f"{err}; a policy file written before format 3 that you trust converts with: "
+                              f"python -m nao_lab.behaviours.convert {path}") from None
+        return NeuralBehaviour.from_record(data.get("policy"), f"{key}={path}", str(path))
+
+    @staticmethod
+    def from_record(policy, where: str, source: str = "") -> "NeuralBehaviour":
+        """The behaviour of a policy record (``policy_record``), checked field by field."""
+        if not isinstance(policy, dict) or not isinstance(policy.get("shape"), dict):
+            raise NaoLabError(f"{where}: not a policy file (no policy in it)")
+        fmt = policy.get("format", 0)
+        if not isinstance(fmt, int) or fmt > POLICY_FORMAT:
+            raise NaoLabError(f"{where}: made by a newer nao-lab (policy format {fmt}; this one reads {POLICY_FORMAT})")
+        weights, config = policy.get("weights"), policy.get("config")
+        if not isinstance(weights, dict) or not isinstance(config, str):
+            raise NaoLabError(f"{where}: not a policy file (its weights or config are missing)")
+        try:
+            shape = PolicyShape(**policy["shape"])
+            arrays = {str(k): v.numpy() if hasattr(v, "numpy") else np.asarray(v) for k, v in weights.items()}
+        except (TypeError, ValueError) as err:
+            raise NaoLabError(f"{where}: not a policy file ({str(err).splitlines()[0]})") from None
+        return NeuralBehaviour(shape, arrays, config, bool(policy.get("observe_action", False)), source)
 
 
 def policy_record(shape: PolicyShape, actor, config: str, observe_action: bool) -> dict:
-    """What a policy file holds (``NeuralBehaviour.load`` reads it)."""
-    # format 1 where it suffices, so that files without references stay readable by older versions
-    return {"format": POLICY_FORMAT if shape.references else 1, "shape": asdict(shape), "config": config, "observe_action": observe_action,
-            "weights": {k: v.detach().cpu().numpy().copy() for k, v in actor.state_dict().items()}}
+    """What a policy file holds (``NeuralBehaviour.load`` reads it): plain data, weights as tensors."""
+    return {"format": POLICY_FORMAT, "shape": asdict(shape), "config": config, "observe_action": observe_action,
+            "weights": {k: v.detach().cpu().clone() for k, v in actor.state_dict().items()}}
 
 
 def make_policy_env(spec, observe_action: bool = False):

@@ -6,18 +6,18 @@ from dataclasses import dataclass
 from typing import Optional
 
 from nao_lab.behaviours.slots import Profile
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import coerce_fields, within
 
 
 @dataclass(frozen=True)
 class BehaviourSettings:
     """Defaults as ``conf/behaviour/slots.yaml`` (which documents each; tests compare)."""
 
-    slots: int = 5
+    slots: int = within(5, 1, 64)  # 64 x 21 parameters: far past what CMA-ES learns in a day
     symmetric: bool = True
     profile: Profile = Profile.sinusoidal
     init_file: Optional[str] = None
-    search_radius: float = 45.0
+    search_radius: float = within(45.0, 0.0, 360.0, open_lo=True)
     delta_min: float = 0.06
     delta_max: float = 1.0
     search_all_joints: bool = False
@@ -28,8 +28,6 @@ class BehaviourSettings:
         coerce_fields(self, "behaviour")
         if self.name != "slots":
             raise ValueError(f"behaviour.name={self.name!r}: these are the slot behaviours' settings")
-        if self.slots < 1:
-            raise ValueError(f"behaviour.slots={self.slots} must be >= 1")
         if not 0 < self.delta_min <= self.delta_max:
             raise ValueError(f"behaviour.delta_min={self.delta_min}, delta_max={self.delta_max}: need 0 < min <= max")
         if not self.search_radius > 0:

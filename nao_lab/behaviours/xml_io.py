@@ -22,7 +22,8 @@ anything is expanded. Every problem is one ``BehaviourFileError`` line naming th
 line: not XML, no slots, an unknown joint id, delta <= 0, a non-numeric or non-finite angle, or,
 in the dissertation format, an angle outside the joint's range. FC Portugal's own optimised
 files send targets beyond the ranges on purpose (its engine clamps them when sent, e.g. a 265
-degree hip pitch in Get_Up_Front), so the FC Portugal format accepts them and the player clamps.
+degree hip pitch in Get_Up_Front), so the FC Portugal format accepts them within a full turn
+(``FCP_MAX_ANGLE``) and the player clamps.
 
 Writing keeps every float's shortest exact repr, so a round trip in either format is lossless.
 """
@@ -94,6 +95,9 @@ MAX_BYTES = 1_000_000  # a behaviour file is a few kB; a larger one is not one
 MAX_DELTA = 60.0  # s: a slot longer than any episode is a typo
 
 
+FCP_MAX_ANGLE = 360.0  # deg: the largest target an FC Portugal-format file may send (its own go to 265)
+
+
 def _float(value: str | None, what: str, where: str, line: int) -> float:
     if value is None or not _NUMBER.fullmatch(value.strip()):
         raise BehaviourFileError(f"{where}:{line}: {what}={value!r} is not a number")
@@ -148,6 +152,10 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
                 if not raw_id.isdigit() or int(raw_id) not in by_index:
                     raise BehaviourFileError(f"{where}:{move.line}: unknown joint id {raw_id!r} (FC Portugal ids 0..{len(robot.joints) - 1})")
                 joint = by_index[int(raw_id)]
+                if abs(angle) > FCP_MAX_ANGLE:  # past a stop is FC Portugal's habit, past a turn a slip
+                    raise BehaviourFileError(f"{where}:{move.line}: angle {angle:g} of id {raw_id} is beyond "
+                                             f"+-{FCP_MAX_ANGLE:g} deg (FC Portugal's files send targets past a joint's "
+                                             "stop, which the player clamps, never past a full turn)")
                 if joint in F.FCP_SIGN_FLIPPED:
                     angle = -angle
             else:

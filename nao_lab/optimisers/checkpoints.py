@@ -19,6 +19,7 @@ import secrets
 from pathlib import Path
 
 from nao_lab.errors import NaoLabError
+from nao_lab.plain_files import read_bounded
 
 MAGIC = b"NAO-LAB CHECKPOINT 1\n"
 KEYS = ("es", "state", "np_random", "config")  # what a checkpoint holds
@@ -68,14 +69,9 @@ def save(path: Path, blob: dict) -> None:
 def load(path: Path, where: str) -> dict:
     """The checkpoint at ``path``, or one line saying why it is refused (``where`` names it)."""
     path.with_name(path.name + ".tmp").unlink(missing_ok=True)  # a write cut short (kill -9): never valid
-    if path.is_dir():
-        raise NaoLabError(f"{where}: {path} is a directory, not a checkpoint")
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise NaoLabError(f"{where}: no checkpoint.pkl there") from None
-    except OSError as err:
-        raise NaoLabError(f"{where}: {path} cannot be read ({err.strerror})") from None
+    if not path.exists() and not path.is_symlink():
+        raise NaoLabError(f"{where}: no checkpoint.pkl there")
+    data = read_bounded(path, where)  # a regular file of bounded size (not a FIFO, not /dev/zero)
     if not data.startswith(MAGIC):
         raise NaoLabError(f"{where}: {path} is not a nao-lab checkpoint (or one from before checkpoints were "
                           "signed): refused unread")

@@ -41,6 +41,7 @@ from nao_lab.optimisers.evaluator import EvalJob, Evaluator
 from nao_lab.plots import plot_distribution, plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
+from nao_lab.settings import coerce_fields, within
 from nao_lab import tasks
 from nao_lab.tasks.getup import GetUpSettings
 
@@ -69,29 +70,24 @@ class CmaSettings:
     (which documents each; tests compare)."""
 
     name: str = "cma"
-    popsize: int = 16
-    sigma0: float = 0.25  # in the unit box of the encoding
-    seed: int = 1
-    max_generations: int = 30
-    max_wall_time: float = 240.0  # s; 0 = no limit
+    popsize: int = within(16, 2, 10_000)
+    sigma0: float = within(0.25, 0.0, 1.0, open_lo=True)  # in the unit box of the encoding: beyond 1 it is wider than the box
+    seed: int = within(1, 0, 2**32 - 1)  # pycma seeds numpy's generator, which takes 32 bits
+    max_generations: int = within(30, 0, 10_000_000)
+    max_wall_time: float = within(240.0, 0.0, 1e7)  # s; 0 = no limit (1e7 s: about 116 days)
     target_fitness: Optional[float] = None
-    trials: int = 2
-    workers: int = 0  # worker processes; 0 = all cores
-    checkpoint_every: int = 5
-    summary_trials: int = 200
+    trials: int = within(2, 1, 10_000)
+    workers: int = within(0, 0, 4096)  # worker processes; 0 = all cores
+    checkpoint_every: int = within(5, 1, 10_000_000)
+    summary_trials: int = within(200, 0, 1_000_000)
     evaluator: EvaluatorKind = EvaluatorKind.process
     ray_address: Optional[str] = None
-    options: dict[str, Any] = field(default_factory=dict)  # passed to pycma as they are
+    options: dict[str, Any] = field(default_factory=dict)  # passed to pycma as they are (names checked at the start)
 
     def __post_init__(self) -> None:
+        coerce_fields(self, "optimiser")
         if self.name != "cma":
             raise ValueError(f"optimiser.name={self.name!r}: these are CMA-ES's settings")
-        if self.popsize < 2 or self.trials < 1 or self.checkpoint_every < 1:
-            raise ValueError("optimiser: popsize >= 2, trials >= 1 and checkpoint_every >= 1 are required")
-        if not self.sigma0 > 0:
-            raise ValueError(f"optimiser.sigma0={self.sigma0} must be > 0")
-        if self.max_generations < 0 or self.max_wall_time < 0 or self.summary_trials < 0 or self.workers < 0:
-            raise ValueError("optimiser: max_generations, max_wall_time, summary_trials and workers must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -203,9 +199,7 @@ class CmaRun:
     def run(self, resume: dict | None = None) -> RunSummary:
         s = self.settings
         if resume is None:
-            opts = {"popsize": s.popsize, "seed": s.seed, "bounds": [0.0, 1.0], "verbose": -9}
-            opts.update(s.options)
-            es = _cma().CMAEvolutionStrategy(self.encoding.initial(), s.sigma0, opts)
+            es = _new_strategy(self.encoding.initial(), s)
             state = _State()
             self._write_csv_header()
             self._cma_log = _cma().CMADataLogger(self.cma_prefix).register(es)
@@ -214,8 +208,11 @@ class CmaRun:
             state.finished, state.stop = False, ""  # an old checkpoint's state has neither; a finished one goes on
             np.random.set_state(resume["np_random"])
             self._truncate_csv(state.generation)
-            _truncate_cma_log(Path(self.cma_prefix), state.generation)
-            self._cma_log = _cma().CMADataLogger(self.cma_prefix, append=True).register(es, append=True)
+            prefix = Path(self.cma_prefix)
+            _truncate_cma_log(prefix, state.generation)
+            # pycma writes its files at the first generation's end: a run stopped before that has none to append to
+            started_log = state.generation > 0 and (prefix / "fit.dat").exists()
+            self._cma_log = _cma().CMADataLogger(self.cma_prefix, append=started_log).register(es, append=started_log)
             log.info("resumed at generation %d (%d evaluations)", state.generation, state.evaluations)
         started = time.time() - state.wall_time
         bar = _progress(s, state)
@@ -328,8 +325,9 @@ class CmaRun:
         problem the luckiest candidate's mean over a few trials flatters it); the one with the
         higher mean fitness over ``summary_trials`` is the run's result, written to
         ``result.xml`` / ``result_fcp.xml`` (``best.xml`` stays the best candidate sampled)."""
-        if state.best_x is None:
+        if state.best_x is None:  # no generation ran: no candidate to judge
             summary = summarise_trials(self.task_settings, [], state, stop)
+            summary = replace(summary, figures=dict(summary.figures, unjudged=f"no generation ran: {stop}"))
             write_json(self.out / "summary.json", summary.record())
             return summary
         shapes = {"best": self.encoding.decode(np.array(state.best_x))}
@@ -358,6 +356,8 @@ class CmaRun:
         if self.watcher is not None:  # as the summary's first fresh trial was played
             self.watcher.result(shapes[chosen], trial_seed(self.settings.seed + 10_000, 0, 0, 0))
         summary = summarise_trials(self.task_settings, outs[chosen], state, stop)
+        if self.settings.summary_trials == 0:
+            summary = replace(summary, figures=dict(summary.figures, unjudged="optimiser.summary_trials=0"))
         plot_distribution(self.out / "summary_trials.png", outs[chosen], f"{self._title()}, result ({chosen})")
         figures = dict(summary.figures, result=chosen, result_fitness_mean=mean[chosen])
         for name in shapes:
@@ -378,6 +378,41 @@ class CmaRun:
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
+
+
+OWN_OPTIONS = {"popsize": "optimiser.popsize", "seed": "optimiser.seed", "bounds": "the encoding's unit box",
+               "verbose": "nao-lab's log"}  # pycma options nao-lab sets itself
+
+
+def check_options(s: CmaSettings) -> None:
+    """``optimiser.options`` are pycma's, and not those nao-lab sets itself; one line otherwise."""
+    import difflib
+
+    if not s.options:
+        return
+    known = _cma().CMAOptions()
+    for name in s.options:
+        if name in OWN_OPTIONS:
+            raise NaoLabError(f"optimiser.options.{name}: set by {OWN_OPTIONS[name]}, not as a pycma option")
+        if name not in known:
+            near = difflib.get_close_matches(name, list(known), n=3)
+            raise NaoLabError(f"optimiser.options.{name}: not a pycma option"
+                              + (f" (did you mean {', '.join(near)}?)" if near else " (cma.CMAOptions() lists them)"))
+
+
+def _new_strategy(x0, s: CmaSettings):
+    """pycma's strategy for ``s``; options it refuses are one line."""
+    check_options(s)
+    cma = _cma()
+    opts = {"popsize": s.popsize, "seed": s.seed, "bounds": [0.0, 1.0], "verbose": -9, **s.options}
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", UserWarning)  # pycma warns, then goes on, on a value it cannot use
+            return cma.CMAEvolutionStrategy(x0, s.sigma0, opts)
+    except Exception as err:
+        first = str(err).strip().splitlines()
+        raise NaoLabError(f"optimiser.options={dict(s.options)}: pycma refuses them ({type(err).__name__}"
+                          f"{': ' + first[0][:200] if first else ''})") from None
 
 
 def _truncate_cma_log(prefix: Path, generation: int) -> None:

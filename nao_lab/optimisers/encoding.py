@@ -10,7 +10,8 @@ would): the joint's range, or with an initial solution ``init`` the interval of
 lists in that slot (an unlisted joint keeps its previous target, in execution and search);
 with ``search_all`` it searches every controlled joint, an unlisted one centred on the target
 it carries (the previous slot's, or ``start``'s for the first slot). ``slots`` beyond the
-init's count are appended as copies of its last slot's targets (they start as a hold).
+init's count are appended as copies of its last slot's targets (they start as a hold); fewer
+than its count are refused.
 """
 
 from __future__ import annotations
@@ -50,8 +51,12 @@ class SlotEncoding:
                  search_all: bool = False, start: dict[str, float] | None = None,
                  profile: Profile = Profile.sinusoidal) -> None:
         self.profile = Profile(profile)  # how every decoded behaviour is played
+        if init is not None and slots < len(init.slots):  # never silently more than asked (a grid's slots=2,3 would match)
+            raise ValueError(f"behaviour.slots={slots} is fewer than the {len(init.slots)} slots of the initial behaviour "
+                             f"(behaviour.init_file): set behaviour.slots>={len(init.slots)}, or behaviour.init_file=null "
+                             "to search from the joint ranges")
         if init is not None:
-            init = _carried(init, max(slots, len(init.slots)), start if search_all else None,
+            init = _carried(init, slots, start if search_all else None,
                             (delta_min + delta_max) / 2, fill=search_all)
             slots = len(init.slots)
         if search_all and init is not None and start is None:

@@ -40,9 +40,11 @@ from nao_lab.behaviours.neural import (ActionMode, Distribution, NeuralBehaviour
                                        make_policy_env, policy_record)
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.ppo_settings import Logger, PpoSettings  # noqa: F401  (PpoSettings: this optimiser's)
+from nao_lab.plain_files import load_tensors, save_tensors
 
 log = logging.getLogger("nao_lab")
 CHECKPOINT = "checkpoint.pt"
+CHECKPOINT_KEYS = ("iteration", "frames", "wall", "actor", "critic", "optim", "torch_rng", "config", "policy")
 PROGRESS_KEYS = ("iteration", "frames", "episodes", "return_mean", "length_mean", "success_rate", "score_mean",
                  "fouls_mean", "frames_per_s", "collect_s", "update_s", "loss_objective", "loss_critic",
                  "loss_entropy", "entropy", "kl", "clip_fraction", "action_std", "wall_time")
@@ -158,11 +160,8 @@ class PpoRun:
         return policy_record(self.shape, self.actor_body, self.config_yaml, self.o.observe_action)
 
     def _save(self, name: str, data: dict) -> None:
-        """Atomic: written beside, then renamed over the old file."""
-        path = self.out_dir / name
-        tmp = path.with_suffix(".tmp")
-        torch.save(data, tmp)
-        os.replace(tmp, path)
+        """Atomic, plain data only (``nao_lab.plain_files``: read back weights-only)."""
+        save_tensors(self.out_dir / name, data)
 
     def save_checkpoint(self) -> None:
         self._save(CHECKPOINT, self._state())
@@ -171,19 +170,23 @@ class PpoRun:
     @staticmethod
     def load_checkpoint(run_dir: Path) -> dict:
         path = Path(run_dir) / CHECKPOINT
-        if not path.is_file():
+        if not path.exists():
             raise NaoLabError(f"resume={run_dir}: no {CHECKPOINT} there (a PPO run writes one every "
                               "optimiser.checkpoint_every iterations)")
-        try:
-            return torch.load(path, map_location="cpu", weights_only=False)
-        except Exception as err:
-            raise NaoLabError(f"resume={run_dir}: {CHECKPOINT} cannot be read ({type(err).__name__}); "
-                              "it was not written by a finished checkpoint") from None
+        ck = load_tensors(path, f"resume={run_dir}")  # weights-only: a crafted file is refused unread
+        missing = [k for k in CHECKPOINT_KEYS if k not in ck]
+        if missing:
+            raise NaoLabError(f"resume={run_dir}: {CHECKPOINT} does not hold a PPO run's state (no {', '.join(missing)})")
+        return ck
 
     def restore(self, ck: dict) -> None:
-        self.actor.load_state_dict(ck["actor"])
-        self.critic.load_state_dict(ck["critic"])
-        self.optim.load_state_dict(ck["optim"])
+        try:
+            self.actor.load_state_dict(ck["actor"])
+            self.critic.load_state_dict(ck["critic"])
+            self.optim.load_state_dict(ck["optim"])
+        except (RuntimeError, KeyError, TypeError, ValueError) as err:  # another run's networks, or a damaged file
+            raise NaoLabError(f"resume={self.out_dir}: {CHECKPOINT}'s networks do not fit this run's "
+                              f"({type(err).__name__}: {str(err).strip().splitlines()[0][:160] if str(err).strip() else ''})") from None
         self.iteration, self.frames, self.wall = ck["iteration"], ck["frames"], ck["wall"]
         self.best_eval = ck.get("best_eval", -math.inf)
         self.imitation_frames = ck.get("imitation_frames", 0)
@@ -289,7 +292,7 @@ class PpoRun:
                               f"hidden {list(behaviour.shape.hidden)}, {behaviour.shape.actions} actions) do not fit "
                               f"this run's ({self.shape.observations}, {list(self.shape.hidden)}, {self.shape.actions})")
         self.actor_body.load_state_dict({k: torch.as_tensor(v) for k, v in behaviour.weights.items()})
-        data = torch.load(file, map_location="cpu", weights_only=False)
+        data = load_tensors(file, f"optimiser.init_policy={path}")  # read above: plain data
         if "critic" in data:  # a checkpoint: its value network too (the same shape: checked above)
             self.critic.load_state_dict(data["critic"])
             prefix = "module.0.module.1."  # the learned action noise (the policy file has only the body)

@@ -8,7 +8,7 @@ from enum import StrEnum
 from typing import Optional
 
 from nao_lab.behaviours.neural import ActionMode, Activation, Distribution, PolicyShape
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import coerce_fields, within
 
 
 class Logger(StrEnum):
@@ -23,11 +23,11 @@ class PpoSettings:
     (which documents each), Table 5.2's where it gives them."""
 
     name: str = "ppo"
-    frames_per_batch: int = 2048
-    total_frames: int = 1_000_000
-    max_wall_time: float = 0.0
-    epochs: int = 10
-    minibatch: int = 64
+    frames_per_batch: int = within(2048, 1, 1_000_000)
+    total_frames: int = within(1_000_000, 1, 10**11)
+    max_wall_time: float = within(0.0, 0.0, 1e7)
+    epochs: int = within(10, 1, 10_000)
+    minibatch: int = within(64, 1, 1_000_000)
     lr: float = 1e-4
     clip: float = 0.1
     entropy: float = 0.0
@@ -36,7 +36,7 @@ class PpoSettings:
     critic_coeff: float = 0.5
     max_grad_norm: float = 0.5
     normalize_advantage: bool = True
-    hidden: tuple[int, ...] = (64, 64)
+    hidden: tuple[int, ...] = within((64, 64), 1, 4096)  # each layer's width
     activation: Activation = Activation.tanh
     distribution: Distribution = Distribution.tanh_normal
     init_log_std: float = -0.5
@@ -45,22 +45,22 @@ class PpoSettings:
     delta_max: float = 10.0
     observe_action: bool = False
     noisy_training: bool = False
-    workers: int = 1
-    envs_per_worker: int = 8
-    seed: int = 0
-    eval_every: int = 10
-    eval_episodes: int = 10
-    checkpoint_every: int = 10
+    workers: int = within(1, 0, 4096)
+    envs_per_worker: int = within(8, 1, 4096)
+    seed: int = within(0, 0, 2**32 - 1)
+    eval_every: int = within(10, 1, 10**9)
+    eval_episodes: int = within(10, 1, 100_000)
+    checkpoint_every: int = within(10, 1, 10**9)
     logger: Logger = Logger.csv
-    summary_trials: int = 200
+    summary_trials: int = within(200, 0, 1_000_000)
     init_policy: Optional[str] = None
     teachers: tuple[str, ...] = ()
-    teacher_episodes: int = 32
+    teacher_episodes: int = within(32, 1, 1_000_000)
     teacher_noise: float = 0.0
-    imitation_epochs: int = 100
+    imitation_epochs: int = within(100, 1, 1_000_000)
     imitation_minibatch: int = 256
     imitation_lr: float = 1e-3
-    imitation_rounds: int = 0
+    imitation_rounds: int = within(0, 0, 1000)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")

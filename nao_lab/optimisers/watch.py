@@ -15,7 +15,8 @@ from pathlib import Path
 
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.optimisers.evaluator import EvalJob, SerialEvaluator, WorldSpec
-from nao_lab.recorders.rerun import EpisodeRecorder, RerunSettings, open_stream, send_blueprint, send_generation
+from nao_lab.recorders.rerun import (EpisodeRecorder, RerunSettings, close_stream, open_stream, send_blueprint,
+                                    send_generation)
 
 log = logging.getLogger("nao_lab")
 
@@ -80,8 +81,4 @@ class RunWatcher:
         self._evaluation.close()
         labels = self._search.labels + self._evaluation.labels
         self._safely("the layout", send_blueprint, self.rec, labels, True)
-        try:
-            self.rec.flush()
-            self.rec.disconnect()  # a saved file gets its footer
-        except Exception:
-            pass
+        close_stream(self.rec, self.settings.flush_timeout)

@@ -56,6 +56,8 @@ class RerunSettings:
     url: str = "rerun+http://127.0.0.1:9876/proxy"
     every: int = 5
     joints: bool = True
+    flush_timeout: float = 20.0  # s
+
 
     def __post_init__(self) -> None:
         if self.name != "rerun":
@@ -64,6 +66,8 @@ class RerunSettings:
             raise ValueError(f"recorder.every={self.every} must be >= 1 generation")
         if not self.file:
             raise ValueError("recorder.file must name the .rrd file")
+        if not 0 < self.flush_timeout <= 3600:
+            raise ValueError(f"recorder.flush_timeout={self.flush_timeout} must be in (0, 3600] s")
 
 
 @dataclass(frozen=True)
@@ -101,6 +105,7 @@ def open_stream(s: RerunSettings, out_dir: Path, name: str, keep: bool = False):
             beside = Path(sys.executable).with_name("rerun")  # the viewer the pinned rerun-sdk installed
             rr.spawn(executable_path=str(beside) if beside.exists() else None, recording=rec)
         else:
+            _reachable(s.url)  # the SDK connects lazily, and its flush would wait for ever for a viewer
             rec.connect_grpc(s.url)
     except NaoLabError:
         raise
@@ -110,6 +115,79 @@ def open_stream(s: RerunSettings, out_dir: Path, name: str, keep: bool = False):
                              if s.mode == RerunMode.spawn else "")) from None
     rec.log("ground", rr.LineStrips3D(_ground_grid(), colors=[(90, 90, 90)], radii=0.004), static=True)
     return rec
+
+
+def _reachable(url: str, timeout: float = 3.0) -> None:
+    """One line unless something listens at ``url`` (``rerun+http://host:port/proxy``)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(url.removeprefix("rerun+"))
+        host, port = parts.hostname, parts.port or 9876
+    except ValueError as err:
+        raise NaoLabError(f"recorder.url={url}: not a viewer's address ({err})") from None
+    if not host:
+        raise NaoLabError(f"recorder.url={url}: not a viewer's address (rerun+http://<host>:<port>/proxy)")
+    try:
+        with socket.create_connection((host, port), timeout=timeout) as sock:
+            # a gRPC server answers HTTP/2's connection preface with a SETTINGS frame (type 4)
+            sock.sendall(b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + bytes([0, 0, 0, 4, 0, 0, 0, 0, 0]))
+            head = b""
+            while len(head) < 9:
+                more = sock.recv(9 - len(head))
+                if not more:
+                    break
+                head += more
+    except socket.timeout:
+        head = b""
+    except OSError as err:
+        raise NaoLabError(f"recorder.url={url}: no Rerun viewer answers there ({err.strerror or type(err).__name__}); "
+                          "start one (rerun) or use recorder.mode=save") from None
+    if len(head) < 9 or head[3] != 4:
+        raise NaoLabError(f"recorder.url={url}: something listens there but does not answer as a Rerun viewer (gRPC) "
+                          f"within {timeout:.0f} s; start one (rerun) or use recorder.mode=save")
+
+
+_STUCK: list = []  # streams whose close did not finish: the process must not wait on them at exit
+
+
+def close_stream(rec, timeout: float) -> None:
+    """Send what is left and close; a viewer that has gone away (or hangs) is a warning after about
+    ``timeout`` seconds (``recorder.flush_timeout``), never a wait for ever. The SDK's calls block
+    in native code, deaf to signals: they run in a thread this one waits for, signals answered."""
+    import threading
+
+    failure: list[str] = []
+
+    def close() -> None:
+        try:
+            rec.flush(timeout_sec=timeout)
+        except Exception as err:  # the SDK's RuntimeError: the viewer is unreachable
+            failure.append(str(err).splitlines()[0] if str(err) else type(err).__name__)
+        try:
+            rec.disconnect()  # a saved file gets its footer
+        except Exception:
+            pass
+
+    worker = threading.Thread(target=close, name="rerun-close", daemon=True)
+    worker.start()
+    try:
+        worker.join(timeout + 10.0)  # the SDK gives a lost connection 5 s more to go
+    except BaseException:  # a Ctrl-C meanwhile: the run ends, without waiting on the SDK at exit
+        _STUCK.append(rec)
+        raise
+    if worker.is_alive():
+        _STUCK.append(rec)
+        log.warning("recorder: the viewer took the recording's last data for %.0f s without answering; it is dropped",
+                    timeout + 10.0)
+    elif failure:
+        log.warning("recorder: the recording's last data could not be sent (%s); it is dropped", failure[0])
+
+
+def stuck() -> bool:
+    """Did a stream's close not finish? (Then the SDK's own shutdown at exit would wait for ever.)"""
+    return bool(_STUCK)
 
 
 def _ground_grid(x0: float = -3.0, x1: float = 24.0, y0: float = -6.0, y1: float = 6.0) -> list:

@@ -28,7 +28,7 @@ from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, G
                                    upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.recorders.records import outcome_terms
-from nao_lab.settings import choices, coerce_fields
+from nao_lab.settings import choices, coerce_fields, within
 from nao_lab.sim.poses import Pose, StartPoseName, named_joint_angles
 from nao_lab.stats import wilson_interval
 
@@ -59,13 +59,13 @@ class GetUpSettings:
     name: str = "getup"  # the task (nao_lab.tasks.TASKS)
     fall: Fall = Fall.back
     start: Start = Start.fall
-    timeout: float = 10.0  # s after the behaviour starts
+    timeout: float = within(10.0, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
     standing_height: float = 0.54  # m, head standing
     stand_tolerance: float = 0.02  # m below standing_height that still counts as standing
-    stand_hold: float = 0.5  # s of standing (head high, torso upright) to count as a stable stand
+    stand_hold: float = within(0.5, 0.0, 600.0)  # s of standing (head high, torso upright) to count as a stable stand
     after_pose: Pose = Pose.zero  # pose held once the behaviour is over
     after_move: AfterMove = AfterMove.harmonised  # how the joints reach it
-    still_time: float = 1.0  # s: a robot lying still this long after the behaviour ends the episode
+    still_time: float = within(1.0, 0.0, 600.0)  # s: a robot lying still this long after the behaviour ends the episode
     foul_penalty: float = 0.5  # fitness lost per self-collision foul
     airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
     time_floor: float = 0.0  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
@@ -83,8 +83,6 @@ class GetUpSettings:
         coerce_fields(self, "task")
         if self.name != "getup":
             raise ValueError(f"task.name={self.name!r}: these are the get-up's settings")
-        if not self.timeout > 0:
-            raise ValueError(f"task.timeout={self.timeout} must be > 0 s")
         for key in ("stand_hold", "still_time", "stand_tolerance", "foul_penalty", "airborne_penalty", "time_floor",
                     "near_foul_depth", "near_foul_penalty", "sway_penalty"):
             if not getattr(self, key) >= 0:

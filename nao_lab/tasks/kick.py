@@ -38,7 +38,7 @@ from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace, target_distance
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.recorders.records import outcome_terms
-from nao_lab.settings import choices, coerce_fields
+from nao_lab.settings import choices, coerce_fields, within
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
 
@@ -81,13 +81,13 @@ class KickSettings:
     ball_noise: float = 0.0  # m, std of the ball offset per axis
     stance: Stance = Stance.bent_knees  # pose held before and after the behaviour
     after_move: AfterMove = AfterMove.direct  # how the joints return to it
-    settle_time: float = 0.5  # s holding the stance with the ball in place
-    timeout: float = 15.0  # s after the behaviour starts
+    settle_time: float = within(0.5, 0.0, 60.0)  # s holding the stance with the ball in place
+    timeout: float = within(15.0, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
     stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
     fall_height: float = 0.25  # m, torso centre height below which the robot has fallen
-    fall_watch: float = 1.0  # s after the behaviour during which the robot is watched for a fall
+    fall_watch: float = within(1.0, 0.0, 600.0)  # s after the behaviour during which the robot is watched for a fall
     rollout_distance: float = 1.0  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
-    touch_time: float = 3.0  # s: a policy's episode whose ball is still untouched this long ends (the environment)
+    touch_time: float = within(3.0, 0.0, 600.0)  # s: a policy's episode whose ball is still untouched this long ends (the environment)
     target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
     target: Optional[tuple[float, float]] = None  # m, a fixed target (grid evaluations); None: drawn
     foul_penalty: float = 1.0  # fitness lost per self-collision foul

@@ -41,8 +41,10 @@ def test_encode_decode_round_trip():
 
 def test_init_file_bounds_are_the_search_radius_within_the_range():
     init = xml_io.load(shared_file("fcp", "behaviors", "slot", "r0", "Kick_Motion.xml"), R)
-    enc = SlotEncoding(R, 1, init=init, search_radius=45.0)
-    assert enc.slots == 2  # at least the init's own count
+    with pytest.raises(ValueError, match=r"behaviour.slots=1 is fewer than the 2 slots"):  # never raised silently
+        SlotEncoding(R, 1, init=init, search_radius=45.0)
+    enc = SlotEncoding(R, 2, init=init, search_radius=45.0)
+    assert enc.slots == 2
     # unlisted joints are not searched: slot 0 lists 7 joints, slot 1 six (+ one delta each)
     assert enc.dimension == 7 + 1 + 6 + 1
     k = enc.names.index("s0.llj3")

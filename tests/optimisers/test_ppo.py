@@ -92,7 +92,7 @@ def test_a_run_leaves_its_records_and_resume_continues_as_the_uninterrupted_run(
     same = ("frames", "episodes", "return_mean", "success_rate", "loss_objective", "loss_critic", "action_std")
     assert [[row[k] for k in same] for row in a] == [[row[k] for k in same] for row in b]
     assert 0.5 < float(a[0]["action_std"]) < 0.7  # exp(-0.5) = 0.61 at the start, moved by one update
-    wa, wb = (torch.load(d / "policy.pt", weights_only=False)["policy"]["weights"] for d in (whole, part))
+    wa, wb = (torch.load(d / "policy.pt", weights_only=True)["policy"]["weights"] for d in (whole, part))
     assert all(np.array_equal(wa[k], wb[k]) for k in wa)
     assert [row["iteration"] for row in _rows(whole / "evaluation.csv")] == ["2", "4", "6"]
     summary = json.loads((whole / "summary.json").read_text())
@@ -116,7 +116,7 @@ def test_sigterm_checkpoints_after_the_iteration_and_exits(tmp_path):
     out, _ = proc.communicate(timeout=60)
     assert proc.returncode == 130, out[-2000:]
     done = len(_rows(run / "progress.csv"))
-    ck = torch.load(run / "checkpoint.pt", weights_only=False)
+    ck = torch.load(run / "checkpoint.pt", weights_only=True)
     assert ck["iteration"] == done >= 3  # no finished iteration lost
     assert "resume with: nao-lab resume=" in out
 
@@ -207,7 +207,7 @@ def test_two_workers_collect_log_to_tensorboard_and_a_killed_worker_is_one_line(
     assert len(line) == 1 and "a collector worker failed" in line[0] and "resume=" in line[0]
     rows = _rows(run / "progress.csv")
     assert [int(r["frames"]) for r in rows[:2]] == [128, 256] and "2 worker(s)" in out
-    assert torch.load(run / "checkpoint.pt", weights_only=False)["iteration"] == len(rows) >= 3
+    assert torch.load(run / "checkpoint.pt", weights_only=True)["iteration"] == len(rows) >= 3
     assert list((run / "tensorboard").glob("events.out.tfevents.*"))
 
 

@@ -79,7 +79,7 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
     torch.save({"policy": policy_record(shape, actor, "", False)}, path)
     loaded = NeuralBehaviour.load(path)
     assert loaded.shape == shape and loaded.shape.references[0] == ("back", text)
-    assert torch.load(path, weights_only=False)["policy"]["format"] == 2
+    assert torch.load(path, weights_only=True)["policy"]["format"] == 2
     crouched = make_policy_env(replace(spec, task=replace(spec.task, extra_starts=("crouching",), extra_share=1.0)))
     crouched.reset(seed=0)
     with pytest.raises(NaoLabError, match="references get up from the back; this episode starts from no fall"):
@@ -107,7 +107,7 @@ def test_a_run_clones_its_teachers_before_ppo_and_a_resume_does_not_clone_again(
     r = _run(f"resume={run}", "optimiser.total_frames=512", cwd=ROOT)
     assert r.returncode == 0, r.stderr[-2000:]
     assert (run / "imitation.csv").read_text() == before and "imitation round" not in r.stderr + r.stdout
-    assert torch.load(run / "checkpoint.pt", weights_only=False)["frames"] == 512
+    assert torch.load(run / "checkpoint.pt", weights_only=True)["frames"] == 512
 
 
 def test_the_teachers_refusals_are_one_line(compose, monkeypatch):
@@ -156,7 +156,7 @@ def test_a_delta_policy_is_played_as_trained_and_a_run_starts_from_its_networks(
     spec = _spec(GetUpSettings(fall="either", timeout=1.0), GetUpRewardSettings(name="getup_height"))
     o = PpoSettings(envs_per_worker=2, frames_per_batch=128, action_mode="delta", delta_max=5.0)
     run = PpoRun(o, spec, spec, tmp_path / "second", "", 1, "get-up")
-    ck = torch.load(first / "checkpoint.pt", weights_only=False)
+    ck = torch.load(first / "checkpoint.pt", weights_only=True)
     run.start_from(str(first / "checkpoint.pt"))
     assert all(torch.equal(v, ck["actor"][k]) for k, v in run.actor.state_dict().items())  # the noise's scale too
     assert all(torch.equal(v, ck["critic"][k]) for k, v in run.critic.state_dict().items())

@@ -3,13 +3,19 @@
 from __future__ import annotations
 
 import json
+import socket
+import subprocess
+import sys
+import threading
+import time
 import warnings
 from collections import Counter
+from pathlib import Path
 
 import pytest
 
 from tests.conftest import ROOT
-from tests.test_cli import TINY, _run
+from tests.test_cli import NAO_LAB, TINY, _run
 
 
 def _rows(path):
@@ -73,5 +79,95 @@ def test_an_optimisation_records_its_generations_best_and_its_result(tmp_path):
 def test_a_viewer_that_cannot_be_reached_is_one_line(tmp_path):
     out = _run(tmp_path, "mode=replay", "behaviour.file=experiments/getup/best_getup_a.xml", "sim=pybullet_fast",
                "recorder=rerun", "recorder.mode=connect", "recorder.url=not-a-url")
-    assert out.returncode == 2 and "recorder.mode=connect" in out.stderr + out.stdout
+    assert out.returncode == 2 and "recorder.url=not-a-url: not a viewer's address" in out.stderr + out.stdout
     assert "Traceback" not in out.stderr
+
+
+REPLAY = ["mode=replay", "behaviour.file=experiments/getup/best_getup_a.xml", "sim=pybullet_fast", "recorder=rerun",
+          "recorder.mode=connect"]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class _Peer:
+    """A TCP listener that accepts and then says nothing (``settings``: it first sends HTTP/2's
+    SETTINGS frame, as a gRPC server does, then hangs): a viewer that has stopped answering."""
+
+    def __init__(self, settings: bool) -> None:
+        self.sock = socket.socket()
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.listen(16)
+        self.port, self.settings, self.held = self.sock.getsockname()[1], settings, []
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _serve(self) -> None:
+        while True:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:
+                return
+            if self.settings:
+                conn.sendall(bytes([0, 0, 0, 4, 0, 0, 0, 0, 0]))
+            self.held.append(conn)
+
+    def close(self) -> None:
+        for c in self.held:
+            c.close()
+        self.sock.close()
+
+
+def test_connect_to_nothing_or_to_a_silent_peer_is_one_line_at_the_start(tmp_path):
+    # before the fix: the SDK connects lazily, the run went on and then blocked for ever in the flush
+    out = _run(tmp_path / "none", *REPLAY, f"recorder.url=rerun+http://127.0.0.1:{_free_port()}/proxy")
+    assert out.returncode == 2 and "no Rerun viewer answers there" in out.stdout + out.stderr
+    peer = _Peer(settings=False)
+    try:
+        out = _run(tmp_path / "silent", *REPLAY, f"recorder.url=rerun+http://127.0.0.1:{peer.port}/proxy")
+    finally:
+        peer.close()
+    assert out.returncode == 2 and "does not answer as a Rerun viewer" in out.stdout + out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_a_viewer_that_hangs_mid_run_costs_the_flush_timeout_not_the_run(tmp_path):
+    peer = _Peer(settings=True)  # passes the start-up check, then never takes the data
+    t0 = time.monotonic()
+    try:
+        proc = subprocess.run([*NAO_LAB, f"hydra.run.dir={tmp_path}", *REPLAY, "recorder.flush_timeout=1",
+                               f"recorder.url=rerun+http://127.0.0.1:{peer.port}/proxy"], cwd=ROOT, capture_output=True,
+                              text=True, timeout=120)
+    finally:
+        peer.close()
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-2000:]
+    assert "recorder: the viewer took the recording's last data" in text and "it is dropped" in text
+    assert len(json.loads((tmp_path / "replay.json").read_text())["outcomes"]) == 1  # the episode played and is kept
+    assert time.monotonic() - t0 < 100  # the flush timeout and the SDK's 10 s, not for ever
+
+
+def test_a_real_viewer_passes_the_start_up_check(tmp_path):
+    import shutil
+
+    rerun = Path(sys.executable).with_name("rerun")
+    if not rerun.exists() and not shutil.which("rerun"):
+        pytest.skip("no rerun viewer binary beside the interpreter")
+    port = _free_port()
+    viewer = subprocess.Popen([str(rerun if rerun.exists() else shutil.which("rerun")), "--serve-grpc", "--port", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            with socket.socket() as s:
+                if s.connect_ex(("127.0.0.1", port)) == 0:
+                    break
+            time.sleep(0.2)
+        out = _run(tmp_path, *REPLAY, f"recorder.url=rerun+http://127.0.0.1:{port}/proxy")
+    finally:
+        viewer.terminate()
+        viewer.wait(timeout=30)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
+    assert "sent to the viewer (connect)" in out.stdout + out.stderr
