@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import errno
 import logging
+import os
 import sys
 import time
 from pathlib import Path
@@ -14,6 +16,7 @@ from nao_lab.config import CONF_DIR, register
 from nao_lab.errors import NaoLabError
 
 log = logging.getLogger("nao_lab")
+ROOM_NEEDED = 2**20  # bytes a run directory must have free at the start: Hydra's config and the first records
 register()
 
 
@@ -113,10 +116,17 @@ def _check_run_dir(argv: list[str]) -> None:
     try:
         target.mkdir(parents=True, exist_ok=True)
         probe = target / ".nao-lab-write-test"
-        probe.write_text("")
-        probe.unlink()
+        try:  # a run's first files (Hydra's config, the log, the first records) need room, not only an inode
+            with probe.open("wb") as fh:
+                fh.write(bytes(ROOM_NEEDED))
+                fh.flush()
+                os.fsync(fh.fileno())
+        finally:
+            probe.unlink(missing_ok=True)
     except OSError as err:
-        print(f"error: {target}: the run directory cannot be made or written ({err.strerror}); choose another with "
+        full = err.errno in (errno.ENOSPC, errno.EDQUOT)
+        print(f"error: {target}: the run directory cannot be made or written ({err.strerror}"
+              f"{f': a run needs at least {ROOM_NEEDED // 2**20} MB free' if full else ''}); choose another with "
               "hydra.run.dir=<dir>", file=sys.stderr)
         sys.exit(2)
 
@@ -141,8 +151,6 @@ def _leave(code) -> None:
     rerun = sys.modules.get("nao_lab.recorders.rerun")
     if rerun is None or not rerun.stuck():
         return
-    import os
-
     logging.shutdown()
     sys.stdout.flush()
     sys.stderr.flush()
