@@ -86,12 +86,10 @@ class EvaluateSettings:
     beam_noise_angle: float = 2.0
     noise_joint: float = 0.2
     noise_command: float = 0.05
-    target_grid: tuple[int, int] = (4, 3)
+    target_grid: tuple[int, int] = within((4, 3), 1, 100)  # at most 100 x 100 targets
 
     def __post_init__(self) -> None:
         coerce_fields(self, "evaluate")
-        if min(self.target_grid) < 1:
-            raise ValueError(f"evaluate.target_grid={list(self.target_grid)} must be two counts >= 1")
         for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command"):
             if not getattr(self, key) >= 0:
                 raise ValueError(f"evaluate.{key}={getattr(self, key)} must be >= 0")

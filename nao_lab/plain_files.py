@@ -89,29 +89,35 @@ def save_tensors(path: Path, data: dict) -> None:
 
 
 class NotPlain(NaoLabError):
-    """The file holds objects other than plain data (or is no torch file): refused unread."""
+    """The file holds objects other than plain data: refused unread."""
+
+
+class NotTensorFile(NaoLabError):
+    """The file is no torch archive (or a truncated one)."""
 
 
 def load_tensors(path: Path, where: str) -> dict:
     """A ``torch.save`` file of plain data, read with the weights-only unpickler; one line for
-    anything else (``NotPlain`` when it holds other objects, or is not a torch file)."""
+    anything else (``NotPlain``: it holds other objects; ``NotTensorFile``: it is no torch archive)."""
     import pickle
 
     import torch
 
     data = read_bounded(path, where)
+    if not data.startswith(b"PK\x03\x04"):  # torch.save writes a zip archive
+        raise NotTensorFile(f"{where}: {path} is not a torch file")
     try:
         out = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as err:  # an object outside plain data: never built
         first = str(err).strip().splitlines()
         what = next((ln.strip() for ln in first if "GLOBAL" in ln or "Unsupported" in ln), first[0] if first else "")
         raise NotPlain(f"{where}: {path} holds more than tensors and plain data ({what[:160]}): refused unread") from None
-    except Exception as err:  # truncated, or not a torch file at all
+    except Exception as err:  # a truncated or damaged archive
         first = str(err).strip().splitlines()
-        raise NotPlain(f"{where}: {path} is not a nao-lab tensor file ({type(err).__name__}"
+        raise NotTensorFile(f"{where}: {path} is not a readable torch file ({type(err).__name__}"
                        f"{': ' + first[0][:160] if first else ''})") from None
     if not isinstance(out, dict):
-        raise NotPlain(f"{where}: {path} does not hold a record (a {type(out).__name__})")
+        raise NotTensorFile(f"{where}: {path} does not hold a record (a {type(out).__name__})")
     return out
 
 

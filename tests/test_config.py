@@ -209,8 +209,25 @@ def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(com
 
 
 @pytest.mark.parametrize("override, words", [
-    ("recorder=rerun recorder.every=0", "recorder.every=0 must be >= 1"),
-    ("replay.episodes=0", "replay.episodes=0 must be in [1, 10000]"),
+    ("recorder=rerun recorder.every=0", r"recorder.every=0 must be in \[1, 10000000\]"),
+    ("replay.episodes=0", r"replay.episodes=0 must be in \[1, 10000\]"),
+    # issue 25: every number finite, sizes, counts, seeds and times capped, the range in the message
+    ("optimiser.sigma0=inf", "optimiser.sigma0=inf must be a finite number"),
+    ("optimiser.sigma0=1e308", r"optimiser.sigma0=1e\+308 must be in \(0.0, 1.0\]"),
+    ("optimiser.seed=-1", r"optimiser.seed=-1 must be in \[0, 4294967295\]"),
+    ("optimiser.seed=99999999999999999999", r"optimiser.seed=99999999999999999999 must be in \[0, 4294967295\]"),
+    ("task.timeout=inf", "task.timeout=inf must be a finite number"),
+    ("task.timeout=1e308", r"task.timeout=1e\+308 must be in \(0.0, 600.0\]"),
+    ("task=kick task.timeout=nan", "task.timeout=nan must be a finite number"),
+    ("optimiser.popsize=100000000", r"optimiser.popsize=100000000 must be in \[2, 10000\]"),
+    ("behaviour.slots=1000", r"behaviour.slots=1000 must be in \[1, 64\]"),
+    ("optimiser.max_wall_time=nan", "optimiser.max_wall_time=nan must be a finite number"),
+    ("optimiser.target_fitness=nan", "optimiser.target_fitness=nan must be a finite number"),
+    ("sim.lateral_friction=inf", "sim.lateral_friction=inf must be a finite number"),
+    ("sim=mujoco sim.friction=-inf", "sim.friction=-inf must be a finite number"),
+    ("server.noise_joint=nan", "server.noise_joint=nan must be a finite number"),
+    ("optimiser=ppo optimiser.hidden=[64,100000]", r"optimiser.hidden=\(64, 100000\) must be in \[1, 4096\]"),
+    ("optimiser=ppo optimiser.total_frames=1000000000000", r"must be in \[1, 100000000000\]"),
     ("optimiser=ppo optimiser.minibatch=4096", "optimiser.minibatch=4096 exceeds"),
     ("optimiser=ppo optimiser.envs_per_worker=3", "must be a multiple of optimiser.workers x optimiser.envs_per_worker"),
     ("optimiser=ppo optimiser.gamma=1.5", "optimiser.gamma in"),

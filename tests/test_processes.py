@@ -117,6 +117,28 @@ def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_pa
     assert (whole / "result.xml").read_text() == (tmp_path / "cut" / "result.xml").read_text()
 
 
+def test_an_interrupt_in_the_first_generation_resumes_to_the_uninterrupted_result(tmp_path, whole):
+    """SIGTERM while generation 1 is evaluated (its workers still starting): before the fix the
+    checkpoint of generation 0 could not be resumed (pycma's data files were not there yet)."""
+    for attempt in range(3):  # the window is the workers' start-up: a second or two
+        cut = tmp_path / f"cut{attempt}"
+        proc = _start(cut, *SUMMARY_RUN)
+        _until(lambda: (cut / "generations.csv").exists())
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=60)
+        assert proc.returncode == 130 and "Traceback" not in out + err
+        if "checkpoint of generation 0" in _log(cut):
+            break
+    else:
+        pytest.fail("three runs finished generation 1 before the signal: no interrupt landed in it")
+    again = subprocess.run([*NAO_LAB, f"resume={cut}"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert "Traceback" not in again.stdout + again.stderr
+    assert _rows(whole / "generations.csv") == _rows(cut / "generations.csv")
+    assert _summary(whole) == _summary(cut)
+    assert (whole / "result.xml").read_text() == (cut / "result.xml").read_text()
+
+
 def test_a_grids_jobs_stop_and_checkpoint_when_its_launcher_is_killed(tmp_path):
     """kill -9 of the nao-lab process running a -m grid: its joblib job processes notice, stop as
     if interrupted (a checkpoint each) and exit, rather than running on unseen."""

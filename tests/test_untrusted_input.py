@@ -11,14 +11,13 @@ import os
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
 from tests.conftest import ROOT
-from tests.test_processes import NAO_LAB, RUN, SUMMARY_RUN, _log, _rows, _start, _summary, _until, whole  # noqa: F401
+from tests.test_processes import NAO_LAB, RUN, _start, _until
 
 TIMEOUT = 120  # s: a refusal takes seconds; a hang fails here instead of stalling the suite
 
@@ -143,28 +142,6 @@ def test_another_runs_checkpoint_is_refused(tmp_path):
     out = _nao_lab(f"resume={getup}", "optimiser.max_generations=3")
     _one_line(out, "checkpoint.pkl is not this directory's run: it has task.name=kick, the run begun here getup")
     assert (getup / "generations.csv").read_text() == rows
-
-
-def test_an_interrupt_in_the_first_generation_resumes_to_the_uninterrupted_result(tmp_path, whole):  # noqa: F811
-    """SIGTERM while generation 1 is evaluated (its workers still starting): before the fix the
-    checkpoint of generation 0 could not be resumed (pycma's data files were not there yet)."""
-    for attempt in range(3):  # the window is the workers' start-up: a second or two
-        cut = tmp_path / f"cut{attempt}"
-        proc = _start(cut, *SUMMARY_RUN)
-        _until(lambda: (cut / "generations.csv").exists())
-        proc.send_signal(signal.SIGTERM)
-        out, err = proc.communicate(timeout=60)
-        assert proc.returncode == 130 and "Traceback" not in out + err
-        if "checkpoint of generation 0" in _log(cut):
-            break
-    else:
-        pytest.fail("three runs finished generation 1 before the signal: no interrupt landed in it")
-    again = subprocess.run([*NAO_LAB, f"resume={cut}"], cwd=ROOT, capture_output=True, text=True, timeout=300)
-    assert again.returncode == 0, again.stderr[-3000:]
-    assert "Traceback" not in again.stdout + again.stderr
-    assert _rows(whole / "generations.csv") == _rows(cut / "generations.csv")
-    assert _summary(whole) == _summary(cut)
-    assert (whole / "result.xml").read_text() == (cut / "result.xml").read_text()
 
 
 def test_no_generation_says_why_nothing_was_judged(tmp_path):

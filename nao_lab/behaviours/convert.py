@@ -19,7 +19,7 @@ from pathlib import Path
 
 from nao_lab.behaviours.neural import POLICY_FORMAT
 from nao_lab.errors import NaoLabError
-from nao_lab.plain_files import NotPlain, load_tensors, plain, save_tensors
+from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors, plain, save_tensors
 
 
 def convert(path: Path, backup: bool = True) -> bool:
@@ -31,6 +31,8 @@ def convert(path: Path, backup: bool = True) -> bool:
         return False
     except NotPlain:
         pass
+    except NotTensorFile as err:
+        raise NaoLabError(str(err)) from None
     data = torch.load(path, map_location="cpu", weights_only=False)  # trusted by the one who names it
     if not isinstance(data, dict):
         raise NaoLabError(f"{path}: not a policy file or PPO checkpoint")

@@ -14,7 +14,6 @@ reference slot get-up's targets of the cycle (the file carries the references' t
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -194,7 +193,7 @@ class NeuralBehaviour:
     def load(path: str | Path, key: str = "behaviour.checkpoint") -> "NeuralBehaviour":
         """A policy file (or a checkpoint holding one); a missing, malformed or unsafe one is one
         line naming the setting ``key`` that gave it."""
-        from nao_lab.plain_files import NotPlain, load_tensors
+        from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors
 
         p = Path(path)
         if not p.exists():
@@ -205,6 +204,8 @@ class NeuralBehaviour:
         except NotPlain as err:
             raise NaoLabError(f"{err}; a policy file written before format 3 that you trust converts with: "
                               f"python -m nao_lab.behaviours.convert {path}") from None
+        except NotTensorFile as err:
+            raise NaoLabError(f"{key}={path}: not a policy file ({str(err).rsplit(': ', 1)[-1]})") from None
         return NeuralBehaviour.from_record(data.get("policy"), f"{key}={path}", str(path))
 
     @staticmethod
@@ -228,8 +229,10 @@ class NeuralBehaviour:
 
 def policy_record(shape: PolicyShape, actor, config: str, observe_action: bool) -> dict:
     """What a policy file holds (``NeuralBehaviour.load`` reads it): plain data, weights as tensors."""
-    return {"format": POLICY_FORMAT, "shape": asdict(shape), "config": config, "observe_action": observe_action,
-            "weights": {k: v.detach().cpu().clone() for k, v in actor.state_dict().items()}}
+    from nao_lab.plain_files import plain
+
+    return plain({"format": POLICY_FORMAT, "shape": asdict(shape), "config": config, "observe_action": observe_action,
+                  "weights": {k: v.detach().cpu().clone() for k, v in actor.state_dict().items()}})
 
 
 def make_policy_env(spec, observe_action: bool = False):

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import contextlib
 import csv
-import json
 import logging
 import math
 import pickle
@@ -38,6 +37,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
+from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_distribution, plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
@@ -189,7 +189,8 @@ class CmaRun:
         """The summary of a run that finished (read back, nothing run)."""
         state = checkpoint["state"]
         path = self.out / "summary.json"
-        record = json.loads(path.read_text()) if path.exists() else {}
+        record = read_json(path, f"resume={self.out}") if path.exists() else {}
+        record = record if isinstance(record, dict) else {}
         keys = {f for f in RunSummary.__dataclass_fields__ if f != "figures"}
         return RunSummary({k: v for k, v in record.items() if k not in keys}, state.first_success_generation,
                           state.best_generation, state.generation, state.evaluations, state.best_fitness,

@@ -26,7 +26,6 @@ from __future__ import annotations
 import csv
 import logging
 import math
-import os
 import signal
 import threading
 import time

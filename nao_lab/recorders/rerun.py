@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.errors import NaoLabError
+from nao_lab.settings import coerce_fields, within
 from nao_lab.recorders.records import CycleRecord, quaternions
 from nao_lab.robot.model import RobotModel
 
@@ -54,16 +55,15 @@ class RerunSettings:
     mode: RerunMode = RerunMode.save
     file: str = "recording.rrd"
     url: str = "rerun+http://127.0.0.1:9876/proxy"
-    every: int = 5
+    every: int = within(5, 1, 10_000_000)
     joints: bool = True
     flush_timeout: float = 20.0  # s
 
 
     def __post_init__(self) -> None:
+        coerce_fields(self, "recorder")
         if self.name != "rerun":
             raise ValueError(f"recorder.name={self.name!r}: these are Rerun's settings")
-        if self.every < 1:
-            raise ValueError(f"recorder.every={self.every} must be >= 1 generation")
         if not self.file:
             raise ValueError("recorder.file must name the .rrd file")
         if not 0 < self.flush_timeout <= 3600:

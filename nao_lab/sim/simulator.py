@@ -25,6 +25,7 @@ from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYC
                                named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
+from nao_lab.settings import check_bounds
 
 _DEG = 180.0 / math.pi
 _RAD = math.pi / 180.0
@@ -51,6 +52,7 @@ class ServerSettings:
     blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
 
     def __post_init__(self) -> None:
+        check_bounds(self, "server")  # finite first: a NaN is no noise level
         for key in NOISE_KEYS:
             if not getattr(self, key) >= 0:
                 raise ValueError(f"server.{key}={getattr(self, key)} must be >= 0")

@@ -48,7 +48,7 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
     from dataclasses import replace
 
     from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape, make_networks, make_policy_env, \
-        policy_record
+        POLICY_FORMAT, policy_record
     from nao_lab.behaviours.reference import SlotTeacher
     from nao_lab.errors import NaoLabError
     from nao_lab.rewards.getup import GetUpRewardSettings
@@ -79,7 +79,7 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
     torch.save({"policy": policy_record(shape, actor, "", False)}, path)
     loaded = NeuralBehaviour.load(path)
     assert loaded.shape == shape and loaded.shape.references[0] == ("back", text)
-    assert torch.load(path, weights_only=True)["policy"]["format"] == 2
+    assert torch.load(path, weights_only=True)["policy"]["format"] == POLICY_FORMAT == 3  # plain data since format 3
     crouched = make_policy_env(replace(spec, task=replace(spec.task, extra_starts=("crouching",), extra_share=1.0)))
     crouched.reset(seed=0)
     with pytest.raises(NaoLabError, match="references get up from the back; this episode starts from no fall"):
