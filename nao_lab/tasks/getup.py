@@ -207,10 +207,19 @@ def score(trace: GetUpTrace, s: GetUpSettings, r: GetUpRewardSettings) -> tuple[
     if s.time_floor > 0 and trace.dt < s.time_floor:
         trace = replace(trace, dt=s.time_floor)
     reward = r.score(trace, standing=s.standing_height, tolerance=s.stand_tolerance, limit=s.timeout)
-    near = near_foul_mm(trace.deepest, s.near_foul_depth)
-    fitness = (reward - s.foul_penalty * trace.fouls - s.airborne_penalty * trace.airborne
-               - s.near_foul_penalty * near - s.sway_penalty * trace.sway)
+    fitness = reward
+    for term in penalties(trace, s).values():  # in order, one at a time: the same float as written out
+        fitness += term
     return fitness, reward
+
+
+def penalties(trace: GetUpTrace, s: GetUpSettings) -> dict[str, float]:
+    """The fitness's penalty terms, signed, one per weight of the task: what the slot episode's
+    score and the environment's return both take off (the environment charges ``fouls`` as they
+    happen, the rest at the episode's end)."""
+    return {"fouls": -(s.foul_penalty * trace.fouls), "airborne": -(s.airborne_penalty * trace.airborne),
+            "near_foul": -(s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth)),
+            "sway": -(s.sway_penalty * trace.sway)}
 
 
 def check_reward(r, neural: bool = False) -> GetUpRewardSettings:
@@ -303,8 +312,10 @@ class GetUpEnvTask:
     environment's): the head height (m) and the world's up axis in the torso frame (what the
     accelerometer estimates at rest), and with ``observe_time`` the time since the episode began (s). Reward (``reward``): a per-step equation every cycle, or a sparse one (a slot
     episode's score, eq. 5.4-5.7) once, on the episode's last step (terminated or truncated);
-    the foul penalty on the cycle a foul begins; the shaping terms with weight > 0. ``info``
-    carries each term as ``reward_<name>``, summing to the reward.
+    the foul penalty on the cycle a foul begins; the shaping terms with weight > 0; at the end the
+    slot score's other penalties (``penalties``: airborne, near foul, sway), so that with a sparse
+    reward and no shaping the return is the slot episode's fitness. ``info`` carries each term as
+    ``reward_<name>``, summing to the reward.
     """
 
     def __init__(self, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
@@ -322,6 +333,7 @@ class GetUpEnvTask:
         self._k = 0
         self._h_best = 0.0
         self._airborne = 0
+        self._trace: GetUpTrace | None = None  # the finished episode's, as the slot episode scores it
         self.pose: str | None = None  # this episode's start pose (start_pose)
         self.outcome: GetUpOutcome | None = None  # the last finished episode's, as a slot episode's
 
@@ -376,6 +388,10 @@ class GetUpEnvTask:
             self.outcome = self._finish(p)
             if not r.per_step:
                 terms[r.name.value] = self.outcome.reward
+            charged = penalties(self._trace, s)  # the slot score's; fouls were charged as they happened
+            for name in ("airborne", "near_foul", "sway"):
+                if charged[name] and not p.sim_failed:
+                    terms[name] = charged[name]
         return float(sum(terms.values())), terms
 
     def _finish(self, p) -> GetUpOutcome:
@@ -387,6 +403,7 @@ class GetUpEnvTask:
         dt = judge.stood_at if stood else self._k * cycle
         trace = GetUpTrace(tuple(self._heights), self._heights[-1], stood, float(dt), env.fouls,
                            self._airborne * cycle, max(env.sim.deepest_penetration, NO_BOXES_MET), judge.sway)
+        self._trace = trace
         r = self.reward_settings
         sparse = r if not r.per_step else GetUpRewardSettings()  # a per-step run's episodes scored as eq. 5.7
         fitness, reward = score(trace, self.settings, sparse)

@@ -265,9 +265,18 @@ def score(trace: KickTrace, s: KickSettings, r: KickRewardSettings) -> tuple[flo
     fouls come in the trials where it falls, and a fall is the end of a tilt that the search
     can see in every trial, not only in the few that fall."""
     reward = r.score(trace)
-    fitness = (r.sense * reward - s.foul_penalty * trace.fouls - s.fall_penalty * float(trace.fell)
-               - s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth) - s.sway_penalty * trace.sway)
+    fitness = r.sense * reward
+    for term in penalties(trace, s).values():  # in order, one at a time: the same float as written out
+        fitness += term
     return fitness, reward
+
+
+def penalties(trace, s: KickSettings) -> dict[str, float]:
+    """The fitness's penalty terms, signed, one per weight of the task (``trace``: a ``KickTrace``
+    or an outcome): what the slot episode's score and the environment's return both take off."""
+    return {"fouls": -(s.foul_penalty * trace.fouls), "fall": -(s.fall_penalty * float(trace.fell)),
+            "near_foul": -(s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth)),
+            "sway": -(s.sway_penalty * trace.sway)}
 
 
 class KickTask:
@@ -432,7 +441,8 @@ class KickEnvTask:
     ``fall_watch`` after the touch, may roll on alone (it is rolled out: the same physics without
     the robot), or when the ball is still untouched ``touch_time`` seconds in; the environment
     truncates it at ``timeout``. Reward (``reward``): the slot kick's fitness of the episode's
-    outcome (eq. 6.4 or minus eq. 7.2, less the fall and foul penalties; ``score``) once, on the
+    outcome (eq. 6.4 or minus eq. 7.2, less the task's ``penalties``: falls, fouls, near fouls,
+    sway; ``score``) once, on the
     episode's last step whatever ends it: an untouched ball scores its distance from the target,
     never more than a kick toward it. Shaping terms of ours with weight > 0 every cycle: the
     kicking foot approaching the ball (m closer this cycle) and the ball moving toward the target
@@ -549,10 +559,10 @@ class KickEnvTask:
             if not p.sim_failed:
                 o = self.outcome
                 terms[r.name.value] = r.sense * o.reward
-                if o.fell:
-                    terms["fall"] = -s.fall_penalty
-                if o.fouls:
-                    terms["fouls"] = -s.foul_penalty * o.fouls
+                charged = penalties(o, s)  # the slot score's
+                for name in ("fall", "fouls", "near_foul", "sway"):
+                    if charged[name]:
+                        terms[name] = charged[name]
         return float(sum(terms.values())), terms
 
     def terminated(self, p: Perception) -> bool:

@@ -223,3 +223,53 @@ def test_a_policy_may_see_the_clock_and_start_crouching_or_sitting():
     assert len(heights) == 2 and min(heights) > 0.25 and max(heights) < 0.5  # both drawn, neither lying nor standing
     with pytest.raises(ValueError, match="task.extra_starts are a policy's"):
         check(replace(task, fall="back"), GetUpRewardSettings(), build_robot(0), False)
+
+
+def _return_and_fitness(env, targets_of, seed):
+    steps, _, _ = _play(env, targets_of, seed=seed)
+    outcome = env.task.outcome
+    env.close()
+    return sum(r for r, _ in steps), outcome
+
+
+def test_the_environments_return_is_the_slot_scores_fitness_whatever_the_weights():
+    """Issue 26's drift: the environment's get-up return left out airborne_penalty (default 2.0),
+    near_foul_penalty and sway_penalty, the kick's near_foul_penalty and sway_penalty, so PPO
+    trained on another objective than CMA-ES's. Now both take the task's ``penalties``: with a
+    sparse reward and no shaping the return is the fitness, and each weight moves both."""
+    flail = np.random.default_rng(3)  # from the front, flailing: fouls, airborne cycles, near fouls
+
+    def random_targets(e, k):
+        return flail.uniform(e.action_space.low, e.action_space.high)
+
+    base = GetUpSettings(fall="front", timeout=1.5, near_foul_depth=0.0)
+    weights = [{}, {"foul_penalty": 0.3}, {"airborne_penalty": 5.0}, {"near_foul_penalty": 0.2}]
+    seen = []
+    for w in weights:
+        flail = np.random.default_rng(3)
+        ret, o = _return_and_fitness(make_policy_env(_spec(replace(base, **w), GetUpRewardSettings())), random_targets, 3)
+        assert ret == pytest.approx(o.fitness, abs=1e-9)
+        seen.append(o.fitness)
+    assert o.fouls > 0 and o.airborne > 0 and o.deepest > 0  # each weight had something to weigh
+    assert len(set(seen)) == len(seen)  # and each moved the fitness (and so the return)
+    # a stand, for the sway: the committed get-up played as a policy would play it
+    path = ROOT / "experiments" / "getup" / "best_getup_a.xml"
+    rec = xml_io.recorded(path)
+    task = GetUpSettings(fall=rec["task.fall"], after_pose=rec["task.after_pose"], after_move=rec["task.after_move"],
+                         sway_penalty=3.0)
+    sim = preset("sim", "pybullet")
+    env = make_policy_env(_spec(task, GetUpRewardSettings(), sim))
+    teacher = SlotTeacher(xml_io.load(path, env.robot), task.after_pose, task.after_move)
+
+    def taught(e, k):
+        if k == 0:
+            teacher.start(e)
+        return teacher.targets(e)
+
+    ret, o = _return_and_fitness(env, taught, 3)
+    assert o.stood and o.sway > 0 and ret == pytest.approx(o.fitness, abs=1e-9)
+    # the kick: flailing, it falls and fouls; near fouls and sway weighed too
+    kick = KickSettings(near_foul_penalty=0.1, sway_penalty=0.7, touch_time=1.5)
+    flail = np.random.default_rng(5)
+    ret, o = _return_and_fitness(make_policy_env(_spec(kick, KickRewardSettings("kick_sparse"))), random_targets, 5)
+    assert o.sway > 0 and ret == pytest.approx(o.fitness, abs=1e-9)
