@@ -287,15 +287,15 @@ def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
 
 
 def test_a_grid_that_would_oversubscribe_the_cores_is_one_line(tmp_path):
-    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=1", "optimiser.workers=2",
+    cores = os.cpu_count() or 1  # every core a job, two jobs at once: more than the machine, whatever it has
+    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=1", f"optimiser.workers={cores}",
                           "behaviour.slots=5,6", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}"],
-                         capture_output=True, text=True, cwd=ROOT)
-    import os
-
-    if (os.cpu_count() or 1) >= 4:
-        pytest.skip("this machine has the cores for 2 x 2 workers")
-    assert out.returncode != 0 and "optimiser.workers=2 in each of 2 parallel jobs" in out.stderr + out.stdout
+                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    words = (f"optimiser.workers={cores} in each of 2 parallel jobs" if cores >= 2
+             else "hydra.launcher.n_jobs=2 runs more jobs at once than the 1 cores")
+    assert out.returncode != 0 and words in out.stderr + out.stdout
     assert "Traceback" not in out.stderr
+    assert not list(tmp_path.rglob("generations.csv"))  # refused before any job searched
 
 
 def test_summarise_refuses_a_directory_that_is_no_grid(tmp_path):

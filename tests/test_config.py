@@ -27,8 +27,20 @@ def test_every_option_builds_its_settings(compose, group, option):
         overrides.append("task=targeted_kick")  # a kick reward needs a kick (target_distance a target)
     if group == "reward" and option == "targeted_kick":
         overrides = ["task=targeted_kick"]
-    obj = settings(compose(*overrides)[group])
-    assert type(obj).__module__.startswith("nao_lab.")  # a settings class, not a dict
+    assert isinstance(settings(compose(*overrides)[group]), type(preset(group, option)))  # composed: its class
+    # every value the option's file sets reaches its object (a key dropped or mistyped on the way would not);
+    # the file alone, as the composition may lay other files over it (conf/task_optimiser)
+    obj = preset(group, option)
+    own = OmegaConf.to_container(OmegaConf.load(CONF_DIR / group / f"{option}.yaml"), resolve=False)
+    own.pop("defaults", None)
+    for key, value in own.items():
+        if isinstance(value, str) and "${" in value:
+            continue  # an interpolation: resolved by the composition, checked by the options that use it
+        got = getattr(obj, key)
+        got = list(got) if isinstance(got, tuple) else getattr(got, "value", got)
+        if isinstance(value, list) and value and isinstance(value[0], list):
+            got = [list(v) for v in got]
+        assert got == value, f"{group}={option}: {key} is {got!r}, its file says {value!r}"
 
 
 # (group, option) -> the class whose defaults that option's YAML must equal

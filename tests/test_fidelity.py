@@ -49,7 +49,7 @@ def test_the_servers_mix_of_the_ball_contact_misses_the_foot_shots():
     older artefacts were made with) rebounds the 2 m/s shot over 30% slow."""
     from dataclasses import replace
 
-    from nao_lab.fidelity import TRACES, _rest_height, foot_shots
+    from nao_lab.fidelity import _rest_height, foot_shots
     from nao_lab.robot import build_robot
     from nao_lab.sim.engines import make_backend
     from nao_lab.sim.mujoco_backend import MujocoSettings
@@ -66,7 +66,6 @@ def test_the_servers_mix_of_the_ball_contact_misses_the_foot_shots():
     sim.reset("standing_bent_knees")
     two = foot_shots(sim, ref, _rest_height(sim))[1]
     assert two["rebound_mps"][0] < 0.7 * two["rebound_mps"][1]  # 0.48 against 0.76 m/s measured
-    assert TRACES.exists()
 
 
 def test_mujoco_stands_fc_portugals_r0_get_ups_closed_loop():

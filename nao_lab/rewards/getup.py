@@ -116,14 +116,6 @@ def joint_speed_cost(qd_deg: np.ndarray) -> float:
     return float(qd @ qd) / len(qd)
 
 
-REWARDS = {
-    "getup_final_height": getup_final_height,
-    "getup_time": getup_time,
-    "getup_time_capped": getup_time_capped,
-    "getup_discounted": getup_discounted,
-}
-
-
 class GetUpReward(StrEnum):
     getup_final_height = "getup_final_height"  # eq. 5.4
     getup_time = "getup_time"  # eq. 5.5

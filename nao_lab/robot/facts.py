@@ -13,7 +13,6 @@ turns them into the URDF frame (x forward, y left). ``LR`` stands for the rsg's 
 
 from __future__ import annotations
 
-import math
 
 # pi as the rsg files write it, so the speed cap matches the server to the last digit.
 RSG_PI = 3.14159265
@@ -98,7 +97,6 @@ FCP_ORDER = [
 FCP_SIGN_FLIPPED = {"rlj2", "rlj6", "raj2", "laj3", "laj4"}
 
 # Self-collision rule (soccerruleaspect.cpp, naosoccersim.rb).
-SELF_COLLISION_TOLERANCE_SERVER = 0.04  # m, what the server script loads
 SELF_COLLISION_FROZEN_TIME = 1.0  # s
 SELF_COLLISION_THAW_TIME = 2.0  # s after unfreezing, immune
 
@@ -137,8 +135,4 @@ def mix_surfaces(a: tuple, b: tuple) -> tuple[float, float, float]:
     return mix(a[0], b[0], 0.2), mix(a[1], b[1], WORLD_CFM), mix(a[2], b[2], 0.0)
 
 
-FIELD_LENGTH = 30.0
-FIELD_WIDTH = 20.0
-
 GRAVITY = 9.81
-DEG = math.pi / 180.0

@@ -2,7 +2,7 @@
 these small arrays cost more than MuJoCo's step. Each does exactly what its numpy reference in
 ``mujoco_backend`` does, in the same order (tests check that both agree).
 
-Contact rows (``MujocoBackend._ode_contacts``, reference ``ode_contacts_reference``):
+Contact rows (``MujocoBackend._ode_contacts``; its readable numpy twin is in tests/sim/test_backends.py):
 ODE's dWorldStep solves J v' = c - CFM f for every row; MuJoCo's soft rows solve J a' = aref - R f
 with a' = (v' - v) / h, so a row gets R = CFM / h and aref = (c - J v) / h.
 """

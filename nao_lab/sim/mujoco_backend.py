@@ -105,7 +105,6 @@ class MujocoSettings:
 
 
 _PARKED = (100.0, 100.0, F.BALL_RADIUS)  # the ball out of play
-_CROSS = ([1, 2, 0], [2, 0, 1])
 _ODE_MU = 100.0  # the friction cone with contacts=ode: wide enough never to bind, as ODE's infinite mu
 _FIELD, _ROBOT, _BALL = 0, 1, 2  # surfaces (facts.SURFACE_*)
 _ROLL_SURFACES = np.array([_FIELD, _BALL])  # the roll-out world's geoms: the ground, the ball
@@ -344,35 +343,6 @@ class MujocoBackend:
                  d.efc_D, d.contact.geom, d.contact.friction, d.contact.mu, surface, self._pairs,
                  F.CONTACT_SURFACE_LAYER, inv_dt, _ELLIPTIC)
 
-    def ode_contacts_reference(self, inv_dt: float) -> None:
-        """``_ode_contacts`` in numpy, readable (tests compare the two): J v' = c - CFM f per row,
-        i.e. R = CFM / h and aref = (c - J v) / h. Normal: c = ERP (depth - layer) / h, or the
-        bounce -e v_n if the ball comes in faster than its minimum; tangents: c = 0, CFM = slip."""
-        d, first = self.data, len(self._motor_rows)
-        n = d.nefc
-        rows = np.flatnonzero(d.efc_type[first:n] == _ELLIPTIC) + first
-        if not rows.size:
-            return
-        ids = d.efc_id[rows]
-        normal = np.ones(len(rows), bool)
-        normal[1:] = ids[1:] != ids[:-1]  # a contact's rows: its normal, then its two tangents
-        g = d.contact.geom[ids]
-        erp, cfm, slip, bounce, min_bounce = self._pairs[self._surface[g[:, 0]], self._surface[g[:, 1]]].T
-        vel = d.efc_vel[rows]
-        depth = np.maximum(-d.efc_pos[rows] - F.CONTACT_SURFACE_LAYER, 0.0)
-        c = erp * depth * inv_dt
-        c = np.where(-vel > min_bounce, np.maximum(c, -bounce * vel), c)
-        c = np.where(normal, c, 0.0)
-        R = np.where(normal, cfm, slip) * inv_dt
-        d.efc_aref[rows] = (c - vel) * inv_dt
-        d.efc_R[rows] = R
-        d.efc_D[rows] = 1.0 / R
-        # MuJoCo's elliptic cone is continuous only if a tangent row's D is its normal's times
-        # (friction / cone mu)^2: the cone's mu follows from the two R (the Coulomb bound stays
-        # the geoms' friction, _ODE_MU)
-        con = ids[normal]
-        d.contact.mu[con] = d.contact.friction[con, 0] * np.sqrt(slip[normal] / cfm[normal])
-
     def _velocities(self) -> tuple[np.ndarray, np.ndarray]:
         """World linear velocity at each robot body's centre of mass, and angular velocity, of
         the state now: computed once per state (drag and ``state`` both read them)."""
@@ -382,14 +352,6 @@ class MujocoBackend:
             body_velocities(d.cvel, d.xipos, d.subtree_com[self._torso], self._bodies, lin, ang)
             self._vel = (lin, ang)
         return self._vel
-
-    def velocities_reference(self) -> tuple[np.ndarray, np.ndarray]:
-        """``_velocities`` in numpy (tests compare the two)."""
-        d = self.data
-        cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
-        w, r = cvel[:, :3], d.xipos[self._bodies] - d.subtree_com[self._torso]
-        a, b = _CROSS
-        return cvel[:, 3:] + w[:, a] * r[:, b] - w[:, b] * r[:, a], w
 
     def _apply_drag(self) -> None:
         d = self.data

@@ -84,8 +84,13 @@ def test_no_checkpoint_is_tracked_in_git():
 
     from tests.conftest import ROOT
 
+    if not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout: nothing is tracked")
     tracked = subprocess.run(["git", "ls-files", "*checkpoint.pkl"], capture_output=True, text=True, cwd=ROOT)
-    assert tracked.returncode != 0 or tracked.stdout.strip() == ""
+    assert tracked.returncode == 0, tracked.stderr  # git answered: an empty list is a finding, not a failure to ask
+    assert tracked.stdout.strip() == ""
+    ignored = subprocess.run(["git", "check-ignore", "-q", "experiments/x/checkpoint.pkl"], cwd=ROOT)
+    assert ignored.returncode == 0  # and a new one would not be added by accident
 
 
 def test_a_record_with_nan_is_strict_json_saying_which_and_why(tmp_path):

@@ -16,6 +16,7 @@ from nao_lab.config import preset
 from nao_lab.robot import build_robot
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import axis_angle
+from nao_lab.sim import mujoco_backend as MB
 from nao_lab.sim.backend import StartState
 from nao_lab.sim.engines import ENGINES, make_backend
 from nao_lab.sim.referee import RefereeSettings
@@ -29,6 +30,45 @@ assert set(PRESETS) == set(ENGINES), "every engine is in the suite"
 @pytest.fixture(params=sorted(PRESETS))
 def engine(request):
     return request.param
+
+
+def _ode_contacts_reference(self, inv_dt: float) -> None:
+    """The backend's ``_ode_contacts`` (a numba kernel) in readable numpy, compared below: J v' = c - CFM f per row,
+    i.e. R = CFM / h and aref = (c - J v) / h. Normal: c = ERP (depth - layer) / h, or the
+    bounce -e v_n if the ball comes in faster than its minimum; tangents: c = 0, CFM = slip."""
+    d, first = self.data, len(self._motor_rows)
+    n = d.nefc
+    rows = np.flatnonzero(d.efc_type[first:n] == MB._ELLIPTIC) + first
+    if not rows.size:
+        return
+    ids = d.efc_id[rows]
+    normal = np.ones(len(rows), bool)
+    normal[1:] = ids[1:] != ids[:-1]  # a contact's rows: its normal, then its two tangents
+    g = d.contact.geom[ids]
+    erp, cfm, slip, bounce, min_bounce = self._pairs[self._surface[g[:, 0]], self._surface[g[:, 1]]].T
+    vel = d.efc_vel[rows]
+    depth = np.maximum(-d.efc_pos[rows] - F.CONTACT_SURFACE_LAYER, 0.0)
+    c = erp * depth * inv_dt
+    c = np.where(-vel > min_bounce, np.maximum(c, -bounce * vel), c)
+    c = np.where(normal, c, 0.0)
+    R = np.where(normal, cfm, slip) * inv_dt
+    d.efc_aref[rows] = (c - vel) * inv_dt
+    d.efc_R[rows] = R
+    d.efc_D[rows] = 1.0 / R
+    # MuJoCo's elliptic cone is continuous only if a tangent row's D is its normal's times
+    # (friction / cone mu)^2: the cone's mu follows from the two R (the Coulomb bound stays
+    # the geoms' friction, _ODE_MU)
+    con = ids[normal]
+    d.contact.mu[con] = d.contact.friction[con, 0] * np.sqrt(slip[normal] / cfm[normal])
+
+
+def _velocities_reference(self) -> tuple[np.ndarray, np.ndarray]:
+    """The backend's ``_velocities`` (a numba kernel) in numpy, compared below."""
+    d = self.data
+    cvel = d.cvel[self._bodies]  # (angular, linear) at the tree's centre of mass
+    w, r = cvel[:, :3], d.xipos[self._bodies] - d.subtree_com[self._torso]
+    a, b = [1, 2, 0], [2, 0, 1]  # the cross product's index pairs
+    return cvel[:, 3:] + w[:, a] * r[:, b] - w[:, b] * r[:, a], w
 
 
 def _backend(engine, type_id=0, ball=False, **changes):
@@ -400,12 +440,12 @@ def test_the_mujoco_kernels_compute_what_their_numpy_references_do():
             b._ode_contacts(1.0 / b.model.opt.timestep)
             fast = (d.efc_aref[:n].copy(), d.efc_R[:n].copy(), d.efc_D[:n].copy(), d.contact.mu[:k].copy())
             d.efc_aref[:n], d.efc_R[:n], d.efc_D[:n], d.contact.mu[:k] = before
-            b.ode_contacts_reference(1.0 / b.model.opt.timestep)
+            _ode_contacts_reference(b, 1.0 / b.model.opt.timestep)
             slow = (d.efc_aref[:n], d.efc_R[:n], d.efc_D[:n], d.contact.mu[:k])
             for a, c in zip(fast, slow):
                 np.testing.assert_allclose(a, c, rtol=1e-12, atol=1e-12)
             b._vel = None
-            for a, c in zip(b._velocities(), b.velocities_reference()):
+            for a, c in zip(b._velocities(), _velocities_reference(b)):
                 assert np.array_equal(a, c)  # bit for bit: the same operations in the same order
             checked += k
     finally:
