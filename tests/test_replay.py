@@ -17,7 +17,7 @@ from omegaconf import OmegaConf
 
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
-from nao_lab.config import to_attribute, typed
+from nao_lab.config import typed
 from nao_lab.errors import NaoLabError
 from nao_lab.replay import apply_recorded, recorded_settings, restore_run_config
 from tests.conftest import ROOT
@@ -181,7 +181,7 @@ def test_a_run_keeps_the_init_file_it_started_from(tmp_path):
 def test_a_mujoco_kick_records_its_ball_contact_and_another_engine_ignores_it(compose):
     cfg = typed(compose("task=kick", "sim=mujoco", "sim.ball_robot_bounce=0.5"))
     rec = recorded_settings(cfg)
-    assert rec["sim.ball_robot_bounce"] == "0.5" and rec["sim.ball_robot_cfm"] == to_attribute(cfg.sim.ball_robot_cfm)
+    assert rec["sim.ball_robot_bounce"] == "0.5" and rec["sim.ball_robot_cfm"] == "0.00459"  # conf/sim/mujoco.yaml's
     mujoco = typed(compose("task=kick", "sim=mujoco"))
     assert apply_recorded(mujoco, rec, "m.xml", ["sim=mujoco"]).sim.ball_robot_bounce == 0.5  # played as made
     mine = typed(compose("task=kick", "sim=mujoco", "sim.ball_robot_bounce=0.7"))

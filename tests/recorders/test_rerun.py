@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import signal
 import socket
 import subprocess
 import sys
@@ -156,8 +158,9 @@ def test_a_real_viewer_passes_the_start_up_check(tmp_path):
     if not rerun.exists() and not shutil.which("rerun"):
         pytest.skip("no rerun viewer binary beside the interpreter")
     port = _free_port()
+    # its own process group: the rerun script starts the viewer binary as a child, which must go with it
     viewer = subprocess.Popen([str(rerun if rerun.exists() else shutil.which("rerun")), "--serve-grpc", "--port", str(port)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:
@@ -167,7 +170,7 @@ def test_a_real_viewer_passes_the_start_up_check(tmp_path):
             time.sleep(0.2)
         out = _run(tmp_path, *REPLAY, f"recorder.url=rerun+http://127.0.0.1:{port}/proxy")
     finally:
-        viewer.terminate()
+        os.killpg(viewer.pid, signal.SIGTERM)
         viewer.wait(timeout=30)
     assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
     assert "sent to the viewer (connect)" in out.stdout + out.stderr

@@ -120,7 +120,9 @@ def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():
     assert len({o.target for o in drawn}) == 3
     assert fixed.target == (6.0, -1.0)
     figures = summarise(KickSettings(name="targeted_kick"), drawn)
-    assert figures["error_median"] == pytest.approx(float(np.median([o.error for o in drawn])))
+    errors = sorted(o.error for o in drawn)
+    assert len(set(errors)) == 3 and figures["error_median"] == pytest.approx(errors[1])  # three: the middle one
+    assert figures["error_mean"] == pytest.approx((errors[0] + errors[1] + errors[2]) / 3)
 
 
 def test_targeted_kick_environment_observes_ball_and_target_and_scores_an_untouched_ball_at_its_end():
