@@ -21,5 +21,5 @@ optimiser:
 server:
   beam_noise_xy: 0.0    # no start noise in the search (the default run has some: conf/task_optimiser)
   beam_noise_angle: 0.0 # deg, likewise
-  noise_command: 0.05   # rad/s of command noise during the search: optima must not need luck
-  noise_joint: 0.2      # deg of joint-sensor noise (the agent's view)
+  noise_command: ${evaluate.noise_command}  # rad/s of command noise during the search: optima must not need luck
+  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise (the agent's view)

@@ -31,7 +31,7 @@ optimiser:
   options:
     tolfunhist: 0           # the floor flattens the best fitness; do not stop on it
 server:                     # the evaluation's noise (conf/config.yaml evaluate.*), during the search
-  beam_noise_xy: 0.01       # m, start position noise
-  beam_noise_angle: 2.0     # deg, start heading noise
-  noise_command: 0.05       # rad/s on every realised speed command
-  noise_joint: 0.2          # deg of joint-sensor noise
+  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise
+  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise
+  noise_command: ${evaluate.noise_command}  # rad/s on every realised speed command
+  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise

@@ -23,5 +23,5 @@ optimiser:
   max_wall_time: 3600.0     # s: 60 minutes
   trials: 4                 # noisy trials per candidate
 server:
-  noise_command: 0.05       # rad/s of command noise during the search
-  noise_joint: 0.2          # deg of joint-sensor noise
+  noise_command: ${evaluate.noise_command}  # rad/s of command noise during the search
+  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise

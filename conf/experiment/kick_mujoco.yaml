@@ -13,8 +13,8 @@ behaviour:
 task:
   touch_by: kicking_foot  # only the right foot's first touch is a kick
 server:
-  beam_noise_xy: 0.01     # m, start position noise per trial: as evaluate.beam_noise_xy
-  beam_noise_angle: 2.0   # deg, start heading noise per trial: as evaluate.beam_noise_angle
+  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise per trial: as evaluate.beam_noise_xy
+  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise per trial: as evaluate.beam_noise_angle
 optimiser:
   sigma0: 0.2             # in the +-30 deg box: about 6 deg
   max_wall_time: 3600.0   # s: 60 minutes
