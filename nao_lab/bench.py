@@ -28,6 +28,7 @@ import numpy as np
 import psutil
 
 from nao_lab.config import preset
+from nao_lab.robot import facts as F
 from nao_lab.plain_files import read_json
 from nao_lab.records import write_json
 from nao_lab.envs.nao_env import NaoEnv
@@ -80,7 +81,7 @@ def _targets(workload: str, k: int, base: np.ndarray, phase: np.ndarray, sign: n
     """Target angles (units of ``base``) of cycle k; the sine amplitude is in degrees."""
     if workload == "standing":
         return base
-    return base + sign * SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * 0.02 + phase)  # sign: gain
+    return base + sign * SINE_AMPLITUDE * np.sin(2 * np.pi * SINE_FREQUENCY * k * F.CYCLE + phase)  # sign: gain
 
 
 def _env_and_actions(settings, workload: str, cycles: int):

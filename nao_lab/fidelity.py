@@ -210,7 +210,7 @@ def fidelity_getup(sim: Simulator, trace: Trace) -> dict:
     return out
 
 
-def ball_decay_time(ball: np.ndarray, cycle: float = 0.02) -> float:
+def ball_decay_time(ball: np.ndarray, cycle: float = F.CYCLE) -> float:
     """Time constant (s) of a rolling ball's speed, v ~ exp(-t / tau): a log-linear fit over
     the cycles after its fastest, while it is slower than 80% of that and faster than 0.2 m/s
     (the contact's start and the last creep left out). NaN if it never rolled."""
@@ -248,7 +248,7 @@ def fidelity_kick(sim: Simulator, trace: Trace) -> dict:
             "server_fell": bool(trace.head[end, 2] < 0.3), "ours_fell": bool(ours["head"][-1, 2] < 0.3)}
 
 
-def _top_speed(ball: np.ndarray, cycle: float = 0.02) -> float:
+def _top_speed(ball: np.ndarray, cycle: float = F.CYCLE) -> float:
     """The ball's largest speed over one cycle (m/s)."""
     v = np.linalg.norm(np.diff(ball, axis=0), axis=1) / cycle
     return float(np.nanmax(v)) if len(v) else float("nan")

@@ -126,12 +126,15 @@ def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
             "print(*(gym.spec(i).kwargs['max_cycles'] for i in ('NaoLab/Nao-v0', 'NaoLab/GetUp-v0', 'NaoLab/Kick-v0', 'NaoLab/TargetedKick-v0')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
-    from nao_lab.envs.registration import CYCLE, KICK_TIMEOUT
+    from nao_lab.envs.registration import KICK_TIMEOUT
+    from nao_lab.robot.facts import CYCLE
     from nao_lab.tasks.kick import KickSettings
 
     from nao_lab.tasks.getup import GetUpSettings
 
-    assert KICK_TIMEOUT == KickSettings().timeout and CYCLE == preset("sim", "pybullet").cycle
+    # the cycle is one fact: every engine's preset takes it
+    assert KICK_TIMEOUT == KickSettings().timeout
+    assert CYCLE == 0.02 and {preset("sim", p).cycle for p in ("pybullet", "pybullet_fast", "mujoco")} == {CYCLE}
     assert GetUpSettings().timeout == 10.0
     assert out.stdout.split() == ["500", "500", "750", "750"]  # 10 s; the get-up's 10 s; the kick's 15 s
 

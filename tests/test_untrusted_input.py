@@ -52,32 +52,61 @@ def _one_line(out: subprocess.CompletedProcess, words: str) -> None:
     assert "Traceback" not in text
 
 
-def test_a_crafted_policy_file_runs_nothing(tmp_path):
-    marker = tmp_path / "ran"
-    policy = _crafted(tmp_path / "policy.pt", marker)
-    out = _nao_lab(f"hydra.run.dir={tmp_path / 'eval'}", "mode=evaluate", "behaviour=neural",
-                   f"behaviour.checkpoint={policy}")
-    _one_line(out, "holds more than tensors and plain data")
-    assert not marker.exists()
+def _fifo(path: Path) -> Path:
+    os.mkfifo(path)  # before the fix: resume= blocked for ever opening it
+    return path
 
 
-def test_a_crafted_init_policy_runs_nothing(tmp_path):
-    marker = tmp_path / "ran"
-    policy = _crafted(tmp_path / "init.pt", marker)
-    out = _nao_lab(f"hydra.run.dir={tmp_path / 'run'}", "optimiser=ppo", "sim=mujoco", f"optimiser.init_policy={policy}",
-                   "optimiser.total_frames=256", "optimiser.frames_per_batch=256", "optimiser.summary_trials=0")
-    _one_line(out, "optimiser.init_policy=")
-    assert not marker.exists()
+@pytest.fixture(scope="module")
+def refused(tmp_path_factory):
+    """Each crafted input's command line, all run side by side (each is a process start and a
+    refusal: one after another they cost half a minute of the suite). name -> (result, marker)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    root = tmp_path_factory.mktemp("refused")
+    cases = {}
+    marker = root / "ran_policy"
+    cases["policy"] = (["mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={_crafted(root / 'policy.pt', marker)}"],
+                       marker)
+    marker = root / "ran_init"
+    cases["init_policy"] = (["optimiser=ppo", "sim=mujoco", f"optimiser.init_policy={_crafted(root / 'init.pt', marker)}",
+                             "optimiser.total_frames=256", "optimiser.frames_per_batch=256", "optimiser.summary_trials=0"],
+                            marker)
+    marker = root / "ran_checkpoint"
+    for name in ("ppo_run", "fifo_run", "zero_run"):
+        (root / name).mkdir()
+    _crafted(root / "ppo_run" / "checkpoint.pt", marker, policy=False)
+    cases["ppo_checkpoint"] = ([f"resume={root / 'ppo_run'}"], marker)
+    _fifo(root / "fifo_run" / "checkpoint.pkl")
+    cases["fifo"] = ([f"resume={root / 'fifo_run'}"], None)
+    (root / "zero_run" / "checkpoint.pkl").symlink_to("/dev/zero")  # before the fix: read until memory ran out
+    cases["dev_zero"] = ([f"resume={root / 'zero_run'}"], None)
+    job = root / "grid" / "0" / ".hydra"
+    job.mkdir(parents=True)
+    (job / "overrides.yaml").write_text("behaviour.slots: 2\n")  # Hydra writes a list of key=value strings
+    cases["summarise"] = (["mode=summarise", f"summarise.dir={root / 'grid'}"], None)
+    bad = root / "bad_fcp.xml"
+    bad.write_text('<behavior description="x" auto_head="0"><slot delta="0.2"><move id="2" angle="1e9"/></slot></behavior>')
+    cases["fcp_angle"] = (["mode=evaluate", f"behaviour.file={bad}", "evaluate.trials=1"], None)
+
+    def run(item):
+        name, (args, _) = item
+        own = [] if any(a.startswith("resume=") for a in args) else [f"hydra.run.dir={root / 'runs' / name}"]
+        return name, _nao_lab(*own, *args)
+
+    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
+        return {name: (out, cases[name][1]) for name, out in pool.map(run, cases.items())}
 
 
-def test_a_crafted_ppo_checkpoint_runs_nothing_on_resume(tmp_path):
-    marker = tmp_path / "ran"
-    run = tmp_path / "run"
-    run.mkdir()
-    _crafted(run / "checkpoint.pt", marker, policy=False)
-    out = _nao_lab(f"resume={run}")
-    _one_line(out, "holds more than tensors and plain data")
-    assert not marker.exists()
+@pytest.mark.parametrize("case, words", [
+    ("policy", "holds more than tensors and plain data"),  # mode=evaluate behaviour=neural
+    ("init_policy", "optimiser.init_policy="),  # optimiser=ppo's warm start
+    ("ppo_checkpoint", "holds more than tensors and plain data"),  # resume= of a PPO run
+])
+def test_a_crafted_pt_file_runs_nothing(refused, case, words):
+    out, marker = refused[case]
+    _one_line(out, words)
+    assert not marker.exists()  # the payload never ran
 
 
 def test_the_committed_policies_are_plain_data():
@@ -116,16 +145,9 @@ def test_an_old_format_policy_is_refused_and_converts_to_the_same_weights(tmp_pa
     assert (tmp_path / "old.pt.bak").exists()
 
 
-@pytest.mark.parametrize("kind", ["fifo", "dev_zero"])
-def test_a_checkpoint_that_is_a_pipe_or_a_device_is_refused_at_once(tmp_path, kind):
-    run = tmp_path / "run"
-    run.mkdir()
-    if kind == "fifo":
-        os.mkfifo(run / "checkpoint.pkl")  # before the fix: resume= blocked for ever opening it
-    else:
-        (run / "checkpoint.pkl").symlink_to("/dev/zero")  # before the fix: read until memory ran out
-    out = _nao_lab(f"resume={run}")
-    _one_line(out, "is not a regular file")
+@pytest.mark.parametrize("case", ["fifo", "dev_zero"])
+def test_a_checkpoint_that_is_a_pipe_or_a_device_is_refused_at_once(refused, case):
+    _one_line(refused[case][0], "is not a regular file")
 
 
 def test_another_runs_checkpoint_is_refused(tmp_path):
@@ -166,19 +188,12 @@ def test_a_disk_full_at_the_start_is_one_line(tmp_path):
     _one_line(out, "No space left on device: a run needs at least 1 MB free")
 
 
-def test_a_summarise_directory_whose_overrides_are_a_mapping_is_one_line(tmp_path):
-    job = tmp_path / "grid" / "0" / ".hydra"
-    job.mkdir(parents=True)
-    (job / "overrides.yaml").write_text("behaviour.slots: 2\n")  # Hydra writes a list of key=value strings
-    out = _nao_lab(f"hydra.run.dir={tmp_path / 's'}", "mode=summarise", f"summarise.dir={tmp_path / 'grid'}")
-    _one_line(out, "overrides.yaml: not a list of overrides (a dict)")
+def test_a_summarise_directory_whose_overrides_are_a_mapping_is_one_line(refused):
+    _one_line(refused["summarise"][0], "overrides.yaml: not a list of overrides (a dict)")
 
 
-def test_an_fcp_file_with_an_angle_past_a_turn_is_one_line(tmp_path):
-    bad = tmp_path / "bad_fcp.xml"
-    bad.write_text('<behavior description="x" auto_head="0"><slot delta="0.2"><move id="2" angle="1e9"/></slot></behavior>')
-    out = _nao_lab(f"hydra.run.dir={tmp_path / 'e'}", "mode=evaluate", f"behaviour.file={bad}", "evaluate.trials=1")
-    _one_line(out, "angle 1e+09 of id 2 is beyond +-360 deg")
+def test_an_fcp_file_with_an_angle_past_a_turn_is_one_line(refused):
+    _one_line(refused["fcp_angle"][0], "angle 1e+09 of id 2 is beyond +-360 deg")
 
 
 def test_the_committed_json_records_are_strict():

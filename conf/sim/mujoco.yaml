@@ -1,11 +1,10 @@
 # MuJoCo: the same robot built as MJCF in code, the server's ODE motor and contact laws solved on
 # MuJoCo's constraint rows, one 0.02 s step a cycle as the server (nao_lab/sim/mujoco_backend.py).
 # The fast and faithful engine: README, "Engines".
+# sim.cycle, the league's agent cycle, is a fact of the league (nao_lab/robot/facts.py CYCLE), not a preset's.
 defaults:
   - /schema/sim/mujoco@_here_
 engine: mujoco          # the physics engine (nao_lab/sim/engines.py)
-cycle: 0.02             # s, the league's agent cycle (50 Hz)
-time_step: 0.02         # s per physics step: one a cycle, as the server (one dWorldStep of 0.02 s); must divide the cycle
 solver_iterations: 50   # the constraint solver's iterations per step
 friction: 7.0           # Coulomb mu with contacts=soft, standing in for the server's slip law (contacts=ode: the server's own)
 drag: bodies            # the server's drag: bodies (each body) | lumped (on the torso) | off

@@ -1,8 +1,8 @@
 # pybullet, the faithful preset: the settings that best match the league server (make fidelity).
+# sim.cycle, the league's agent cycle, is a fact of the league (nao_lab/robot/facts.py CYCLE), not a preset's.
 defaults:
   - /schema/sim/pybullet@_here_
 engine: pybullet        # the physics engine (nao_lab/sim/engines.py): pybullet
-cycle: 0.02             # s, the league's agent cycle (50 Hz); the server takes one ODE step per cycle
 time_step: 0.005        # s per physics substep; must divide the cycle (0.005 x 4: fidelity_notes.md)
 solver_iterations: 50   # Bullet's iterative solver; 10 breaks the replays, 200 changes little
 lateral_friction: 5.0   # Coulomb mu of robot and ball on the ground; high, as the server's is unlimited (make fidelity: 0.5 -> 5 stands the back get-up; 10 moves the sweep further off)

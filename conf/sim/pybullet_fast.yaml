@@ -1,8 +1,8 @@
 # pybullet, the fast preset: the fastest settings that stay physically sound (make bench).
+# sim.cycle, the league's agent cycle, is a fact of the league (nao_lab/robot/facts.py CYCLE), not a preset's.
 defaults:
   - /schema/sim/pybullet@_here_
 engine: pybullet        # the physics engine (nao_lab/sim/engines.py): pybullet
-cycle: 0.02             # s, the league's agent cycle (50 Hz)
 time_step: 0.01         # s per physics substep (2 per cycle): half the cost of the faithful preset
 solver_iterations: 30   # Bullet's iterative solver iterations per substep (fewer: faster, more penetration; make bench sweeps it)
 lateral_friction: 5.0   # Coulomb mu of robot and ball on the ground, as the faithful preset

@@ -9,8 +9,9 @@ chooses another, as do ``referee=`` and ``server=``.
 
 import gymnasium as gym
 
+from nao_lab.robot import facts as F
+
 ENV_ID = "NaoLab/Nao-v0"
-CYCLE = 0.02  # s, the league's agent cycle (conf/sim/*.yaml cycle)
 KICK_TIMEOUT = 15.0  # s, conf/task/kick.yaml timeout (tests compare)
 ENV_IDS = {
     ENV_ID: ("nao_lab.envs.nao_env:NaoEnv", 10.0),
@@ -24,4 +25,4 @@ def register_envs() -> None:
     for env_id, (entry, seconds) in ENV_IDS.items():
         if env_id not in gym.registry:
             # the environment truncates itself (max_cycles), so its recorders see the end on time
-            gym.register(id=env_id, entry_point=entry, kwargs={"max_cycles": round(seconds / CYCLE)})
+            gym.register(id=env_id, entry_point=entry, kwargs={"max_cycles": round(seconds / F.CYCLE)})

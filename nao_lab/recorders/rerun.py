@@ -152,10 +152,11 @@ def _reachable(url: str, timeout: float = 3.0) -> None:
 _STUCK: list = []  # streams whose close did not finish: the process must not wait on them at exit
 
 
-def close_stream(rec, timeout: float) -> None:
-    """Send what is left and close; a viewer that has gone away (or hangs) is a warning after about
-    ``timeout`` seconds (``recorder.flush_timeout``), never a wait for ever. The SDK's calls block
-    in native code, deaf to signals: they run in a thread this one waits for, signals answered."""
+def close_stream(rec, timeout: float, grace: float = 10.0) -> None:
+    """Send what is left and close; a viewer that has gone away (or hangs) is a warning after
+    ``timeout`` seconds (``recorder.flush_timeout``) and ``grace`` more (the SDK gives a lost
+    connection 5 s to go), never a wait for ever. The SDK's calls block in native code, deaf to
+    signals: they run in a thread this one waits for, signals answered."""
     import threading
 
     failure: list[str] = []
@@ -173,14 +174,14 @@ def close_stream(rec, timeout: float) -> None:
     worker = threading.Thread(target=close, name="rerun-close", daemon=True)
     worker.start()
     try:
-        worker.join(timeout + 10.0)  # the SDK gives a lost connection 5 s more to go
+        worker.join(timeout + grace)
     except BaseException:  # a Ctrl-C meanwhile: the run ends, without waiting on the SDK at exit
         _STUCK.append(rec)
         raise
     if worker.is_alive():
         _STUCK.append(rec)
         log.warning("recorder: the viewer took the recording's last data for %.0f s without answering; it is dropped",
-                    timeout + 10.0)
+                    timeout + grace)
     elif failure:
         log.warning("recorder: the recording's last data could not be sent (%s); it is dropped", failure[0])
 

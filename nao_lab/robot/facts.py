@@ -121,7 +121,7 @@ SURFACE_FIELD = (0.2, None, 5e-3)
 SURFACE_BALL = (0.5, 0.05, 0.6)
 WORLD_CFM = 1e-5  # spark.rb $physicsGlobalCFM: every joint row, the motors included
 CONTACT_SURFACE_LAYER = 0.001  # m of penetration ODE leaves uncorrected (spark.rb)
-SERVER_STEP = 0.02  # s: one dWorldStep per cycle (odeworld.cpp)
+CYCLE = 0.02  # s: the league's agent cycle (50 Hz), the server's one dWorldStep per cycle (odeworld.cpp)
 
 
 def mix_surfaces(a: tuple, b: tuple) -> tuple[float, float, float]:

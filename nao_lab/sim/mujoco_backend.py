@@ -57,8 +57,8 @@ class MujocoSettings:
     """Physics knobs of one MuJoCo world: the ``sim`` group's schema for ``sim=mujoco``."""
 
     engine: str = "mujoco"  # the backend (nao_lab.sim.engines)
-    cycle: float = 0.02  # s, the league's agent cycle
-    time_step: float = 0.02  # s per physics step (the server: one 0.02 s step a cycle); must divide the cycle
+    cycle: float = F.CYCLE  # s, the league's agent cycle
+    time_step: float = F.CYCLE  # s per physics step (the server: one 0.02 s step a cycle); must divide the cycle
     solver_iterations: int = 50  # the constraint solver's iterations per step
     friction: float = 7.0  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
     drag: Drag = Drag.bodies  # the server's drag: bodies | lumped | off

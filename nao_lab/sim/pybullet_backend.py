@@ -54,7 +54,7 @@ class PybulletSettings:
     faithful preset's (``conf/sim/pybullet.yaml``, which documents each; tests compare)."""
 
     engine: str = "pybullet"  # the backend (nao_lab.sim.engines)
-    cycle: float = 0.02
+    cycle: float = F.CYCLE
     time_step: float = 0.005
     solver_iterations: int = 50
     lateral_friction: float = 5.0

@@ -16,8 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT
-from tests.test_cli import NAO_LAB, TINY, _run
+from tests.test_cli import TINY, _run
 
 
 def _rows(path):
@@ -135,20 +134,35 @@ def test_connect_to_nothing_or_to_a_silent_peer_is_one_line_at_the_start(tmp_pat
     assert "Traceback" not in out.stderr
 
 
-def test_a_viewer_that_hangs_mid_run_costs_the_flush_timeout_not_the_run(tmp_path):
-    peer = _Peer(settings=True)  # passes the start-up check, then never takes the data
+class _HungStream:
+    """A recording stream whose viewer never answers: flush times out, disconnect blocks."""
+
+    def __init__(self) -> None:
+        self.released = threading.Event()
+
+    def flush(self, timeout_sec: float) -> None:
+        raise RuntimeError("Flush timed out - not all log messages were sent")
+
+    def disconnect(self) -> None:
+        self.released.wait()  # for ever, as the SDK's with a viewer that holds the connection open
+
+
+def test_a_viewer_that_hangs_costs_the_flush_timeout_not_the_run(caplog):
+    """The close gives up after recorder.flush_timeout and its grace, and says so (a real process
+    with a hung viewer: tests/test_untrusted_input.py, which also sends it SIGTERM meanwhile)."""
+    from nao_lab.recorders import rerun as recorder
+
+    hung = _HungStream()
     t0 = time.monotonic()
+    with caplog.at_level("WARNING", logger="nao_lab"):
+        recorder.close_stream(hung, timeout=0.1, grace=0.3)
     try:
-        proc = subprocess.run([*NAO_LAB, f"hydra.run.dir={tmp_path}", *REPLAY, "recorder.flush_timeout=1",
-                               f"recorder.url=rerun+http://127.0.0.1:{peer.port}/proxy"], cwd=ROOT, capture_output=True,
-                              text=True, timeout=120)
+        assert time.monotonic() - t0 < 5.0
+        assert recorder.stuck()  # the command line then exits past the SDK's own shutdown
+        assert "without answering; it is dropped" in caplog.text
     finally:
-        peer.close()
-    text = proc.stdout + proc.stderr
-    assert proc.returncode == 0, text[-2000:]
-    assert "recorder: the viewer took the recording's last data" in text and "it is dropped" in text
-    assert len(json.loads((tmp_path / "replay.json").read_text())["outcomes"]) == 1  # the episode played and is kept
-    assert time.monotonic() - t0 < 100  # the flush timeout and the SDK's 10 s, not for ever
+        hung.released.set()
+        recorder._STUCK.clear()
 
 
 def test_a_real_viewer_passes_the_start_up_check(tmp_path):
