@@ -11,7 +11,7 @@ optimiser:
 task:
   time_floor: 1.5         # s: a faster stand earns no more, so the search cannot buy speed with falls
 server:                   # the evaluation's noise during the search, so that the result does not need luck
-  beam_noise_xy: 0.01     # m, start position noise
-  beam_noise_angle: 2.0   # deg, start heading noise
-  noise_command: 0.05     # rad/s on every realised speed command
-  noise_joint: 0.2        # deg of joint-sensor noise (the agent's view)
+  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise
+  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise
+  noise_command: ${evaluate.noise_command}  # rad/s on every realised speed command
+  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise (the agent's view)
