@@ -93,7 +93,11 @@ class NotPlain(NaoLabError):
 
 
 class NotTensorFile(NaoLabError):
-    """The file is no torch archive (or a truncated one)."""
+    """The file is no torch archive (or a truncated one); ``reason`` says which, without the path."""
+
+    def __init__(self, where: str, path: Path, reason: str) -> None:
+        super().__init__(f"{where}: {path} {reason}")
+        self.reason = reason
 
 
 def load_tensors(path: Path, where: str) -> dict:
@@ -105,7 +109,7 @@ def load_tensors(path: Path, where: str) -> dict:
 
     data = read_bounded(path, where)
     if not data.startswith(b"PK\x03\x04"):  # torch.save writes a zip archive
-        raise NotTensorFile(f"{where}: {path} is not a torch file")
+        raise NotTensorFile(where, path, "is not a torch file")
     try:
         out = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as err:  # an object outside plain data: never built
@@ -114,10 +118,10 @@ def load_tensors(path: Path, where: str) -> dict:
         raise NotPlain(f"{where}: {path} holds more than tensors and plain data ({what[:160]}): refused unread") from None
     except Exception as err:  # a truncated or damaged archive
         first = str(err).strip().splitlines()
-        raise NotTensorFile(f"{where}: {path} is not a readable torch file ({type(err).__name__}"
-                       f"{': ' + first[0][:160] if first else ''})") from None
+        raise NotTensorFile(where, path, f"is not a readable torch file ({type(err).__name__}"
+                            f"{': ' + first[0][:160] if first else ''})") from None
     if not isinstance(out, dict):
-        raise NotTensorFile(f"{where}: {path} does not hold a record (a {type(out).__name__})")
+        raise NotTensorFile(where, path, f"does not hold a record (a {type(out).__name__})")
     return out
 
 

@@ -19,12 +19,14 @@ from __future__ import annotations
 
 import copy
 import logging
+from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from nao_lab.config import SCHEMAS, from_attribute, settings, task_schema, to_attribute, typed
 from nao_lab.errors import NaoLabError
+from nao_lab.plain_files import read_bounded
 
 log = logging.getLogger("nao_lab")
 IDENTITY = {"task.name": "task", "robot.type_id": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
@@ -151,10 +153,6 @@ def check_own_run(run_dir, stored_yaml: str, what: str) -> None:
     """The checkpoint (``what``) is this directory's run: its config agrees with the one Hydra wrote
     when the directory's run began (``.hydra/config.yaml``; a resume writes its own beside it),
     budget and recorder aside. A checkpoint copied in from another run is refused in one line."""
-    from pathlib import Path
-
-    from nao_lab.plain_files import read_bounded
-
     path = Path(run_dir) / ".hydra" / "config.yaml"
     if not path.exists():  # a run not started by the command line (a test's, a script's): nothing to hold it to
         return

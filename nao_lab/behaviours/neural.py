@@ -193,6 +193,11 @@ class NeuralBehaviour:
     def load(path: str | Path, key: str = "behaviour.checkpoint") -> "NeuralBehaviour":
         """A policy file (or a checkpoint holding one); a missing, malformed or unsafe one is one
         line naming the setting ``key`` that gave it."""
+        return NeuralBehaviour.from_record(NeuralBehaviour.read(path, key).get("policy"), f"{key}={path}", str(path))
+
+    @staticmethod
+    def read(path: str | Path, key: str) -> dict:
+        """A policy file's (or checkpoint's) whole record, plain data; one line naming ``key`` otherwise."""
         from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors
 
         p = Path(path)
@@ -200,13 +205,12 @@ class NeuralBehaviour:
             raise NaoLabError(f"{key}={path}: no such file (a policy.pt or checkpoint.pt of an "
                               "optimiser=ppo run)")
         try:
-            data = load_tensors(p, f"{key}={path}")
+            return load_tensors(p, f"{key}={path}")
         except NotPlain as err:
             raise NaoLabError(f"{err}; a policy file written before format 3 that you trust converts with: "
                               f"python -m nao_lab.behaviours.convert {path}") from None
         except NotTensorFile as err:
-            raise NaoLabError(f"{key}={path}: not a policy file ({str(err).rsplit(': ', 1)[-1]})") from None
-        return NeuralBehaviour.from_record(data.get("policy"), f"{key}={path}", str(path))
+            raise NaoLabError(f"{key}={path}: not a policy file ({path} {err.reason})") from None
 
     @staticmethod
     def from_record(policy, where: str, source: str = "") -> "NeuralBehaviour":

@@ -284,14 +284,14 @@ class PpoRun:
         from nao_lab.config import project_path
 
         file = project_path(path)
-        behaviour = NeuralBehaviour.load(file, "optimiser.init_policy")  # one line for a missing or foreign file
+        data = NeuralBehaviour.read(file, "optimiser.init_policy")  # one line for a missing, foreign or unsafe file
+        behaviour = NeuralBehaviour.from_record(data.get("policy"), f"optimiser.init_policy={path}", str(file))
         if (behaviour.shape.observations, behaviour.shape.actions, tuple(behaviour.shape.hidden)) != \
                 (self.shape.observations, self.shape.actions, tuple(self.shape.hidden)):
             raise NaoLabError(f"optimiser.init_policy={path}: its networks ({behaviour.shape.observations} observations, "
                               f"hidden {list(behaviour.shape.hidden)}, {behaviour.shape.actions} actions) do not fit "
                               f"this run's ({self.shape.observations}, {list(self.shape.hidden)}, {self.shape.actions})")
         self.actor_body.load_state_dict({k: torch.as_tensor(v) for k, v in behaviour.weights.items()})
-        data = load_tensors(file, f"optimiser.init_policy={path}")  # read above: plain data
         if "critic" in data:  # a checkpoint: its value network too (the same shape: checked above)
             self.critic.load_state_dict(data["critic"])
             prefix = "module.0.module.1."  # the learned action noise (the policy file has only the body)
