@@ -7,7 +7,7 @@ defaults:
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
   - task: getup           # the skill: getup | kick | targeted_kick
-  - reward: ${task}      # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2)
+  - optional reward: ${task}  # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2)
   - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
@@ -19,6 +19,7 @@ defaults:
 mode: run                 # run: optimise (task + optimiser) | evaluate: play behaviour.file | replay: play it and record it | summarise: a multirun's table | check: robot summary + passive episode | demo: wave the arms
 seed: 0                   # seeds the demo and check episodes (optimisations use optimiser.seed)
 resume: null              # a run directory: continue its checkpoint (mode=run)
+# modules: [<module>, ...]  further modules to import first: a task of another package registers itself; its task file sets them (tests/conf/task/squat.yaml)
 
 evaluate:                 # mode=evaluate, and the fresh trials of a run's summary
   trials: 200             # episodes played

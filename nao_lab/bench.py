@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import psutil
 
+from nao_lab.paths import ROOT
 from nao_lab.config import preset
 from nao_lab.robot import facts as F
 from nao_lab.plain_files import read_json
@@ -36,7 +37,6 @@ from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.referee import RefereeSettings
 
 log = logging.getLogger("nao_lab.bench")
-ROOT = Path(__file__).resolve().parent.parent
 WORKLOADS = ("standing", "sine")
 SINE_AMPLITUDE = 6.0  # deg around the bent-knee stance (at 8 the squatting robot tips over now and then)
 SINE_FREQUENCY = 1.0  # Hz
@@ -412,9 +412,10 @@ def _raw_policy_env(args) -> float:
     """Cycles/s of the policy's environment alone, stepped with actions drawn as the untrained
     policy draws them (tanh of a Normal of std exp(-0.5)), resetting when an episode ends."""
     cycles, barrier = args
-    from nao_lab.behaviours.neural import make_policy_env, to_targets
+    from nao_lab.behaviours.neural import to_targets
+    from nao_lab.tasks import policy_env
 
-    env = make_policy_env(_ppo_spec())
+    env = policy_env(_ppo_spec())
     rng = np.random.default_rng(0)
     lo, hi = env.action_space.low.astype(float), env.action_space.high.astype(float)
 

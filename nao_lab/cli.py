@@ -12,8 +12,10 @@ from pathlib import Path
 import hydra
 from omegaconf import DictConfig
 
-from nao_lab.config import CONF_DIR, register
+from nao_lab.config import register
+from nao_lab.paths import CONF_DIR
 from nao_lab.errors import NaoLabError
+from nao_lab.experiment import run_experiment
 
 log = logging.getLogger("nao_lab")
 ROOM_NEEDED = 2**20  # bytes a run directory must have free at the start: Hydra's config and the first records
@@ -22,8 +24,6 @@ register()
 
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
 def _main(cfg: DictConfig) -> float | None:
-    from nao_lab.experiment import run_experiment
-
     return reported(run_experiment, cfg)
 
 
@@ -79,7 +79,8 @@ def _check_composes(argv: list[str]) -> None:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
-    overrides = [a for a in argv if not a.lstrip("+~").startswith("hydra.")]
+    # Hydra's own keys are its business, but the search path decides which options exist
+    overrides = [a for a in argv if not a.lstrip("+~").startswith("hydra.") or a.lstrip("+~").startswith("hydra.searchpath")]
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
             try:

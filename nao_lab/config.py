@@ -12,11 +12,11 @@ defaults are the YAML's of the group's default option (``tests/test_config.py`` 
 
 from __future__ import annotations
 
+import importlib
 import json
-from dataclasses import dataclass, field
-from enum import StrEnum
-from pathlib import Path
-from typing import Any, Optional
+from dataclasses import dataclass, field, fields
+from enum import Enum, StrEnum
+from typing import Any, Optional, get_type_hints
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
@@ -25,38 +25,30 @@ from omegaconf.errors import OmegaConfBaseException
 from nao_lab.behaviours.neural import NeuralBehaviourSettings
 from nao_lab.behaviours.settings import BehaviourSettings
 from nao_lab.errors import NaoLabError
+from nao_lab.paths import CONF_DIR
 from nao_lab.optimisers.cma_es import CmaSettings
 from nao_lab.optimisers.ppo_settings import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
-from nao_lab.rewards.getup import GetUpReward, GetUpRewardSettings
-from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.robot.model import RobotSettings
 from nao_lab.settings import check_bounds, coerce_fields, within
 from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
+from nao_lab.sim.engines import settings_class
 from nao_lab.sim.mujoco_backend import MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
-from nao_lab.tasks.getup import GetUpSettings
-from nao_lab.tasks.kick import KickSettings
+from nao_lab.tasks import TASKS, kind
 
-# conf/ sits at the top of the checkout (the design card); an absolute path makes Hydra read it
-# as files whether nao-lab runs from a clone or an editable install.
-ROOT = Path(__file__).resolve().parent.parent
-CONF_DIR = ROOT / "conf"
 
-# the schema of each group option's file: /schema/<key>
+# the schema of each group option's file: /schema/<key> (the tasks' and rewards' from the task
+# registry: ``schemas()``)
 SCHEMAS: dict[str, type] = {
     "robot": RobotSettings,
     "sim/pybullet": PybulletSettings,
     "sim/mujoco": MujocoSettings,
     "server": ServerSettings,
     "referee": RefereeSettings,
-    "task/getup": GetUpSettings,
-    "task/kick": KickSettings,
-    "reward/getup": GetUpRewardSettings,
-    "reward/kick": KickRewardSettings,
     "behaviour": BehaviourSettings,
     "behaviour/neural": NeuralBehaviourSettings,
     "optimiser/cma": CmaSettings,
@@ -64,6 +56,16 @@ SCHEMAS: dict[str, type] = {
     "recorder/none": NoRecorderSettings,
     "recorder/rerun": RerunSettings,
 }
+
+
+def schemas() -> dict[str, type]:
+    """Every group option's schema: ``SCHEMAS`` and each registered task's settings and reward, as
+    its module names them (task/getup, reward/kick, ...)."""
+    out = dict(SCHEMAS)
+    for k in TASKS.values():
+        out[f"task/{k.settings.__module__.rpartition('.')[2]}"] = k.settings
+        out[f"reward/{k.reward.__module__.rpartition('.')[2]}"] = k.reward
+    return out
 
 
 class Mode(StrEnum):
@@ -145,6 +147,7 @@ class Config:
     mode: Mode = Mode.run
     seed: int = within(0, 0, 2**32 - 1)
     resume: Optional[str] = None
+    modules: list[str] = field(default_factory=list)  # further modules to import first (tasks of other packages)
 
 
 def register() -> None:
@@ -153,7 +156,7 @@ def register() -> None:
     cs = ConfigStore.instance()
     cs.store(name="nao_lab_schema", node=_schema(Config))
     # Group schemas live in their own group, so `--help` and error messages list only real choices.
-    for key, cls in SCHEMAS.items():
+    for key, cls in schemas().items():
         group, _, name = key.rpartition("/")
         cs.store(group=f"schema/{group}" if group else "schema", name=name or key, node=_schema(cls))
 
@@ -175,30 +178,35 @@ def _writable(node) -> None:
                 _writable(child)
 
 
-def _group_class(group: str, node: dict) -> type:
-    """The schema of a group's node, told by the key that names its choice."""
-    name = node.get("engine") if group == "sim" else node.get("name")
-    if group == "sim":
-        from nao_lab.sim.engines import settings_class
+def _answers_to(cls: type) -> set[str]:
+    """The choices a group's settings class stands for: its ``name`` field's default, or every
+    value of the Enum that types it (the get-up's rewards, the kicks)."""
+    kind = get_type_hints(cls).get("name")
+    if isinstance(kind, type) and issubclass(kind, Enum):
+        return {m.value for m in kind}
+    return {next(f.default for f in fields(cls) if f.name == "name")}
 
-        return settings_class(name)
-    if group == "task":
-        return GetUpSettings if name == "getup" else KickSettings
-    if group == "reward":
-        return GetUpRewardSettings if name in {r.value for r in GetUpReward} else KickRewardSettings
-    if group == "recorder":
-        return RerunSettings if name == "rerun" else NoRecorderSettings
-    if group == "behaviour":
-        return NeuralBehaviourSettings if name == "neural" else BehaviourSettings
-    optimisers = {"cma": CmaSettings, "ppo": PpoSettings}
-    if name not in optimisers:
-        raise NaoLabError(f"optimiser.name={name!r} is not an optimiser: choose one of {', '.join(optimisers)}")
-    return optimisers[name]
+
+def _group_class(group: str, node: dict) -> type:
+    """The schema of a group's node, told by the key that names its choice (``sim.engine``, else
+    ``name``)."""
+    if group == "sim":
+        return settings_class(node.get("engine"))
+    name = str(node.get("name"))
+    classes = [cls for key, cls in schemas().items() if key.split("/")[0] == group]
+    for cls in classes:
+        if name in _answers_to(cls):
+            return cls
+    options = sorted(set().union(*(_answers_to(c) for c in classes)))
+    raise NaoLabError(f"{group}.name={name!r} is not a choice of {group}: choose one of {', '.join(options)}")
 
 
 def task_schema(name: str) -> type:
     """The settings class of ``task.name`` (the get-up's, or the kicks' shared one)."""
-    return _group_class("task", {"name": name})
+    try:
+        return kind(name).settings
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
 
 
 # keys that older versions wrote into a run's config and that no longer exist (a resumed old run)
@@ -209,9 +217,19 @@ def _drop_removed(data: dict) -> None:
     for node in data.values():
         if isinstance(node, dict):
             node.pop("_target_", None)  # the groups were built by instantiate once
+
     for key in REMOVED_KEYS:
         group, _, name = key.partition(".")
         (data.get(group) or {}).pop(name, None)
+
+
+def _import_modules(modules) -> None:
+    """``modules``: further modules to import first (a task of another package registers itself)."""
+    for module in modules or ():
+        try:
+            importlib.import_module(str(module))
+        except ImportError as err:
+            raise NaoLabError(f"modules: cannot import {module} ({err})") from None
 
 
 def typed(cfg: DictConfig | dict) -> DictConfig:
@@ -220,6 +238,7 @@ def typed(cfg: DictConfig | dict) -> DictConfig:
     data = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True) if isinstance(cfg, DictConfig) else dict(cfg)
     data.pop("hydra", None)
     _drop_removed(data)
+    _import_modules(data.get("modules"))
     base = _schema(Config)
     try:
         for group in ("sim", "task", "reward", "behaviour", "optimiser", "recorder"):
@@ -266,25 +285,12 @@ def _load_preset(group: str, name: str) -> DictConfig:
     for entry in data.pop("defaults", []):
         if isinstance(entry, str) and entry.startswith("/schema/"):
             key = entry[len("/schema/"):].split("@")[0]
-            base = _schema(SCHEMAS[key]) if base is None else OmegaConf.merge(base, _schema(SCHEMAS[key]))
+            cls = schemas()[key]
+            base = _schema(cls) if base is None else OmegaConf.merge(base, _schema(cls))
         elif isinstance(entry, str) and entry != "_self_":
             nested = _load_preset(group, entry)
             base = nested if base is None else OmegaConf.merge(base, nested)
     return OmegaConf.merge(base, data) if base is not None else data
-
-
-def project_path(path: str) -> Path:
-    """A file named in the config: as given, relative to the directory nao-lab was started in
-    (Hydra's ``to_absolute_path``: so in a launched job too), or, if there is nothing there,
-    relative to the checkout (``experiments/...`` from anywhere)."""
-    from hydra.utils import to_absolute_path
-
-    p = Path(path).expanduser()
-    if not p.is_absolute():
-        p = Path(to_absolute_path(str(p)))  # outside a Hydra run: the current directory
-    if p.exists() or not (ROOT / path).exists():
-        return p
-    return ROOT / path
 
 
 def to_attribute(value) -> str:

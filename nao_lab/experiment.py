@@ -10,40 +10,18 @@ import threading
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
-from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.records import write_json
-from nao_lab.robot.model import RobotModel
-from nao_lab.sim.referee import RefereeSettings
-from nao_lab.sim.simulator import ServerSettings
+from nao_lab.skills import evaluate_skill, optimise_skill, replay_skill
+from nao_lab.summarise import summarise_grid
+from nao_lab.worlds import Parts, build_parts, make_env
 
 log = logging.getLogger("nao_lab")
 _LAUNCHER_GONE = threading.Event()  # set in a grid job whose launcher died
-
-
-@dataclass(frozen=True)
-class Parts:
-    """The world's settings, translated from the config once."""
-
-    robot: RobotModel
-    sim: Any  # the engine's settings (nao_lab.sim.engines)
-    server: ServerSettings
-    referee: RefereeSettings
-
-
-def build_parts(cfg: DictConfig) -> Parts:
-    return Parts(robot=settings(cfg.robot).build(), sim=settings(cfg.sim), server=settings(cfg.server),
-                 referee=settings(cfg.referee))
-
-
-def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:
-    return NaoEnv(robot=parts.robot, sim=parts.sim, referee=parts.referee, server=parts.server,
-                  start_pose=start_pose, action_mode=action_mode, ball=ball, task=task)
 
 
 def run_experiment(cfg: DictConfig) -> float | None:
@@ -64,19 +42,19 @@ def _run_mode(cfg: DictConfig) -> float | None:
         settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
         return _check(cfg, build_parts(cfg))
     if cfg.mode == Mode.summarise:
-        from nao_lab.summarise import summarise_grid
-
         summarise_grid(settings(cfg.summarise))
         return None
     if cfg.mode == Mode.demo:
         settings(cfg.demo), settings(cfg.env)
         return _demo(cfg, build_parts(cfg), out_dir)
-    from nao_lab.skills import evaluate_skill, optimise_skill, replay_skill
-
     if cfg.mode == Mode.evaluate:
         return evaluate_skill(cfg, out_dir)
     if cfg.mode == Mode.replay:
         return replay_skill(cfg, out_dir)
+    if cfg.optimiser.name == "ppo" or (cfg.resume and (Path(cfg.resume) / "checkpoint.pt").exists()):
+        from nao_lab.training import train_policy  # torch's 2 s of import only for a PPO run
+
+        return train_policy(cfg, out_dir)
     return optimise_skill(cfg, out_dir)
 
 

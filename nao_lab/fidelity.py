@@ -51,6 +51,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nao_lab.paths import ROOT
 from nao_lab.records import write_json
 from nao_lab.robot import build_robot
 from nao_lab.robot import facts as F
@@ -62,7 +63,6 @@ from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings, Simulator
 
 log = logging.getLogger("nao_lab.fidelity")
-ROOT = Path(__file__).resolve().parent.parent
 TRACES = ROOT.parent / "shared" / "reference" / "simspark_traces"
 STANDING_HEAD = 0.45  # m: a get-up stood when the head ends above this (ZBK head: 0.507 m)
 
@@ -381,7 +381,7 @@ def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: i
     and its ``sim.<key>=<value>`` overrides): noiseless (one trial) and over ``trials`` noisy ones."""
     from hydra import compose, initialize_config_dir
 
-    from nao_lab.cli import CONF_DIR
+    from nao_lab.paths import CONF_DIR
     from nao_lab.config import typed
     from nao_lab.skills import judge
 
@@ -417,7 +417,7 @@ def closed_loop_kicks(sim: str, overrides: list[str], types=range(5), trials: in
     from hydra import compose, initialize_config_dir
 
     from nao_lab.behaviours import xml_io
-    from nao_lab.cli import CONF_DIR
+    from nao_lab.paths import CONF_DIR
     from nao_lab.config import preset, typed
     from nao_lab.skills import judge
 

@@ -1,5 +1,6 @@
 """A run directory's pictures (matplotlib, Agg: no display needed): the search's fitness and
-success rate per generation, an evaluation's distribution, and a grid's curves per setting.
+success rate per generation, a PPO run's learning curves, and a grid's curves per setting (an
+evaluation's distribution is its task's: ``TaskKind.plot``).
 
 Each function reads plain records (generations.csv rows, outcome records) and writes one PNG;
 a failure to draw is logged and never costs the run its results.
@@ -17,7 +18,7 @@ import numpy as np
 log = logging.getLogger("nao_lab")
 
 
-def _pyplot():
+def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")  # before pyplot: no display on a cluster node or in CI
@@ -43,7 +44,7 @@ def plot_fitness(run_dir: Path, title: str = "") -> Path | None:
     g = read_generations(run_dir / "generations.csv")
     if not g or not len(g.get("generation", ())):
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.5))
     x = g["generation"]
     for key, style, colour in (("best", "-", "tab:blue"), ("mean", "--", "tab:orange"), ("median", ":", "tab:purple")):
@@ -61,7 +62,7 @@ def plot_fitness(run_dir: Path, title: str = "") -> Path | None:
     ax.legend(lines, [ln.get_label() for ln in lines], loc="lower right", fontsize=8)
     ax.set_title(title or run_dir.name, fontsize=10)
     ax.grid(alpha=0.3)
-    return _save(fig, run_dir / "fitness.png")
+    return save(fig, run_dir / "fitness.png")
 
 
 def _smooth(x: np.ndarray, y: np.ndarray, n: int = 20) -> tuple[np.ndarray, np.ndarray]:
@@ -77,14 +78,15 @@ def _smooth(x: np.ndarray, y: np.ndarray, n: int = 20) -> tuple[np.ndarray, np.n
     return x, (c[k] - c[lo]) / (k - lo)
 
 
-def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "") -> Path | None:
+def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "", success_first: bool = True,
+                  score_label: str = "score") -> Path | None:
     """``learning.png`` of a PPO run: the training episodes' mean return, and their success rate
-    (or score), per frame (each iteration's, faint, and a running mean over 20 iterations), with
+    (or, for a task whose successes come late (``success_first`` false), its score until one comes), per frame (each iteration's, faint, and a running mean over 20 iterations), with
     the deterministic evaluations' fitness and success rate (or score) on top."""
     p, e = read_generations(progress, "iteration"), read_generations(evaluation, "iteration")
     if not p or not len(p.get("frames", ())):
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, (ax, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     x = p["frames"] / 1e6
     rx, ry = _smooth(x, p["return_mean"], 1)
@@ -102,8 +104,8 @@ def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "") 
         ax.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="lower right")
     else:
         ax.legend(fontsize=8)
-    has_success = np.nanmax(np.nan_to_num(p["success_rate"], nan=0.0)) > 0 or "kick" not in skill
-    key, label = ("success_rate", "success rate (%)") if has_success else ("score_mean", "score (m)")
+    has_success = np.nanmax(np.nan_to_num(p["success_rate"], nan=0.0)) > 0 or success_first
+    key, label = ("success_rate", "success rate (%)") if has_success else ("score_mean", score_label)
     scale = 100.0 if key == "success_rate" else 1.0
     sx, sy = _smooth(x, scale * p[key], 1)
     right.plot(sx, sy, color="tab:green", alpha=0.25)
@@ -115,56 +117,14 @@ def plot_learning(out: Path, progress: Path, evaluation: Path, skill: str = "") 
     right.grid(alpha=0.3)
     right.legend(fontsize=8)
     fig.suptitle(f"PPO {skill}", fontsize=10)
-    return _save(fig, Path(out))
-
-
-def plot_distribution(out: Path, outcomes: list, title: str) -> Path | None:
-    """An evaluation's distribution: a get-up's time to stand (successes) and fall-back outcomes;
-    a kick's distance and direction, and where the balls stopped."""
-    if not outcomes:
-        return None
-    plt = _pyplot()
-    first = outcomes[0]
-    if hasattr(first, "stood"):  # get-up
-        times = [o.dt for o in outcomes if o.stood]
-        fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4))
-        if times:
-            ax.hist(times, bins=min(40, max(5, len(times) // 10)), color="tab:blue")
-        rate = 100 * len(times) / len(outcomes)
-        ax.set_xlabel("time to stand (s), successful trials")
-        ax.set_ylabel("trials")
-        heights = [[o.final_height for o in outcomes if o.stood == s and math.isfinite(o.final_height)] for s in (True, False)]
-        bx.hist(heights, bins=30, stacked=True, color=["tab:blue", "tab:red"], label=["stood", "did not"])
-        bx.set_xlabel("head height at the episode's end (m)")
-        bx.legend(fontsize=8)
-        fig.suptitle(f"{title}: {rate:.1f}% of {len(outcomes)} trials stood"
-                     + (f", mean {np.mean(times):.3f} s" if times else ""), fontsize=10)
-    else:  # kick
-        ok = [o for o in outcomes if not o.sim_failed]
-        dx = np.array([o.dx for o in ok])
-        dy = np.array([o.dy for o in ok])
-        fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 4))
-        a.hist(dx, bins=30, color="tab:orange")
-        a.set_xlabel("distance dx (m)")
-        a.set_ylabel("trials")
-        b.hist(np.degrees(np.arctan2(dy, dx)), bins=30, color="tab:purple")
-        b.set_xlabel("direction (deg, left positive)")
-        fell = np.array([o.fell for o in ok], bool)
-        c.scatter(dx[~fell], dy[~fell], s=6, label="stood")
-        c.scatter(dx[fell], dy[fell], s=6, color="tab:red", label="fell")
-        c.set_xlabel("dx (m)")
-        c.set_ylabel("dy (m)")
-        c.set_aspect("equal", adjustable="datalim")
-        c.legend(fontsize=8)
-        fig.suptitle(f"{title}: {len(ok)} trials, mean {dx.mean():.2f} m" if len(dx) else title, fontsize=10)
-    return _save(fig, Path(out))
+    return save(fig, Path(out))
 
 
 def plot_grid(out: Path, curves: dict[str, list[dict[str, np.ndarray]]], key: str = "best") -> Path | None:
     """One line per setting (the mean over its seeds) with a band of +- one sd, ``key`` against generation."""
     if not curves:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for label, runs in curves.items():
         runs = [r for r in runs if len(r.get("generation", ()))]
@@ -181,11 +141,11 @@ def plot_grid(out: Path, curves: dict[str, list[dict[str, np.ndarray]]], key: st
     ax.set_ylabel(f"{key} fitness")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    return _save(fig, Path(out))
+    return save(fig, Path(out))
 
 
-def _save(fig, path: Path) -> Path | None:
-    plt = _pyplot()
+def save(fig, path: Path) -> Path | None:
+    plt = pyplot()
     try:
         fig.tight_layout()
         fig.savefig(path, dpi=110)

@@ -27,21 +27,27 @@ from omegaconf.errors import OmegaConfBaseException
 from nao_lab.errors import NaoLabError
 from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_grid, read_generations
+from nao_lab.tasks import TASKS
 
 log = logging.getLogger("nao_lab")
 
-# (column, the record's key, scale, format): the figures a row reports when any job has them
-FIGURES = [
-    ("success (%)", "success_rate", 100.0, "{:.1f}"),
-    ("time to stand (s)", "duration_mean", 1.0, "{:.3f}"),
+# (column, the record's key, scale, format) of a run's own figures, after its task's
+RUN_FIGURES = [
     ("first success gen", "first_success_generation", 1.0, "{:.1f}"),
-    ("distance (m)", "distance_mean", 1.0, "{:.2f}"),
-    ("falls (%)", "fall_rate", 100.0, "{:.1f}"),
     ("fouls / trial", "fouls_mean", 1.0, "{:.3f}"),
     ("result fitness", "result_fitness_mean", 1.0, "{:.3f}"),
     ("generations", "total_generations", 1.0, "{:.0f}"),
     ("wall time (s)", "wall_time", 1.0, "{:.0f}"),
 ]
+
+
+def figures() -> list[tuple[str, str, float, str]]:
+    """The columns a row may report (each when any job has it): every task's table, then the run's."""
+    seen: dict[str, tuple[str, str, float, str]] = {}
+    for k in TASKS.values():
+        for f in k.table:
+            seen.setdefault(f.key, (f.label, f.key, f.scale, f.fmt))
+    return list(seen.values()) + RUN_FIGURES
 
 
 @dataclass
@@ -132,7 +138,7 @@ def summarise_grid(s: SummariseSettings) -> dict:
     groups: dict[tuple, list[Job]] = {}
     for j in jobs:
         groups.setdefault(tuple(j.overrides.get(k, "") for k in setting_keys), []).append(j)
-    present = [f for f in FIGURES if any(j.record and j.record.get(f[1]) is not None for j in jobs)]
+    present = [f for f in figures() if any(j.record and j.record.get(f[1]) is not None for j in jobs)]
     rows = []
     for setting, members in groups.items():
         done = [j for j in members if j.record is not None]

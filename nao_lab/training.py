@@ -9,22 +9,18 @@ from pathlib import Path
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from nao_lab.behaviours.neural import ActionMode, NeuralBehaviour
-from nao_lab.config import project_path, settings, typed
+from nao_lab import tasks
+from nao_lab.behaviours.neural import ActionMode
+from nao_lab.config import settings
 from nao_lab.errors import NaoLabError
-from nao_lab.experiment import build_parts
 from nao_lab.optimisers.cma_es import summarise_trials
-from nao_lab.optimisers.evaluator import make_evaluator
+from nao_lab.optimisers.imitation import load_teachers, references
 from nao_lab.optimisers.ppo import PpoRun, PpoSettings
 from nao_lab.records import write_json
-from nao_lab.replay import check_own_run, command_line, made_before, override_keys, restore_run_config
-from nao_lab.skills import SKILL, figures_line, play_trials, world_spec, worker_count
+from nao_lab.replay import check_own_run, command_line, restore_run_config
+from nao_lab.worlds import build_parts, make_evaluator, play_trials, world_spec, worker_count
 
 log = logging.getLogger("nao_lab")
-# what a policy's world is: taken from its file unless this command line sets it
-WORLD_GROUPS = ("robot", "sim", "server", "referee", "task", "reward")
-
-
 def train_policy(cfg: DictConfig, out_dir: Path) -> float:
     checkpoint = None
     if cfg.resume:  # the run's own config, the budget from this command line
@@ -38,18 +34,14 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
     parts = build_parts(cfg)
     spec, eval_spec = policy_worlds(cfg, parts, o)
     if o.teachers and checkpoint is None:  # their mistakes before any network is built
-        from nao_lab.optimisers.imitation import load_teachers
-
         teachers = load_teachers(o.teachers, spec.task, parts.robot)
         if o.action_mode == ActionMode.residual:
-            from nao_lab.optimisers.imitation import references
-
             references(teachers, spec.task)
             if spec.task.extra_starts:
                 raise NaoLabError("optimiser.action_mode=residual: task.extra_starts have no reference get-up "
                                   "(a residual policy corrects a get-up from a fall)")
     workers = worker_count(o.workers, "optimiser.workers")
-    skill = SKILL[cfg.task.name]
+    skill = tasks.kind(cfg.task.name).title
     log.info("training a %s policy (%s) with PPO on %s: %d frames per batch, %d worker(s), budget %d frames; results in %s",
              skill, cfg.reward.name, cfg.sim.engine, o.frames_per_batch, workers, o.total_frames, out_dir)
     run = PpoRun(o, spec, eval_spec, out_dir, OmegaConf.to_yaml(cfg), workers, skill)
@@ -73,7 +65,7 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
             evaluator.close()
         record = summarise_trials(spec.task, outs).figures
         record["result_fitness_mean"] = float(np.nanmean([x.fitness for x in outs]))
-        log.info("result (policy.pt): %s", figures_line(record))
+        log.info("result (policy.pt): %s", tasks.describe(spec.task, record))
     record.update(result="policy.pt", total_iterations=run.iteration, frames=run.frames, wall_time=run.wall,
                   imitation_frames=run.imitation_frames,
                   stop=stop, best_evaluation=run.best_eval if np.isfinite(run.best_eval) else None)
@@ -91,43 +83,3 @@ def policy_worlds(cfg: DictConfig, parts, o: PpoSettings):
     return spec, world_spec(cfg, parts, evaluation=True, neural=True, observe_action=o.observe_action)
 
 
-def played_policy(cfg: DictConfig):
-    """(cfg as the policy's world, its parts, the policy, what it records) for ``behaviour.checkpoint``:
-    the world groups come from the file's config, with the keys this command line sets on top
-    (``task.fall=back``); a group this command line chooses (``sim=pybullet``) is its own."""
-    b = settings(cfg.behaviour)
-    if not b.checkpoint:
-        raise NaoLabError("behaviour=neural needs behaviour.checkpoint=<policy.pt>")
-    path = project_path(b.checkpoint)
-    policy = NeuralBehaviour.load(path)
-    made = OmegaConf.to_container(OmegaConf.create(policy.config), resolve=True)
-    mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
-    keys = override_keys(command_line())
-    given = OmegaConf.create(mine)
-    for group in WORLD_GROUPS:
-        if group in made and group not in keys:  # a group chosen anew (task=kick) is the command line's
-            theirs = OmegaConf.create(made_before(made[group]) if group == "sim" else made[group])
-            for key in sorted(k for k in keys if k.startswith(group + ".")):  # a key set on top of the file's
-                OmegaConf.update(theirs, key[len(group) + 1:], OmegaConf.select(given, key), merge=False)
-            mine[group] = OmegaConf.to_container(theirs)
-    played = typed(mine)
-    recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
-    parts = build_parts(played)
-    _check_fits(policy, world_spec(played, parts, neural=True, observe_action=policy.observe_action), path)
-    return played, parts, policy, recorded
-
-
-def _check_fits(policy: NeuralBehaviour, spec, path) -> None:
-    """A policy plays only a world whose observations and actions it was made for (another task or
-    robot type set on the command line may not be)."""
-    from nao_lab.behaviours.neural import make_policy_env
-
-    env = make_policy_env(spec, policy.observe_action)
-    try:
-        n_obs, n_act = env.observation_space.shape[0], env.action_space.shape[0]
-    finally:
-        env.close()
-    if (n_obs, n_act) != (policy.shape.observations, policy.shape.actions):
-        raise NaoLabError(f"behaviour.checkpoint={path}: the policy takes {policy.shape.observations} observations and "
-                          f"gives {policy.shape.actions} actions; this world ({spec.task.name}, robot type "
-                          f"{spec.robot_type}) has {n_obs} and {n_act}")

@@ -25,7 +25,8 @@ def compose():
     from hydra import initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    from nao_lab.config import CONF_DIR, register
+    from nao_lab.config import register
+    from nao_lab.paths import CONF_DIR
 
     register()
 

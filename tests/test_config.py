@@ -12,7 +12,8 @@ import pytest
 from hydra.errors import ConfigCompositionException
 from omegaconf import OmegaConf
 
-from nao_lab.config import CONF_DIR, Config, preset, settings, typed
+from nao_lab.paths import CONF_DIR
+from nao_lab.config import Config, preset, settings, typed
 from tests.conftest import ROOT
 
 GROUPS = ("robot", "sim", "server", "referee", "task", "reward", "behaviour", "optimiser", "recorder")
@@ -78,9 +79,9 @@ def test_the_targeted_kick_is_the_kick_plus_its_target(compose):
 @pytest.mark.parametrize("experiment", EXPERIMENTS)
 def test_every_experiment_builds_its_world_task_and_search_space(compose, experiment):
     from nao_lab.behaviours import xml_io
-    from nao_lab.config import project_path
-    from nao_lab.experiment import build_parts
-    from nao_lab.skills import make_encoding, world_spec
+    from nao_lab.paths import project_path
+    from nao_lab.skills import make_encoding
+    from nao_lab.worlds import build_parts, world_spec
 
     cfg = typed(compose(f"experiment={experiment}"))
     parts = build_parts(cfg)
@@ -122,21 +123,27 @@ def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
 
 
 def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
-    code = ("import gymnasium as gym, nao_lab; "
-            "print(*(gym.spec(i).kwargs['max_cycles'] for i in ('NaoLab/Nao-v0', 'NaoLab/GetUp-v0', 'NaoLab/Kick-v0', 'NaoLab/TargetedKick-v0')))")
+    code = "import gymnasium as gym, nao_lab; print(*(i in gym.registry for i in nao_lab.envs.ENV_IDS))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
-    from nao_lab.envs.registration import KICK_TIMEOUT
+    assert out.stdout.split() == ["True"] * 4
+    import gymnasium as gym
+
     from nao_lab.robot.facts import CYCLE
     from nao_lab.tasks.kick import KickSettings
 
-    from nao_lab.tasks.getup import GetUpSettings
-
     # the cycle is one fact: every engine's preset takes it
-    assert KICK_TIMEOUT == KickSettings().timeout
     assert CYCLE == 0.02 and {preset("sim", p).cycle for p in ("pybullet", "pybullet_fast", "mujoco")} == {CYCLE}
-    assert GetUpSettings().timeout == 10.0
-    assert out.stdout.split() == ["500", "500", "750", "750"]  # 10 s; the get-up's 10 s; the kick's 15 s
+    # a task's id truncates at its task's timeout, the one in its settings: 10 s, 15 s, or what the task says
+    made = [gym.make(i, sim="pybullet_fast", **kw) for i, kw in (("NaoLab/Nao-v0", {}), ("NaoLab/GetUp-v0", {}),
+                                                                 ("NaoLab/Kick-v0", {}), ("NaoLab/TargetedKick-v0", {}),
+                                                                 ("NaoLab/Kick-v0", {"task": KickSettings(timeout=2.0)}))]
+    try:
+        assert [e.unwrapped.max_cycles for e in made] == [500, 500, 750, 750, 100]
+        assert [e.unwrapped.task.settings.name for e in made[2:]] == ["kick", "targeted_kick", "kick"]
+    finally:
+        for e in made:
+            e.close()
 
 
 def test_gymnasium_make_gives_the_faithful_preset_unless_told():

@@ -16,7 +16,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
-from nao_lab.plots import _pyplot, _smooth, read_generations  # noqa: E402
+from nao_lab.plots import pyplot as _pyplot, _smooth, read_generations  # noqa: E402
 
 # run directory -> what it is: the dissertation's setup (curves.png), then the attempts to make it learn (attempts.png)
 RUNS = {

@@ -21,7 +21,9 @@ from typing import Any, Optional
 
 import numpy as np
 
+from nao_lab.behaviours.reference import SlotTeacher
 from nao_lab.errors import NaoLabError
+from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors, plain
 from nao_lab.settings import coerce_fields
 
 # the policy file's layout; a newer one is refused in one line (2: a residual policy's references;
@@ -85,8 +87,6 @@ class ActionMap:
         self.low, self.high = env.action_space.low.astype(float), env.action_space.high.astype(float)
         self._references: dict[str, Any] = {}
         if shape.action_mode == ActionMode.residual:
-            from nao_lab.behaviours.reference import SlotTeacher
-
             self._references = {side: SlotTeacher.from_xml(text, env.robot, f"the policy's {side} reference")
                                 for side, text in shape.references}
         self._reference = None
@@ -198,8 +198,6 @@ class NeuralBehaviour:
     @staticmethod
     def read(path: str | Path, key: str) -> dict:
         """A policy file's (or checkpoint's) whole record, plain data; one line naming ``key`` otherwise."""
-        from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors
-
         p = Path(path)
         if not p.exists():
             raise NaoLabError(f"{key}={path}: no such file (a policy.pt or checkpoint.pt of an "
@@ -233,45 +231,5 @@ class NeuralBehaviour:
 
 def policy_record(shape: PolicyShape, actor, config: str, observe_action: bool) -> dict:
     """What a policy file holds (``NeuralBehaviour.load`` reads it): plain data, weights as tensors."""
-    from nao_lab.plain_files import plain
-
     return plain({"format": POLICY_FORMAT, "shape": asdict(shape), "config": config, "observe_action": observe_action,
                   "weights": {k: v.detach().cpu().clone() for k, v in actor.state_dict().items()}})
-
-
-def make_policy_env(spec, observe_action: bool = False):
-    """The environment a policy acts in for ``spec`` (a ``WorldSpec``): the task's environment
-    (``nao_lab.envs.tasks``) in the spec's world, truncated at the task's timeout."""
-    from nao_lab.envs.tasks import make_getup_env, make_kick_env, make_targeted_kick_env
-    from nao_lab.robot.model import build_robot
-    from nao_lab.tasks.getup import GetUpSettings
-    from nao_lab.tasks.kick import KickName
-
-    if isinstance(spec.task, GetUpSettings):
-        make = make_getup_env
-    else:
-        make = make_targeted_kick_env if spec.task.name == KickName.targeted_kick else make_kick_env
-    return make(spec.task, reward=spec.reward, robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee,
-                server=spec.server, action_mode="targets", max_cycles=max(1, round(spec.task.timeout / spec.sim.cycle)),
-                observe_action=observe_action)
-
-
-class PolicyRunner:
-    """Plays a policy's episodes in one environment; ``run`` returns the task's outcome record,
-    as a slot task's ``run`` does (so the evaluators play either kind)."""
-
-    def __init__(self, env) -> None:
-        self.env = env
-        self._maps: dict[PolicyShape, ActionMap] = {}  # per policy shape played: its references built once
-
-    def run(self, behaviour: NeuralBehaviour, seed: int, target: tuple[float, float] | None = None):
-        env = self.env
-        obs, _ = env.reset(seed=seed, options={"target": target} if target is not None else None)
-        actions = self._maps.get(behaviour.shape)
-        if actions is None:
-            actions = self._maps[behaviour.shape] = ActionMap(behaviour.shape, env)
-        actions.start()
-        while True:
-            obs, _, terminated, truncated, _ = env.step(actions.targets(behaviour.act(obs)))
-            if terminated or truncated:
-                return env.task.outcome

@@ -64,9 +64,9 @@ registers them). The environment truncates itself, rather than through Gymnasium
 | argument | default | meaning |
 |---|---|---|
 | robot | 0 | heterogeneous type 0..4, or a ``RobotModel`` |
-| sim | the faithful preset | physics: a settings object of any engine, or a preset name (``"pybullet_fast"``: ``conf/sim/``) |
-| referee | ``conf/referee/penetration.yaml`` | self-collision rule (mode, tolerance, penalty), or a preset name |
-| server | ``conf/server/league.yaml`` | command delay, beam and sensor noise, blow-up speed, or a preset name |
+| sim | ``PybulletSettings()`` (the faithful preset) | physics: a settings object of any engine (``gymnasium.make`` also takes a preset's name: ``"pybullet_fast"``, ``conf/sim/``) |
+| referee | ``RefereeSettings()`` (``conf/referee/penetration.yaml``) | self-collision rule (mode, tolerance, penalty) |
+| server | ``ServerSettings()`` (``conf/server/league.yaml``) | command delay, beam and sensor noise, blow-up speed |
 | start_pose | "standing_zero" | see Starting State |
 | action_mode | "targets" | see Action Space |
 | ball | False | put a ball in the world (kick tasks) |
@@ -97,9 +97,11 @@ import gymnasium as gym
 import numpy as np
 
 from nao_lab.recorders.hooks import EpisodeHooks
-from nao_lab.recorders.records import CycleRecord, RecordMaker
+from nao_lab.recorders.records import CycleRecord, RecordMaker, outcome_terms
 from nao_lab.robot.model import RobotModel, build_robot
 from nao_lab.sim.engines import make_backend
+from nao_lab.sim.poses import start_pose as check_pose
+from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import Perception, ServerSettings, Simulator
 
@@ -137,26 +139,28 @@ class EnvTask(Protocol):
 
     def terminated(self, perception: Perception) -> bool: ...
 
+    # the finished episode's outcome record (None until one finishes): what its end record carries
+    outcome: Any
+
 
 class NaoEnv(gym.Env):
     metadata = {"render_modes": []}
 
-    def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | str | None = None,
-                 server: ServerSettings | str | None = None, start_pose: str = "standing_zero",
+    def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | None = None,
+                 server: ServerSettings | None = None, start_pose: str = "standing_zero",
                  action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None,
                  max_cycles: int | None = None, observe_action: bool = False) -> None:
-        from nao_lab.config import preset  # the presets are conf/'s files
-
-        def given(group: str, value, default: str):  # a settings object, a preset's name, or the default preset
-            return value if value is not None and not isinstance(value, str) else preset(group, value or default)
-
-        sim, referee, server = given("sim", sim, "pybullet"), given("referee", referee, "penetration"), \
-            given("server", server, "league")
+        for key, value in (("sim", sim), ("referee", referee), ("server", server)):
+            if isinstance(value, str):
+                raise TypeError(f"{key}={value!r}: NaoEnv takes settings objects (nao_lab.config.preset({key!r}, "
+                                f"{value!r}); gymnasium.make takes a preset's name)")
+        # None: the classes' defaults, the faithful engine's (conf/'s default presets: tests compare)
+        sim = PybulletSettings() if sim is None else sim
+        referee = RefereeSettings() if referee is None else referee
+        server = ServerSettings() if server is None else server
         if action_mode not in ACTION_MODES:
             raise ValueError(f"env.action_mode={action_mode!r}: choose one of {', '.join(ACTION_MODES)}")
         self.robot = robot if isinstance(robot, RobotModel) else build_robot(int(robot))
-        from nao_lab.sim.poses import start_pose as check_pose
-
         check_pose(start_pose)
         self.start_pose, self.action_mode, self.task = start_pose, action_mode, task
         if max_cycles is not None and max_cycles < 1:
@@ -167,6 +171,8 @@ class NaoEnv(gym.Env):
         self._open = False  # an episode has begun (on_reset) and not yet ended (on_episode_end)
         self._cycle = 0  # steps since the reset
         self._notes: dict[str, Any] = {}  # what the driving task annotated (slot, target)
+        self._stepping = False  # within step (the task judging it)
+        self._rolled: list[tuple[np.ndarray, np.ndarray]] = []  # the ball rolled out during this step, to record after it
         self._maker: RecordMaker | None = None  # built on the first record: none without recorders
         self._last_record: CycleRecord | None = None
         joints = self.robot.joints
@@ -263,40 +269,55 @@ class NaoEnv(gym.Env):
         self._fouls += len(p.fouls)
         self._cycle += 1
         last = self.max_cycles is not None and self._cycle >= self.max_cycles
-        reward, terms = (0.0, {}) if self.task is None else self.task.reward(p, last)
+        self._stepping = True
+        try:
+            reward, terms = (0.0, {}) if self.task is None else self.task.reward(p, last)
+        finally:
+            self._stepping = False
         terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
         truncated = not terminated and last
         info = self._info(p, terms)
         if self.hooks.recorders:
             self.hooks.after_step(self._record(p, terms))
+            if self._rolled:
+                self._send_rolled()
         if terminated or truncated:
             self.end_episode()
         return self._observe(p), float(reward), bool(terminated), bool(truncated), info
 
     def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
         """The ball rolled on alone (``Simulator.roll_ball``); recorders see each rolled cycle as a
-        ``rollout`` record, the robot held as it was last seen."""
-        if not self.hooks.recorders or self._last_record is None:
+        ``rollout`` record, the robot held as it was last seen, after the step that rolled it (a
+        task rolls it out from within ``step``, while judging that step)."""
+        if not self.hooks.recorders:
             return self.sim.roll_ball(stop_speed, max_cycles)
-        start, cycle = self._cycle, self.sim.cycle
+        rolled: list[tuple[np.ndarray, np.ndarray]] = []
+        out = self.sim.roll_ball(stop_speed, max_cycles, each=lambda pos, vel: rolled.append((pos.copy(), vel.copy())))
+        self._rolled.extend(rolled)
+        if not self._stepping:
+            self._send_rolled()
+        return out
 
-        def each(pos: np.ndarray, vel: np.ndarray) -> None:
-            self._cycle += 1
-            self._last_record = RecordMaker.rolled(self._last_record, self._cycle, self._cycle * cycle, pos, vel)
+    def _send_rolled(self) -> None:
+        if self._last_record is None:
+            self._rolled.clear()
+            return
+        cycle, k = self.sim.cycle, self._cycle  # the robot's world has not moved on: its cycle stays
+        for pos, vel in self._rolled:
+            k += 1
+            self._last_record = RecordMaker.rolled(self._last_record, k, k * cycle, pos, vel)
             self.hooks.after_step(self._last_record)
-
-        try:
-            return self.sim.roll_ball(stop_speed, max_cycles, each=each)
-        finally:
-            self._cycle = start  # the robot's world has not moved on
+        self._rolled.clear()
 
     def end_episode(self, terms: dict[str, float] | None = None) -> None:
         """The episode is over (terminated, truncated, or a task's own loop stopped it, giving
-        its outcome as ``terms``): ``on_episode_end`` fires once, here; later calls, and the next
-        reset, do nothing more."""
+        its outcome as ``terms``; else the task's finished ``outcome``, if any): ``on_episode_end``
+        fires once, here; later calls, and the next reset, do nothing more."""
         if self._open:
             self._open = False
             if self.hooks.recorders:
+                if terms is None and getattr(self.task, "outcome", None) is not None:
+                    terms = outcome_terms(self.task.outcome)
                 record = self._last_record if self._last_record is not None else self._record(self.sim.last)
                 if terms:
                     record = replace(record, reward_terms=dict(terms))

@@ -1,10 +1,10 @@
 """The environment ids, registered with Gymnasium when ``nao_lab`` is imported.
 
-Entry points are strings, so registering imports nothing of the simulator. Each id's time limit
-is its task's episode length at the league's 50 Hz: 10 s for the bare robot and the get-up, the kick's
-``timeout`` (15 s) for the kick environments. ``gymnasium.make(id)`` gives the faithful preset;
-``gymnasium.make(id, sim="pybullet_fast")`` (a preset name of ``conf/``) or a settings object
-chooses another, as do ``referee=`` and ``server=``.
+Entry points are strings (``nao_lab.gym_entry``), so registering imports nothing of the
+simulator. ``NaoLab/Nao-v0`` truncates after 10 s at the league's 50 Hz; a task's id after its
+task's ``timeout`` (``max_cycles=`` says otherwise). ``gymnasium.make(id)`` gives the faithful
+preset; ``gymnasium.make(id, sim="pybullet_fast")`` (a preset name of ``conf/``) or a settings
+object chooses another, as do ``referee=`` and ``server=``.
 """
 
 import gymnasium as gym
@@ -12,17 +12,16 @@ import gymnasium as gym
 from nao_lab.robot import facts as F
 
 ENV_ID = "NaoLab/Nao-v0"
-KICK_TIMEOUT = 15.0  # s, conf/task/kick.yaml timeout (tests compare)
-ENV_IDS = {
-    ENV_ID: ("nao_lab.envs.nao_env:NaoEnv", 10.0),
-    "NaoLab/GetUp-v0": ("nao_lab.envs.tasks:make_getup_env", 10.0),  # conf/task/getup.yaml timeout
-    "NaoLab/Kick-v0": ("nao_lab.envs.tasks:make_kick_env", KICK_TIMEOUT),
-    "NaoLab/TargetedKick-v0": ("nao_lab.envs.tasks:make_targeted_kick_env", KICK_TIMEOUT),
+ENV_IDS = {  # id -> (entry point, kwargs)
+    ENV_ID: ("nao_lab.gym_entry:nao", {"max_cycles": round(10.0 / F.CYCLE)}),
+    "NaoLab/GetUp-v0": ("nao_lab.gym_entry:getup", {}),
+    "NaoLab/Kick-v0": ("nao_lab.gym_entry:kick", {}),
+    "NaoLab/TargetedKick-v0": ("nao_lab.gym_entry:targeted_kick", {}),
 }
 
 
 def register_envs() -> None:
-    for env_id, (entry, seconds) in ENV_IDS.items():
+    for env_id, (entry, kwargs) in ENV_IDS.items():
         if env_id not in gym.registry:
             # the environment truncates itself (max_cycles), so its recorders see the end on time
-            gym.register(id=env_id, entry_point=entry, kwargs={"max_cycles": round(seconds / F.CYCLE)})
+            gym.register(id=env_id, entry_point=entry, kwargs=dict(kwargs))

@@ -38,7 +38,7 @@ from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator
 from nao_lab.plain_files import read_json
-from nao_lab.plots import plot_distribution, plot_fitness
+from nao_lab.plots import plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab.settings import coerce_fields, within
@@ -359,7 +359,7 @@ class CmaRun:
         summary = summarise_trials(self.task_settings, outs[chosen], state, stop)
         if self.settings.summary_trials == 0:
             summary = replace(summary, figures=dict(summary.figures, unjudged="optimiser.summary_trials=0"))
-        plot_distribution(self.out / "summary_trials.png", outs[chosen], f"{self._title()}, result ({chosen})")
+        tasks.kind(self.task_settings).plot(self.out / "summary_trials.png", outs[chosen], f"{self._title()}, result ({chosen})")
         figures = dict(summary.figures, result=chosen, result_fitness_mean=mean[chosen])
         for name in shapes:
             if name != chosen:

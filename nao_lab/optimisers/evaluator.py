@@ -32,14 +32,10 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from nao_lab.behaviours.slots import SlotBehaviour
-from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.errors import NaoLabError
-from nao_lab.robot.model import build_robot
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab import tasks
-from nao_lab.tasks.getup import GetUpSettings
-from nao_lab.tasks.kick import KickSettings
 
 log = logging.getLogger("nao_lab")
 
@@ -52,7 +48,7 @@ class WorldSpec:
     sim: Any  # an engine's settings (nao_lab.sim.engines)
     referee: RefereeSettings
     server: ServerSettings
-    task: GetUpSettings | KickSettings
+    task: Any  # the task's settings (nao_lab.tasks)
     reward: Any = None  # the task's reward settings (None: the task's own default)
     neural: bool = False  # a policy's episodes (its environment task), not a slot behaviour's
     observe_action: bool = False  # neural: the policy observes its previous action
@@ -80,12 +76,8 @@ class Evaluator(Protocol):
 
 def build_task(spec: WorldSpec):
     if spec.neural:
-        from nao_lab.behaviours.neural import PolicyRunner, make_policy_env
-
-        return PolicyRunner(make_policy_env(spec, spec.observe_action))
-    env = NaoEnv(robot=build_robot(spec.robot_type), sim=spec.sim, referee=spec.referee, server=spec.server,
-                 start_pose=spec.task.start_pose, action_mode="targets_all", ball=tasks.needs_ball(spec.task))
-    return tasks.make_task(env, spec.task, spec.reward)
+        return tasks.PolicyRunner(tasks.policy_env(spec, spec.observe_action))
+    return tasks.slot_task(spec)
 
 
 def raised_outcome(spec: WorldSpec, err: BaseException, what: str):
@@ -304,11 +296,3 @@ def machine_cores() -> int:
         return os.cpu_count() or 1
 
 
-def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:
-    """``kind``: ``process`` (this machine's worker processes; one worker: this process) or ``ray``
-    (Ray actors: a local Ray, or the cluster at ``address``)."""
-    if kind == "ray":
-        from nao_lab.optimisers.ray_evaluator import RayEvaluator
-
-        return RayEvaluator(spec, workers, address)
-    return SerialEvaluator(spec) if workers == 1 else ProcessEvaluator(spec, workers)

@@ -21,9 +21,11 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.behaviours import xml_io
-from nao_lab.behaviours.neural import ActionMap, make_policy_env
+from nao_lab.behaviours.neural import ActionMap
 from nao_lab.behaviours.reference import SlotTeacher
 from nao_lab.errors import NaoLabError
+from nao_lab.paths import project_path
+from nao_lab.tasks import policy_env
 from nao_lab.tasks.getup import Fall, GetUpSettings
 
 log = logging.getLogger("nao_lab")
@@ -45,7 +47,6 @@ def load_teachers(paths, task: GetUpSettings, robot) -> list[Teacher]:
                           "to place, not yet played as a policy's teacher)")
     teachers = []
     sides = {Fall.back, Fall.front} if task.fall == Fall.either else {task.fall}
-    from nao_lab.config import project_path
 
     for path in paths:
         p = project_path(path)
@@ -101,7 +102,7 @@ def demonstrate(spec, observe_action: bool, shape, teachers: list[Teacher], epis
     n_eps = stood = 0
     rng = np.random.default_rng(np.random.SeedSequence([seed, 0x1417]))
     for t in teachers:
-        env = make_policy_env(replace(spec, task=replace(spec.task, fall=t.fall)), observe_action)
+        env = policy_env(replace(spec, task=replace(spec.task, fall=t.fall)), observe_action)
         actions = ActionMap(shape, env)
         try:
             for _ in range(episodes):
@@ -124,7 +125,7 @@ def demonstrate(spec, observe_action: bool, shape, teachers: list[Teacher], epis
                     rtg.append(g)
                 ret_all.extend(reversed(rtg))
                 n_eps += 1
-                stood += bool(env.task.outcome.stood)
+                stood += bool(env.task.outcome.success)
         finally:
             env.close()
     return Demonstrations(np.asarray(obs_all, np.float32), np.asarray(act_all, np.float32),

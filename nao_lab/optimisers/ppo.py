@@ -35,11 +35,18 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from nao_lab.behaviours.neural import (ActionMode, Distribution, NeuralBehaviour, PolicyRunner, PolicyShape, make_networks,
-                                       make_policy_env, policy_record)
+from nao_lab.behaviours.neural import ActionMode, Distribution, NeuralBehaviour, PolicyShape, make_networks, policy_record
+from nao_lab.behaviours.networks import SamplingPolicy
 from nao_lab.errors import NaoLabError
+from nao_lab.optimisers.imitation import clone, demonstrate, load_teachers, references
+from nao_lab.optimisers.torch_env import NaoTorchEnv, outcome_figures
+from nao_lab.paths import project_path
 from nao_lab.optimisers.ppo_settings import Logger, PpoSettings  # noqa: F401  (PpoSettings: this optimiser's)
 from nao_lab.plain_files import load_tensors, save_tensors
+from nao_lab.plots import plot_learning
+from nao_lab.robot.model import build_robot
+from nao_lab import tasks
+from nao_lab.tasks import PolicyRunner, policy_env
 
 log = logging.getLogger("nao_lab")
 CHECKPOINT = "checkpoint.pt"
@@ -59,8 +66,6 @@ class EnvMaker:
         self.spec, self.observe_action, self.seed, self.envs, self.shape = spec, observe_action, seed, envs, shape
 
     def __call__(self):
-        from nao_lab.optimisers.torch_env import NaoTorchEnv
-
         torch.set_num_threads(1)  # a worker's policy is small: threads only contend for the 2 cores
         return NaoTorchEnv(self.spec, self.observe_action, self.seed, self.envs, self.shape)
 
@@ -86,7 +91,7 @@ class PpoRun:
         self.config_yaml, self.workers, self.skill = config_yaml, workers, skill
         torch.set_num_threads(1)
         torch.manual_seed(o.seed)
-        probe = make_policy_env(spec, o.observe_action)
+        probe = policy_env(spec, o.observe_action)
         self.obs_dim, self.act_dim = probe.observation_space.shape[0], probe.action_space.shape[0]
         probe.close()
         self.shape = o.shape(self.obs_dim, self.act_dim, self._references())
@@ -101,9 +106,6 @@ class PpoRun:
         its policy file."""
         if self.o.action_mode != ActionMode.residual:
             return ()
-        from nao_lab.optimisers.imitation import load_teachers, references
-        from nao_lab.robot.model import build_robot
-
         return references(load_teachers(self.o.teachers, self.spec.task, build_robot(self.spec.robot_type)),
                           self.spec.task)
 
@@ -127,8 +129,6 @@ class PpoRun:
             distribution_class=TanhNormal if tanh else IndependentNormal,
             distribution_kwargs={"low": -1.0, "high": 1.0} if tanh else {}, return_log_prob=True)
         self.scale = scale
-        from nao_lab.behaviours.networks import SamplingPolicy
-
         self.sampler = SamplingPolicy(self.actor_body, scale, tanh)
         self.critic = ValueOperator(critic_body, in_keys=["observation"])
         self.loss = ClipPPOLoss(self.actor, self.critic, clip_epsilon=o.clip, entropy_bonus=o.entropy > 0,
@@ -281,7 +281,6 @@ class PpoRun:
     def start_from(self, path: str) -> None:
         """``optimiser.init_policy``: the networks of an earlier run (a checkpoint's critic too, and
         the normaliser's statistics); one line if the file does not fit these networks."""
-        from nao_lab.config import project_path
 
         file = project_path(path)
         data = NeuralBehaviour.read(file, "optimiser.init_policy")  # one line for a missing, foreign or unsafe file
@@ -302,9 +301,6 @@ class PpoRun:
         """The warm start (``optimiser.teachers``; nao_lab/optimisers/imitation.py): demonstrations,
         cloning, DAgger rounds; ``imitation.csv`` gets a row per epoch, ``evaluation.csv`` the
         clone's evaluation at iteration 0, and a checkpoint keeps the clone (a resume starts there)."""
-        from nao_lab.optimisers.imitation import clone, demonstrate, load_teachers
-        from nao_lab.robot.model import build_robot
-
         o = self.o
         teachers = load_teachers(o.teachers, self.spec.task, build_robot(self.spec.robot_type))
         gen = torch.Generator().manual_seed(o.seed)
@@ -412,14 +408,12 @@ class PpoRun:
 
     def evaluate(self) -> dict:
         """The deterministic policy over seeds 0..eval_episodes-1 of the training world."""
-        env = make_policy_env(self.spec, self.o.observe_action)
+        env = policy_env(self.spec, self.o.observe_action)
         runner, b = PolicyRunner(env), self.behaviour()
         try:
             outs = [runner.run(b, seed) for seed in range(self.o.eval_episodes)]
         finally:
             env.close()
-        from nao_lab.optimisers.torch_env import outcome_figures
-
         figs = np.array([outcome_figures(x) for x in outs], float)
         score = figs[:, 1][np.isfinite(figs[:, 1])]
         row = {"iteration": self.iteration, "frames": self.frames, "episodes": len(outs),
@@ -437,10 +431,9 @@ class PpoRun:
         return row
 
     def finish(self, stop: str | None) -> PpoSummary:
-        from nao_lab.plots import plot_learning
-
+        kind = tasks.kind(self.spec.task)
         plot_learning(self.out_dir / "learning.png", self.out_dir / "progress.csv", self.out_dir / "evaluation.csv",
-                      self.skill)
+                      kind.title, kind.success_first, kind.score_label)
         return PpoSummary({"stop": stop}, self.iteration, self.frames)
 
 

@@ -24,7 +24,8 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from nao_lab.behaviours.neural import ActionMap, PolicyShape, make_policy_env
+from nao_lab.behaviours.neural import ActionMap, PolicyShape
+from nao_lab.tasks import policy_env
 
 EPISODE_KEYS = ("episode_return", "episode_length", "success", "score", "fouls")
 
@@ -33,19 +34,16 @@ def outcome_figures(outcome) -> tuple[float, float, float]:
     """(success, score, fouls) of a task's outcome record (see the module's docstring)."""
     if outcome is None:
         return 0.0, math.nan, 0.0
-    if hasattr(outcome, "stood"):
-        return float(outcome.stood), float(outcome.dt) if outcome.stood else math.nan, float(outcome.fouls)
-    score = outcome.error if outcome.target is not None else outcome.dx
-    return float(outcome.success), float(score), float(outcome.fouls)
+    return float(outcome.success), float(outcome.score), float(outcome.fouls)
 
 
 class NaoTorchEnv(EnvBase):
-    """``envs`` copies of ``make_policy_env(spec, observe_action)`` under TorchRL, batch size [envs]."""
+    """``envs`` copies of ``policy_env(spec, observe_action)`` under TorchRL, batch size [envs]."""
 
     def __init__(self, spec, observe_action: bool = False, seed: int = 0, envs: int = 1,
                  shape: PolicyShape | None = None) -> None:
         super().__init__(device="cpu", batch_size=torch.Size([envs]))
-        self.envs = [make_policy_env(spec, observe_action) for _ in range(envs)]
+        self.envs = [policy_env(spec, observe_action) for _ in range(envs)]
         first = self.envs[0]
         n_obs, n_act = first.observation_space.shape[0], first.action_space.shape[0]
         shape = shape or PolicyShape(n_obs, n_act)  # the policy's action mapping (None: onto the ranges)

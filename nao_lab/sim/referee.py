@@ -33,6 +33,7 @@ from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
 from nao_lab.settings import coerce_fields
+from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim._sat_kernel import judge_pairs
 
 class RefereeMode(StrEnum):
@@ -145,7 +146,6 @@ class SelfCollisionReferee:
     def _allowances(self, robot: RobotModel, boxes) -> np.ndarray:
         if self.settings.mode != "penetration":
             return np.zeros(len(self.pair_names))
-        from nao_lab.sim.poses import named_joint_angles  # poses depend on the referee's robot only
 
         worst = np.zeros(len(self.pair_names))
         for pose in self.settings.allowance_poses:

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from enum import StrEnum
+from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
@@ -27,10 +28,11 @@ from nao_lab.envs.nao_env import NaoEnv, Term
 from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, GetUpTrace, joint_speed_cost,
                                    upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
-from nao_lab.recorders.records import outcome_terms
+from nao_lab.plots import pyplot, save
 from nao_lab.settings import choices, coerce_fields, within
 from nao_lab.sim.poses import Pose, StartPoseName, named_joint_angles
 from nao_lab.stats import wilson_interval
+from nao_lab.tasks.kind import Figure, Motion, TaskKind
 
 
 class Fall(StrEnum):
@@ -109,6 +111,19 @@ class GetUpSettings:
     def ball(self) -> bool:
         return False
 
+    # what the rest of nao-lab asks of any task's settings (nao_lab.tasks)
+    targeted = False  # no target per trial
+    behaviour_pose = None  # a behaviour starts from the fall, not from a pose of the task's
+
+    @property
+    def draws(self) -> bool:
+        """Does the task itself draw anything per trial (beside the server's noise)? A fall does not."""
+        return False
+
+    def noiseless(self) -> "GetUpSettings":
+        """These settings without the task's own noise (it has none)."""
+        return self
+
 
 @dataclass(frozen=True)
 class GetUpOutcome:
@@ -129,6 +144,11 @@ class GetUpOutcome:
     @property
     def success(self) -> bool:
         return self.stood
+
+    @property
+    def score(self) -> float:
+        """The time to stand (s) of a trial that stood (NaN otherwise): a learning curve's score."""
+        return float(self.dt) if self.stood else math.nan
 
 
 def summarise(outs: list[GetUpOutcome]) -> dict:
@@ -244,78 +264,58 @@ def check_settings(s: GetUpSettings, neural: bool = False) -> None:
 
 
 class GetUpTask:
-    """Runs get-up episodes of slot behaviours in one environment (one world)."""
+    """Plays slot behaviours through the get-up's episode (``GetUpEpisode``) in one environment,
+    every joint driven (``tasks.slot_env``): the behaviour's slots, then the move to ``after_pose``
+    and its hold. The episode judges and scores; this only chooses each cycle's targets."""
 
-    def __init__(self, env: NaoEnv, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
-        self.reward = check_reward(GetUpRewardSettings() if reward is None else reward)
-        if env.action_mode != "targets_all":
-            raise ValueError("the get-up task drives every joint: build its NaoEnv with action_mode='targets_all'")
-        self.env, self.settings = env, settings
+    def __init__(self, env: NaoEnv) -> None:
+        if env.action_mode != "targets_all" or not isinstance(env.task, GetUpEpisode):
+            raise ValueError("a slot get-up drives every joint through the get-up's episode: build its NaoEnv with "
+                             "nao_lab.tasks.slot_env")
+        self.env, self.settings = env, env.task.settings
+        check_reward(env.task.reward_settings)  # a slot behaviour is scored once: no per-step reward
         self.cycle = env.sim.cycle
-        self._after = PoseMove.for_robot(env.robot, np.degrees(named_joint_angles(env.robot, settings.after_pose)),
-                                         self.cycle, settings.after_move)
+        self._after = PoseMove.for_robot(env.robot, np.degrees(named_joint_angles(env.robot, self.settings.after_pose)),
+                                         self.cycle, self.settings.after_move)
         self._lo, self._hi = env.action_space.low, env.action_space.high
 
     def run(self, behaviour: SlotBehaviour, seed: int) -> GetUpOutcome:
-        s, env, cycle = self.settings, self.env, self.cycle
-        env.reset(seed=seed)
-        sim = env.sim
+        env, cycle = self.env, self.cycle
+        env.reset(seed=seed, options={"motion": Motion(behaviour.cycles(cycle), behaviour.duration)})
+        episode, sim = env.task, env.sim
         player = SlotPlayer(behaviour, env.robot, cycle)
         player.start(np.radians(sim.last.q))
         self._after.reset()
-        heights: list[float] = []
-        judge = StandJudge(s, cycle)
-        airborne = 0
-        info = {"fouls": 0, "sim_failed": False, "head_height": float(sim.last.head_pos[2])}
-        limit = round(s.timeout / cycle)
-        motion_cycles = behaviour.cycles(cycle)
-        k = 0
         recording = env.recording
-        for k in range(1, limit + 1):
+        while True:
             if recording:
                 env.annotate(slot=-1 if player.done else player.slot_index)
             targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q, sim.in_flight_deg)
-            _, _, terminated, _, info = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
-            p = sim.last
-            h = info["head_height"]
-            if k <= motion_cycles:
-                heights.append(h)
-            if not p.touching():
-                airborne += 1
-            if terminated:
-                break
-            if judge.observe(k, h, p.torso_rot[2, 2]):
-                break
-            if player.done and judge.lying_still(h):
-                break
-        stood = judge.stood_at is not None
-        dt = judge.stood_at if stood else behaviour.duration
-        trace = GetUpTrace(tuple(heights) or (info["head_height"],), float(info["head_height"]), stood, float(dt),
-                           int(info["fouls"]), airborne * cycle, max(sim.deepest_penetration, NO_BOXES_MET), judge.sway)
-        fitness, reward = score(trace, s, self.reward)
-        failed = bool(info["sim_failed"])
-        if failed or not math.isfinite(fitness):
-            fitness, reward = float("nan"), float("nan")
-        outcome = GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, k,
-                               failed, trace.deepest, judge.sway)
-        env.end_episode(outcome_terms(outcome))  # standing, lying still or the timeout: the task's loop ends it
-        return outcome
+            episode.acting(player.done)
+            _, _, terminated, truncated, _ = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
+            if terminated or truncated:
+                return episode.outcome
 
 
-class GetUpEnvTask:
-    """The get-up as a ``NaoEnv`` task, for neural behaviours (the PPO path).
+class GetUpEpisode:
+    """The get-up's episode, as a ``NaoEnv`` task: the one definition that a slot behaviour's
+    trials (``GetUpTask``), a policy's (the PPO path, ``PolicyRunner``) and the Gymnasium id play.
 
-    The robot starts as the slot episode's does (``fall``; ``either``: back or front drawn per
-    episode) and the policy acts every cycle. The episode ends (terminated) once the robot has
-    stood stably, or lies still for ``still_time`` (stuck), both judged by ``StandJudge`` as in the
-    slot episode; the environment truncates it at ``timeout``. Observation terms (after the base
-    environment's): the head height (m) and the world's up axis in the torso frame (what the
-    accelerometer estimates at rest), and with ``observe_time`` the time since the episode began (s). Reward (``reward``): a per-step equation every cycle, or a sparse one (a slot
-    episode's score, eq. 5.4-5.7) once, on the episode's last step (terminated or truncated);
-    the foul penalty on the cycle a foul begins; the shaping terms with weight > 0; at the end the
-    slot score's other penalties (``penalties``: airborne, near foul, sway), so that with a sparse
-    reward and no shaping the return is the slot episode's fitness. ``info`` carries each term as
-    ``reward_<name>``, summing to the reward.
+    The robot starts after a fall (``fall``; ``either``: back or front drawn per episode; with
+    ``extra_starts``, another start pose in ``extra_share`` of a policy's episodes). The episode
+    ends (terminated) once the robot has stood stably, or lies still for ``still_time`` (stuck),
+    both judged by ``StandJudge``; for a slot behaviour (``reset(options={"motion": Motion})``)
+    lying still counts only once its slots are over (``acting``) and the episode ends itself at
+    ``timeout``, a policy's is truncated there by the environment.
+
+    Observation terms (after the base environment's): the head height (m) and the world's up axis
+    in the torso frame (what the accelerometer estimates at rest), and with ``observe_time`` the
+    time since the episode began (s). Reward (``reward``): a per-step equation every cycle (a
+    policy's), or a sparse one (eq. 5.4-5.7) once, on the episode's last step; the foul penalty
+    on the cycle a foul begins; the shaping terms with weight > 0; at the end the score's other
+    penalties (``penalties``: airborne, near foul, sway). So with a sparse reward and no shaping
+    the return is the outcome's fitness, the one ``score`` gives. ``info`` carries each term as
+    ``reward_<name>``, summing to the reward; ``outcome`` is the last finished episode's.
     """
 
     def __init__(self, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
@@ -328,14 +328,16 @@ class GetUpEnvTask:
             self.observation_terms.append(Term("time", [0.0], [settings.timeout], lambda p: np.array([p.time])))
         self.env: NaoEnv | None = None
         self.judge: StandJudge | None = None
+        self._motion: Motion | None = None
+        self._motion_over = True
         self._heights: list[float] = []
+        self._h_last = self._h_best = 0.0
         self._done = False
         self._k = 0
-        self._h_best = 0.0
         self._airborne = 0
-        self._trace: GetUpTrace | None = None  # the finished episode's, as the slot episode scores it
+        self._trace: GetUpTrace | None = None  # the finished episode's, as ``score`` scores it
         self.pose: str | None = None  # this episode's start pose (start_pose)
-        self.outcome: GetUpOutcome | None = None  # the last finished episode's, as a slot episode's
+        self.outcome: GetUpOutcome | None = None  # the last finished episode's
 
     def start_pose(self, rng: np.random.Generator) -> str:
         """This episode's start: a fall (either side: drawn), or with ``extra_share`` one of ``extra_starts``."""
@@ -356,22 +358,35 @@ class GetUpEnvTask:
         if self.judge is None:
             self.judge = StandJudge(self.settings, env.sim.cycle)
         self.judge.reset()
+        self._motion = env.reset_options.get("motion")
+        self._motion_over = self._motion is None  # a policy may lie still at any time
         self._limit = env.max_cycles or round(self.settings.timeout / env.sim.cycle)
-        self._heights = [float(p.head_pos[2])]
-        self._h_best = float(p.head_pos[2])
+        h = float(p.head_pos[2])
+        # the heights the rewards see: a slot behaviour's while its slots play, a policy's from the start
+        self._heights = [] if self._motion is not None else [h]
+        self._h_last = self._h_best = h
         self._done, self._k, self._airborne, self.outcome = False, 0, 0, None
+
+    def acting(self, over: bool) -> None:
+        """A slot behaviour's player says, before each step, whether its slots are over."""
+        self._motion_over = over
 
     def reward(self, p, truncating: bool = False) -> tuple[float, dict[str, float]]:
         s, r, judge = self.settings, self.reward_settings, self.judge
         self._k += 1
         h = float(p.head_pos[2])
-        self._heights.append(h)
-        cos_tilt = float(p.torso_rot[2, 2])
-        stood = judge.observe(self._k, h, cos_tilt)
+        if self._motion is None or self._k <= self._motion.cycles:
+            self._heights.append(h)
+        self._h_last = h
         if not p.touching():
             self._airborne += 1
-        stuck = not stood and judge.lying_still(h)
-        self._done = stood or stuck
+        cos_tilt = float(p.torso_rot[2, 2])
+        failed = bool(p.sim_failed)  # a failed simulation judges nothing
+        stood = not failed and judge.observe(self._k, h, cos_tilt)
+        stuck = not failed and not stood and self._motion_over and judge.lying_still(h)
+        # a slot behaviour's episode ends itself at the timeout; a policy's is truncated there
+        timed_out = self._motion is not None and self._k >= self._limit
+        self._done = stood or stuck or timed_out
         terms: dict[str, float] = {}
         if r.per_step:
             terms[r.name.value] = r.step(h, self._h_best, judge.standing, s.standing_height)
@@ -384,33 +399,87 @@ class GetUpEnvTask:
             terms["fouls"] = -s.foul_penalty * len(p.fouls)
         if stood and r.per_step and r.stand_to_timeout:
             terms["stand_to_timeout"] = r.rest_of_stand(self._limit - self._k, s.standing_height)
-        if self._done or truncating or p.sim_failed:
-            self.outcome = self._finish(p)
+        if self._done or truncating or failed:
+            self.outcome = self._finish(failed)
             if not r.per_step:
                 terms[r.name.value] = self.outcome.reward
-            charged = penalties(self._trace, s)  # the slot score's; fouls were charged as they happened
+            charged = penalties(self._trace, s)  # the score's; fouls were charged as they happened
             for name in ("airborne", "near_foul", "sway"):
-                if charged[name] and not p.sim_failed:
+                if charged[name] and not failed:
                     terms[name] = charged[name]
         return float(sum(terms.values())), terms
 
-    def _finish(self, p) -> GetUpOutcome:
-        """The episode's outcome, as ``GetUpTask.run`` records a slot episode's (dt: the time to
-        stand, or the episode's length)."""
+    def _finish(self, failed: bool) -> GetUpOutcome:
+        """The episode's outcome (dt: the time to stand; else a slot behaviour's duration, or the
+        policy's episode's length)."""
         judge, env = self.judge, self.env
         stood = judge.stood_at is not None
         cycle = env.sim.cycle
-        dt = judge.stood_at if stood else self._k * cycle
-        trace = GetUpTrace(tuple(self._heights), self._heights[-1], stood, float(dt), env.fouls,
+        if stood:
+            dt = judge.stood_at
+        else:
+            dt = self._motion.duration if self._motion is not None else self._k * cycle
+        trace = GetUpTrace(tuple(self._heights) or (self._h_last,), self._h_last, stood, float(dt), env.fouls,
                            self._airborne * cycle, max(env.sim.deepest_penetration, NO_BOXES_MET), judge.sway)
         self._trace = trace
         r = self.reward_settings
         sparse = r if not r.per_step else GetUpRewardSettings()  # a per-step run's episodes scored as eq. 5.7
         fitness, reward = score(trace, self.settings, sparse)
-        if p.sim_failed:
+        if failed or not math.isfinite(fitness):
             fitness = reward = float("nan")
         return GetUpOutcome(fitness, reward, stood, float(dt), trace.final_height, trace.fouls, trace.airborne, self._k,
-                            bool(p.sim_failed), trace.deepest, judge.sway)
+                            failed, trace.deepest, judge.sway)
 
     def terminated(self, p) -> bool:
         return self._done
+
+
+def describe(f: dict) -> str:
+    """One log line of the get-up's figures (``summarise``'s)."""
+    lo, hi = f["success_ci95"]
+    dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"
+    return (f"success {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) over {f['trials']} trials, "
+            f"mean time to stand {dur}, fouls {f['fouls_mean']:.3f} per trial "
+            f"({f['fouls_mean_stood'] or 0:.3f} in the trials that stood), "
+            f"deepest self-penetration {f['penetration_max_mm']:.1f} mm beyond resting overlap")
+
+
+def plot_distribution(out: Path, outcomes: list[GetUpOutcome], title: str) -> Path | None:
+    """An evaluation's distribution: the time to stand of the successful trials, and the head's
+    height at the end of each trial (stood or not)."""
+    if not outcomes:
+        return None
+    plt = pyplot()
+    times = [o.dt for o in outcomes if o.stood]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4))
+    if times:
+        ax.hist(times, bins=min(40, max(5, len(times) // 10)), color="tab:blue")
+    rate = 100 * len(times) / len(outcomes)
+    ax.set_xlabel("time to stand (s), successful trials")
+    ax.set_ylabel("trials")
+    heights = [[o.final_height for o in outcomes if o.stood == s and math.isfinite(o.final_height)] for s in (True, False)]
+    bx.hist(heights, bins=30, stacked=True, color=["tab:blue", "tab:red"], label=["stood", "did not"])
+    bx.set_xlabel("head height at the episode's end (m)")
+    bx.legend(fontsize=8)
+    fig.suptitle(f"{title}: {rate:.1f}% of {len(outcomes)} trials stood"
+                 + (f", mean {np.mean(times):.3f} s" if times else ""), fontsize=10)
+    return save(fig, Path(out))
+
+
+def check(settings: GetUpSettings, reward, robot, neural: bool = False) -> None:
+    if reward is not None:  # None: the episode's default, eq. 5.7
+        check_reward(reward, neural)
+    check_settings(settings, neural)
+
+
+def failed() -> GetUpOutcome:
+    nan = math.nan
+    return GetUpOutcome(nan, nan, False, nan, nan, 0, 0.0, 0, True)
+
+
+TASK = TaskKind(
+    name="getup", title="get-up", settings=GetUpSettings, reward=GetUpRewardSettings, headline="success_rate",
+    table=(Figure("success_rate", "success (%)", 100.0, "{:.1f}"),
+           Figure("duration_mean", "time to stand (s)", 1.0, "{:.3f}", higher_is_better=False)),
+    score_label="time to stand (s)", slot_task=GetUpTask, env_task=GetUpEpisode, check=check, failed=failed,
+    summarise=summarise, describe=describe, plot=plot_distribution)

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from enum import StrEnum
+from pathlib import Path
 from typing import ClassVar, Optional
 
 import numpy as np
@@ -35,12 +36,13 @@ from nao_lab.envs.nao_env import NaoEnv, Term
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
-from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace, target_distance
+from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
-from nao_lab.recorders.records import outcome_terms
+from nao_lab.plots import pyplot, save
 from nao_lab.settings import choices, coerce_fields, within
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
+from nao_lab.tasks.kind import Figure, Motion, TaskKind
 
 STANCES = {"bent_knees": "standing_bent_knees", "zero": "standing_zero"}
 
@@ -126,6 +128,21 @@ class KickSettings:
     def ball(self) -> bool:
         return True
 
+    @property
+    def behaviour_pose(self) -> Stance:
+        """The pose a behaviour starts from: the stance (its search space is built around it)."""
+        return self.stance
+
+    @property
+    def draws(self) -> bool:
+        """Does the task itself draw anything per trial (beside the server's noise)? The ball's
+        place with ``ball_noise``, a targeted kick's target unless fixed."""
+        return self.ball_noise > 0 or (self.targeted and self.target is None)
+
+    def noiseless(self) -> "KickSettings":
+        """These settings with the ball where the task puts it (no ``ball_noise``)."""
+        return replace(self, ball_noise=0.0)
+
 
 @dataclass(frozen=True)
 class KickOutcome:
@@ -151,6 +168,11 @@ class KickOutcome:
     def success(self) -> bool:
         """A clean kick: the ball touched by a foot, sent forward, no fall and no foul."""
         return self.touch_slot > 0 and self.dx > 0 and not self.fell and self.fouls == 0
+
+    @property
+    def score(self) -> float:
+        """The distance (m) the ball went, or a targeted kick's error: a learning curve's score."""
+        return float(self.error if self.target is not None else self.dx)
 
 
 def _inside_box(p: np.ndarray, centre: np.ndarray, rot: np.ndarray, half: np.ndarray, radius: float) -> bool:
@@ -280,83 +302,51 @@ def penalties(trace, s: KickSettings) -> dict[str, float]:
 
 
 class KickTask:
-    """Runs kick episodes of slot behaviours in one environment (one world with a ball)."""
+    """Plays slot behaviours through the kick's episode (``KickEpisode``) in one environment, every
+    joint driven (``tasks.slot_env``): the stance held while the episode settles, the behaviour's
+    slots, then the return to the stance. The episode judges and scores; this only chooses each
+    cycle's targets."""
 
-    def __init__(self, env: NaoEnv, settings: KickSettings, reward: KickRewardSettings | None = None) -> None:
-        self.reward = check_reward(settings, KickRewardSettings() if reward is None else reward)
-        if env.action_mode != "targets_all":
-            raise ValueError("the kick task drives every joint: build its NaoEnv with action_mode='targets_all'")
-        check_placement(env.robot, settings)
-        self.env, self.settings = env, settings
+    def __init__(self, env: NaoEnv) -> None:
+        if env.action_mode != "targets_all" or not isinstance(env.task, KickEpisode):
+            raise ValueError("a slot kick drives every joint through the kick's episode: build its NaoEnv with "
+                             "nao_lab.tasks.slot_env")
+        self.env, self.settings = env, env.task.settings
+        check_placement(env.robot, self.settings)
         self.cycle = env.sim.cycle
-        self._stance = np.degrees(named_joint_angles(env.robot, settings.stance))
-        self._back = PoseMove.for_robot(env.robot, self._stance, self.cycle, settings.after_move)
+        self._stance = np.degrees(named_joint_angles(env.robot, self.settings.stance))
+        self._back = PoseMove.for_robot(env.robot, self._stance, self.cycle, self.settings.after_move)
         self._lo, self._hi = env.action_space.low, env.action_space.high
-        self._feet = set(env.robot.feet)
 
-    def _hold(self, targets: np.ndarray):
-        return self.env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
+    def _step(self, targets: np.ndarray) -> bool:
+        _, _, terminated, truncated, _ = self.env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
+        return terminated or truncated
 
     def run(self, behaviour: SlotBehaviour, seed: int, target: tuple[float, float] | None = None) -> KickOutcome:
         """One episode; ``target`` fixes the targeted kick's target for it (a grid evaluation)."""
-        s, env, cycle = self.settings, self.env, self.cycle
+        if target is not None and not self.settings.targeted:
+            raise ValueError("a target is for task=targeted_kick")
+        env, cycle = self.env, self.cycle
+        options = {"motion": Motion(behaviour.cycles(cycle), behaviour.duration, len(behaviour.slots))}
         if target is not None:
-            if not s.targeted:
-                raise ValueError("a target is for task=targeted_kick")
-            s = replace(s, target=(float(target[0]), float(target[1])))
-        env.reset(seed=seed)
-        sim = env.sim
-        scene = KickScene.place(env, s, env.np_random)
-        info: dict = {"fouls": 0, "sim_failed": False}
-        watch = KickWatch(s, self._feet, float(sim.last.torso_pos[2]))
-        failed = False
-        for _ in range(round(s.settle_time / cycle)):
-            _, _, terminated, _, info = self._hold(self._stance)
-            watch.lowest = min(watch.lowest, float(sim.last.torso_pos[2]))
-            if terminated:
-                failed = True
-                break
-        ball_start = sim.last.ball_pos.copy()  # where it lies when the kick begins
+            options["target"] = target
+        env.reset(seed=seed, options=options)
+        episode, sim = env.task, env.sim
+        while episode.settling:  # the stance held, the ball in place
+            if self._step(self._stance):
+                return episode.outcome
         player = SlotPlayer(behaviour, env.robot, cycle)
         player.start(np.radians(sim.last.q))
         self._back.reset()
-        n_slots = len(behaviour.slots)
-        done_at = None
-        rolled_to = None
-        limit = round(s.timeout / cycle)
-        watched = behaviour.cycles(cycle) + round(s.fall_watch / cycle)  # cycles in which the tilt counts
-        k = 0
         recording = env.recording
-        if recording and scene.target is not None:
-            env.annotate(target_xy=scene.world(scene.target))
-        for k in range(1, limit + 1):
-            if failed:
-                break
+        while True:
             active = player.slot_index
             if recording:
                 env.annotate(slot=-1 if player.done else active)
             targets = np.degrees(player.targets()) if not player.done else self._back.targets(sim.last.q, sim.in_flight_deg)
-            _, _, terminated, _, info = self._hold(targets)
-            p = sim.last
-            watch.body(p, k <= watched)
-            if terminated:
-                failed = bool(info["sim_failed"])
-                break
-            watch.touch(sim, active + 1)  # after the behaviour: S + 1
-            if player.done:
-                done_at = k if done_at is None else done_at
-                waited = (k - done_at) * cycle
-                if watch.stopped(p) and (watch.touched or waited >= 0.5) and waited >= 2 * cycle:
-                    break
-                if waited >= s.fall_watch and watch.rolls_alone(sim, p):
-                    rolled_to, rolled = env.roll_ball(s.stop_speed, limit - k)
-                    k += rolled
-                    break
-        ball = sim.last.ball_pos if rolled_to is None else rolled_to
-        outcome = watch.outcome(scene, ball_start, ball, n_slots, int(info["fouls"]), sim.deepest_penetration, k,
-                                failed, self.reward)
-        env.end_episode(outcome_terms(outcome))  # the ball stopped, rolled on alone, or the timeout
-        return outcome
+            episode.acting(active, player.done)
+            if self._step(targets):
+                return episode.outcome
 
 
 class KickWatch:
@@ -427,33 +417,40 @@ def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> lis
     return [(x, y) for x in xs for y in ys]
 
 
-class KickEnvTask:
-    """The kick scene as a ``NaoEnv`` task, for neural behaviours (the PPO path).
+class KickEpisode:
+    """The kick scene's episode, as a ``NaoEnv`` task: the one definition that a slot behaviour's
+    trials (``KickTask``), a policy's (the PPO path) and the Gymnasium ids play.
 
-    The scene is the slot kick's (``KickScene.place``, ball noise and target included) and what a
-    kick is, ``KickWatch``'s. Observation terms (after the base environment's): the head height
-    h (m); the ball relative to the torso, in the torso's heading frame (x forward, y left, z up;
-    m); with ``targeted``, the target relative to the torso and relative to the ball in the same
-    frame (m). ``reset(options={"target": (x, y)})`` fixes the target (relative to the robot's
-    start); otherwise it is drawn in ``target_box``.
+    The scene is placed at each reset (``KickScene.place``: ball noise, a target drawn in
+    ``target_box`` unless ``reset(options={"target": (x, y)})`` fixes it) and what a kick is,
+    ``KickWatch``'s. Observation terms (after the base environment's): the head height h (m); the
+    ball relative to the torso, in the torso's heading frame (x forward, y left, z up; m); with
+    ``targeted``, the target relative to the torso and relative to the ball in the same frame (m).
 
-    The episode ends (terminated) when the robot falls, when the touched ball has stopped or, a
-    ``fall_watch`` after the touch, may roll on alone (it is rolled out: the same physics without
-    the robot), or when the ball is still untouched ``touch_time`` seconds in; the environment
-    truncates it at ``timeout``. Reward (``reward``): the slot kick's fitness of the episode's
-    outcome (eq. 6.4 or minus eq. 7.2, less the task's ``penalties``: falls, fouls, near fouls,
-    sway; ``score``) once, on the
-    episode's last step whatever ends it: an untouched ball scores its distance from the target,
-    never more than a kick toward it. Shaping terms of ours with weight > 0 every cycle: the
-    kicking foot approaching the ball (m closer this cycle) and the ball moving toward the target
-    (targeted) or forward (m this cycle). ``info`` carries each term as ``reward_<name>``, summing
-    to the reward; ``outcome`` is the last finished episode's ``KickOutcome``.
+    A slot behaviour's episode (``reset(options={"motion": Motion})``) settles first: the stance
+    held ``settle_time`` seconds with the ball in place (``settling``); then, counted from the
+    behaviour's start, it ends once the behaviour is over and the ball has stopped (or, never
+    touched, half a second after it), or, ``fall_watch`` after the behaviour, when the touched ball
+    may roll on alone (it is rolled out: the same physics without the robot), or ``timeout`` after
+    the behaviour began; the tilt counts until ``fall_watch`` after the behaviour, and the first
+    touch is credited to the slot active then (``acting``). A policy's episode ends (terminated)
+    when the robot falls, when the touched ball has stopped or, ``fall_watch`` after the touch, may
+    roll on alone, or when the ball is still untouched ``touch_time`` seconds in; the environment
+    truncates it at ``timeout``.
+
+    Reward (``reward``): the outcome's fitness (eq. 6.3, 6.4 or minus eq. 7.2, less the task's
+    ``penalties``: falls, fouls, near fouls, sway; ``score``) once, on the episode's last step
+    whatever ends it: an untouched ball scores its distance from the target, never more than a
+    kick toward it. Shaping terms of ours with weight > 0 every cycle: the kicking foot
+    approaching the ball (m closer this cycle) and the ball moving toward the target (targeted)
+    or forward (m this cycle). ``info`` carries each term as ``reward_<name>``, summing to the
+    reward; ``outcome`` is the last finished episode's ``KickOutcome``.
     """
 
     def __init__(self, settings: KickSettings, reward: KickRewardSettings | None = None) -> None:
-        default = KickRewardSettings(KickReward.target_distance if settings.targeted else KickReward.kick_sparse)
         self.settings = settings
-        self.reward_settings = check_reward(settings, reward or default, neural=True)
+        self._given = None if reward is None else check_reward(settings, reward)
+        self.reward_settings = self._given or self._default(None)
         self.scene: KickScene | None = None
         self.env: NaoEnv | None = None
         big = 40.0
@@ -464,6 +461,9 @@ class KickEnvTask:
         if settings.targeted:
             self.observation_terms += [Term("target", [-big, -big], [big, big], self._target),
                                        Term("target_from_ball", [-big, -big], [big, big], self._target_from_ball)]
+        self._motion: Motion | None = None
+        self._settle = 0
+        self._slot, self._motion_over, self._over_at = 0, True, None
         self._done = False
         self._k = 0
         self._touched_at = 0
@@ -471,6 +471,13 @@ class KickEnvTask:
         self._foot_ball = self._ball_goal = 0.0
         self.watch: KickWatch | None = None
         self.outcome: KickOutcome | None = None
+
+    def _default(self, motion) -> KickRewardSettings:
+        """The reward when none is given: eq. 6.3 for a slot behaviour, eq. 6.4 (or 7.2) for a
+        policy, which has no slots to gate on."""
+        if motion is not None:
+            return KickRewardSettings()
+        return KickRewardSettings(KickReward.target_distance if self.settings.targeted else KickReward.kick_sparse)
 
     def _to_torso(self, p: Perception, xy: np.ndarray) -> np.ndarray:
         return to_frame(xy, p.torso_pos, yaw_of(p.torso_rot))
@@ -508,29 +515,77 @@ class KickEnvTask:
         goal = np.asarray(sc.target, float)
         return float(np.linalg.norm(goal - start) - np.linalg.norm(goal - now))
 
+    @property
+    def settling(self) -> bool:
+        """A slot behaviour's episode is still settling: its driver holds the stance."""
+        return self._settle > 0 and not self._done
+
     def on_reset(self, env: NaoEnv, perception: Perception) -> None:
         s = self.settings
         target = env.reset_options.get("target")
         if target is not None:
             s = replace(s, target=(float(target[0]), float(target[1])))
         self.env = env
+        self._motion = env.reset_options.get("motion")
+        self.reward_settings = self._given or self._default(self._motion)
         self.scene = KickScene.place(env, s, env.np_random)
-        self._ball_start = self.scene.ball_start.copy()
+        cycle = env.sim.cycle
+        self._settle = round(self.settings.settle_time / cycle) if self._motion is not None else 0
+        self._slot, self._motion_over, self._over_at = 0, self._motion is None, None
+        self._limit = round(self.settings.timeout / cycle)
         self._done, self._k, self._touched_at, self.outcome = False, 0, 0, None
-        self.watch = KickWatch(self.settings, set(env.robot.feet), float(perception.torso_pos[2]))
+        self.watch = KickWatch(self.settings, set(env.robot.feet), float(env.sim.last.torso_pos[2]))
         p = env.sim.last
+        # where the ball lies when the kick begins: a slot behaviour's once it has settled
+        self._ball_start = p.ball_pos.copy() if self._motion is not None else self.scene.ball_start.copy()
         self._foot_ball, self._ball_goal = self._foot_to_ball(p), 0.0
         if env.recording and self.scene.target is not None:
             env.annotate(target_xy=self.scene.world(self.scene.target))
 
+    def acting(self, slot: int, over: bool) -> None:
+        """A slot behaviour's player says, before each step, which slot (0-based) is active this
+        cycle and whether its slots are over."""
+        self._slot, self._motion_over = slot, over
+
     def reward(self, p: Perception, truncating: bool = False) -> tuple[float, dict[str, float]]:
+        if self._settle > 0:
+            return self._settling_step(p)
         s, r, watch, env = self.settings, self.reward_settings, self.watch, self.env
         self._k += 1
         cycle = env.sim.cycle
-        watch.body(p, True)
-        watch.touch(env.sim, 1)
-        if watch.touched and not self._touched_at:
-            self._touched_at = self._k
+        motion = self._motion
+        failed = bool(p.sim_failed)
+        ball = None
+        if motion is not None:  # a slot behaviour's episode
+            watch.body(p, self._k <= motion.cycles + round(s.fall_watch / cycle))
+            end = failed
+            if not failed:
+                watch.touch(env.sim, self._slot + 1)  # after the behaviour: S + 1
+                if self._motion_over:
+                    self._over_at = self._k if self._over_at is None else self._over_at
+                    waited = (self._k - self._over_at) * cycle
+                    if watch.stopped(p) and (watch.touched or waited >= 0.5) and waited >= 2 * cycle:
+                        end = True
+                    elif waited >= s.fall_watch and watch.rolls_alone(env.sim, p):
+                        ball, rolled = env.roll_ball(s.stop_speed, self._limit - self._k)
+                        self._k += rolled
+                        end = True
+                end = end or self._k >= self._limit  # the episode ends itself at the timeout
+        else:  # a policy's
+            watch.body(p, True)
+            watch.touch(env.sim, 1)
+            if watch.touched and not self._touched_at:
+                self._touched_at = self._k
+            end = failed or watch.fell
+            if not end and watch.touched:
+                after = (self._k - self._touched_at) * cycle
+                if watch.stopped(p) and after >= 2 * cycle:
+                    end = True
+                elif after >= s.fall_watch and watch.rolls_alone(env.sim, p):
+                    ball, _ = env.roll_ball(s.stop_speed, max(1, self._limit - self._k))
+                    end = True
+            elif not end and self._k * cycle >= s.touch_time:
+                end = True
         terms: dict[str, float] = {}
         if r.approach_weight > 0:
             now = self._foot_to_ball(p)
@@ -541,29 +596,38 @@ class KickEnvTask:
             now = self._ball_progress(p)
             terms["progress"] = r.progress_weight * (now - self._ball_goal)
             self._ball_goal = now
-        ball = None
-        end = p.sim_failed or watch.fell
-        if not end and watch.touched:
-            after = (self._k - self._touched_at) * cycle
-            if watch.stopped(p) and after >= 2 * cycle:
-                end = True
-            elif after >= s.fall_watch and watch.rolls_alone(env.sim, p):
-                ball, _ = env.roll_ball(s.stop_speed, max(1, round(s.timeout / cycle) - self._k))
-                end = True
-        elif not end and self._k * cycle >= s.touch_time:
-            end = True
         self._done = end  # truncating, the environment ends the episode: the reward is paid all the same
         if end or truncating:
-            self.outcome = watch.outcome(self.scene, self._ball_start, p.ball_pos if ball is None else ball, 1,
-                                         env.fouls, env.sim.deepest_penetration, self._k, bool(p.sim_failed), r)
-            if not p.sim_failed:
-                o = self.outcome
-                terms[r.name.value] = r.sense * o.reward
-                charged = penalties(o, s)  # the slot score's
-                for name in ("fall", "fouls", "near_foul", "sway"):
-                    if charged[name]:
-                        terms[name] = charged[name]
+            terms.update(self._finish(p.ball_pos if ball is None else ball, failed))
         return float(sum(terms.values())), terms
+
+    def _settling_step(self, p: Perception) -> tuple[float, dict[str, float]]:
+        """A cycle of a slot behaviour's lead-in: only the torso's lowest height is watched."""
+        self._settle -= 1
+        self.watch.lowest = min(self.watch.lowest, float(p.torso_pos[2]))
+        if p.sim_failed:
+            self._ball_start = p.ball_pos.copy()
+            self._done = True
+            return 0.0, self._finish(p.ball_pos, True)
+        if self._settle == 0:
+            self._ball_start = p.ball_pos.copy()
+        return 0.0, {}
+
+    def _finish(self, ball: np.ndarray, failed: bool) -> dict[str, float]:
+        """The outcome (``outcome``) and the terms it pays on the last step."""
+        r, s = self.reward_settings, self.settings
+        slots = self._motion.slots if self._motion is not None else 1
+        self.outcome = self.watch.outcome(self.scene, self._ball_start, ball, slots, self.env.fouls,
+                                          self.env.sim.deepest_penetration, self._k, failed, r)
+        if failed:
+            return {}
+        o = self.outcome
+        terms = {r.name.value: r.sense * o.reward}
+        charged = penalties(o, s)  # the score's
+        for name in ("fall", "fouls", "near_foul", "sway"):
+            if charged[name]:
+                terms[name] = charged[name]
+        return terms
 
     def terminated(self, p: Perception) -> bool:
         return self._done
@@ -603,3 +667,63 @@ def summarise(outs: list[KickOutcome]) -> dict:
     if len(errors):
         out.update(error_mean=float(errors.mean()), error_median=float(np.median(errors)))
     return out
+
+
+def describe(f: dict) -> str:
+    """One log line of a kick's figures (``summarise``'s)."""
+    if f.get("distance_mean") is None:
+        return f"no trial finished ({f['trials']} trials)"
+    line = (f"distance {f['distance_mean']:.2f} m (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}), "
+            f"lateral {f['lateral_mean']:.2f} m, direction {f['direction_mean_deg']:+.1f} deg, falls {100 * f['fall_rate']:.0f}%, "
+            f"fouls {f['fouls_mean']:.2f} per trial (deepest {f['penetration_max_mm']:.1f} mm), mean largest tilt "
+            f"{f['sway_mean_deg']:.0f} deg, first touch in slot {f['touch_slot_counts']} over {f['trials']} trials")
+    if "error_mean" in f:
+        line += f"; target error mean {f['error_mean']:.2f} m, median {f['error_median']:.2f} m"
+    return line
+
+
+def plot_distribution(out: Path, outcomes: list[KickOutcome], title: str) -> Path | None:
+    """An evaluation's distribution: the kick's distance and direction, and where the balls stopped."""
+    if not outcomes:
+        return None
+    plt = pyplot()
+    ok = [o for o in outcomes if not o.sim_failed]
+    dx = np.array([o.dx for o in ok])
+    dy = np.array([o.dy for o in ok])
+    fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 4))
+    a.hist(dx, bins=30, color="tab:orange")
+    a.set_xlabel("distance dx (m)")
+    a.set_ylabel("trials")
+    b.hist(np.degrees(np.arctan2(dy, dx)), bins=30, color="tab:purple")
+    b.set_xlabel("direction (deg, left positive)")
+    fell = np.array([o.fell for o in ok], bool)
+    c.scatter(dx[~fell], dy[~fell], s=6, label="stood")
+    c.scatter(dx[fell], dy[fell], s=6, color="tab:red", label="fell")
+    c.set_xlabel("dx (m)")
+    c.set_ylabel("dy (m)")
+    c.set_aspect("equal", adjustable="datalim")
+    c.legend(fontsize=8)
+    fig.suptitle(f"{title}: {len(ok)} trials, mean {dx.mean():.2f} m" if len(dx) else title, fontsize=10)
+    return save(fig, Path(out))
+
+
+def check(settings: KickSettings, reward, robot, neural: bool = False) -> None:
+    if reward is not None:  # None: the episode's default for the path
+        check_reward(settings, reward, neural)
+    check_placement(robot, settings)
+
+
+def failed() -> KickOutcome:
+    nan = math.nan
+    return KickOutcome(nan, nan, nan, nan, 0, False, 0, 0, True)
+
+
+_TABLE = (Figure("distance_mean", "distance (m)", 1.0, "{:.2f}"),
+          Figure("fall_rate", "falls (%)", 100.0, "{:.1f}", higher_is_better=False))
+_COMMON = dict(settings=KickSettings, reward=KickRewardSettings, headline="distance_mean", slot_task=KickTask,
+               env_task=KickEpisode, check=check, failed=failed, summarise=summarise, describe=describe,
+               plot=plot_distribution, success_first=False)
+KICK = TaskKind(name="kick", title="kick", table=_TABLE, score_label="distance (m)", **_COMMON)
+TARGETED = TaskKind(name="targeted_kick", title="targeted kick",
+                    table=_TABLE + (Figure("error_mean", "target error (m)", 1.0, "{:.2f}", higher_is_better=False),),
+                    score_label="target error (m)", **_COMMON)

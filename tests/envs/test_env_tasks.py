@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from nao_lab.behaviours import xml_io
-from nao_lab.behaviours.neural import NeuralBehaviour, PolicyRunner, PolicyShape, make_networks, make_policy_env
+from nao_lab.behaviours.neural import NeuralBehaviour, PolicyShape, make_networks
+from nao_lab.tasks import PolicyRunner, policy_env
 from nao_lab.behaviours.slots import PoseMove, SlotPlayer
 from nao_lab.config import preset
 from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
@@ -91,7 +92,7 @@ def test_the_getup_environment_stands_where_the_slot_episode_stands():
     slot.close()
     assert expected.stood
     reward = GetUpRewardSettings(name="getup_height", stand_to_timeout=True)
-    env = make_policy_env(_spec(replace(task, observe_time=True), reward, sim))
+    env = policy_env(_spec(replace(task, observe_time=True), reward, sim))
     teacher = SlotTeacher(behaviour, task.after_pose, task.after_move)  # the imitation's teacher (optimiser.teachers)
 
     def targets_of(e, k):
@@ -116,33 +117,52 @@ def test_the_getup_environment_stands_where_the_slot_episode_stands():
     for param in actor.parameters():
         param.data.zero_()
     zero = NeuralBehaviour(shape, {k: v.numpy() for k, v in actor.state_dict().items()}, "")
-    env = make_policy_env(_spec(replace(task, observe_time=True), reward, sim))
+    env = policy_env(_spec(replace(task, observe_time=True), reward, sim))
     played = PolicyRunner(env).run(zero, seed=3)
     env.close()
     assert played.stood and played.dt == pytest.approx(got.dt, abs=1e-9) and played.fouls == got.fouls
 
 
 @pytest.mark.parametrize("reward", ["getup_height", "getup_progress", "getup_progress_delta", "getup_discounted"])
-def test_a_getup_episodes_reward_terms_sum_to_its_reward(reward):
+def test_a_getup_episodes_reward_terms_are_worked_out_from_each_perception(reward):
+    """Each cycle's terms, worked out by hand from what the robot is after the step (its head
+    height, torso tilt, joint speeds, new fouls), and the reward is their sum."""
     r = GetUpRewardSettings(name=reward, upright_weight=0.1, joint_speed_weight=0.01)
-    env = make_policy_env(_spec(GetUpSettings(fall="front", timeout=1.0), r))
+    task = GetUpSettings(fall="front", timeout=1.0)
+    env = policy_env(_spec(task, r))
     rng = np.random.default_rng(0)
-    steps, terminated, truncated = _play(env, lambda e, k: rng.uniform(e.action_space.low, e.action_space.high))
+    env.reset(seed=0)
+    best = float(env.sim.last.head_pos[2])
+    for k in range(50):
+        _, r_t, terminated, truncated, info = env.step(rng.uniform(env.action_space.low, env.action_space.high))
+        p = env.sim.last
+        h, share = float(p.head_pos[2]), min(0.54, float(p.head_pos[2])) / 0.54
+        qd = np.radians(p.qd)
+        want = {"upright": 0.1 * float(p.torso_rot[2, 2]), "joint_speed": -0.01 * float(qd @ qd) / len(qd)}
+        if info["new_fouls"]:
+            want["fouls"] = -task.foul_penalty * len(info["new_fouls"])
+        if reward == "getup_height":
+            want[reward] = share
+        elif reward != "getup_discounted":  # progress: +1 for a new best head height, -1 otherwise (never standing here)
+            d = abs(share - min(0.54, best) / 0.54) if reward == "getup_progress_delta" else 0.0
+            want[reward] = 1.0 + d if h > best else -1.0 - d
+        best = max(best, h)
+        if truncated:  # the sparse reward and the end's penalties, on the last step
+            o = env.task.outcome
+            if reward == "getup_discounted":
+                want[reward] = o.reward
+            if o.airborne:
+                want["airborne"] = -task.airborne_penalty * o.airborne
+        got = {k[len("reward_"):]: v for k, v in info.items() if k.startswith("reward_")}
+        assert got == pytest.approx(want, abs=1e-9), k
+        assert r_t == pytest.approx(sum(want.values()), abs=1e-9)
+        assert not terminated
     env.close()
-    assert truncated and len(steps) == 50  # 1 s
-    for r_t, info in steps:
-        terms = {k: v for k, v in info.items() if k.startswith("reward_")}
-        assert r_t == pytest.approx(sum(terms.values())) and "reward_upright" in terms
-    last = {k for k in steps[-1][1] if k.startswith("reward_")}
-    if reward == "getup_discounted":  # sparse: paid once, on the truncating step
-        assert "reward_getup_discounted" in last and all("reward_getup_discounted" not in i for _, i in steps[:-1])
-        assert steps[-1][1]["reward_getup_discounted"] == pytest.approx(env.task.outcome.reward)
-    else:
-        assert all(f"reward_{reward}" in i for _, i in steps)
+    assert truncated and k == 49  # 1 s
 
 
 def test_either_side_draws_both_falls_and_a_slot_behaviour_refuses_it():
-    env = make_policy_env(_spec(GetUpSettings(fall="either", timeout=0.1), GetUpRewardSettings(name="getup_height")))
+    env = policy_env(_spec(GetUpSettings(fall="either", timeout=0.1), GetUpRewardSettings(name="getup_height")))
     ups = set()
     for seed in range(8):
         obs, _ = env.reset(seed=seed)
@@ -159,7 +179,7 @@ def test_either_side_draws_both_falls_and_a_slot_behaviour_refuses_it():
 
 
 def _kick_env(reward, sim=FAST, **task):
-    return make_policy_env(_spec(KickSettings(**task), reward, sim))
+    return policy_env(_spec(KickSettings(**task), reward, sim))
 
 
 def test_a_kick_toward_the_target_scores_above_doing_nothing():
@@ -186,16 +206,42 @@ def test_a_kick_toward_the_target_scores_above_doing_nothing():
     assert kicked[-1][0] == pytest.approx(-kick.error - 0.5 * kick.fell - kick.fouls)
 
 
-def test_kick_shaping_terms_sum_to_the_reward_and_the_untouched_ball_ends_the_episode():
-    r = KickRewardSettings(name="kick_sparse", approach_weight=1.0, progress_weight=1.0)
+def test_kick_shaping_terms_are_worked_out_from_the_ball_and_foot_and_the_untouched_ball_ends_the_episode():
+    """The approach term is the kicking foot's step toward the ball this cycle (m), the progress
+    term the ball's step forward (m), both from the positions after each step; the reward is
+    their sum (and the end's score)."""
+    r = KickRewardSettings(name="kick_sparse", approach_weight=2.0, progress_weight=3.0)
     env = _kick_env(r, touch_time=0.5)
     rng = np.random.default_rng(1)
-    steps, terminated, truncated = _play(env, lambda e, k: rng.uniform(e.action_space.low, e.action_space.high))
+    env.reset(seed=0)
+    foot = env.sim.box_names.index("rfoot")
+
+    def where(p):
+        return float(np.linalg.norm(p.ball_pos - p.box_pos[foot])), float(p.ball_pos[0])  # the robot faces +x
+
+    gap, x = where(env.sim.last)
+    x0, seen_approach = x, False
+    for k in range(100):
+        _, r_t, terminated, truncated, info = env.step(rng.uniform(env.action_space.low, env.action_space.high))
+        now_gap, now_x = where(env.sim.last)
+        want = {"progress": 3.0 * (now_x - x)}
+        touched = env.task.watch.touched
+        if not touched:
+            want["approach"] = 2.0 * (gap - now_gap)
+            seen_approach = True
+        if terminated or truncated:  # the score, once: eq. 6.4's dx, less a fall's and the fouls' penalties
+            o = env.task.outcome
+            want["kick_sparse"] = o.reward
+            assert o.reward == pytest.approx(now_x - x0, abs=0.02)
+            want.update({key: v for key, v in (("fall", -0.5 * o.fell), ("fouls", -1.0 * o.fouls)) if v})
+        got = {key[len("reward_"):]: v for key, v in info.items() if key.startswith("reward_")}
+        assert got == pytest.approx(want, abs=1e-6), k
+        assert r_t == pytest.approx(sum(want.values()), abs=1e-6)
+        gap, x = now_gap, now_x
+        if terminated or truncated:
+            break
     env.close()
-    assert terminated and len(steps) <= 25  # 0.5 s untouched (or a fall)
-    for r_t, info in steps:
-        assert r_t == pytest.approx(sum(v for k, v in info.items() if k.startswith("reward_")))
-    assert any("reward_approach" in i for _, i in steps) and "reward_kick_sparse" in steps[-1][1]
+    assert terminated and k < 25 and seen_approach  # 0.5 s untouched (or a fall)
     with pytest.raises(ValueError, match="kick_slot_gated gates on a behaviour's slots"):
         _kick_env(KickRewardSettings(name="kick_slot_gated"))
 
@@ -209,7 +255,7 @@ def test_a_policy_may_see_the_clock_and_start_crouching_or_sitting():
 
     task = GetUpSettings(fall="either", timeout=1.0, observe_time=True, extra_starts=("crouching", "sitting"),
                          extra_share=1.0)
-    env = make_policy_env(_spec(task, GetUpRewardSettings(name="getup_height"), preset("sim", "mujoco")))
+    env = policy_env(_spec(task, GetUpRewardSettings(name="getup_height"), preset("sim", "mujoco")))
     heights = set()
     for seed in range(6):
         obs, _ = env.reset(seed=seed)
@@ -247,7 +293,7 @@ def test_the_environments_return_is_the_slot_scores_fitness_whatever_the_weights
     seen = []
     for w in weights:
         flail = np.random.default_rng(3)
-        ret, o = _return_and_fitness(make_policy_env(_spec(replace(base, **w), GetUpRewardSettings())), random_targets, 3)
+        ret, o = _return_and_fitness(policy_env(_spec(replace(base, **w), GetUpRewardSettings())), random_targets, 3)
         assert ret == pytest.approx(o.fitness, abs=1e-9)
         seen.append(o.fitness)
     assert o.fouls > 0 and o.airborne > 0 and o.deepest > 0  # each weight had something to weigh
@@ -258,7 +304,7 @@ def test_the_environments_return_is_the_slot_scores_fitness_whatever_the_weights
     task = GetUpSettings(fall=rec["task.fall"], after_pose=rec["task.after_pose"], after_move=rec["task.after_move"],
                          sway_penalty=3.0)
     sim = preset("sim", "pybullet")
-    env = make_policy_env(_spec(task, GetUpRewardSettings(), sim))
+    env = policy_env(_spec(task, GetUpRewardSettings(), sim))
     teacher = SlotTeacher(xml_io.load(path, env.robot), task.after_pose, task.after_move)
 
     def taught(e, k):
@@ -271,5 +317,5 @@ def test_the_environments_return_is_the_slot_scores_fitness_whatever_the_weights
     # the kick: flailing, it falls and fouls; near fouls and sway weighed too
     kick = KickSettings(near_foul_penalty=0.1, sway_penalty=0.7, touch_time=1.5)
     flail = np.random.default_rng(5)
-    ret, o = _return_and_fitness(make_policy_env(_spec(kick, KickRewardSettings("kick_sparse"))), random_targets, 5)
+    ret, o = _return_and_fitness(policy_env(_spec(kick, KickRewardSettings("kick_sparse"))), random_targets, 5)
     assert o.sway > 0 and ret == pytest.approx(o.fitness, abs=1e-9)

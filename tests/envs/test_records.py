@@ -63,9 +63,11 @@ def test_a_kick_is_seen_cycle_by_cycle_to_its_ball_rolling_on():
     played = [s for i, s in enumerate(slots) if s >= 0 and (i == 0 or slots[i - 1] != s)]
     assert slots[0] == -1 and played == list(range(len(played))) and len(played) >= 2 and slots[-1] == -1
     end = events[-1][1]
-    assert end.reward_terms["fitness"] == pytest.approx(outcome.fitness)
-    assert end.reward_terms["dx"] == pytest.approx(outcome.dx)
-    assert events[0][1].ball_pos is None  # placed after the reset: parked out of play at first
+    # the end carries the outcome: its dx is the ball's travel the records show (the robot faces +x)
+    assert end.reward_terms["dx"] == pytest.approx(end.ball_pos[0] - steps[0].ball_pos[0], abs=0.02)
+    assert end.reward_terms["cycles"] == len(steps) - round(KickSettings().settle_time / 0.02)
+    # the episode places the ball at its reset: the reset's record has it at rest where the first step finds it
+    assert events[0][1].ball_pos == pytest.approx(steps[0].ball_pos, abs=1e-3)
     assert end.ball_pos[0] - steps[0].ball_pos[0] == pytest.approx(outcome.dx, abs=0.02)  # facing +x
 
 
@@ -75,7 +77,7 @@ def test_records_hold_every_body_as_the_engine_has_it(engine):
     poses agree with the engine's own (MuJoCo's geom poses: a check of the kinematic chain)."""
     from nao_lab.envs.nao_env import NaoEnv
 
-    env = NaoEnv(sim=engine, start_pose="standing_bent_knees", action_mode="targets_all")
+    env = NaoEnv(sim=preset("sim", engine), start_pose="standing_bent_knees", action_mode="targets_all")
     keep = Keep()
     env.hooks.subscribe(keep)
     env.reset(seed=0)
@@ -106,11 +108,14 @@ def _sign(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
 
 
 def test_a_getup_episode_carries_its_slots_and_its_outcome():
-    events, outcome, _ = _run(GetUpSettings(timeout=3.0), "experiments/getup/best_getup_a.xml")
+    events, outcome, _ = _run(GetUpSettings(timeout=3.0), "experiments/getup/best_getup_a.xml", engine="pybullet")
     steps = [r for k, r in events if k == "step"]
     assert len(steps) == outcome.cycles and not any(r.rollout for r in steps)
     assert steps[0].slot == 0 and steps[-1].slot == -1
-    assert events[-1][1].reward_terms["stood"] == float(outcome.stood)
+    # the end carries the outcome: stood, as the last half second of head heights shows (stand_hold)
+    held = all(r.head_height >= 0.52 for r in steps[-25:])
+    assert held and events[-1][1].reward_terms["stood"] == 1.0  # the engine it was made on: it stands
+    assert events[-1][1].reward_terms["cycles"] == len(steps)
 
 
 def test_quaternions_of_rotations():

@@ -138,11 +138,11 @@ def test_a_policy_is_evaluated_in_noisy_trials_as_a_slot_behaviour_is(tmp_path, 
                  "evaluate.workers=1", f"hydra.run.dir={tmp_path / 'eval2'}")
     assert json.loads((tmp_path / "eval2" / "evaluation.json").read_text())["fitness_mean"] == result["fitness_mean"]
     # a key set on the command line goes on top of the policy's world, which keeps the rest
-    import nao_lab.training as training
+    import nao_lab.played as played_module
 
     given = ["mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "task.fall=front"]
-    monkeypatch.setattr(training, "command_line", lambda: given)
-    played = training.played_policy(compose(*given))[0]
+    monkeypatch.setattr(played_module, "command_line", lambda: given)
+    played = played_module.played_policy(compose(*given))[0]
     assert played.task.fall == "front" and played.task.timeout == 1.0 and played.sim.engine == "mujoco"
     # a world it was not made for (robot type 4 has two toe joints more) is one line
     r = _run("mode=evaluate", "behaviour=neural", f"behaviour.checkpoint={run / 'policy.pt'}", "robot=nao4",

@@ -47,7 +47,8 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
     reference's text; an episode from no fall is refused in one line."""
     from dataclasses import replace
 
-    from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape, make_networks, make_policy_env, \
+    from nao_lab.tasks import policy_env
+    from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape, make_networks, \
         POLICY_FORMAT, policy_record
     from nao_lab.behaviours.reference import SlotTeacher
     from nao_lab.errors import NaoLabError
@@ -58,7 +59,7 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
 
     text = (ROOT / BACK).read_text()
     spec = _spec(GetUpSettings(fall="back", timeout=1.0), GetUpRewardSettings(name="getup_height"))
-    env = make_policy_env(spec)
+    env = policy_env(spec)
     shape = PolicyShape(env.observation_space.shape[0], env.action_space.shape[0], action_mode="residual",
                         delta_max=4.0, references=(("back", text),))
     actions, teacher = ActionMap(shape, env), SlotTeacher.from_xml(text, env.robot, BACK)
@@ -80,7 +81,7 @@ def test_a_residual_action_steps_from_its_reference_get_up_and_the_policy_file_c
     loaded = NeuralBehaviour.load(path)
     assert loaded.shape == shape and loaded.shape.references[0] == ("back", text)
     assert torch.load(path, weights_only=True)["policy"]["format"] == POLICY_FORMAT == 3  # plain data since format 3
-    crouched = make_policy_env(replace(spec, task=replace(spec.task, extra_starts=("crouching",), extra_share=1.0)))
+    crouched = policy_env(replace(spec, task=replace(spec.task, extra_starts=("crouching",), extra_share=1.0)))
     crouched.reset(seed=0)
     with pytest.raises(NaoLabError, match="references get up from the back; this episode starts from no fall"):
         ActionMap(shape, crouched).start()
@@ -170,7 +171,7 @@ def test_a_delta_policy_is_played_as_trained_and_a_run_starts_from_its_networks(
 
 def test_noisy_training_trains_in_the_evaluations_world(compose, monkeypatch):
     from nao_lab.config import settings, typed
-    from nao_lab.experiment import build_parts
+    from nao_lab.worlds import build_parts
     from nao_lab.training import policy_worlds
 
     monkeypatch.chdir(ROOT)

@@ -49,7 +49,7 @@ def test_a_replayed_kick_is_recorded_cycle_by_cycle(tmp_path):
         assert f"/episodes/replay_0/robot/{b.name}" in static  # its shape, drawn once
     assert rows["/episodes/replay_0/series/head_height"] == frames
     assert rows["/episodes/replay_0/series/rollout"] == frames
-    assert 0 < rows["/episodes/replay_0/ball"] < frames  # not at the reset: the ball is placed after it
+    assert rows["/episodes/replay_0/ball"] == frames  # the episode places the ball at its reset: every frame has it
     assert rows["/episodes/replay_0/series/joints/rlj3/target"] == frames
     assert rows["/episodes/replay_0/outcome"] == 1 and "/ground" in static
 

@@ -207,7 +207,7 @@ def test_saved_state_restores_exactly(engine):
 def test_the_same_seed_gives_the_same_episode(engine):
     from nao_lab.envs.nao_env import NaoEnv
 
-    env = NaoEnv(sim=PRESETS[engine], server=ServerSettings(noise_command=0.05, beam_noise_xy=0.01),
+    env = NaoEnv(sim=preset("sim", PRESETS[engine]), server=ServerSettings(noise_command=0.05, beam_noise_xy=0.01),
                  start_pose="fall_back", action_mode="targets_all")
     try:
         runs = []

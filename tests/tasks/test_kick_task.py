@@ -129,10 +129,10 @@ def test_targeted_kick_environment_observes_ball_and_target_and_scores_an_untouc
     from gymnasium.utils.env_checker import check_env
 
     from nao_lab.envs.nao_env import NaoEnv
-    from nao_lab.tasks.kick import KickEnvTask, target_grid
+    from nao_lab.tasks.kick import KickEpisode, target_grid
 
     s = KickSettings(name="targeted_kick")
-    env = NaoEnv(sim=preset("sim", "pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEnvTask(s),
+    env = NaoEnv(sim=preset("sim", "pybullet_fast"), start_pose="standing_bent_knees", ball=True, task=KickEpisode(s),
                  max_cycles=20)
     obs, _ = env.reset(seed=0, options={"target": (10.0, 5.0)})
     n = len(env.robot.joints) + 6

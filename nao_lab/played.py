@@ -1,0 +1,89 @@
+"""What mode=evaluate and mode=replay play: a behaviour file (its recorded settings applied) or a
+policy file (``behaviour=neural``: in the world it was trained in, the command line's keys on top)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from omegaconf import DictConfig, OmegaConf
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.neural import NeuralBehaviour
+from nao_lab.config import settings, typed
+from nao_lab.errors import NaoLabError
+from nao_lab.paths import project_path
+from nao_lab.tasks import policy_env
+from nao_lab.replay import apply_recorded, command_line, made_before, override_keys
+from nao_lab.worlds import build_parts, world_spec
+
+
+# what a policy's world is: taken from its file unless this command line sets it
+WORLD_GROUPS = ("robot", "sim", "server", "referee", "task", "reward")
+
+
+def played_policy(cfg: DictConfig):
+    """(cfg as the policy's world, its parts, the policy, what it records) for ``behaviour.checkpoint``:
+    the world groups come from the file's config, with the keys this command line sets on top
+    (``task.fall=back``); a group this command line chooses (``sim=pybullet``) is its own."""
+    b = settings(cfg.behaviour)
+    if not b.checkpoint:
+        raise NaoLabError("behaviour=neural needs behaviour.checkpoint=<policy.pt>")
+    path = project_path(b.checkpoint)
+    policy = NeuralBehaviour.load(path)
+    made = OmegaConf.to_container(OmegaConf.create(policy.config), resolve=True)
+    mine = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    mine["modules"] = list(dict.fromkeys([*(mine.get("modules") or []), *(made.get("modules") or [])]))  # its task's
+    keys = override_keys(command_line())
+    given = OmegaConf.create(mine)
+    for group in WORLD_GROUPS:
+        if group in made and group not in keys:  # a group chosen anew (task=kick) is the command line's
+            theirs = OmegaConf.create(made_before(made[group]) if group == "sim" else made[group])
+            for key in sorted(k for k in keys if k.startswith(group + ".")):  # a key set on top of the file's
+                OmegaConf.update(theirs, key[len(group) + 1:], OmegaConf.select(given, key), merge=False)
+            mine[group] = OmegaConf.to_container(theirs)
+    played = typed(mine)
+    recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
+    parts = build_parts(played)
+    _check_fits(policy, world_spec(played, parts, neural=True, observe_action=policy.observe_action), path)
+    return played, parts, policy, recorded
+
+
+def _check_fits(policy: NeuralBehaviour, spec, path) -> None:
+    """A policy plays only a world whose observations and actions it was made for (another task or
+    robot type set on the command line may not be)."""
+    env = policy_env(spec, policy.observe_action)
+    try:
+        n_obs, n_act = env.observation_space.shape[0], env.action_space.shape[0]
+    finally:
+        env.close()
+    if (n_obs, n_act) != (policy.shape.observations, policy.shape.actions):
+        raise NaoLabError(f"behaviour.checkpoint={path}: the policy takes {policy.shape.observations} observations and "
+                          f"gives {policy.shape.actions} actions; this world ({spec.task.name}, robot type "
+                          f"{spec.robot_type}) has {n_obs} and {n_act}")
+
+def played_slots(cfg: DictConfig, mode: str):
+    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the behaviour, what it records)."""
+    b = settings(cfg.behaviour)
+    if not b.file:
+        raise NaoLabError(f"mode={mode} needs behaviour.file=<xml> (either format)")
+    world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
+    path = project_path(b.file)
+    recorded = xml_io.recorded(path)
+    cfg = apply_recorded(cfg, recorded, str(b.file), command_line())
+    parts = build_parts(cfg)
+    behaviour = replace(xml_io.load(path, parts.robot), profile=settings(cfg.behaviour).profile)
+    return cfg, parts, behaviour, recorded
+
+
+def played_world(cfg: DictConfig, mode: str, with_recorded: bool = False):
+    """(cfg as played, the evaluation's world, the behaviour[, what its file records]) for
+    ``behaviour.file`` (slots) or ``behaviour.checkpoint`` (``behaviour=neural``: its own world)."""
+    if cfg.behaviour.name == "neural":
+        cfg, parts, behaviour, recorded = played_policy(cfg)
+        spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=behaviour.observe_action)
+    else:
+        cfg, parts, behaviour, recorded = played_slots(cfg, mode)
+        spec = world_spec(cfg, parts, evaluation=True)
+    return (cfg, spec, behaviour, recorded) if with_recorded else (cfg, spec, behaviour)
+
+

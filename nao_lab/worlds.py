@@ -1,0 +1,124 @@
+"""The worlds a run plays in, from its config: the engine, robot, server and referee translated
+once (``Parts``), what each worker builds its world and task from (``WorldSpec``), the trials of
+a behaviour in them, and how many workers a job may use."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any
+
+from omegaconf import DictConfig
+
+from nao_lab import tasks
+from nao_lab.config import settings
+from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.errors import NaoLabError
+from nao_lab.optimisers.cma_es import evaluate_behaviour, trial_seed
+from nao_lab.optimisers.evaluator import EvalJob, Evaluator, ProcessEvaluator, SerialEvaluator, WorldSpec, machine_cores
+from nao_lab.optimisers.ray_evaluator import RayEvaluator
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.kick import target_grid
+
+
+@dataclass(frozen=True)
+class Parts:
+    """The world's settings, translated from the config once."""
+
+    robot: RobotModel
+    sim: Any  # the engine's settings (nao_lab.sim.engines)
+    server: ServerSettings
+    referee: RefereeSettings
+
+
+def build_parts(cfg: DictConfig) -> Parts:
+    return Parts(robot=settings(cfg.robot).build(), sim=settings(cfg.sim), server=settings(cfg.server),
+                 referee=settings(cfg.referee))
+
+
+def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:
+    return NaoEnv(robot=parts.robot, sim=parts.sim, referee=parts.referee, server=parts.server,
+                  start_pose=start_pose, action_mode=action_mode, ball=ball, task=task)
+
+
+
+def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: bool = False,
+               observe_action: bool = False) -> WorldSpec:
+    """What every worker builds its world and task from (``neural``: a policy's environment); the
+    config's mistakes are found here, in one line, before any world is built."""
+    server = parts.server
+    if evaluation:  # the evaluation noise replaces the search's
+        e = settings(cfg.evaluate)
+        server = replace(server, beam_noise_xy=e.beam_noise_xy, beam_noise_angle=e.beam_noise_angle,
+                         noise_joint=e.noise_joint, noise_command=e.noise_command)
+    task, reward = settings(cfg.task), settings(cfg.reward)
+    try:
+        tasks.check(task, reward, parts.robot, neural)
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
+    return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward, neural, observe_action)
+
+
+def worker_count(n: int, key: str) -> int:
+    """Worker processes for ``key`` (0: every core this job may use). In a grid the cores are
+    shared (``job_cores``): 0 takes this job's share, and an explicit count beyond it, which would
+    make jobs x workers exceed the cores, is refused in one line."""
+    cores, share, why = machine_cores(), *job_cores()
+    if share is None:
+        return n if n > 0 else cores
+    if n == 0:
+        return share
+    if n > share:
+        raise NaoLabError(f"{key}={n} in each of {why} needs {n} cores a job, {share} each here: set {key}=0 "
+                          "(each job takes its share) or run fewer jobs at once")
+    return n
+
+
+def job_cores() -> tuple[int | None, str]:
+    """(cores this grid job may use, why), or (None, "") outside a grid. Joblib's local jobs share
+    the machine (``hydra.launcher.n_jobs`` at once); a Ray launcher's job has the CPUs it asked
+    for (``hydra.launcher.ray.remote.num_cpus``, Ray's default 1); a submitit job (Slurm, local)
+    its ``cpus_per_task``."""
+    try:
+        from hydra.core.hydra_config import HydraConfig
+        from hydra.types import RunMode
+
+        hc = HydraConfig.get()
+    except ValueError:  # not under Hydra (tests, the bench)
+        return None, ""
+    if hc.mode != RunMode.MULTIRUN:
+        return None, ""
+    target, cores = str(hc.launcher.get("_target_", "")), machine_cores()
+    if "joblib" in target:
+        n = int(hc.launcher.get("n_jobs", -1))
+        jobs = n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
+        if jobs > cores:
+            raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
+                              f"set hydra.launcher.n_jobs<={cores}")
+        return max(1, cores // jobs), f"{jobs} parallel jobs (hydra.launcher.n_jobs)"
+    if "ray" in target:
+        remote = hc.launcher.get("ray", {}).get("remote", {}) or {}
+        return max(1, int(remote.get("num_cpus", 1))), "the Ray launcher's jobs (hydra.launcher.ray.remote.num_cpus)"
+    if "submitit" in target and hc.launcher.get("cpus_per_task"):  # Slurm, or submitit's local jobs side by side
+        return int(hc.launcher.cpus_per_task), "the submitit launcher's jobs (hydra.launcher.cpus_per_task)"
+    return None, ""  # the basic launcher runs one job at a time
+
+
+def play_trials(evaluator, behaviour, task, trials: int, seed: int, grid: tuple[int, int]) -> list:
+    """``trials`` noisy trials of ``behaviour`` (slots or a policy), seeds from ``seed``; a targeted
+    kick plays a fixed grid of targets (``evaluate.target_grid``), each as often."""
+    if task.targeted:
+        cells = target_grid(task.target_box, *grid)
+        reps = max(1, -(-trials // len(cells)))
+        jobs = [EvalJob(behaviour, trial_seed(seed, 0, 0, k), target=t) for k, t in enumerate(cells * reps)]
+        return evaluator.evaluate(jobs, progress="trials")
+    return evaluate_behaviour(evaluator, behaviour, trials, seed)
+
+
+def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:
+    """``kind``: ``process`` (this machine's worker processes; one worker: this process) or ``ray``
+    (Ray actors: a local Ray, or the cluster at ``address``)."""
+    if kind == "ray":
+        return RayEvaluator(spec, workers, address)
+    return SerialEvaluator(spec) if workers == 1 else ProcessEvaluator(spec, workers)
