@@ -254,6 +254,17 @@ class NaoEnv(gym.Env):
         return self._observe(p), self._info(p, {})
 
     def step(self, action):
+        p, reward, terms, terminated, truncated = self._advance(action)
+        return self._observe(p), float(reward), bool(terminated), bool(truncated), self._info(p, terms)
+
+    def drive(self, action) -> tuple[bool, bool]:
+        """``step`` for a task's own driver (a slot behaviour's player), which reads neither the
+        observation nor the info: the same cycle, reward and records, without their cost.
+        Returns (terminated, truncated)."""
+        _, _, _, terminated, truncated = self._advance(action)
+        return bool(terminated), bool(truncated)
+
+    def _advance(self, action):
         action = np.asarray(action, dtype=float)
         if action.shape != self.action_space.shape:
             raise ValueError(f"action has shape {action.shape}, expected {self.action_space.shape}")
@@ -276,14 +287,13 @@ class NaoEnv(gym.Env):
             self._stepping = False
         terminated = p.sim_failed or (self.task is not None and self.task.terminated(p))
         truncated = not terminated and last
-        info = self._info(p, terms)
         if self.hooks.recorders:
             self.hooks.after_step(self._record(p, terms))
             if self._rolled:
                 self._send_rolled()
         if terminated or truncated:
             self.end_episode()
-        return self._observe(p), float(reward), bool(terminated), bool(truncated), info
+        return p, reward, terms, terminated, truncated
 
     def roll_ball(self, stop_speed: float, max_cycles: int) -> tuple[np.ndarray, int]:
         """The ball rolled on alone (``Simulator.roll_ball``); recorders see each rolled cycle as a

@@ -277,7 +277,6 @@ class GetUpTask:
         self.cycle = env.sim.cycle
         self._after = PoseMove.for_robot(env.robot, np.degrees(named_joint_angles(env.robot, self.settings.after_pose)),
                                          self.cycle, self.settings.after_move)
-        self._lo, self._hi = env.action_space.low, env.action_space.high
 
     def run(self, behaviour: SlotBehaviour, seed: int) -> GetUpOutcome:
         env, cycle = self.env, self.cycle
@@ -292,8 +291,7 @@ class GetUpTask:
                 env.annotate(slot=-1 if player.done else player.slot_index)
             targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q, sim.in_flight_deg)
             episode.acting(player.done)
-            _, _, terminated, truncated, _ = env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
-            if terminated or truncated:
+            if any(env.drive(targets)):  # the environment clips to the ranges
                 return episode.outcome
 
 

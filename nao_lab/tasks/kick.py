@@ -316,11 +316,9 @@ class KickTask:
         self.cycle = env.sim.cycle
         self._stance = np.degrees(named_joint_angles(env.robot, self.settings.stance))
         self._back = PoseMove.for_robot(env.robot, self._stance, self.cycle, self.settings.after_move)
-        self._lo, self._hi = env.action_space.low, env.action_space.high
 
     def _step(self, targets: np.ndarray) -> bool:
-        _, _, terminated, truncated, _ = self.env.step(np.minimum(np.maximum(targets, self._lo), self._hi))
-        return terminated or truncated
+        return any(self.env.drive(targets))  # the environment clips to the ranges
 
     def run(self, behaviour: SlotBehaviour, seed: int, target: tuple[float, float] | None = None) -> KickOutcome:
         """One episode; ``target`` fixes the targeted kick's target for it (a grid evaluation)."""

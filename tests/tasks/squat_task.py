@@ -123,10 +123,8 @@ class SquatTask:
         env.reset(seed=seed, options={"motion": Motion(behaviour.cycles(env.sim.cycle), behaviour.duration)})
         player = SlotPlayer(behaviour, env.robot, env.sim.cycle)
         player.start(np.radians(env.sim.last.q))
-        lo, hi = env.action_space.low, env.action_space.high
         while True:
-            _, _, terminated, truncated, _ = env.step(np.clip(np.degrees(player.targets()), lo, hi))
-            if terminated or truncated:
+            if any(env.drive(np.degrees(player.targets()))):
                 return env.task.outcome
 
 
