@@ -15,8 +15,8 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)  ## create .venv and install nao-lab with its test extras
 
-run: $(STAMP)  ## the main job on the default config
-	$(BIN)/nao-lab mode=run
+run: $(STAMP)  ## the main job: the default get-up search, adapting the committed get-up to NAO type 3
+	$(BIN)/nao-lab robot=nao3
 
 test: $(STAMP)  ## the test suite (well under 10 minutes on 2 cores)
 	$(BIN)/python -m pytest -q -rs

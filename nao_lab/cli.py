@@ -10,7 +10,11 @@ import time
 from pathlib import Path
 
 import hydra
-from omegaconf import DictConfig
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+from hydra.errors import HydraException
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 from nao_lab.config import register
 from nao_lab.paths import CONF_DIR
@@ -69,45 +73,27 @@ def _one_line(err: BaseException) -> str:
     return f"{key}: {text}" if key else text
 
 
-def _check_composes(argv: list[str]) -> None:
-    """Hydra's own refusals (an unknown key, option or choice, a wrong type) as one line and exit
-    code 2, as every other bad input: the config is composed once here, before Hydra runs."""
-    if any(a.startswith("-") for a in argv):  # --help, --cfg, -m, --config-path: Hydra's own business
-        return
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-    from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException
-
-    # Hydra's own keys are its business, but the search path decides which options exist
-    overrides = [a for a in argv if not a.lstrip("+~").startswith("hydra.") or a.lstrip("+~").startswith("hydra.searchpath")]
+def _refusal(err: BaseException, argv: list[str]) -> str:
+    """Hydra's refusal of the command line (an unknown key, option or choice, a wrong type) as one
+    line; an unknown key gets the keys its node has, from the config composed without it (the one
+    case that composes again)."""
+    line = _one_line(err)
+    key = getattr(err.__cause__ or err, "full_key", None)
+    if not (key and "not in" in line):
+        return line
+    node = key.rpartition(".")[0]
+    rest = [a for a in argv if a.lstrip("+~").split("=", 1)[0] != key
+            and (not a.lstrip("+~").startswith("hydra.") or a.lstrip("+~").startswith("hydra.searchpath"))]
+    GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            try:
-                compose(config_name="config", overrides=overrides)
-            except (HydraException, OmegaConfBaseException) as err:
-                line = _one_line(err)
-                key = getattr(err.__cause__ or err, "full_key", None)
-                if key and "not in" in line:  # an unknown key: say which keys its node has
-                    line += _known_keys(compose, overrides, key)
-                print(f"error: {line}", file=sys.stderr)
-                sys.exit(2)
-    finally:
-        GlobalHydra.instance().clear()
-
-
-def _known_keys(compose, overrides: list[str], key: str) -> str:
-    """"; keys of <node>: ..." for an unknown ``key``, from the config composed without it."""
-    node, _, _ = key.rpartition(".")
-    rest = [o for o in overrides if o.lstrip("+~").split("=", 1)[0] != key]
-    try:
-        cfg = compose(config_name="config", overrides=rest)
-        from omegaconf import OmegaConf
-
+            cfg = compose(config_name="config", overrides=rest)
         keys = list((OmegaConf.select(cfg, node) if node else cfg).keys())
     except Exception:  # the rest does not compose either: the first line says enough
-        return ""
-    return f"; keys of {node or 'the config'}: {', '.join(keys)}"
+        return line
+    finally:
+        GlobalHydra.instance().clear()
+    return f"{line}; keys of {node or 'the config'}: {', '.join(keys)}"
 
 
 def _check_run_dir(argv: list[str]) -> None:
@@ -134,12 +120,16 @@ def _check_run_dir(argv: list[str]) -> None:
 
 def main() -> None:
     argv = _resume_into_its_run(sys.argv[1:])
-    _check_composes(argv)
     if not any(a.startswith("-") for a in argv):
         _check_run_dir(argv)
     sys.argv = [sys.argv[0], *argv]
+    os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises its refusals to us, to be said in one line, not printed
     try:
         _main()
+    except (HydraException, OmegaConfBaseException) as err:  # the command line does not compose
+        print(f"error: {_refusal(err, argv)}", file=sys.stderr)
+        _leave(2)
+        sys.exit(2)
     except SystemExit as done:
         _leave(done.code)
         raise
