@@ -18,8 +18,8 @@ setup: $(STAMP)  ## create .venv and install nao-lab with its test extras
 run: $(STAMP)  ## the main job: the default get-up search, adapting the committed get-up to NAO type 3
 	$(BIN)/nao-lab robot=nao3
 
-test: $(STAMP)  ## the test suite (well under 10 minutes on 2 cores)
-	$(BIN)/python -m pytest -q -rs
+test: $(STAMP)  ## the test suite, two tests at a time (about 10 minutes on 2 cores)
+	$(BIN)/python -m pytest -q -rs -n 2
 
 bench: $(STAMP)  ## speed benchmarks -> bench/results.json
 	$(BIN)/python -m nao_lab.bench

@@ -7,7 +7,8 @@ files in ``conf/`` extend them (``defaults: [/schema/<group>/<name>@_here_]``) a
 every key; a misspelt key, a wrong type or an unknown choice (an Enum) fails at compose
 time, naming the key. ``settings(cfg.<group>)`` turns a composed node into its dataclass
 (whose ``__post_init__`` checks ranges); code past that never sees a DictConfig. A class's
-defaults are the YAML's of the group's default option (``tests/test_config.py`` compares).
+defaults are read from the YAML of the group's default option (``nao_lab.settings.defaults_from``):
+each value is written once, in ``conf/``, with its comment.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from nao_lab.optimisers.cma_es import CmaSettings
 from nao_lab.optimisers.ppo_settings import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.robot.model import RobotSettings
-from nao_lab.settings import check_bounds, coerce_fields, within
+from nao_lab.settings import CONF, check_bounds, coerce_fields, defaults_from, within
 from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
 from nao_lab.sim.engines import settings_class
@@ -78,17 +79,18 @@ class Mode(StrEnum):
 
 
 @dataclass
+@defaults_from("config", "evaluate")
 class EvaluateSettings:
     """mode=evaluate and the fresh trials of a run's summary (``conf/config.yaml`` documents each)."""
 
-    trials: int = within(200, 1, 1_000_000)
-    seed: int = within(7, 0, 2**32 - 1)
-    workers: int = within(0, 0, 4096)
-    beam_noise_xy: float = 0.01
-    beam_noise_angle: float = 2.0
-    noise_joint: float = 0.2
-    noise_command: float = 0.05
-    target_grid: tuple[int, int] = within((4, 3), 1, 100)  # at most 100 x 100 targets
+    trials: int = within(CONF, 1, 1_000_000)
+    seed: int = within(CONF, 0, 2**32 - 1)
+    workers: int = within(CONF, 0, 4096)
+    beam_noise_xy: float = CONF
+    beam_noise_angle: float = CONF
+    noise_joint: float = CONF
+    noise_command: float = CONF
+    target_grid: tuple[int, int] = within(CONF, 1, 100)  # at most 100 x 100 targets
 
     def __post_init__(self) -> None:
         coerce_fields(self, "evaluate")
@@ -98,34 +100,39 @@ class EvaluateSettings:
 
 
 @dataclass
+@defaults_from("config", "env")
 class EnvSettings:
     """The environment of mode=check and mode=demo."""
 
-    start_pose: StartPoseName = StartPoseName.standing_bent_knees
-    ball: bool = False
+    start_pose: StartPoseName = CONF
+    ball: bool = CONF
 
 
 @dataclass
+@defaults_from("config", "demo")
 class DemoSettings:
-    seconds: float = within(3.0, 0.0, 600.0, open_lo=True)
-    amplitude_deg: float = 40.0
-    frequency_hz: float = 0.5
+    seconds: float = within(CONF, 0.0, 600.0, open_lo=True)
+    amplitude_deg: float = CONF
+    frequency_hz: float = CONF
 
 
 @dataclass
+@defaults_from("config", "check")
 class CheckSettings:
-    cycles: int = within(100, 1, 1_000_000)
+    cycles: int = within(CONF, 1, 1_000_000)
 
 
 @dataclass
+@defaults_from("config", "replay")
 class ReplaySettings:
     """mode=replay (``conf/config.yaml`` documents each)."""
 
-    episodes: int = within(1, 1, 10_000)
-    noise: bool = False
+    episodes: int = within(CONF, 1, 10_000)
+    noise: bool = CONF
 
 
 @dataclass
+@defaults_from("config")
 class Config:
     """The root: one node per group, then the keys of ``conf/config.yaml``."""
 
@@ -144,9 +151,9 @@ class Config:
     check: CheckSettings = field(default_factory=CheckSettings)
     replay: ReplaySettings = field(default_factory=ReplaySettings)
     summarise: SummariseSettings = field(default_factory=SummariseSettings)
-    mode: Mode = Mode.run
-    seed: int = within(0, 0, 2**32 - 1)
-    resume: Optional[str] = None
+    mode: Mode = CONF
+    seed: int = within(CONF, 0, 2**32 - 1)
+    resume: Optional[str] = CONF
     modules: list[str] = field(default_factory=list)  # further modules to import first (tasks of other packages)
 
 

@@ -8,6 +8,11 @@ code from a plain string (``RefereeSettings(mode="simspark")``, ``gymnasium.make
 checked here, in one line naming the key. OmegaConf hands sequences over as lists; a field
 declared as a tuple becomes one, of the declared length.
 
+A default has one home, the YAML of the class's default option: a field declared ``= CONF`` (or
+``within(CONF, lo, hi)``) takes its default from that file when the class is made
+(``defaults_from("task/getup")``), so the value and its comment are written once, in ``conf/``;
+the class gives the type and the range.
+
 Numbers are bounded here too: every float (alone, or in a tuple) must be finite, and a field
 declared with ``within(default, lo, hi)`` must lie in its range, the range in the message
 (sizes, counts and times have caps, so a slip of the keyboard is one line, not a run that
@@ -21,6 +26,55 @@ import math
 import types
 import typing
 from enum import Enum
+
+from omegaconf import OmegaConf
+
+from nao_lab.paths import CONF_DIR
+
+
+class _FromConf:
+    def __repr__(self) -> str:
+        return "CONF"
+
+
+CONF = _FromConf()  # a field's default: its class's conf file's (``defaults_from``)
+
+
+def conf_keys(option: str, section: str | None = None) -> dict:
+    """The keys ``conf/<option>.yaml`` sets itself (its defaults list aside; ``section``: those of
+    one of its nodes), as plain values."""
+    data = OmegaConf.to_container(OmegaConf.load(CONF_DIR / f"{option}.yaml"), resolve=False)
+    data.pop("defaults", None)
+    return data[section] if section else data
+
+
+def _frozen(value):
+    return tuple(_frozen(v) for v in value) if isinstance(value, list) else value
+
+
+def defaults_from(option: str, section: str | None = None):
+    """A settings class whose ``CONF`` fields take their defaults from ``conf/<option>.yaml`` (its
+    node ``section``; apply before ``@dataclass``); a field the file does not set is an error at import."""
+    where = f"conf/{option}.yaml" + (f" {section}:" if section else "")
+
+    def apply(cls):
+        values = conf_keys(option, section)
+        for name, value in list(vars(cls).items()):
+            field = value if isinstance(value, dataclasses.Field) else None
+            if (field.default if field is not None else value) is not CONF:
+                continue
+            if name not in values:
+                raise TypeError(f"{cls.__name__}.{name}: {where} sets no {name}")
+            default = _frozen(values[name])
+            if isinstance(default, str) and "${" in default:
+                raise TypeError(f"{cls.__name__}.{name}: {where}'s {name} is an interpolation, not a default")
+            if field is not None:
+                field.default = default
+            else:
+                setattr(cls, name, default)
+        cls.DEFAULTS_FILE = where
+        return cls
+    return apply
 
 
 def _unwrap_optional(tp):

@@ -28,6 +28,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_grid, read_generations
 from nao_lab.tasks import TASKS
+from nao_lab.settings import CONF, defaults_from
 
 log = logging.getLogger("nao_lab")
 
@@ -51,10 +52,11 @@ def figures() -> list[tuple[str, str, float, str]]:
 
 
 @dataclass
+@defaults_from("config", "summarise")
 class SummariseSettings:
     """mode=summarise (``conf/config.yaml`` documents each)."""
 
-    dir: Optional[str] = None
+    dir: Optional[str] = CONF
     seed_keys: list[str] = field(default_factory=lambda: ["optimiser.seed", "evaluate.seed"])
 
 

@@ -53,11 +53,41 @@ DEFAULTS = [("robot", "nao0"), ("sim", "pybullet"), ("sim", "mujoco"), ("server"
 
 @pytest.mark.parametrize("group, option", DEFAULTS, ids=[f"{g}={o}" for g, o in DEFAULTS])
 def test_a_class_defaults_are_its_default_files(compose, group, option):
-    """One home per setting: the dataclass (what code builds without the config) equals the YAML."""
+    """One home per setting: the class reads its defaults from its default option's file, so what
+    code builds without the config is that file (composed, and read without Hydra)."""
     extra = ["reward=kick_slot_gated"] if option == "kick" else []
     obj = settings(compose(f"{group}={option}", "~task_optimiser", *extra)[group])  # the file alone, no pair tweaks
-    assert obj == type(obj)(), f"conf/{group}/{option}.yaml and {type(obj).__name__}'s defaults differ"
-    assert obj == preset(group, option)  # the same file read without Hydra
+    assert type(obj).DEFAULTS_FILE == f"conf/{group}/{option}.yaml"
+    assert obj == type(obj)() == preset(group, option)
+
+
+def test_a_default_is_read_from_its_file_and_a_missing_one_is_refused(tmp_path, monkeypatch):
+    """``defaults_from``: a changed file changes the class's default; a ``CONF`` field the file does
+    not set, or sets to an interpolation, fails when the class is made, naming the field."""
+    from dataclasses import dataclass
+
+    import nao_lab.settings as S
+
+    (tmp_path / "toy").mkdir()
+    (tmp_path / "toy" / "a.yaml").write_text("defaults: [x]\nspeed: 2.5  # m/s\nnames: [a, b]\nlink: ${other}\n")
+    monkeypatch.setattr(S, "CONF_DIR", tmp_path)
+
+    @dataclass(frozen=True)
+    @S.defaults_from("toy/a")
+    class Toy:
+        speed: float = S.within(S.CONF, 0.0, 10.0)
+        names: tuple[str, ...] = S.CONF
+        kept: int = 3  # not in the file: the class's own
+
+    assert Toy() == Toy(2.5, ("a", "b"), 3) and Toy.DEFAULTS_FILE == "conf/toy/a.yaml"
+    with pytest.raises(TypeError, match="Bad.gone: conf/toy/a.yaml sets no gone"):
+        @S.defaults_from("toy/a")
+        class Bad:
+            gone: float = S.CONF
+    with pytest.raises(TypeError, match="link is an interpolation"):
+        @S.defaults_from("toy/a")
+        class Linked:
+            link: str = S.CONF
 
 
 def test_the_kick_reward_default_and_the_root_keys_match_their_classes(compose):

@@ -24,7 +24,7 @@ import numpy as np
 from nao_lab.behaviours.reference import SlotTeacher
 from nao_lab.errors import NaoLabError
 from nao_lab.plain_files import NotPlain, NotTensorFile, load_tensors, plain
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 
 # the policy file's layout; a newer one is refused in one line (2: a residual policy's references;
 # 3: plain data only, read weights-only: older files held numpy arrays and enums as pickled objects)
@@ -32,11 +32,12 @@ POLICY_FORMAT = 3
 
 
 @dataclass(frozen=True)
+@defaults_from("behaviour/neural")
 class NeuralBehaviourSettings:
     """``behaviour=neural``: the policy file mode=evaluate and mode=replay play."""
 
-    name: str = "neural"
-    checkpoint: Optional[str] = None  # a policy.pt or checkpoint.pt of an optimiser=ppo run
+    name: str = CONF
+    checkpoint: Optional[str] = CONF  # a policy.pt or checkpoint.pt of an optimiser=ppo run
 
 
 class Activation(StrEnum):

@@ -6,23 +6,24 @@ from dataclasses import dataclass
 from typing import Optional
 
 from nao_lab.behaviours.slots import Profile
-from nao_lab.settings import coerce_fields, within
+from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 
 
 @dataclass(frozen=True)
+@defaults_from("behaviour/slots")
 class BehaviourSettings:
-    """Defaults as ``conf/behaviour/slots.yaml`` (which documents each; tests compare)."""
+    """Defaults from ``conf/behaviour/slots.yaml`` (which documents each)."""
 
-    slots: int = within(5, 1, 64)  # 64 x 21 parameters: far past what CMA-ES learns in a day
-    symmetric: bool = True
-    profile: Profile = Profile.sinusoidal
-    init_file: Optional[str] = None
-    search_radius: float = within(45.0, 0.0, 360.0, open_lo=True)
-    delta_min: float = 0.06
-    delta_max: float = 1.0
-    search_all_joints: bool = False
-    file: Optional[str] = None
-    name: str = "slots"  # the kind of behaviour (behaviour=neural: a policy, NeuralBehaviourSettings)
+    slots: int = within(CONF, 1, 64)  # 64 x 21 parameters: far past what CMA-ES learns in a day
+    symmetric: bool = CONF
+    profile: Profile = CONF
+    init_file: Optional[str] = CONF
+    search_radius: float = within(CONF, 0.0, 360.0, open_lo=True)
+    delta_min: float = CONF
+    delta_max: float = CONF
+    search_all_joints: bool = CONF
+    file: Optional[str] = CONF
+    name: str = CONF  # the kind of behaviour (behaviour=neural: a policy, NeuralBehaviourSettings)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "behaviour")

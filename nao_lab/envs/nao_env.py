@@ -154,7 +154,7 @@ class NaoEnv(gym.Env):
             if isinstance(value, str):
                 raise TypeError(f"{key}={value!r}: NaoEnv takes settings objects (nao_lab.config.preset({key!r}, "
                                 f"{value!r}); gymnasium.make takes a preset's name)")
-        # None: the classes' defaults, the faithful engine's (conf/'s default presets: tests compare)
+        # None: the classes' defaults, the faithful engine's (read from conf's default presets)
         sim = PybulletSettings() if sim is None else sim
         referee = RefereeSettings() if referee is None else referee
         server = ServerSettings() if server is None else server

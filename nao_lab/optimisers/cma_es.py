@@ -41,7 +41,7 @@ from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
-from nao_lab.settings import coerce_fields, within
+from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 from nao_lab import tasks
 from nao_lab.tasks.getup import GetUpSettings
 
@@ -65,23 +65,24 @@ class EvaluatorKind(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("optimiser/cma")
 class CmaSettings:
-    """The ``optimiser`` group's schema for ``optimiser=cma``, defaults as ``conf/optimiser/cma.yaml``
-    (which documents each; tests compare)."""
+    """The ``optimiser`` group's schema for ``optimiser=cma``, defaults from ``conf/optimiser/cma.yaml``
+    (which documents each)."""
 
-    name: str = "cma"
-    popsize: int = within(16, 2, 10_000)
-    sigma0: float = within(0.25, 0.0, 1.0, open_lo=True)  # in the unit box of the encoding: beyond 1 it is wider than the box
-    seed: int = within(1, 0, 2**32 - 1)  # pycma seeds numpy's generator, which takes 32 bits
-    max_generations: int = within(30, 0, 10_000_000)
-    max_wall_time: float = within(240.0, 0.0, 1e7)  # s; 0 = no limit (1e7 s: about 116 days)
-    target_fitness: Optional[float] = None
-    trials: int = within(2, 1, 10_000)
-    workers: int = within(0, 0, 4096)  # worker processes; 0 = all cores
-    checkpoint_every: int = within(5, 1, 10_000_000)
-    summary_trials: int = within(200, 0, 1_000_000)
-    evaluator: EvaluatorKind = EvaluatorKind.process
-    ray_address: Optional[str] = None
+    name: str = CONF
+    popsize: int = within(CONF, 2, 10_000)
+    sigma0: float = within(CONF, 0.0, 1.0, open_lo=True)  # in the unit box of the encoding: beyond 1 it is wider than the box
+    seed: int = within(CONF, 0, 2**32 - 1)  # pycma seeds numpy's generator, which takes 32 bits
+    max_generations: int = within(CONF, 0, 10_000_000)
+    max_wall_time: float = within(CONF, 0.0, 1e7)  # s; 0 = no limit (1e7 s: about 116 days)
+    target_fitness: Optional[float] = CONF
+    trials: int = within(CONF, 1, 10_000)
+    workers: int = within(CONF, 0, 4096)  # worker processes; 0 = all cores
+    checkpoint_every: int = within(CONF, 1, 10_000_000)
+    summary_trials: int = within(CONF, 0, 1_000_000)
+    evaluator: EvaluatorKind = CONF
+    ray_address: Optional[str] = CONF
     options: dict[str, Any] = field(default_factory=dict)  # passed to pycma as they are (names checked at the start)
 
     def __post_init__(self) -> None:

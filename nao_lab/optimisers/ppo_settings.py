@@ -8,7 +8,7 @@ from enum import StrEnum
 from typing import Optional
 
 from nao_lab.behaviours.neural import ActionMode, Activation, Distribution, PolicyShape
-from nao_lab.settings import coerce_fields, within
+from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 
 
 class Logger(StrEnum):
@@ -18,49 +18,50 @@ class Logger(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("optimiser/ppo")
 class PpoSettings:
-    """The ``optimiser`` group's schema for ``optimiser=ppo``; defaults as ``conf/optimiser/ppo.yaml``
+    """The ``optimiser`` group's schema for ``optimiser=ppo``; defaults from ``conf/optimiser/ppo.yaml``
     (which documents each), Table 5.2's where it gives them."""
 
-    name: str = "ppo"
-    frames_per_batch: int = within(2048, 1, 1_000_000)
-    total_frames: int = within(1_000_000, 1, 10**11)
-    max_wall_time: float = within(0.0, 0.0, 1e7)
-    epochs: int = within(10, 1, 10_000)
-    minibatch: int = within(64, 1, 1_000_000)
-    lr: float = 1e-4
-    clip: float = 0.1
-    entropy: float = 0.0
-    gamma: float = 0.99
-    lmbda: float = 0.95
-    critic_coeff: float = 0.5
-    max_grad_norm: float = 0.5
-    normalize_advantage: bool = True
-    hidden: tuple[int, ...] = within((64, 64), 1, 4096)  # each layer's width
-    activation: Activation = Activation.tanh
-    distribution: Distribution = Distribution.tanh_normal
-    init_log_std: float = -0.5
-    obs_clip: float = 10.0
-    action_mode: ActionMode = ActionMode.absolute
-    delta_max: float = 10.0
-    observe_action: bool = False
-    noisy_training: bool = False
-    workers: int = within(1, 0, 4096)
-    envs_per_worker: int = within(8, 1, 4096)
-    seed: int = within(0, 0, 2**32 - 1)
-    eval_every: int = within(10, 1, 10**9)
-    eval_episodes: int = within(10, 1, 100_000)
-    checkpoint_every: int = within(10, 1, 10**9)
-    logger: Logger = Logger.csv
-    summary_trials: int = within(200, 0, 1_000_000)
-    init_policy: Optional[str] = None
-    teachers: tuple[str, ...] = ()
-    teacher_episodes: int = within(32, 1, 1_000_000)
-    teacher_noise: float = 0.0
-    imitation_epochs: int = within(100, 1, 1_000_000)
-    imitation_minibatch: int = 256
-    imitation_lr: float = 1e-3
-    imitation_rounds: int = within(0, 0, 1000)
+    name: str = CONF
+    frames_per_batch: int = within(CONF, 1, 1_000_000)
+    total_frames: int = within(CONF, 1, 10**11)
+    max_wall_time: float = within(CONF, 0.0, 1e7)
+    epochs: int = within(CONF, 1, 10_000)
+    minibatch: int = within(CONF, 1, 1_000_000)
+    lr: float = CONF
+    clip: float = CONF
+    entropy: float = CONF
+    gamma: float = CONF
+    lmbda: float = CONF
+    critic_coeff: float = CONF
+    max_grad_norm: float = CONF
+    normalize_advantage: bool = CONF
+    hidden: tuple[int, ...] = within(CONF, 1, 4096)  # each layer's width
+    activation: Activation = CONF
+    distribution: Distribution = CONF
+    init_log_std: float = CONF
+    obs_clip: float = CONF
+    action_mode: ActionMode = CONF
+    delta_max: float = CONF
+    observe_action: bool = CONF
+    noisy_training: bool = CONF
+    workers: int = within(CONF, 0, 4096)
+    envs_per_worker: int = within(CONF, 1, 4096)
+    seed: int = within(CONF, 0, 2**32 - 1)
+    eval_every: int = within(CONF, 1, 10**9)
+    eval_episodes: int = within(CONF, 1, 100_000)
+    checkpoint_every: int = within(CONF, 1, 10**9)
+    logger: Logger = CONF
+    summary_trials: int = within(CONF, 0, 1_000_000)
+    init_policy: Optional[str] = CONF
+    teachers: tuple[str, ...] = CONF
+    teacher_episodes: int = within(CONF, 1, 1_000_000)
+    teacher_noise: float = CONF
+    imitation_epochs: int = within(CONF, 1, 1_000_000)
+    imitation_minibatch: int = CONF
+    imitation_lr: float = CONF
+    imitation_rounds: int = within(CONF, 0, 1000)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from nao_lab.errors import NaoLabError
-from nao_lab.settings import coerce_fields, within
+from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 from nao_lab.recorders.records import CycleRecord, quaternions
 from nao_lab.robot.model import RobotModel
 
@@ -47,17 +47,18 @@ class RerunMode(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("recorder/rerun")
 class RerunSettings:
-    """The ``recorder`` group's schema for ``recorder=rerun``, defaults as ``conf/recorder/rerun.yaml``
+    """The ``recorder`` group's schema for ``recorder=rerun``, defaults from ``conf/recorder/rerun.yaml``
     (which documents each)."""
 
-    name: str = "rerun"
-    mode: RerunMode = RerunMode.save
-    file: str = "recording.rrd"
-    url: str = "rerun+http://127.0.0.1:9876/proxy"
-    every: int = within(5, 1, 10_000_000)
-    joints: bool = True
-    flush_timeout: float = 20.0  # s
+    name: str = CONF
+    mode: RerunMode = CONF
+    file: str = CONF
+    url: str = CONF
+    every: int = within(CONF, 1, 10_000_000)
+    joints: bool = CONF
+    flush_timeout: float = CONF  # s
 
 
     def __post_init__(self) -> None:
@@ -71,10 +72,11 @@ class RerunSettings:
 
 
 @dataclass(frozen=True)
+@defaults_from("recorder/none")
 class NoRecorderSettings:
     """``recorder=none``: nothing is recorded."""
 
-    name: str = "none"
+    name: str = CONF
 
     def __post_init__(self) -> None:
         if self.name != "none":

@@ -15,7 +15,7 @@ from enum import StrEnum
 import numpy as np
 
 from nao_lab.rewards.margins import NO_BOXES_MET
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 
 
 @dataclass(frozen=True)
@@ -132,14 +132,15 @@ PER_STEP = tuple(STEP_REWARDS)
 
 
 @dataclass(frozen=True)
+@defaults_from("reward/getup_discounted")
 class GetUpRewardSettings:
     """A get-up reward and its parameters: the ``reward`` group's schema for the get-up
     rewards (``conf/reward/getup_*.yaml``)."""
 
-    name: GetUpReward = GetUpReward.getup_discounted
-    gamma: float = 0.98  # eq. 5.7's discount (getup_discounted only)
-    upright_weight: float = 0.0  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
-    joint_speed_weight: float = 0.0  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
+    name: GetUpReward = CONF
+    gamma: float = CONF  # eq. 5.7's discount (getup_discounted only)
+    upright_weight: float = CONF  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
+    joint_speed_weight: float = CONF  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
     stand_to_timeout: bool = False  # per-step rewards: the stand that ends an episode pays standing's reward to the timeout
 
     def __post_init__(self) -> None:

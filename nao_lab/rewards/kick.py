@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from nao_lab.rewards.margins import NO_BOXES_MET
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 
 
 @dataclass(frozen=True)
@@ -92,11 +92,12 @@ class KickReward(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("reward/kick_slot_gated")
 class KickRewardSettings:
     """A kick reward: the ``reward`` group's schema for the kick rewards (``conf/reward/kick_*.yaml``,
     ``target_distance.yaml``)."""
 
-    name: KickReward = KickReward.kick_slot_gated
+    name: KickReward = CONF
     approach_weight: float = 0.0  # a policy's episodes: per-step weight of the kicking foot's approach to the ball (m; ours, 0 = off)
     progress_weight: float = 0.0  # a policy's episodes: per-step weight of the ball's progress toward the target or forward (m; ours, 0 = off)
     linear_weight: float = 0.1  # kick_gated_linear: fitness per metre of dx - |dy| beyond eq. 6.3's

@@ -96,9 +96,6 @@ FCP_ORDER = [
 # FCP's "symmetry-fixed" convention flips these raw server joints (fcp/SOURCE.md).
 FCP_SIGN_FLIPPED = {"rlj2", "rlj6", "raj2", "laj3", "laj4"}
 
-# Self-collision rule (soccerruleaspect.cpp, naosoccersim.rb).
-SELF_COLLISION_FROZEN_TIME = 1.0  # s
-SELF_COLLISION_THAW_TIME = 2.0  # s after unfreezing, immune
 
 # Drag (dragcontroller.rsg): every body, every step.
 BODY_DRAG_LINEAR = 0.01  # N*s/m

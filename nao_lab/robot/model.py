@@ -18,6 +18,7 @@ from functools import cached_property
 import numpy as np
 
 from nao_lab.robot import facts as F
+from nao_lab.settings import CONF, defaults_from
 
 Vec3 = tuple[float, float, float]
 
@@ -181,10 +182,11 @@ def _fcp_id(perceptor: str) -> str:
 
 
 @dataclass(frozen=True)
+@defaults_from("robot/nao0")
 class RobotSettings:
     """The ``robot`` group's schema: which heterogeneous type (``conf/robot/nao<N>.yaml``)."""
 
-    type_id: int = 0
+    type_id: int = CONF
 
     def __post_init__(self) -> None:
         if self.type_id not in F.HETERO_TYPES:

@@ -37,7 +37,7 @@ import numpy as np
 
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 from nao_lab.sim._mujoco_kernels import body_drag, body_velocities, fastest, ode_rows
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps
 
@@ -53,27 +53,28 @@ _GROUND = F.mix_surfaces(F.SURFACE_ROBOT, F.SURFACE_FIELD)  # the server's robot
 
 
 @dataclass(frozen=True)
+@defaults_from("sim/mujoco")
 class MujocoSettings:
     """Physics knobs of one MuJoCo world: the ``sim`` group's schema for ``sim=mujoco``."""
 
-    engine: str = "mujoco"  # the backend (nao_lab.sim.engines)
+    engine: str = CONF  # the backend (nao_lab.sim.engines)
     cycle: float = F.CYCLE  # s, the league's agent cycle
     time_step: float = F.CYCLE  # s per physics step (the server: one 0.02 s step a cycle); must divide the cycle
-    solver_iterations: int = 50  # the constraint solver's iterations per step
-    friction: float = 7.0  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
-    drag: Drag = Drag.bodies  # the server's drag: bodies | lumped | off
-    contacts: Contacts = Contacts.ode  # the contact law: ode (the server's) | soft (MuJoCo's own)
+    solver_iterations: int = CONF  # the constraint solver's iterations per step
+    friction: float = CONF  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
+    drag: Drag = CONF  # the server's drag: bodies | lumped | off
+    contacts: Contacts = CONF  # the contact law: ode (the server's) | soft (MuJoCo's own)
     # the ball-robot contact with contacts=ode, fitted to the server's shots at the foot
     # (experiments/kick/fit_contact.py; conf/sim/mujoco.yaml says what it gives)
-    ball_robot_erp: float = 0.0678  # share of the penetration corrected per step
-    ball_robot_cfm: float = 0.00459  # constraint force mixing of the normal row (softness)
-    ball_robot_slip: float = 0.0282  # force-dependent slip of the friction rows
-    ball_robot_bounce: float = 0.846  # restitution above the ball's minimum bounce speed (0.8 m/s)
+    ball_robot_erp: float = CONF  # share of the penetration corrected per step
+    ball_robot_cfm: float = CONF  # constraint force mixing of the normal row (softness)
+    ball_robot_slip: float = CONF  # force-dependent slip of the friction rows
+    ball_robot_bounce: float = CONF  # restitution above the ball's minimum bounce speed (0.8 m/s)
     # the robot-ground contact with contacts=ode: the server's mix of the two surfaces (a knob for
     # measuring how much an outcome hangs on it: experiments/kick/long_kick_replay.py --scan)
-    ground_robot_erp: float = _GROUND[0]  # share of a body's penetration into the ground corrected per step (0.4)
-    ground_robot_cfm: float = _GROUND[1]  # softness of the normal row (1e-4)
-    ground_robot_slip: float = _GROUND[2]  # force-dependent slip of the friction rows, m/(N*s) (5e-3)
+    ground_robot_erp: float = CONF  # share of a body's penetration into the ground corrected per step (0.4)
+    ground_robot_cfm: float = CONF  # softness of the normal row (1e-4)
+    ground_robot_slip: float = CONF  # force-dependent slip of the friction rows, m/(N*s) (5e-3)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce",

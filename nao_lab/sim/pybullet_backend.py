@@ -37,7 +37,7 @@ from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps  # noqa: E402
-from nao_lab.settings import coerce_fields  # noqa: E402
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
 # The server's ball bounces (0.8) off the ground and off the robot alike, and nothing else bounces:
@@ -49,27 +49,28 @@ _BOUNCE_SCALE = 100.0
 
 
 @dataclass(frozen=True)
+@defaults_from("sim/pybullet")
 class PybulletSettings:
     """Physics knobs of one pybullet world: the ``sim`` group's schema. The defaults are the
-    faithful preset's (``conf/sim/pybullet.yaml``, which documents each; tests compare)."""
+    faithful preset's (``conf/sim/pybullet.yaml``, which documents each)."""
 
-    engine: str = "pybullet"  # the backend (nao_lab.sim.engines)
+    engine: str = CONF  # the backend (nao_lab.sim.engines)
     cycle: float = F.CYCLE
-    time_step: float = 0.005
-    solver_iterations: int = 50
-    lateral_friction: float = 5.0
-    spinning_friction: float = 0.0
-    rolling_friction: float = 0.0
-    contact_stiffness: float = 0.0  # 0: rigid contacts (pybullet's ERP-based default)
-    contact_damping: float = 0.0
-    contact_erp: float = 0.2
-    drag: Drag = Drag.bodies
-    grip: float = 0.0  # N*s/m per contact point; 0 disables the slip-law emulation
-    grip_cap: float = 1.0  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
-    hold_gain: float = 0.1  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
-    hold_window: float = 0.035  # rad the creep-free motor's reference may run ahead of a stalled joint
-    ball_rolling_friction: float = 0.0  # rolling resistance of the ball
-    ball_robot_bounce: float = 0.0  # restitution between ball and robot (the ground's is the fact sheet's)
+    time_step: float = CONF
+    solver_iterations: int = CONF
+    lateral_friction: float = CONF
+    spinning_friction: float = CONF
+    rolling_friction: float = CONF
+    contact_stiffness: float = CONF  # 0: rigid contacts (pybullet's ERP-based default)
+    contact_damping: float = CONF
+    contact_erp: float = CONF
+    drag: Drag = CONF
+    grip: float = CONF  # N*s/m per contact point; 0 disables the slip-law emulation
+    grip_cap: float = CONF  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
+    hold_gain: float = CONF  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
+    hold_window: float = CONF  # rad the creep-free motor's reference may run ahead of a stalled joint
+    ball_rolling_friction: float = CONF  # rolling resistance of the ball
+    ball_robot_bounce: float = CONF  # restitution between ball and robot (the ground's is the fact sheet's)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_bounce",)

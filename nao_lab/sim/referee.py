@@ -29,10 +29,9 @@ from itertools import combinations
 
 import numpy as np
 
-from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
-from nao_lab.settings import coerce_fields
+from nao_lab.settings import CONF, coerce_fields, defaults_from
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim._sat_kernel import judge_pairs
 
@@ -48,16 +47,17 @@ class Penalty(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("referee/penetration")
 class RefereeSettings:
-    """Knobs of the self-collision referee: the ``referee`` group's schema, defaults as
+    """Knobs of the self-collision referee: the ``referee`` group's schema, defaults from
     ``conf/referee/penetration.yaml`` (which documents each)."""
 
-    mode: RefereeMode = RefereeMode.penetration
-    tolerance: float = 0.004  # m; simspark mode uses the server's 0.04
-    penalty: Penalty = Penalty.freeze
-    frozen_time: float = F.SELF_COLLISION_FROZEN_TIME
-    thaw_time: float = F.SELF_COLLISION_THAW_TIME
-    allowance_poses: tuple[str, ...] = ("zero", "fcp_zero")
+    mode: RefereeMode = CONF
+    tolerance: float = CONF  # m; simspark mode uses the server's 0.04
+    penalty: Penalty = CONF
+    frozen_time: float = CONF
+    thaw_time: float = CONF
+    allowance_poses: tuple[str, ...] = CONF
 
     def __post_init__(self) -> None:
         coerce_fields(self, "referee")

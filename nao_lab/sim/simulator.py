@@ -25,7 +25,7 @@ from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYC
                                named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
-from nao_lab.settings import check_bounds
+from nao_lab.settings import CONF, check_bounds, defaults_from
 
 _DEG = 180.0 / math.pi
 _RAD = math.pi / 180.0
@@ -37,19 +37,20 @@ NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", 
 
 
 @dataclass(frozen=True)
+@defaults_from("server/league")
 class ServerSettings:
-    """League-server behaviour around the physics: the ``server`` group's schema, defaults as
+    """League-server behaviour around the physics: the ``server`` group's schema, defaults from
     ``conf/server/league.yaml`` (which documents each)."""
 
-    action_delay: int = 1  # cycles between sending a command and its effect (the server's: 1)
-    beam_noise_xy: float = 0.0  # m, std of the start position noise
-    beam_noise_angle: float = 0.0  # deg, std of the start heading noise
-    noise_joint: float = 0.0  # deg, std of joint-angle noise
-    noise_gyro: float = 0.0  # deg/s
-    noise_acc: float = 0.0  # m/s^2
-    noise_frp: float = 0.0  # N
-    noise_command: float = 0.0  # rad/s, std of noise on every realised speed command (the agent's imprecision)
-    blowup_speed: float = 50.0  # m/s; a body faster than this ends the episode as sim_failed
+    action_delay: int = CONF  # cycles between sending a command and its effect (the server's: 1)
+    beam_noise_xy: float = CONF  # m, std of the start position noise
+    beam_noise_angle: float = CONF  # deg, std of the start heading noise
+    noise_joint: float = CONF  # deg, std of joint-angle noise
+    noise_gyro: float = CONF  # deg/s
+    noise_acc: float = CONF  # m/s^2
+    noise_frp: float = CONF  # N
+    noise_command: float = CONF  # rad/s, std of noise on every realised speed command (the agent's imprecision)
+    blowup_speed: float = CONF  # m/s; a body faster than this ends the episode as sim_failed
 
     def __post_init__(self) -> None:
         check_bounds(self, "server")  # finite first: a NaN is no noise level

@@ -29,7 +29,7 @@ from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, G
                                    upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.plots import pyplot, save
-from nao_lab.settings import choices, coerce_fields, within
+from nao_lab.settings import CONF, choices, coerce_fields, defaults_from, within
 from nao_lab.sim.poses import Pose, StartPoseName, named_joint_angles
 from nao_lab.stats import wilson_interval
 from nao_lab.tasks.kind import Figure, Motion, TaskKind
@@ -54,29 +54,30 @@ FALL_OF_POSE = {pose: Fall(side) for (_, side), pose in FALLS.items()}
 
 
 @dataclass(frozen=True)
+@defaults_from("task/getup")
 class GetUpSettings:
-    """Knobs of the get-up task: the ``task`` group's schema for ``task=getup``, defaults as
-    ``conf/task/getup.yaml`` (which documents each; tests compare)."""
+    """Knobs of the get-up task: the ``task`` group's schema for ``task=getup``, defaults from
+    ``conf/task/getup.yaml`` (which documents each)."""
 
-    name: str = "getup"  # the task (nao_lab.tasks.TASKS)
-    fall: Fall = Fall.back
-    start: Start = Start.fall
-    timeout: float = within(10.0, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
-    standing_height: float = 0.54  # m, head standing
-    stand_tolerance: float = 0.02  # m below standing_height that still counts as standing
-    stand_hold: float = within(0.5, 0.0, 600.0)  # s of standing (head high, torso upright) to count as a stable stand
-    after_pose: Pose = Pose.zero  # pose held once the behaviour is over
-    after_move: AfterMove = AfterMove.harmonised  # how the joints reach it
-    still_time: float = within(1.0, 0.0, 600.0)  # s: a robot lying still this long after the behaviour ends the episode
-    foul_penalty: float = 0.5  # fitness lost per self-collision foul
-    airborne_penalty: float = 2.0  # fitness lost per second with no body part on the ground
-    time_floor: float = 0.0  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
-    near_foul_depth: float = 0.0  # m of self-penetration (beyond resting overlap) that is still free of near_foul_penalty
-    near_foul_penalty: float = 0.0  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
-    sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
-    observe_time: bool = False  # a policy's observation: the time since the episode began joins it
-    extra_starts: tuple[StartPoseName, ...] = ()  # a policy's other start poses (crouching, half_crouching, sitting), beside the fall
-    extra_share: float = 0.5  # the share of a policy's episodes that start from one of extra_starts
+    name: str = CONF  # the task (nao_lab.tasks.TASKS)
+    fall: Fall = CONF
+    start: Start = CONF
+    timeout: float = within(CONF, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
+    standing_height: float = CONF  # m, head standing
+    stand_tolerance: float = CONF  # m below standing_height that still counts as standing
+    stand_hold: float = within(CONF, 0.0, 600.0)  # s of standing (head high, torso upright) to count as a stable stand
+    after_pose: Pose = CONF  # pose held once the behaviour is over
+    after_move: AfterMove = CONF  # how the joints reach it
+    still_time: float = within(CONF, 0.0, 600.0)  # s: a robot lying still this long after the behaviour ends the episode
+    foul_penalty: float = CONF  # fitness lost per self-collision foul
+    airborne_penalty: float = CONF  # fitness lost per second with no body part on the ground
+    time_floor: float = CONF  # s: the rewards see max(dt, time_floor), so a stand faster than this earns no more
+    near_foul_depth: float = CONF  # m of self-penetration (beyond resting overlap) that is still free of near_foul_penalty
+    near_foul_penalty: float = CONF  # fitness lost per mm of penetration beyond near_foul_depth (0 = off)
+    sway_penalty: float = CONF  # fitness lost per radian of the torso's largest tilt during the stand hold (0 = off)
+    observe_time: bool = CONF  # a policy's observation: the time since the episode began joins it
+    extra_starts: tuple[StartPoseName, ...] = CONF  # a policy's other start poses (crouching, half_crouching, sitting), beside the fall
+    extra_share: float = CONF  # the share of a policy's episodes that start from one of extra_starts
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("fall", "start", "after_pose", "after_move")

@@ -39,7 +39,7 @@ from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.plots import pyplot, save
-from nao_lab.settings import choices, coerce_fields, within
+from nao_lab.settings import CONF, choices, coerce_fields, defaults_from, within
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
 from nao_lab.tasks.kind import Figure, Motion, TaskKind
@@ -70,33 +70,34 @@ class TouchBy(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("task/kick")
 class KickSettings:
     """Knobs of the kick tasks: the ``task`` group's schema for ``task=kick`` and
-    ``task=targeted_kick``, defaults as ``conf/task/kick.yaml`` (which documents each)."""
+    ``task=targeted_kick``, defaults from ``conf/task/kick.yaml`` (which documents each)."""
 
-    name: KickName = KickName.kick  # kick | targeted_kick (a target per episode)
-    robot_position: tuple[float, float] = (-12.0, 0.0)  # m, field coordinates of the robot's torso
-    field_size: tuple[float, float] = (30.0, 20.0)  # m, length x width, centred on the field's origin
-    kicking_foot: Foot = Foot.rfoot  # the foot the ball lies in front of
-    touch_by: TouchBy = TouchBy.feet  # whose first touch is a kick: feet (either) | kicking_foot
-    ball_offset: tuple[float, float] = (0.168, -0.053)  # m, ball centre from the foot's centre, robot frame
-    ball_noise: float = 0.0  # m, std of the ball offset per axis
-    stance: Stance = Stance.bent_knees  # pose held before and after the behaviour
-    after_move: AfterMove = AfterMove.direct  # how the joints return to it
-    settle_time: float = within(0.5, 0.0, 60.0)  # s holding the stance with the ball in place
-    timeout: float = within(15.0, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
-    stop_speed: float = 0.01  # m/s: the ball counts as stopped below this
-    fall_height: float = 0.25  # m, torso centre height below which the robot has fallen
-    fall_watch: float = within(1.0, 0.0, 600.0)  # s after the behaviour during which the robot is watched for a fall
-    rollout_distance: float = 1.0  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
-    touch_time: float = within(3.0, 0.0, 600.0)  # s: a policy's episode whose ball is still untouched this long ends (the environment)
-    target_box: tuple[float, float, float, float] = (0.0, 15.0, 0.0, 10.0)  # m, x_min, x_max, y_min, y_max
-    target: Optional[tuple[float, float]] = None  # m, a fixed target (grid evaluations); None: drawn
-    foul_penalty: float = 1.0  # fitness lost per self-collision foul
-    fall_penalty: float = 0.5  # fitness lost when the robot falls
-    near_foul_depth: float = 0.0  # m of self-penetration beyond resting overlap free of near_foul_penalty
-    near_foul_penalty: float = 0.0  # fitness lost per mm beyond near_foul_depth (0: off)
-    sway_penalty: float = 0.0  # fitness lost per radian of the torso's largest tilt (0: off)
+    name: KickName = CONF  # kick | targeted_kick (a target per episode)
+    robot_position: tuple[float, float] = CONF  # m, field coordinates of the robot's torso
+    field_size: tuple[float, float] = CONF  # m, length x width, centred on the field's origin
+    kicking_foot: Foot = CONF  # the foot the ball lies in front of
+    touch_by: TouchBy = CONF  # whose first touch is a kick: feet (either) | kicking_foot
+    ball_offset: tuple[float, float] = CONF  # m, ball centre from the foot's centre, robot frame
+    ball_noise: float = CONF  # m, std of the ball offset per axis
+    stance: Stance = CONF  # pose held before and after the behaviour
+    after_move: AfterMove = CONF  # how the joints return to it
+    settle_time: float = within(CONF, 0.0, 60.0)  # s holding the stance with the ball in place
+    timeout: float = within(CONF, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
+    stop_speed: float = CONF  # m/s: the ball counts as stopped below this
+    fall_height: float = CONF  # m, torso centre height below which the robot has fallen
+    fall_watch: float = within(CONF, 0.0, 600.0)  # s after the behaviour during which the robot is watched for a fall
+    rollout_distance: float = CONF  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
+    touch_time: float = within(CONF, 0.0, 600.0)  # s: a policy's episode whose ball is still untouched this long ends (the environment)
+    target_box: tuple[float, float, float, float] = CONF  # m, x_min, x_max, y_min, y_max
+    target: Optional[tuple[float, float]] = CONF  # m, a fixed target (grid evaluations); None: drawn
+    foul_penalty: float = CONF  # fitness lost per self-collision foul
+    fall_penalty: float = CONF  # fitness lost when the robot falls
+    near_foul_depth: float = CONF  # m of self-penetration beyond resting overlap free of near_foul_penalty
+    near_foul_penalty: float = CONF  # fitness lost per mm beyond near_foul_depth (0: off)
+    sway_penalty: float = CONF  # fitness lost per radian of the torso's largest tilt (0: off)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by")
