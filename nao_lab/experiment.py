@@ -38,24 +38,41 @@ def run_experiment(cfg: DictConfig) -> float | None:
 def _run_mode(cfg: DictConfig) -> float | None:
     cfg = typed(cfg)
     out_dir = Path.cwd() if not _hydra_dir() else Path(_hydra_dir())
-    if cfg.mode == Mode.check:
-        settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
-        return _check(cfg, build_parts(cfg))
-    if cfg.mode == Mode.summarise:
-        summarise_grid(settings(cfg.summarise))
-        return None
-    if cfg.mode == Mode.demo:
-        settings(cfg.demo), settings(cfg.env)
-        return _demo(cfg, build_parts(cfg), out_dir)
-    if cfg.mode == Mode.evaluate:
-        return evaluate_skill(cfg, out_dir)
-    if cfg.mode == Mode.replay:
-        return replay_skill(cfg, out_dir)
-    if cfg.optimiser.name == "ppo" or (cfg.resume and (Path(cfg.resume) / "checkpoint.pt").exists()):
-        from nao_lab.training import train_policy  # torch's 2 s of import only for a PPO run
+    return MODES[cfg.mode](cfg, out_dir)
 
-        return train_policy(cfg, out_dir)
-    return optimise_skill(cfg, out_dir)
+
+def _check_mode(cfg: DictConfig, out_dir: Path) -> float:
+    settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
+    return _check(cfg, build_parts(cfg))
+
+
+def _summarise_mode(cfg: DictConfig, out_dir: Path) -> None:
+    summarise_grid(settings(cfg.summarise))
+
+
+def _demo_mode(cfg: DictConfig, out_dir: Path) -> float:
+    settings(cfg.demo), settings(cfg.env)
+    return _demo(cfg, build_parts(cfg), out_dir)
+
+
+def _train(cfg: DictConfig, out_dir: Path) -> float:
+    from nao_lab.training import train_policy  # torch's 2 s of import only for a PPO run
+
+    return train_policy(cfg, out_dir)
+
+
+# optimiser.name -> what runs its search (mode=run)
+OPTIMISERS = {"cma": optimise_skill, "ppo": _train}
+
+
+def _run_search(cfg: DictConfig, out_dir: Path) -> float:
+    ppo_run = cfg.resume and (Path(cfg.resume) / "checkpoint.pt").exists()  # a PPO run's checkpoint: PPO resumes it
+    return OPTIMISERS["ppo" if ppo_run else str(cfg.optimiser.name)](cfg, out_dir)
+
+
+# mode -> what it does: each takes the typed config and the run directory
+MODES = {Mode.run: _run_search, Mode.evaluate: evaluate_skill, Mode.replay: replay_skill, Mode.check: _check_mode,
+         Mode.summarise: _summarise_mode, Mode.demo: _demo_mode}
 
 
 def _stop_with_the_launcher() -> None:

@@ -75,15 +75,23 @@ def played_slots(cfg: DictConfig, mode: str):
     return cfg, parts, behaviour, recorded
 
 
+def _slots_world(cfg: DictConfig, mode: str):
+    cfg, parts, behaviour, recorded = played_slots(cfg, mode)
+    return cfg, world_spec(cfg, parts, evaluation=True), behaviour, recorded
+
+
+def _policy_world(cfg: DictConfig, mode: str):
+    cfg, parts, behaviour, recorded = played_policy(cfg)
+    return cfg, world_spec(cfg, parts, evaluation=True, neural=True, observe_action=behaviour.observe_action), \
+        behaviour, recorded
+
+
+# behaviour.name -> what plays it: (cfg as played, the evaluation's world, the behaviour, what its file records)
+PLAYERS = {"slots": _slots_world, "neural": _policy_world}
+
+
 def played_world(cfg: DictConfig, mode: str, with_recorded: bool = False):
     """(cfg as played, the evaluation's world, the behaviour[, what its file records]) for
     ``behaviour.file`` (slots) or ``behaviour.checkpoint`` (``behaviour=neural``: its own world)."""
-    if cfg.behaviour.name == "neural":
-        cfg, parts, behaviour, recorded = played_policy(cfg)
-        spec = world_spec(cfg, parts, evaluation=True, neural=True, observe_action=behaviour.observe_action)
-    else:
-        cfg, parts, behaviour, recorded = played_slots(cfg, mode)
-        spec = world_spec(cfg, parts, evaluation=True)
+    cfg, spec, behaviour, recorded = PLAYERS[str(cfg.behaviour.name)](cfg, mode)
     return (cfg, spec, behaviour, recorded) if with_recorded else (cfg, spec, behaviour)
-
-

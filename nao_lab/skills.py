@@ -25,7 +25,7 @@ from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
 from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream, send_blueprint
 from nao_lab.records import write_json
 from nao_lab.played import played_world
-from nao_lab.worlds import build_parts, make_evaluator, play_trials, world_spec, worker_count
+from nao_lab.worlds import build_parts, evaluator_workers, make_evaluator, play_trials, world_spec, worker_count
 from nao_lab.replay import check_own_run, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
@@ -84,8 +84,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     init = _initial_behaviour(b, robot, out_dir, checkpoint is not None, str(cfg.task.name)) if b.init_file else None
     encoding = make_encoding(b, robot, spec.task, init)
-    # Ray's workers are the cluster's CPUs (0: all of them); a local pool's are this job's cores
-    workers = o.workers if o.evaluator == "ray" else worker_count(o.workers, "optimiser.workers")
+    workers = evaluator_workers(o.workers, "optimiser.workers", o.evaluator)
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)
     run = CmaRun(encoding, None, o, out_dir, robot, deterministic=not _noisy(spec.server, spec.task),
@@ -186,10 +185,8 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
     j = judge(cfg)
     cfg, spec, outs, figures = j.cfg, j.spec, j.outs, j.figures
     b = settings(cfg.behaviour)
-    neural = cfg.behaviour.name == "neural"
-    played = {k: to_attribute(OmegaConf.select(cfg, k))
-              for k in ((() if neural else ("behaviour.profile",)) + tuple(recorded_settings(cfg)))}
-    source = str(b.checkpoint if neural else b.file)
+    played = {k: to_attribute(OmegaConf.select(cfg, k)) for k in (b.PLAYED_WITH + tuple(recorded_settings(cfg)))}
+    source = str(b.source)
     result = {"behaviour": source, "robot_type": j.robot_type, **figures,
               "fitness_mean": float(np.nanmean([o.fitness for o in outs])) if outs else None,
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
@@ -213,7 +210,7 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
     if not r.noise:  # the behaviour as designed: no server noise, the ball where the task puts it
         spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in NOISE_KEYS}),
                        task=spec.task.noiseless())
-    source = str(cfg.behaviour.checkpoint if cfg.behaviour.name == "neural" else cfg.behaviour.file)
+    source = str(settings(cfg.behaviour).source)
     rec = open_stream(recorder, out_dir, f"replay {Path(source).name}")
     film = EpisodeFilm(rec, spec, recorder.joints)
     outs = []

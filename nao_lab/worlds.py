@@ -7,6 +7,8 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
+from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from nao_lab import tasks
@@ -75,34 +77,49 @@ def worker_count(n: int, key: str) -> int:
     return n
 
 
+def _joblib_share(launcher, cores: int) -> tuple[int | None, str]:
+    n = int(launcher.get("n_jobs", -1))
+    jobs = n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
+    if jobs > cores:
+        raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
+                          f"set hydra.launcher.n_jobs<={cores}")
+    return max(1, cores // jobs), f"{jobs} parallel jobs (hydra.launcher.n_jobs)"
+
+
+def _ray_share(launcher, cores: int) -> tuple[int | None, str]:
+    remote = launcher.get("ray", {}).get("remote", {}) or {}
+    return max(1, int(remote.get("num_cpus", 1))), "the Ray launcher's jobs (hydra.launcher.ray.remote.num_cpus)"
+
+
+def _submitit_share(launcher, cores: int) -> tuple[int | None, str]:
+    if not launcher.get("cpus_per_task"):
+        return None, ""
+    return int(launcher.cpus_per_task), "the submitit launcher's jobs (hydra.launcher.cpus_per_task)"
+
+
+# a grid launcher (its _target_) -> the cores each of its jobs may use; any other runs one job at a time
+LAUNCHER_SHARES = {
+    "hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher": _joblib_share,
+    "hydra_plugins.hydra_ray_launcher.ray_launcher.RayLauncher": _ray_share,
+    "hydra_plugins.hydra_ray_launcher.ray_aws_launcher.RayAWSLauncher": _ray_share,
+    "hydra_plugins.hydra_submitit_launcher.submitit_launcher.SlurmLauncher": _submitit_share,
+    "hydra_plugins.hydra_submitit_launcher.submitit_launcher.LocalLauncher": _submitit_share,
+}
+
+
 def job_cores() -> tuple[int | None, str]:
     """(cores this grid job may use, why), or (None, "") outside a grid. Joblib's local jobs share
     the machine (``hydra.launcher.n_jobs`` at once); a Ray launcher's job has the CPUs it asked
     for (``hydra.launcher.ray.remote.num_cpus``, Ray's default 1); a submitit job (Slurm, local)
     its ``cpus_per_task``."""
     try:
-        from hydra.core.hydra_config import HydraConfig
-        from hydra.types import RunMode
-
         hc = HydraConfig.get()
     except ValueError:  # not under Hydra (tests, the bench)
         return None, ""
     if hc.mode != RunMode.MULTIRUN:
         return None, ""
-    target, cores = str(hc.launcher.get("_target_", "")), machine_cores()
-    if "joblib" in target:
-        n = int(hc.launcher.get("n_jobs", -1))
-        jobs = n if n > 0 else max(1, cores + 1 + n)  # joblib: -1 is every core, -2 all but one
-        if jobs > cores:
-            raise NaoLabError(f"hydra.launcher.n_jobs={jobs} runs more jobs at once than the {cores} cores here: "
-                              f"set hydra.launcher.n_jobs<={cores}")
-        return max(1, cores // jobs), f"{jobs} parallel jobs (hydra.launcher.n_jobs)"
-    if "ray" in target:
-        remote = hc.launcher.get("ray", {}).get("remote", {}) or {}
-        return max(1, int(remote.get("num_cpus", 1))), "the Ray launcher's jobs (hydra.launcher.ray.remote.num_cpus)"
-    if "submitit" in target and hc.launcher.get("cpus_per_task"):  # Slurm, or submitit's local jobs side by side
-        return int(hc.launcher.cpus_per_task), "the submitit launcher's jobs (hydra.launcher.cpus_per_task)"
-    return None, ""  # the basic launcher runs one job at a time
+    share = LAUNCHER_SHARES.get(str(hc.launcher.get("_target_", "")))
+    return share(hc.launcher, machine_cores()) if share else (None, "")  # the basic launcher: one job at a time
 
 
 def play_trials(evaluator, behaviour, task, trials: int, seed: int, grid: tuple[int, int]) -> list:
@@ -116,9 +133,25 @@ def play_trials(evaluator, behaviour, task, trials: int, seed: int, grid: tuple[
     return evaluate_behaviour(evaluator, behaviour, trials, seed)
 
 
-def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:
-    """``kind``: ``process`` (this machine's worker processes; one worker: this process) or ``ray``
-    (Ray actors: a local Ray, or the cluster at ``address``)."""
-    if kind == "ray":
-        return RayEvaluator(spec, workers, address)
+def _local(spec: WorldSpec, workers: int, address: str | None) -> Evaluator:
     return SerialEvaluator(spec) if workers == 1 else ProcessEvaluator(spec, workers)
+
+
+# optimiser.evaluator -> (its evaluator, how many workers a setting of n gives it): a local pool's
+# are this job's share of the cores (worker_count); Ray's the cluster's CPUs (0: all of them)
+EVALUATORS = {
+    "process": (_local, worker_count),
+    "ray": (lambda spec, workers, address: RayEvaluator(spec, workers, address), lambda n, key: n),
+}
+
+
+def evaluator_workers(n: int, key: str, kind: str = "process") -> int:
+    """The workers ``key`` = ``n`` gives an evaluator of ``kind``."""
+    return EVALUATORS[kind][1](n, key)
+
+
+def make_evaluator(spec: WorldSpec, workers: int, kind: str = "process", address: str | None = None) -> Evaluator:
+    """An evaluator of ``kind`` (``optimiser.evaluator``: ``process``, this machine's worker
+    processes, one worker: this process; ``ray``, Ray actors on a local Ray or the cluster at
+    ``address``) with ``workers`` (``evaluator_workers``)."""
+    return EVALUATORS[kind][0](spec, workers, address)

@@ -39,6 +39,13 @@ class NeuralBehaviourSettings:
     name: str = CONF
     checkpoint: Optional[str] = CONF  # a policy.pt or checkpoint.pt of an optimiser=ppo run
 
+    @property
+    def source(self) -> Optional[str]:
+        """The policy file mode=evaluate and mode=replay play."""
+        return self.checkpoint
+
+    PLAYED_WITH = ()  # a policy records its own world in its file
+
 
 class Activation(StrEnum):
     tanh = "tanh"

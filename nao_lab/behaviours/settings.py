@@ -33,3 +33,11 @@ class BehaviourSettings:
             raise ValueError(f"behaviour.delta_min={self.delta_min}, delta_max={self.delta_max}: need 0 < min <= max")
         if not self.search_radius > 0:
             raise ValueError(f"behaviour.search_radius={self.search_radius} must be > 0 deg")
+
+    @property
+    def source(self) -> Optional[str]:
+        """The file mode=evaluate and mode=replay play."""
+        return self.file
+
+    # the settings that decide how a slot behaviour plays, beside its task's: what an evaluation records
+    PLAYED_WITH = ("behaviour.profile",)
