@@ -50,8 +50,11 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
+from hydra import compose, initialize_config_dir
 
-from nao_lab.paths import ROOT
+from nao_lab.behaviours import xml_io
+from nao_lab.config import preset, register, typed
+from nao_lab.paths import CONF_DIR, ROOT
 from nao_lab.records import write_json
 from nao_lab.robot import build_robot
 from nao_lab.robot import facts as F
@@ -61,6 +64,7 @@ from nao_lab.sim.backend import StartState
 from nao_lab.sim.engines import make_backend
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings, Simulator
+from nao_lab.skills import judge
 
 log = logging.getLogger("nao_lab.fidelity")
 TRACES = ROOT.parent / "shared" / "reference" / "simspark_traces"
@@ -379,11 +383,7 @@ FCP_GETUPS = ROOT.parent / "shared" / "fcp" / "behaviors" / "slot"
 def closed_loop_getups(sim: str, overrides: list[str], types=range(5), trials: int = 20) -> dict:
     """FC Portugal's get-ups through mode=evaluate experiment=fcp_getup on ``sim`` (a preset name
     and its ``sim.<key>=<value>`` overrides): noiseless (one trial) and over ``trials`` noisy ones."""
-    from hydra import compose, initialize_config_dir
-
-    from nao_lab.paths import CONF_DIR
-    from nao_lab.config import typed
-    from nao_lab.skills import judge
+    register()  # the schemas the composed config extends
 
     out: dict = {}
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -414,12 +414,7 @@ def closed_loop_kicks(sim: str, overrides: list[str], types=range(5), trials: in
     from the trace's start (``experiment=fcp_kick_r<N>``) and the server-optimised long kick
     (``r0_kick_long.xml``, its episode's 0.2 s with the ball in place), without the referee's
     freeze (the traces were made without the rule), noiseless and over ``trials`` noisy trials."""
-    from hydra import compose, initialize_config_dir
-
-    from nao_lab.behaviours import xml_io
-    from nao_lab.paths import CONF_DIR
-    from nao_lab.config import preset, typed
-    from nao_lab.skills import judge
+    register()  # the schemas the composed config extends
 
     def play(base: list[str], server: tuple[float, float, bool]) -> dict:
         calm = judge(typed(compose(config_name="config", overrides=[*base, "evaluate.trials=1", *QUIET]))).figures
@@ -574,8 +569,6 @@ def side_by_side(summ: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from nao_lab.config import preset
-
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sim", nargs="+", default=["pybullet", "mujoco"], help="sim presets (conf/sim/<name>.yaml)")
     parser.add_argument("--set", nargs="*", default=[], help="setting overrides of every --sim, e.g. friction=2")

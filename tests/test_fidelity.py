@@ -7,7 +7,7 @@ import pytest
 
 from nao_lab.config import preset
 from nao_lab.fidelity import measure
-from tests.conftest import shared_file
+from tests.conftest import ROOT, shared_file
 
 
 def test_the_faithful_preset_replays_the_stand_and_the_r0_back_get_up():
@@ -69,11 +69,18 @@ def test_the_servers_mix_of_the_ball_contact_misses_the_foot_shots():
 
 
 def test_mujoco_stands_fc_portugals_r0_get_ups_closed_loop():
-    """FC Portugal's r0 get-ups as on the server (experiment=fcp_getup), from our own fall, no noise."""
-    shared_file("fcp", "behaviors", "slot", "r0", "Get_Up_Front.xml")
-    from nao_lab.fidelity import closed_loop_getups
+    """FC Portugal's r0 get-ups as on the server (experiment=fcp_getup), from our own fall, no noise;
+    in a fresh interpreter, as ``make fidelity`` runs it (it composes the config itself)."""
+    import json
+    import subprocess
+    import sys
 
-    r0 = closed_loop_getups("mujoco", [], types=[0], trials=2)["r0"]
+    shared_file("fcp", "behaviors", "slot", "r0", "Get_Up_Front.xml")
+    code = ("import json; from nao_lab.fidelity import closed_loop_getups; "
+            "print(json.dumps(closed_loop_getups('mujoco', [], types=[0], trials=2)['r0']))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    r0 = json.loads(out.stdout.strip().splitlines()[-1])
     assert r0["back"]["noiseless_stands"] and r0["front"]["noiseless_stands"]
 
 
