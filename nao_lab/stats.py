@@ -1,4 +1,8 @@
-"""Small statistics shared by the tasks' summaries."""
+"""Small statistics shared by the tasks' summaries.
+
+The Wilson interval is written here rather than taken from scipy (``binomtest(...).proportion_ci
+(method="wilson")``): scipy 1.17.1's wheel is 35 MB, for ten lines that a test checks against a
+hand-worked interval."""
 
 from __future__ import annotations
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+import pytest
 
 from nao_lab.config import preset
 from nao_lab.optimisers.cma_es import CmaRun, CmaSettings
@@ -50,10 +51,14 @@ def test_resume_continues_to_exactly_the_uninterrupted_result(tmp_path):
 
 
 def test_wilson_interval():
-    lo, hi = wilson_interval(200, 200)
-    assert np.isclose(hi, 1.0) and 0.98 < lo < 0.99  # 200 of 200: at least ~98.1%
-    lo, hi = wilson_interval(50, 100)
-    assert np.isclose((lo + hi) / 2, 0.5) and 0.40 < lo < 0.41
+    """Against the interval's definition, worked out another way: the p whose normal test at z
+    just accepts the observed share, |k/n - p| = z sqrt(p (1 - p) / n), the roots of a quadratic."""
+    z = 1.959964
+    for k, n in ((200, 200), (50, 100), (193, 200), (0, 7)):
+        q = k / n
+        roots = sorted(np.roots([1 + z * z / n, -(2 * q + z * z / n), q * q]).real)
+        assert wilson_interval(k, n) == pytest.approx((max(0.0, roots[0]), min(1.0, roots[1])), abs=1e-9), (k, n)
+    assert wilson_interval(200, 200)[0] == pytest.approx(0.98115, abs=1e-5)  # the README's "at least 98.1%"
 
 
 def test_a_checkpoint_of_another_search_space_or_population_is_refused(tmp_path):
