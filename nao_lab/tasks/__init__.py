@@ -100,10 +100,6 @@ def policy_env(spec, observe_action: bool = False) -> NaoEnv:
                     referee=spec.referee, server=spec.server, action_mode="targets", observe_action=observe_action)
 
 
-def needs_ball(settings) -> bool:
-    return bool(getattr(settings, "ball", False))
-
-
 class PolicyRunner:
     """Plays a policy's episodes in one environment; ``run`` returns the task's outcome record,
     as a slot task's ``run`` does (so the evaluators play either kind)."""

@@ -532,6 +532,8 @@ class KickEpisode:
         self._settle = round(self.settings.settle_time / cycle) if self._motion is not None else 0
         self._slot, self._motion_over, self._over_at = 0, self._motion is None, None
         self._limit = round(self.settings.timeout / cycle)
+        # a slot behaviour's cycles in which the tilt counts: its slots, then the fall watch
+        self._watched = self._motion.cycles + round(self.settings.fall_watch / cycle) if self._motion is not None else 0
         self._done, self._k, self._touched_at, self.outcome = False, 0, 0, None
         self.watch = KickWatch(self.settings, set(env.robot.feet), float(env.sim.last.torso_pos[2]))
         p = env.sim.last
@@ -556,7 +558,7 @@ class KickEpisode:
         failed = bool(p.sim_failed)
         ball = None
         if motion is not None:  # a slot behaviour's episode
-            watch.body(p, self._k <= motion.cycles + round(s.fall_watch / cycle))
+            watch.body(p, self._k <= self._watched)
             end = failed
             if not failed:
                 watch.touch(env.sim, self._slot + 1)  # after the behaviour: S + 1
