@@ -381,6 +381,7 @@ class MujocoBackend:
             model = s.compile()
             self._roll = (model, mujoco.MjData(model))
         model, data = self._roll
+        mujoco.mj_resetData(model, data)  # no warm start or time from the last roll: a roll depends on this ball only
         a, v = self._ball_q, self._ball_v
         data.qpos[:7] = self.data.qpos[a:a + 7]
         data.qvel[:6] = self.data.qvel[v:v + 6]

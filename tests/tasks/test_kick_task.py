@@ -10,7 +10,7 @@ import pytest
 
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.config import preset
-from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
+from nao_lab.optimisers.evaluator import EvalJob, SerialEvaluator, WorldSpec
 from nao_lab.rewards.kick import KickTrace
 from nao_lab.robot import build_robot
 from nao_lab.sim.referee import RefereeSettings
@@ -206,3 +206,29 @@ def test_the_summary_counts_which_foot_met_the_ball():
     f = summarise(KickSettings(), outs)
     assert f["touched_by_counts"] == {"lfoot": 1, "none": 1, "rfoot": 1}
     assert f["clean_rate"] == pytest.approx(1 / 3)  # the left-foot kick scored s_b = 0: not clean
+
+
+@pytest.mark.parametrize("sim, file", [("pybullet", "best_kick_pybullet.xml"), ("mujoco", "best_kick.xml")])
+def test_a_trial_ends_as_it_ends_alone_whatever_its_world_played_before(sim, file):
+    """A worker reuses its world (and its roll-out world) from trial to trial: a trial's outcome
+    must be the one it has in a fresh world, or an evaluation's figures would depend on which
+    worker played which trial before (MuJoCo's roll-out once kept its solver's warm start)."""
+    from pathlib import Path
+
+    from nao_lab.behaviours import xml_io
+
+    spec = WorldSpec(0, preset("sim", sim), RefereeSettings(penalty="off"),
+                     ServerSettings(beam_noise_xy=0.01, beam_noise_angle=2.0, noise_joint=0.2, noise_command=0.05),
+                     KickSettings(ball_noise=0.01), R6)
+    kick = xml_io.load(Path(__file__).parents[2] / "experiments/kick" / file, build_robot(0))
+    used = SerialEvaluator(spec)
+    try:
+        after = [o.dx for o in used.evaluate([EvalJob(kick, s) for s in (100, 101, 102)])][-1]
+    finally:
+        used.close()
+    fresh = SerialEvaluator(spec)
+    try:
+        alone = fresh.evaluate([EvalJob(kick, 102)])[0].dx
+    finally:
+        fresh.close()
+    assert after == alone and after > 1.0  # it kicked, and to the last bit as alone
