@@ -51,6 +51,9 @@ demo:                     # mode=demo: wave the arms on sine targets while stand
 hydra:                    # the joblib launcher's hydra.launcher.n_jobs (default -1: one job per core) sets how many grid jobs run at once
   job:
     name: nao-lab         # names the run's log file
+  callbacks:
+    summarise:            # a -m grid's summary.md, summary.csv and grid_fitness.png, written into its sweep dir when its last job ends
+      _target_: nao_lab.summarise.SummariseAtEnd  # ~hydra.callbacks.summarise: summarise by hand only
   help:
     app_name: nao-lab     # shown by nao-lab --help
     header: "nao-lab: optimise low-level skills of the RoboCup 3D league's simulated NAO (pybullet, Hydra)"  # first line of --help

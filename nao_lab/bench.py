@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 import psutil
+from tabulate import tabulate
 
 from nao_lab.paths import ROOT
 from nao_lab.config import preset
@@ -485,45 +486,47 @@ def bench_ppo(cycles: int = 16384) -> dict:
 
 
 def table(results: dict) -> str:
-    lines = ["preset         workload  raw c/s  env c/s  env/raw  2 workers  x1 worker",
-             "-------------  --------  -------  -------  -------  ---------  ---------"]
+    """The results as plain-text tables (tabulate), one per benchmark."""
+    rows = []
+    notes = []
     for p in results["presets"]:
         for w in WORKLOADS:
             r = p[w]
-            lines.append(f"{p['preset']:13s}  {w:8s}  {r['raw_cycles_per_s']:7.0f}  {r['env_cycles_per_s']:7.0f}  "
-                         f"{r['env_over_raw']:7.2f}  {r['two_workers_cycles_per_s']:9.0f}  {r['two_over_one']:9.2f}")
-        lines.append(f"{'':13s}  reset {p['reset_ms']:.2f} ms, memory {p['memory_mb_per_world']:.1f} MB/world, "
+            rows.append([p["preset"], w, r["raw_cycles_per_s"], r["env_cycles_per_s"], r["env_over_raw"],
+                         r["two_workers_cycles_per_s"], r["two_over_one"]])
+        notes.append(f"{p['preset']}: reset {p['reset_ms']:.2f} ms, memory {p['memory_mb_per_world']:.1f} MB/world, "
                      f"stand 10 s: head {p['head_height_after_10s']:.3f} m, joint speed {p['max_joint_speed_over_limit']:.2f} x limit, "
                      f"penetration {p['ground_penetration_mm']:.1f} mm, sound {p['sound']}")
         rec = p.get("recording")
         if rec:
-            lines.append(f"{'':13s}  recording (sine, env c/s): off {rec['off_cycles_per_s']:.0f}, records kept "
+            notes.append(f"{p['preset']}: recording (sine, env c/s): off {rec['off_cycles_per_s']:.0f}, records kept "
                          f"{rec['records_cycles_per_s']:.0f}, Rerun {rec['rerun_cycles_per_s']:.0f}")
-    lines.append(f"(the league's server, rcssserver3d 0.7.3 in sync mode: about {SERVER_CYCLES_PER_S} cycles/s on this kind of machine)")
+    parts = [tabulate(rows, ["preset", "workload", "raw c/s", "env c/s", "env/raw", "2 workers", "x1 worker"],
+                      floatfmt=("", "", ".0f", ".0f", ".2f", ".0f", ".2f")), *notes,
+             f"(the league's server, rcssserver3d 0.7.3 in sync mode: about {SERVER_CYCLES_PER_S} cycles/s on this kind of machine)"]
     ev = results.get("evaluators")
     if ev:
-        lines += ["", f"evaluators: a generation of {ev['episodes_per_generation']} noisy get-up episodes (pybullet)",
-                  "workers  pool s/gen  pool ep/s  ray s/gen  ray ep/s  ray overhead"]
-        for w in (1, 2):
-            a, b = ev[f"pool_{w}"], ev[f"ray_{w}"]
-            lines.append(f"{w:7d}  {a['seconds_per_generation']:10.2f}  {a['episodes_per_s']:9.1f}  "
-                         f"{b['seconds_per_generation']:9.2f}  {b['episodes_per_s']:8.1f}  {100 * ev[f'ray_overhead_{w}']:+11.1f}%")
+        rows = [[w, ev[f"pool_{w}"]["seconds_per_generation"], ev[f"pool_{w}"]["episodes_per_s"],
+                 ev[f"ray_{w}"]["seconds_per_generation"], ev[f"ray_{w}"]["episodes_per_s"], 100 * ev[f"ray_overhead_{w}"]]
+                for w in (1, 2)]
+        parts += ["", f"evaluators: a generation of {ev['episodes_per_generation']} noisy get-up episodes (pybullet)",
+                  tabulate(rows, ["workers", "pool s/gen", "pool ep/s", "ray s/gen", "ray ep/s", "ray overhead %"],
+                           floatfmt=("", ".2f", ".1f", ".2f", ".1f", "+.1f"))]
     ppo = results.get("ppo")
     if ppo:
-        lines += ["", f"PPO collection ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker)",
-                  "workers  raw env c/s  collector f/s  collector/raw  forward ms  update s/batch  training f/s  memory MB"]
-        for w in (1, 2):
-            r = ppo[f"workers_{w}"]
-            lines.append(f"{w:7d}  {r['raw_env_cycles_per_s']:11.0f}  {r['collector_frames_per_s']:13.0f}  "
-                         f"{r['collector_over_raw']:13.2f}  {r['forward_ms_per_step']:10.2f}  {r['update_s_per_batch']:14.2f}  "
-                         f"{r['training_frames_per_s']:12.0f}  {r['memory_mb']:9.0f}")
+        keys = ["raw_env_cycles_per_s", "collector_frames_per_s", "collector_over_raw", "forward_ms_per_step",
+                "update_s_per_batch", "training_frames_per_s", "memory_mb"]
+        rows = [[w, *(ppo[f"workers_{w}"][k] for k in keys)] for w in (1, 2)]
+        parts += ["", f"PPO collection ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker)",
+                  tabulate(rows, ["workers", "raw env c/s", "collector f/s", "collector/raw", "forward ms", "update s/batch",
+                                  "training f/s", "memory MB"], floatfmt=("", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".0f"))]
     if results.get("sweep"):
-        lines += ["", "preset    change                                          env sine c/s  head 10 s  speed/limit  pen mm  sound"]
-        for r in results["sweep"]:
-            change = " ".join(f"{k}={v}" for k, v in r["change"].items())
-            lines.append(f"{r['preset']:8s}  {change:46s}  {r['env_sine_cycles_per_s']:12.0f}  "
-                         f"{r['head_height_after_10s']:9.3f}  {r['max_joint_speed_over_limit']:11.2f}  {r['ground_penetration_mm']:6.1f}  {r['sound']}")
-    return "\n".join(lines)
+        rows = [[r["preset"], " ".join(f"{k}={v}" for k, v in r["change"].items()), r["env_sine_cycles_per_s"],
+                 r["head_height_after_10s"], r["max_joint_speed_over_limit"], r["ground_penetration_mm"], r["sound"]]
+                for r in results["sweep"]]
+        parts += ["", tabulate(rows, ["preset", "change", "env sine c/s", "head 10 s", "speed/limit", "pen mm", "sound"],
+                               floatfmt=("", "", ".0f", ".3f", ".2f", ".1f", ""))]
+    return "\n".join(parts)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -51,6 +51,7 @@ from pathlib import Path
 
 import numpy as np
 from hydra import compose, initialize_config_dir
+from tabulate import tabulate
 
 from nao_lab.behaviours import xml_io
 from nao_lab.config import preset, register, typed
@@ -562,10 +563,7 @@ def side_by_side(summ: dict) -> str:
         if isinstance(v, list):
             return "-".join(f"{x:.2f}" for x in v) if len(v) == 2 else " ".join(f"{x:.2f}" for x in v)
         return f"{v:.3f}" if isinstance(v, float) else str(v)
-    width = max(len(k) for k in keys)
-    lines = [f"{'':{width}}  " + "  |  ".join(names)]
-    lines += [f"{k:{width}}  " + "  |  ".join(fmt(summ[n][k]) for n in names) for k in keys]
-    return "\n".join(lines)
+    return tabulate([[k, *(fmt(summ[n][k]) for n in names)] for k in keys], ["", *names], disable_numparse=True)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -7,7 +7,12 @@ one combination of the swept keys other than the seeds (``summarise.seed_keys``)
 gives each figure's mean +- sd over its seeds. Written into the multirun directory:
 ``summary.md`` (Markdown), ``summary.csv`` and ``grid_fitness.png`` (best fitness against
 generation, one line per setting with a band over its seeds). A job that has no record yet (still
-running, crashed) is listed as missing, never averaged in.
+running, crashed) is listed as missing, never averaged in. A ``-m`` grid is summarised when its
+last job ends (``SummariseAtEnd``, a Hydra callback in ``conf/config.yaml``); ``mode=summarise``
+summarises one again, while it runs or after more jobs were added.
+
+The grouping is ours, not pandas': a dict of settings and a mean and sd over seeds are a few lines,
+pandas a 12.8 MB wheel with three more dependencies (pytz, python-dateutil, tzdata).
 """
 
 from __future__ import annotations
@@ -21,8 +26,10 @@ from typing import Optional
 
 import numpy as np
 import yaml  # OmegaConf's parser: its errors are PyYAML's
-from omegaconf import ListConfig, OmegaConf
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig, ListConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
+from tabulate import tabulate
 
 from nao_lab.errors import NaoLabError
 from nao_lab.plain_files import read_json
@@ -177,13 +184,28 @@ def _markdown(sweep: Path, rows: list[dict], setting_keys: list[str], present, k
     head = [f"# Grid summary: {sweep.name}", "",
             f"Swept: {', '.join(keys) or 'nothing'}; mean +- sd over {', '.join(seeds) or 'one job per setting'}.", ""]
     cols = setting_keys + ["jobs"] + [c for c, *_ in present]
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    cells = []
     for r in rows:
-        cells = [str(r[k]) for k in setting_keys] + [f"{r['finished']}/{r['jobs']}"]
+        row = [str(r[k]) for k in setting_keys] + [f"{r['finished']}/{r['jobs']}"]
         for col, _, _, fmt in present:
             m, sd, n = r[col], r[f"{col} sd"], r[f"{col} n"]
-            cells.append("-" if n == 0 else fmt.format(m) + (f" +- {fmt.format(sd)}" if n > 1 else ""))
-        lines.append("| " + " | ".join(cells) + " |")
+            row.append("-" if n == 0 else fmt.format(m) + (f" +- {fmt.format(sd)}" if n > 1 else ""))
+        cells.append(row)
+    lines = [tabulate(cells, cols, tablefmt="github", disable_numparse=True)]  # the cells are formatted already
     missing = [f"- {', '.join(f'{k}={v}' for k, v in r.items() if k in setting_keys)}: jobs {r['missing']} have no record"
                for r in rows if r["missing"]]
     return "\n".join(head + lines + ([""] + missing if missing else [])) + "\n"
+
+
+class SummariseAtEnd(Callback):
+    """Hydra's callback at a multirun's end: the grid's summary in its sweep directory, as
+    ``mode=summarise`` writes it (a grid that cannot be summarised is a warning: its jobs stand)."""
+
+    def on_multirun_end(self, config: DictConfig, **kwargs) -> None:
+        if config.get("mode") == "summarise":  # a grid of summaries is not a grid of runs
+            return
+        s = SummariseSettings(dir=str(config.hydra.sweep.dir), seed_keys=list(config.summarise.seed_keys))
+        try:
+            summarise_grid(s)
+        except NaoLabError as err:
+            log.warning("the grid's summary: %s", err)

@@ -260,7 +260,8 @@ def test_a_tampered_checkpoint_is_refused_in_one_line(tmp_path):
 
 def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
     """-m runs the grid through the joblib launcher with a core each (2 jobs at once on 2 cores),
-    relative paths resolve from where nao-lab started, and mode=summarise tables it per setting."""
+    relative paths resolve from where nao-lab started, the grid's end tables it per setting, and
+    mode=summarise writes the same table again."""
     sweep = tmp_path / "grid"
     out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=2", "optimiser.popsize=4",
                           "optimiser.summary_trials=4", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
@@ -270,10 +271,13 @@ def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
     assert out.returncode == 0, out.stderr
     logs = [(sweep / str(n) / "nao-lab.log").read_text() for n in range(4)]
     assert all("1 worker(s)" in text for text in logs)  # 2 cores shared by 2 jobs at once
+    at_end = (sweep / "summary.md").read_text()  # the multirun's end callback wrote it
+    (sweep / "summary.md").unlink()
     summary = _run(sweep / ".summarise", "mode=summarise", f"summarise.dir={sweep}")  # its own run dir is no job
     assert summary.returncode == 0, summary.stderr
     table = (sweep / "summary.md").read_text()
-    rows = [ln for ln in table.splitlines() if ln.startswith("| 2 ") or ln.startswith("| 3 ")]
+    assert table == at_end
+    rows = [ln for ln in table.splitlines() if ln.startswith(("| 2 ", "| 3 "))]
     assert len(rows) == 2 and all("2/2" in r and " +- " in r for r in rows)  # two settings, two seeds each
     import csv as _csv
 

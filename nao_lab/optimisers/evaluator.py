@@ -14,6 +14,14 @@ raises comes back as a failed outcome at once, its traceback in the log. Workers
 the machine's cores, never see Ctrl-C (the run handles it, once) and exit within a second or two
 of their parent's death, whatever they were doing (Linux's parent-death signal, and a watch
 against the parent's pid as it was given to them).
+
+Why not pebble's ProcessPool (which replaces a dead worker and names its task too): measured
+with pebble 5.1.3, a worker whose initializer raises (a world that cannot be built) is respawned
+with its traceback logged each time, and the scheduled futures are never resolved (0 of 2 done
+after 10 s; without a timeout the run waits forever), where this pool says so in one line. Why not
+Ray's ActorPool for the Ray evaluator: its ``get_next_unordered`` raises ``ActorDiedError`` without
+the value the actor was running, so the retry could not name its trial. Both evaluators share
+``schedule`` below instead.
 """
 
 from __future__ import annotations
