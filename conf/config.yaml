@@ -5,6 +5,7 @@ defaults:
   - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes); the league's heterogeneous types
   - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (fast, closest to the server; ball contact fitted)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
+  - noise@evaluate: evaluation  # the evaluation's noise (conf/noise/evaluation.yaml): evaluate.beam_noise_xy, beam_noise_angle, noise_joint, noise_command
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
   - task: getup           # the skill: getup | kick | targeted_kick
   - optional reward: ${task}  # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2)
@@ -25,10 +26,6 @@ evaluate:                 # mode=evaluate, and the fresh trials of a run's summa
   trials: 200             # episodes played
   seed: 7                 # first seed of the trials
   workers: 0              # worker processes; 0 = all cores
-  beam_noise_xy: 0.01     # m, start position noise of each trial
-  beam_noise_angle: 2.0   # deg, start heading noise
-  noise_joint: 0.2        # deg, joint-sensor noise (what the agent's controller sees)
-  noise_command: 0.05     # rad/s, noise on each realised speed command
   target_grid: [4, 3]     # targeted kick: targets at the cells of an nx x ny grid over task.target_box, each played trials/(nx*ny) times
 
 replay:                   # mode=replay: play behaviour.file and record it (recorder=rerun; chosen if recorder=none)

@@ -79,7 +79,7 @@ class Mode(StrEnum):
 
 
 @dataclass
-@defaults_from("config", "evaluate")
+@defaults_from("config", "evaluate", also=("noise/evaluation",))
 class EvaluateSettings:
     """mode=evaluate and the fresh trials of a run's summary (``conf/config.yaml`` documents each)."""
 

@@ -52,13 +52,17 @@ def _frozen(value):
     return tuple(_frozen(v) for v in value) if isinstance(value, list) else value
 
 
-def defaults_from(option: str, section: str | None = None):
+def defaults_from(option: str, section: str | None = None, *, also: tuple[str, ...] = ()):
     """A settings class whose ``CONF`` fields take their defaults from ``conf/<option>.yaml`` (its
-    node ``section``; apply before ``@dataclass``); a field the file does not set is an error at import."""
-    where = f"conf/{option}.yaml" + (f" {section}:" if section else "")
+    node ``section``; apply before ``@dataclass``), and from the options ``also`` names (a group
+    composed into the class's node, such as ``noise/evaluation``); a field no file sets is an
+    error at import."""
+    where = " + ".join([f"conf/{option}.yaml" + (f" {section}:" if section else ""), *(f"conf/{o}.yaml" for o in also)])
 
     def apply(cls):
         values = conf_keys(option, section)
+        for extra in also:
+            values.update(conf_keys(extra))
         for name, value in list(vars(cls).items()):
             field = value if isinstance(value, dataclasses.Field) else None
             if (field.default if field is not None else value) is not CONF:

@@ -313,3 +313,26 @@ def test_ppo_composes_with_table_5_2_and_every_task(compose):
                          ("getup", "getup_discounted"), ("kick", "kick_sparse"), ("targeted_kick", "target_distance")):
         cfg = typed(compose("optimiser=ppo", f"task={task}", f"reward={reward}", "behaviour=neural"))
         assert settings(cfg.reward).name == reward and settings(cfg.behaviour).checkpoint is None
+
+
+def test_the_evaluation_noise_is_written_once_and_composed_where_a_search_uses_it(compose):
+    """conf/noise/evaluation.yaml alone holds the evaluation's noise: no other conf file sets a
+    noise key to a non-zero number or refers to evaluate's; an experiment that searches under it
+    composes it into server, and changing the file's value would move both."""
+    import re
+
+    keys = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command")
+    for path in CONF_DIR.rglob("*.yaml"):
+        if path == CONF_DIR / "noise" / "evaluation.yaml":
+            continue
+        for line in path.read_text().splitlines():
+            m = re.match(r"\s*(\w+):\s*([^#]*)", line)
+            if m and m.group(1) in keys:
+                value = m.group(2).strip()
+                assert "evaluate." not in value and float(value) == 0.0, f"{path}: {line.strip()}"
+    own = OmegaConf.load(CONF_DIR / "noise" / "evaluation.yaml")
+    cfg = compose("experiment=getup_a_margin")
+    for k in keys:
+        assert cfg.server[k] == cfg.evaluate[k] == own[k] and own[k] > 0
+    unbeamed = compose("experiment=getup_a")
+    assert unbeamed.server.beam_noise_xy == 0.0 and unbeamed.server.noise_command == own.noise_command

@@ -4,6 +4,7 @@ defaults:
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
+  - override /noise@server: unbeamed  # the evaluation's sensor and command noise in the search, no start noise
 behaviour:
   init_file: null       # from scratch (the default run refines the committed get-up: conf/task_optimiser)
   search_radius: 45.0   # deg (unused without an init_file; set, so that the default run's 3 does not show here)
@@ -18,8 +19,3 @@ optimiser:
   max_generations: 100000   # run on wall time
   max_wall_time: 4200.0     # s: 70 minutes
   trials: 2                 # noisy trials per candidate
-server:
-  beam_noise_xy: 0.0    # no start noise in the search (the default run has some: conf/task_optimiser)
-  beam_noise_angle: 0.0 # deg, likewise
-  noise_command: ${evaluate.noise_command}  # rad/s of command noise during the search: optima must not need luck
-  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise (the agent's view)

@@ -10,6 +10,7 @@ defaults:
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
+  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
 behaviour:
   init_file: experiments/getup/best_getup_a_robust.xml   # stage two's result (5 slots; run_getup_a_robust/result.xml)
   search_radius: 20.0   # deg around it
@@ -30,8 +31,3 @@ optimiser:
   trials: 8                 # noisy trials per candidate
   options:
     tolfunhist: 0           # the floor flattens the best fitness; do not stop on it
-server:                     # the evaluation's noise (conf/config.yaml evaluate.*), during the search
-  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise
-  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise
-  noise_command: ${evaluate.noise_command}  # rad/s on every realised speed command
-  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise

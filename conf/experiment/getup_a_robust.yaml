@@ -6,6 +6,7 @@ defaults:
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
+  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
 behaviour:
   init_file: experiments/getup/run_getup_a/favourite.xml   # stage one's result (5 slots)
   search_radius: 15.0   # deg around it: a refinement, not a new search
@@ -19,8 +20,3 @@ optimiser:
   max_generations: 100000   # run on wall time
   max_wall_time: 2400.0     # s: 40 minutes
   trials: 8                 # noisy trials per candidate: a 1-in-8 fall costs the mean ~0.3
-server:                     # the evaluation's noise (conf/config.yaml evaluate.*), during the search
-  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise
-  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise
-  noise_command: ${evaluate.noise_command}  # rad/s on every realised speed command
-  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise

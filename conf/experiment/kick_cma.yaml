@@ -3,6 +3,7 @@
 # from FC Portugal's Kick_Motion (2 slots; the third starts as a hold) within 45 degrees (eq. 6.5),
 # slot-gated fitness (eq. 6.3), falls and fouls penalised. Type 0.
 defaults:
+  - /noise@server: unbeamed  # the evaluation's sensor and command noise in the search, no start noise
   - override /task: kick
   - override /reward: kick_slot_gated
   - override /optimiser: cma
@@ -22,6 +23,3 @@ optimiser:
   max_generations: 100000   # run on wall time
   max_wall_time: 3600.0     # s: 60 minutes
   trials: 4                 # noisy trials per candidate
-server:
-  noise_command: ${evaluate.noise_command}  # rad/s of command noise during the search
-  noise_joint: ${evaluate.noise_joint}  # deg of joint-sensor noise

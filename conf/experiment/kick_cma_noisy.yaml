@@ -4,10 +4,8 @@
 # without it, judged worse than where it started (experiments/kick/README.md).
 defaults:
   - kick_cma_margin       # everything as kick_cma_margin (margins, init best_kick_cma.xml, 15 deg), except:
+  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
   - _self_
-server:
-  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise per trial: as evaluate.beam_noise_xy
-  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise per trial: as evaluate.beam_noise_angle
 optimiser:
   max_wall_time: 3600.0   # s: 60 minutes
   trials: 8               # noisy trials per candidate: a 7% fall seen about 0.5 times per candidate

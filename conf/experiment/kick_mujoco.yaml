@@ -6,15 +6,13 @@
 defaults:
   - kick_cma              # 3 slots, all joints, linear profile, falls and fouls penalised; except:
   - override /sim: mujoco
+  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
   - _self_
 behaviour:
   init_file: experiments/kick/best_kick_cma.xml  # the longest pybullet kick (right foot, in the return to the stance)
   search_radius: 30.0     # deg around it: room for a new swing on the new contact
 task:
   touch_by: kicking_foot  # only the right foot's first touch is a kick
-server:
-  beam_noise_xy: ${evaluate.beam_noise_xy}  # m, start position noise per trial: as evaluate.beam_noise_xy
-  beam_noise_angle: ${evaluate.beam_noise_angle}  # deg, start heading noise per trial: as evaluate.beam_noise_angle
 optimiser:
   sigma0: 0.2             # in the +-30 deg box: about 6 deg
   max_wall_time: 3600.0   # s: 60 minutes
