@@ -31,7 +31,7 @@ from nao_lab.optimisers.cma_es import CmaSettings
 from nao_lab.optimisers.ppo_settings import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
 from nao_lab.robot.model import RobotSettings
-from nao_lab.settings import CONF, check_bounds, coerce_fields, defaults_from, within
+from nao_lab.settings import CONF, at_least, check_bounds, coerce_fields, defaults_from, within
 from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
 from nao_lab.sim.engines import settings_class
@@ -86,17 +86,14 @@ class EvaluateSettings:
     trials: int = within(CONF, 1, 1_000_000)
     seed: int = within(CONF, 0, 2**32 - 1)
     workers: int = within(CONF, 0, 4096)
-    beam_noise_xy: float = CONF
-    beam_noise_angle: float = CONF
-    noise_joint: float = CONF
-    noise_command: float = CONF
+    beam_noise_xy: float = at_least(CONF)
+    beam_noise_angle: float = at_least(CONF)
+    noise_joint: float = at_least(CONF)
+    noise_command: float = at_least(CONF)
     target_grid: tuple[int, int] = within(CONF, 1, 100)  # at most 100 x 100 targets
 
     def __post_init__(self) -> None:
         coerce_fields(self, "evaluate")
-        for key in ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command"):
-            if not getattr(self, key) >= 0:
-                raise ValueError(f"evaluate.{key}={getattr(self, key)} must be >= 0")
 
 
 @dataclass

@@ -14,9 +14,15 @@ A default has one home, the YAML of the class's default option: a field declared
 the class gives the type and the range.
 
 Numbers are bounded here too: every float (alone, or in a tuple) must be finite, and a field
-declared with ``within(default, lo, hi)`` must lie in its range, the range in the message
-(sizes, counts and times have caps, so a slip of the keyboard is one line, not a run that
-allocates until memory runs out or never ends).
+declared with ``within(default, lo, hi)`` (``at_least``, ``above``, ``fraction``) must lie in its
+range, the range in the message (sizes, counts and times have caps, so a slip of the keyboard is
+one line, not a run that allocates until memory runs out or never ends). A bound is declared on
+its field, once; ``__post_init__`` checks only what involves two fields.
+
+Why not pydantic's validation (installed with Ray): measured here, importing it and building an
+adapter for each of the ~300 fields costs 0.29 + 0.17 s in every process that reads settings (the
+CLI, each worker, each test's subprocess), against 1.19 s for all of ``nao_lab.config`` today;
+OmegaConf already checks the types at compose time, and the bounds here are 30 lines.
 """
 
 from __future__ import annotations
@@ -94,6 +100,21 @@ def within(default, lo=None, hi=None, *, open_lo: bool = False):
     return dataclasses.field(default=default, metadata={"range": (lo, hi, open_lo)})
 
 
+def at_least(default, lo=0.0):
+    """A field that must be >= ``lo`` (a length, a weight, a noise's std)."""
+    return within(default, lo)
+
+
+def above(default, lo=0.0):
+    """A field that must be > ``lo`` (a rate, a speed, a step)."""
+    return within(default, lo, open_lo=True)
+
+
+def fraction(default):
+    """A field in [0, 1] (a share, a restitution, an error reduction)."""
+    return within(default, 0.0, 1.0)
+
+
 def _number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
@@ -112,8 +133,10 @@ def check_bounds(obj, key: str) -> None:
                 continue
             low = lo is not None and (v <= lo if open_lo else v < lo)
             if low or (hi is not None and v > hi):
+                if hi is None:
+                    raise ValueError(f"{key}.{f.name}={value} must be {'>' if open_lo else '>='} {lo}")
                 left = "(" if open_lo else "["
-                span = f"{left}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}]"
+                span = f"{left}{'-inf' if lo is None else lo}, {hi}]"
                 raise ValueError(f"{key}.{f.name}={value} must be in {span}")
 
 

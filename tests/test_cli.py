@@ -65,7 +65,7 @@ MISTAKES = [
     (["optimiser.sigma0=0"], "optimiser.sigma0=0.0 must be in (0.0, 1.0]"),
     (["evaluate.trials=0", "mode=evaluate", "behaviour.file=x.xml"], "evaluate.trials=0 must be in [1, 1000000]"),
     (["task.timeout=-1"], "task.timeout=-1.0 must be in (0.0, 600.0]"),
-    (["server.blowup_speed=-1"], "server.blowup_speed=-1.0 must be > 0 m/s"),
+    (["server.blowup_speed=-1"], "server.blowup_speed=-1.0 must be > 0.0"),
     (["sim.time_step=0"], "sim.time_step=0.0 and sim.cycle=0.02 must be > 0"),
     (["sim.time_step=abc"], "sim.time_step: Value 'abc' of type 'str' could not be converted to Float"),
     (["experiment=nope"], "Could not find 'experiment/nope'; available options in 'experiment': fcp_getup"),

@@ -325,11 +325,15 @@ def test_the_evaluation_noise_is_written_once_and_composed_where_a_search_uses_i
     for path in CONF_DIR.rglob("*.yaml"):
         if path == CONF_DIR / "noise" / "evaluation.yaml":
             continue
+        # the default run's pair file refers to evaluate's (it may not choose a group: Hydra
+        # forbids that in an interpolated option's subtree)
+        refers = path == CONF_DIR / "task_optimiser" / "getup_cma_slots.yaml"
         for line in path.read_text().splitlines():
             m = re.match(r"\s*(\w+):\s*([^#]*)", line)
             if m and m.group(1) in keys:
                 value = m.group(2).strip()
-                assert "evaluate." not in value and float(value) == 0.0, f"{path}: {line.strip()}"
+                ok = value == f"${{evaluate.{m.group(1)}}}" if refers else float(value) == 0.0
+                assert ok, f"{path}: {line.strip()}"
     own = OmegaConf.load(CONF_DIR / "noise" / "evaluation.yaml")
     cfg = compose("experiment=getup_a_margin")
     for k in keys:

@@ -7,10 +7,10 @@
 # penetration beyond 2 mm (the rule fouls at 4) and per radian of sway while standing, and a
 # later time floor that lets the search slow down for them.
 defaults:
+  - /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
-  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
 behaviour:
   init_file: experiments/getup/best_getup_a_robust.xml   # stage two's result (5 slots; run_getup_a_robust/result.xml)
   search_radius: 20.0   # deg around it

@@ -3,10 +3,10 @@
 # evaluation noise with more trials and a time floor, so the search pays for every fall and
 # not for speed (the first stage's 2 trials let lucky candidates through: 63-81% success).
 defaults:
+  - /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
-  - override /noise@server: evaluation  # the evaluation's noise during the search (conf/noise/evaluation.yaml)
 behaviour:
   init_file: experiments/getup/run_getup_a/favourite.xml   # stage one's result (5 slots)
   search_radius: 15.0   # deg around it: a refinement, not a new search

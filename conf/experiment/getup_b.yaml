@@ -1,10 +1,10 @@
 # @package _global_
 # The dissertation's Getup B: 10 slots, no symmetry assumed, CMA-ES, eq. 5.7; long run.
 defaults:
+  - /noise@server: unbeamed  # the evaluation's sensor and command noise in the search, no start noise
   - override /task: getup
   - override /reward: getup_discounted
   - override /optimiser: cma
-  - override /noise@server: unbeamed  # the evaluation's sensor and command noise in the search, no start noise
 behaviour:
   init_file: null       # from scratch (the default run refines the committed get-up: conf/task_optimiser)
   search_radius: 45.0   # deg (unused without an init_file; set, so that the default run's 3 does not show here)

@@ -8,7 +8,7 @@ from enum import StrEnum
 from typing import Optional
 
 from nao_lab.behaviours.neural import ActionMode, Activation, Distribution, PolicyShape
-from nao_lab.settings import CONF, coerce_fields, defaults_from, within
+from nao_lab.settings import CONF, above, at_least, coerce_fields, defaults_from, fraction, within
 
 
 class Logger(StrEnum):
@@ -29,13 +29,13 @@ class PpoSettings:
     max_wall_time: float = within(CONF, 0.0, 1e7)
     epochs: int = within(CONF, 1, 10_000)
     minibatch: int = within(CONF, 1, 1_000_000)
-    lr: float = CONF
-    clip: float = CONF
-    entropy: float = CONF
-    gamma: float = CONF
-    lmbda: float = CONF
-    critic_coeff: float = CONF
-    max_grad_norm: float = CONF
+    lr: float = above(CONF)
+    clip: float = above(CONF)
+    entropy: float = at_least(CONF)
+    gamma: float = within(CONF, 0.0, 1.0, open_lo=True)
+    lmbda: float = fraction(CONF)
+    critic_coeff: float = at_least(CONF)
+    max_grad_norm: float = at_least(CONF)
     normalize_advantage: bool = CONF
     hidden: tuple[int, ...] = within(CONF, 1, 4096)  # each layer's width
     activation: Activation = CONF
@@ -57,33 +57,19 @@ class PpoSettings:
     init_policy: Optional[str] = CONF
     teachers: tuple[str, ...] = CONF
     teacher_episodes: int = within(CONF, 1, 1_000_000)
-    teacher_noise: float = CONF
+    teacher_noise: float = at_least(CONF)
     imitation_epochs: int = within(CONF, 1, 1_000_000)
-    imitation_minibatch: int = CONF
-    imitation_lr: float = CONF
+    imitation_minibatch: int = within(CONF, 1, 1_000_000)
+    imitation_lr: float = above(CONF)
     imitation_rounds: int = within(CONF, 0, 1000)
 
     def __post_init__(self) -> None:
         coerce_fields(self, "optimiser")
-        for key in ("frames_per_batch", "total_frames", "epochs", "minibatch", "eval_every", "eval_episodes",
-                    "checkpoint_every"):
-            if getattr(self, key) < 1:
-                raise ValueError(f"optimiser.{key}={getattr(self, key)} must be >= 1")
         if self.minibatch > self.frames_per_batch:
             raise ValueError(f"optimiser.minibatch={self.minibatch} exceeds optimiser.frames_per_batch="
                              f"{self.frames_per_batch}")
-        if not (self.lr > 0 and self.clip > 0 and 0 < self.gamma <= 1 and 0 <= self.lmbda <= 1):
-            raise ValueError("optimiser.lr and optimiser.clip must be > 0, optimiser.gamma in (0, 1], optimiser.lmbda in [0, 1]")
-        if min(self.entropy, self.critic_coeff, self.max_grad_norm, self.max_wall_time, self.summary_trials) < 0:
-            raise ValueError("optimiser.entropy, critic_coeff, max_grad_norm, max_wall_time and summary_trials must be >= 0")
-        if min(self.teacher_episodes, self.imitation_epochs, self.imitation_minibatch) < 1 or \
-                min(self.teacher_noise, self.imitation_rounds) < 0 or not self.imitation_lr > 0:
-            raise ValueError("optimiser.teacher_episodes, imitation_epochs and imitation_minibatch must be >= 1, "
-                             "teacher_noise and imitation_rounds >= 0, imitation_lr > 0")
         if self.init_policy and self.teachers:
             raise ValueError("optimiser.init_policy and optimiser.teachers are two warm starts: choose one")
-        if self.envs_per_worker < 1:
-            raise ValueError(f"optimiser.envs_per_worker={self.envs_per_worker} must be >= 1")
         if self.frames_per_batch % (self.envs_per_worker * max(1, self.workers)):
             raise ValueError(f"optimiser.frames_per_batch={self.frames_per_batch} must be a multiple of "
                              f"optimiser.workers x optimiser.envs_per_worker ({max(1, self.workers)} x {self.envs_per_worker})")

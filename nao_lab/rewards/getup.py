@@ -15,7 +15,7 @@ from enum import StrEnum
 import numpy as np
 
 from nao_lab.rewards.margins import NO_BOXES_MET
-from nao_lab.settings import CONF, coerce_fields, defaults_from
+from nao_lab.settings import CONF, at_least, coerce_fields, defaults_from, within
 
 
 @dataclass(frozen=True)
@@ -138,17 +138,13 @@ class GetUpRewardSettings:
     rewards (``conf/reward/getup_*.yaml``)."""
 
     name: GetUpReward = CONF
-    gamma: float = CONF  # eq. 5.7's discount (getup_discounted only)
-    upright_weight: float = CONF  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
-    joint_speed_weight: float = CONF  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
+    gamma: float = within(CONF, 0.0, 1.0, open_lo=True)  # eq. 5.7's discount (getup_discounted only)
+    upright_weight: float = at_least(CONF)  # a policy's episodes: weight of the per-step upright term (ours; 0 = off)
+    joint_speed_weight: float = at_least(CONF)  # a policy's episodes: weight of the per-step joint-speed cost (ours; 0 = off)
     stand_to_timeout: bool = False  # per-step rewards: the stand that ends an episode pays standing's reward to the timeout
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
-        if not 0 < self.gamma <= 1:
-            raise ValueError(f"reward.gamma={self.gamma} must be within (0, 1]")
-        if min(self.upright_weight, self.joint_speed_weight) < 0:
-            raise ValueError("reward.upright_weight and reward.joint_speed_weight must be >= 0")
 
     @property
     def per_step(self) -> bool:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from nao_lab.rewards.margins import NO_BOXES_MET
-from nao_lab.settings import CONF, coerce_fields, defaults_from
+from nao_lab.settings import CONF, at_least, coerce_fields, defaults_from
 
 
 @dataclass(frozen=True)
@@ -98,14 +98,12 @@ class KickRewardSettings:
     ``target_distance.yaml``)."""
 
     name: KickReward = CONF
-    approach_weight: float = 0.0  # a policy's episodes: per-step weight of the kicking foot's approach to the ball (m; ours, 0 = off)
-    progress_weight: float = 0.0  # a policy's episodes: per-step weight of the ball's progress toward the target or forward (m; ours, 0 = off)
-    linear_weight: float = 0.1  # kick_gated_linear: fitness per metre of dx - |dy| beyond eq. 6.3's
+    approach_weight: float = at_least(0.0)  # a policy's episodes: per-step weight of the kicking foot's approach to the ball (m; ours, 0 = off)
+    progress_weight: float = at_least(0.0)  # a policy's episodes: per-step weight of the ball's progress toward the target or forward (m; ours, 0 = off)
+    linear_weight: float = at_least(0.1)  # kick_gated_linear: fitness per metre of dx - |dy| beyond eq. 6.3's
 
     def __post_init__(self) -> None:
         coerce_fields(self, "reward")
-        if min(self.approach_weight, self.progress_weight, self.linear_weight) < 0:
-            raise ValueError("reward.approach_weight, reward.progress_weight and reward.linear_weight must be >= 0")
 
     def score(self, trace: KickTrace) -> float:
         if self.name == KickReward.kick_gated_linear:

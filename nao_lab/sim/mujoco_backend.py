@@ -37,7 +37,7 @@ import numpy as np
 
 from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
-from nao_lab.settings import CONF, coerce_fields, defaults_from
+from nao_lab.settings import CONF, above, at_least, coerce_fields, defaults_from, fraction, within
 from nao_lab.sim._mujoco_kernels import body_drag, body_velocities, fastest, ode_rows
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps
 
@@ -60,21 +60,21 @@ class MujocoSettings:
     engine: str = CONF  # the backend (nao_lab.sim.engines)
     cycle: float = F.CYCLE  # s, the league's agent cycle
     time_step: float = F.CYCLE  # s per physics step (the server: one 0.02 s step a cycle); must divide the cycle
-    solver_iterations: int = CONF  # the constraint solver's iterations per step
-    friction: float = CONF  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
+    solver_iterations: int = within(CONF, 1, 100_000)  # the constraint solver's iterations per step
+    friction: float = at_least(CONF)  # Coulomb mu of robot and ball on the ground with contacts=soft (the server's is unlimited)
     drag: Drag = CONF  # the server's drag: bodies | lumped | off
     contacts: Contacts = CONF  # the contact law: ode (the server's) | soft (MuJoCo's own)
     # the ball-robot contact with contacts=ode, fitted to the server's shots at the foot
     # (experiments/kick/fit_contact.py; conf/sim/mujoco.yaml says what it gives)
-    ball_robot_erp: float = CONF  # share of the penetration corrected per step
-    ball_robot_cfm: float = CONF  # constraint force mixing of the normal row (softness)
-    ball_robot_slip: float = CONF  # force-dependent slip of the friction rows
-    ball_robot_bounce: float = CONF  # restitution above the ball's minimum bounce speed (0.8 m/s)
+    ball_robot_erp: float = fraction(CONF)  # share of the penetration corrected per step
+    ball_robot_cfm: float = above(CONF)  # constraint force mixing of the normal row (softness)
+    ball_robot_slip: float = above(CONF)  # force-dependent slip of the friction rows
+    ball_robot_bounce: float = fraction(CONF)  # restitution above the ball's minimum bounce speed (0.8 m/s)
     # the robot-ground contact with contacts=ode: the server's mix of the two surfaces (a knob for
     # measuring how much an outcome hangs on it: experiments/kick/long_kick_replay.py --scan)
-    ground_robot_erp: float = CONF  # share of a body's penetration into the ground corrected per step (0.4)
-    ground_robot_cfm: float = CONF  # softness of the normal row (1e-4)
-    ground_robot_slip: float = CONF  # force-dependent slip of the friction rows, m/(N*s) (5e-3)
+    ground_robot_erp: float = fraction(CONF)  # share of a body's penetration into the ground corrected per step (0.4)
+    ground_robot_cfm: float = above(CONF)  # softness of the normal row (1e-4)
+    ground_robot_slip: float = above(CONF)  # force-dependent slip of the friction rows, m/(N*s) (5e-3)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce",
@@ -91,14 +91,6 @@ class MujocoSettings:
         if self.engine != "mujoco":
             raise ValueError(f"sim.engine={self.engine!r}: these are MuJoCo's settings")
         self.substeps  # noqa: B018  (validates the time step now)
-        if self.solver_iterations < 1 or not self.friction >= 0:
-            raise ValueError("sim.solver_iterations must be >= 1 and sim.friction >= 0")
-        for key in ("ball_robot_erp", "ball_robot_bounce", "ground_robot_erp"):
-            if not 0.0 <= getattr(self, key) <= 1.0:
-                raise ValueError(f"sim.{key}={getattr(self, key)} must be within [0, 1]")
-        for key in ("ball_robot_cfm", "ball_robot_slip", "ground_robot_cfm", "ground_robot_slip"):
-            if not getattr(self, key) > 0:
-                raise ValueError(f"sim.{key}={getattr(self, key)} must be > 0")
 
     @property
     def substeps(self) -> int:

@@ -37,7 +37,7 @@ from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
 from nao_lab.sim.backend import Drag, RawState, StartState, substeps  # noqa: E402
-from nao_lab.settings import CONF, coerce_fields, defaults_from
+from nao_lab.settings import CONF, above, at_least, coerce_fields, defaults_from, fraction, within
 from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
 # The server's ball bounces (0.8) off the ground and off the robot alike, and nothing else bounces:
@@ -57,20 +57,20 @@ class PybulletSettings:
     engine: str = CONF  # the backend (nao_lab.sim.engines)
     cycle: float = F.CYCLE
     time_step: float = CONF
-    solver_iterations: int = CONF
-    lateral_friction: float = CONF
-    spinning_friction: float = CONF
-    rolling_friction: float = CONF
-    contact_stiffness: float = CONF  # 0: rigid contacts (pybullet's ERP-based default)
-    contact_damping: float = CONF
-    contact_erp: float = CONF
+    solver_iterations: int = within(CONF, 1, 100_000)
+    lateral_friction: float = at_least(CONF)
+    spinning_friction: float = at_least(CONF)
+    rolling_friction: float = at_least(CONF)
+    contact_stiffness: float = at_least(CONF)  # 0: rigid contacts (pybullet's ERP-based default)
+    contact_damping: float = at_least(CONF)
+    contact_erp: float = fraction(CONF)
     drag: Drag = CONF
-    grip: float = CONF  # N*s/m per contact point; 0 disables the slip-law emulation
-    grip_cap: float = CONF  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
-    hold_gain: float = CONF  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
-    hold_window: float = CONF  # rad the creep-free motor's reference may run ahead of a stalled joint
-    ball_rolling_friction: float = CONF  # rolling resistance of the ball
-    ball_robot_bounce: float = CONF  # restitution between ball and robot (the ground's is the fact sheet's)
+    grip: float = at_least(CONF)  # N*s/m per contact point; 0 disables the slip-law emulation
+    grip_cap: float = above(CONF)  # grip force at most grip_cap * link mass * |v| / cycle (explicit stability)
+    hold_gain: float = fraction(CONF)  # 0: plain velocity motors; > 0: creep-free velocity motors (see set_joint_speeds)
+    hold_window: float = at_least(CONF)  # rad the creep-free motor's reference may run ahead of a stalled joint
+    ball_rolling_friction: float = at_least(CONF)  # rolling resistance of the ball
+    ball_robot_bounce: float = fraction(CONF)  # restitution between ball and robot (the ground's is the fact sheet's)
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_bounce",)
@@ -80,19 +80,6 @@ class PybulletSettings:
         if self.engine != "pybullet":
             raise ValueError(f"sim.engine={self.engine!r}: these are pybullet's settings")
         self.substeps  # noqa: B018  (validates the time step now, not in a worker later)
-        if self.solver_iterations < 1:
-            raise ValueError(f"sim.solver_iterations={self.solver_iterations} must be >= 1")
-        if not 0.0 <= self.ball_robot_bounce <= 1.0:
-            raise ValueError(f"sim.ball_robot_bounce={self.ball_robot_bounce} must be within [0, 1]")
-        for key in ("lateral_friction", "spinning_friction", "rolling_friction", "contact_stiffness", "contact_damping",
-                    "grip", "hold_window", "ball_rolling_friction"):
-            if not getattr(self, key) >= 0:
-                raise ValueError(f"sim.{key}={getattr(self, key)} must be >= 0")
-        for key in ("contact_erp", "hold_gain"):
-            if not 0.0 <= getattr(self, key) <= 1.0:
-                raise ValueError(f"sim.{key}={getattr(self, key)} must be within [0, 1]")
-        if not self.grip_cap > 0:
-            raise ValueError(f"sim.grip_cap={self.grip_cap} must be > 0")
 
     @property
     def substeps(self) -> int:

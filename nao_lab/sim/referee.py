@@ -31,7 +31,7 @@ import numpy as np
 
 from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
-from nao_lab.settings import CONF, coerce_fields, defaults_from
+from nao_lab.settings import CONF, at_least, coerce_fields, defaults_from
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim._sat_kernel import judge_pairs
 
@@ -53,18 +53,14 @@ class RefereeSettings:
     ``conf/referee/penetration.yaml`` (which documents each)."""
 
     mode: RefereeMode = CONF
-    tolerance: float = CONF  # m; simspark mode uses the server's 0.04
+    tolerance: float = at_least(CONF)  # m; simspark mode uses the server's 0.04
     penalty: Penalty = CONF
-    frozen_time: float = CONF
-    thaw_time: float = CONF
+    frozen_time: float = at_least(CONF)
+    thaw_time: float = at_least(CONF)
     allowance_poses: tuple[str, ...] = CONF
 
     def __post_init__(self) -> None:
         coerce_fields(self, "referee")
-        if not (self.frozen_time >= 0 and self.thaw_time >= 0):
-            raise ValueError(f"referee.frozen_time={self.frozen_time} and referee.thaw_time={self.thaw_time} must be >= 0 s")
-        if self.tolerance < 0:
-            raise ValueError(f"referee.tolerance={self.tolerance} must be >= 0")
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYC
                                named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
-from nao_lab.settings import CONF, check_bounds, defaults_from
+from nao_lab.settings import CONF, at_least, above, check_bounds, defaults_from, within
 
 _DEG = 180.0 / math.pi
 _RAD = math.pi / 180.0
@@ -42,25 +42,18 @@ class ServerSettings:
     """League-server behaviour around the physics: the ``server`` group's schema, defaults from
     ``conf/server/league.yaml`` (which documents each)."""
 
-    action_delay: int = CONF  # cycles between sending a command and its effect (the server's: 1)
-    beam_noise_xy: float = CONF  # m, std of the start position noise
-    beam_noise_angle: float = CONF  # deg, std of the start heading noise
-    noise_joint: float = CONF  # deg, std of joint-angle noise
-    noise_gyro: float = CONF  # deg/s
-    noise_acc: float = CONF  # m/s^2
-    noise_frp: float = CONF  # N
-    noise_command: float = CONF  # rad/s, std of noise on every realised speed command (the agent's imprecision)
-    blowup_speed: float = CONF  # m/s; a body faster than this ends the episode as sim_failed
+    action_delay: int = within(CONF, 0, 1000)  # cycles between sending a command and its effect (the server's: 1)
+    beam_noise_xy: float = at_least(CONF)  # m, std of the start position noise
+    beam_noise_angle: float = at_least(CONF)  # deg, std of the start heading noise
+    noise_joint: float = at_least(CONF)  # deg, std of joint-angle noise
+    noise_gyro: float = at_least(CONF)  # deg/s
+    noise_acc: float = at_least(CONF)  # m/s^2
+    noise_frp: float = at_least(CONF)  # N
+    noise_command: float = at_least(CONF)  # rad/s, std of noise on every realised speed command (the agent's imprecision)
+    blowup_speed: float = above(CONF)  # m/s; a body faster than this ends the episode as sim_failed
 
     def __post_init__(self) -> None:
         check_bounds(self, "server")  # finite first: a NaN is no noise level
-        for key in NOISE_KEYS:
-            if not getattr(self, key) >= 0:
-                raise ValueError(f"server.{key}={getattr(self, key)} must be >= 0")
-        if not self.blowup_speed > 0:
-            raise ValueError(f"server.blowup_speed={self.blowup_speed} must be > 0 m/s")
-        if self.action_delay < 0:
-            raise ValueError(f"server.action_delay={self.action_delay} must be >= 0 cycles")
 
 
 @dataclass

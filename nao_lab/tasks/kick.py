@@ -39,7 +39,7 @@ from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.plots import pyplot, save
-from nao_lab.settings import CONF, choices, coerce_fields, defaults_from, within
+from nao_lab.settings import CONF, above, at_least, choices, coerce_fields, defaults_from, within
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import Perception
 from nao_lab.tasks.kind import Figure, Motion, TaskKind
@@ -77,27 +77,27 @@ class KickSettings:
 
     name: KickName = CONF  # kick | targeted_kick (a target per episode)
     robot_position: tuple[float, float] = CONF  # m, field coordinates of the robot's torso
-    field_size: tuple[float, float] = CONF  # m, length x width, centred on the field's origin
+    field_size: tuple[float, float] = above(CONF)  # m, length x width, centred on the field's origin
     kicking_foot: Foot = CONF  # the foot the ball lies in front of
     touch_by: TouchBy = CONF  # whose first touch is a kick: feet (either) | kicking_foot
     ball_offset: tuple[float, float] = CONF  # m, ball centre from the foot's centre, robot frame
-    ball_noise: float = CONF  # m, std of the ball offset per axis
+    ball_noise: float = at_least(CONF)  # m, std of the ball offset per axis
     stance: Stance = CONF  # pose held before and after the behaviour
     after_move: AfterMove = CONF  # how the joints return to it
     settle_time: float = within(CONF, 0.0, 60.0)  # s holding the stance with the ball in place
     timeout: float = within(CONF, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
-    stop_speed: float = CONF  # m/s: the ball counts as stopped below this
-    fall_height: float = CONF  # m, torso centre height below which the robot has fallen
+    stop_speed: float = above(CONF)  # m/s: the ball counts as stopped below this
+    fall_height: float = at_least(CONF)  # m, torso centre height below which the robot has fallen
     fall_watch: float = within(CONF, 0.0, 600.0)  # s after the behaviour during which the robot is watched for a fall
-    rollout_distance: float = CONF  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
+    rollout_distance: float = at_least(CONF)  # m: a ball this far from the torso, untouched, rolls on alone (0: never)
     touch_time: float = within(CONF, 0.0, 600.0)  # s: a policy's episode whose ball is still untouched this long ends (the environment)
     target_box: tuple[float, float, float, float] = CONF  # m, x_min, x_max, y_min, y_max
     target: Optional[tuple[float, float]] = CONF  # m, a fixed target (grid evaluations); None: drawn
-    foul_penalty: float = CONF  # fitness lost per self-collision foul
-    fall_penalty: float = CONF  # fitness lost when the robot falls
-    near_foul_depth: float = CONF  # m of self-penetration beyond resting overlap free of near_foul_penalty
-    near_foul_penalty: float = CONF  # fitness lost per mm beyond near_foul_depth (0: off)
-    sway_penalty: float = CONF  # fitness lost per radian of the torso's largest tilt (0: off)
+    foul_penalty: float = at_least(CONF)  # fitness lost per self-collision foul
+    fall_penalty: float = at_least(CONF)  # fitness lost when the robot falls
+    near_foul_depth: float = at_least(CONF)  # m of self-penetration beyond resting overlap free of near_foul_penalty
+    near_foul_penalty: float = at_least(CONF)  # fitness lost per mm beyond near_foul_depth (0: off)
+    sway_penalty: float = at_least(CONF)  # fitness lost per radian of the torso's largest tilt (0: off)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by")
@@ -107,15 +107,6 @@ class KickSettings:
         x0, x1, y0, y1 = self.target_box
         if not (x0 <= x1 and y0 <= y1):
             raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
-        if self.ball_noise < 0 or self.settle_time < 0 or not self.timeout > 0:
-            raise ValueError("task.ball_noise and task.settle_time must be >= 0 and task.timeout > 0")
-        if min(self.near_foul_depth, self.near_foul_penalty, self.sway_penalty) < 0:
-            raise ValueError("task.near_foul_depth, task.near_foul_penalty and task.sway_penalty must be >= 0")
-        for key in ("fall_height", "fall_watch", "rollout_distance", "foul_penalty", "fall_penalty", "touch_time"):
-            if not getattr(self, key) >= 0:
-                raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
-        if not (self.stop_speed > 0 and min(self.field_size) > 0):
-            raise ValueError(f"task.stop_speed={self.stop_speed} and task.field_size={list(self.field_size)} must be > 0")
 
     @property
     def targeted(self) -> bool:

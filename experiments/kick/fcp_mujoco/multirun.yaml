@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/main/experiments/kick/fcp_mujoco
+    dir: /tmp/reeval/main/experiments/kick/fcp_mujoco
     subdir: r${robot.type_id}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -117,7 +117,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=/work/main/experiments/kick/fcp_mujoco
+    - hydra.sweep.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco
     - hydra.sweep.subdir=r${robot.type_id}
     - hydra.mode=MULTIRUN
     task:
@@ -143,12 +143,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
@@ -191,15 +191,18 @@ sim:
   ball_robot_cfm: 0.00459
   ball_robot_slip: 0.0282
   ball_robot_bounce: 0.846
+  ground_robot_erp: 0.4
+  ground_robot_cfm: 0.0001
+  ground_robot_slip: 0.005
 server:
   action_delay: 1
-  beam_noise_xy: 0.01
-  beam_noise_angle: 2.0
-  noise_joint: 0.2
+  beam_noise_xy: ${evaluate.beam_noise_xy}
+  beam_noise_angle: ${evaluate.beam_noise_angle}
+  noise_joint: ${evaluate.noise_joint}
   noise_gyro: 0.0
   noise_acc: 0.0
   noise_frp: 0.0
-  noise_command: 0.05
+  noise_command: ${evaluate.noise_command}
   blowup_speed: 50.0
 referee:
   mode: penetration
@@ -295,3 +298,4 @@ summarise:
 mode: evaluate
 seed: 0
 resume: null
+modules: []

@@ -123,7 +123,7 @@ hydra:
     - mode=evaluate
     - task=kick
     - sim=mujoco
-    - behaviour.file=experiments/kick/best_kick.xml
+    - behaviour.file=experiments/kick/best_kick_pybullet.xml
     - task.ball_noise=0.01
     - evaluate.trials=1000
     - evaluate.seed=5000
@@ -131,7 +131,7 @@ hydra:
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick.xml,evaluate.seed=5000,evaluate.trials=1000,evaluate.workers=1,mode=evaluate,sim=mujoco,task.ball_noise=0.01,task=kick
+    override_dirname: behaviour.file=experiments/kick/best_kick_pybullet.xml,evaluate.seed=5000,evaluate.trials=1000,evaluate.workers=1,mode=evaluate,sim=mujoco,task.ball_noise=0.01,task=kick
     id: ???
     num: ???
     config_name: config
@@ -145,18 +145,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/evaluation_best_kick_mujoco_1000
+    output_dir: /tmp/reeval/main/experiments/kick/evaluation_best_kick_mujoco_1000
     choices:
       experiment: null
       recorder: none

@@ -1,7 +1,7 @@
 - mode=evaluate
 - task=kick
 - sim=mujoco
-- behaviour.file=experiments/kick/best_kick.xml
+- behaviour.file=experiments/kick/best_kick_pybullet.xml
 - task.ball_noise=0.01
 - evaluate.trials=1000
 - evaluate.seed=5000

@@ -12,6 +12,9 @@ sim:
   ball_robot_cfm: 0.00459
   ball_robot_slip: 0.0282
   ball_robot_bounce: 0.846
+  ground_robot_erp: 0.4
+  ground_robot_cfm: 0.0001
+  ground_robot_slip: 0.005
 server:
   action_delay: 1
   beam_noise_xy: 0.0
@@ -79,7 +82,7 @@ behaviour:
   delta_min: 0.06
   delta_max: 1.0
   search_all_joints: false
-  file: experiments/kick/best_kick_mujoco.xml
+  file: experiments/kick/best_kick.xml
   name: slots
 optimiser:
   name: cma
@@ -129,3 +132,4 @@ summarise:
 mode: evaluate
 seed: 0
 resume: null
+modules: []

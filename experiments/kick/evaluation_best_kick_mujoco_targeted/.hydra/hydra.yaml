@@ -123,13 +123,13 @@ hydra:
     - mode=evaluate
     - task=targeted_kick
     - sim=mujoco
-    - behaviour.file=experiments/kick/best_kick_mujoco.xml
+    - behaviour.file=experiments/kick/best_kick.xml
     - evaluate.trials=12
     - evaluate.target_grid=[4,3]
   job:
     name: nao-lab
     chdir: null
-    override_dirname: behaviour.file=experiments/kick/best_kick_mujoco.xml,evaluate.target_grid=[4,3],evaluate.trials=12,mode=evaluate,sim=mujoco,task=targeted_kick
+    override_dirname: behaviour.file=experiments/kick/best_kick.xml,evaluate.target_grid=[4,3],evaluate.trials=12,mode=evaluate,sim=mujoco,task=targeted_kick
     id: ???
     num: ???
     config_name: config
@@ -143,18 +143,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/evaluation_best_kick_mujoco_targeted
+    output_dir: /tmp/reeval/main/experiments/kick/evaluation_best_kick_mujoco_targeted
     choices:
       experiment: null
       recorder: none

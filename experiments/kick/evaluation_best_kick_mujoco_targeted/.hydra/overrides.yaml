@@ -1,6 +1,6 @@
 - mode=evaluate
 - task=targeted_kick
 - sim=mujoco
-- behaviour.file=experiments/kick/best_kick_mujoco.xml
+- behaviour.file=experiments/kick/best_kick.xml
 - evaluate.trials=12
 - evaluate.target_grid=[4,3]

@@ -145,18 +145,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/evaluation_kick_mujoco_1000
+    output_dir: /tmp/reeval/main/experiments/kick/evaluation_kick_mujoco_1000
     choices:
       experiment: null
       recorder: none

@@ -5,4 +5,4 @@
 - task.ball_noise=0.01
 - evaluate.trials=1000
 - evaluate.seed=5000
-- evaluate.workers=2
+- evaluate.workers=1

@@ -12,6 +12,9 @@ sim:
   ball_robot_cfm: 0.00459
   ball_robot_slip: 0.0282
   ball_robot_bounce: 0.846
+  ground_robot_erp: 0.4
+  ground_robot_cfm: 0.0001
+  ground_robot_slip: 0.005
 server:
   action_delay: 1
   beam_noise_xy: 0.0
@@ -129,3 +132,4 @@ summarise:
 mode: evaluate
 seed: 0
 resume: null
+modules: []

@@ -20,13 +20,13 @@ sim:
   ball_robot_bounce: 0.0
 server:
   action_delay: 1
-  beam_noise_xy: 0.01
-  beam_noise_angle: 2.0
-  noise_joint: 0.2
+  beam_noise_xy: ${evaluate.beam_noise_xy}
+  beam_noise_angle: ${evaluate.beam_noise_angle}
+  noise_joint: ${evaluate.noise_joint}
   noise_gyro: 0.0
   noise_acc: 0.0
   noise_frp: 0.0
-  noise_command: 0.05
+  noise_command: ${evaluate.noise_command}
   blowup_speed: 50.0
 referee:
   mode: penetration
@@ -115,10 +115,11 @@ replay:
   episodes: 1
   noise: false
 summarise:
-  dir: /work/main/experiments/kick/fcp_mujoco
+  dir: /tmp/reeval/main/experiments/kick/fcp_mujoco
   seed_keys:
   - optimiser.seed
   - evaluate.seed
 mode: summarise
 seed: 0
 resume: null
+modules: []

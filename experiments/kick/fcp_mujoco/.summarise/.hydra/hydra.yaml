@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /work/main/experiments/kick/fcp_mujoco/.summarise
+    dir: /tmp/reeval/main/experiments/kick/fcp_mujoco/.summarise
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
@@ -117,15 +117,15 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/work/main/experiments/kick/fcp_mujoco/.summarise
+    - hydra.run.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco/.summarise
     - hydra.mode=RUN
     task:
     - mode=summarise
-    - summarise.dir=/work/main/experiments/kick/fcp_mujoco
+    - summarise.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco
   job:
     name: nao-lab
     chdir: null
-    override_dirname: mode=summarise,summarise.dir=/work/main/experiments/kick/fcp_mujoco
+    override_dirname: mode=summarise,summarise.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco
     id: ???
     num: ???
     config_name: config
@@ -139,18 +139,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/fcp_mujoco/.summarise
+    output_dir: /tmp/reeval/main/experiments/kick/fcp_mujoco/.summarise
     choices:
       experiment: null
       recorder: none

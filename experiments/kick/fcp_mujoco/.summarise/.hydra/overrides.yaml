@@ -1,2 +1,2 @@
 - mode=summarise
-- summarise.dir=/work/main/experiments/kick/fcp_mujoco
+- summarise.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/main/experiments/kick/fcp_mujoco
+    dir: /tmp/reeval/main/experiments/kick/fcp_mujoco
     subdir: r${robot.type_id}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -117,7 +117,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=/work/main/experiments/kick/fcp_mujoco
+    - hydra.sweep.dir=/tmp/reeval/main/experiments/kick/fcp_mujoco
     - hydra.sweep.subdir=r${robot.type_id}
     - hydra.mode=MULTIRUN
     task:
@@ -143,18 +143,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/reeval/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/reeval/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/experiments/kick/fcp_mujoco/r2
+    output_dir: /tmp/reeval/main/experiments/kick/fcp_mujoco/r2
     choices:
       experiment: fcp_kick_r2
       recorder: none
