@@ -28,7 +28,17 @@ import numpy as np
 import psutil
 from tabulate import tabulate
 
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.neural import to_targets
+from nao_lab.optimisers.evaluator import EvalJob, ProcessEvaluator, WorldSpec
+from nao_lab.optimisers.ray_evaluator import RayEvaluator
 from nao_lab.paths import ROOT
+from nao_lab.recorders.rerun import EpisodeRecorder
+from nao_lab.rewards.getup import GetUpRewardSettings
+from nao_lab.settings import conf_keys
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks import policy_env
+from nao_lab.tasks.getup import GetUpSettings
 from nao_lab.config import preset
 from nao_lab.robot import facts as F
 from nao_lab.plain_files import read_json
@@ -274,9 +284,7 @@ class _Keep:
 def bench_recording(settings, cycles: int) -> dict:
     """env cycles/s (sine) with no recorder (what every optimisation runs), with a recorder keeping
     each cycle's record, and with Rerun's recorder (a memory recording, sent at the episode's end)."""
-    import rerun as rr
-
-    from nao_lab.recorders.rerun import EpisodeRecorder
+    import rerun as rr  # its 0.5 s of import only for this benchmark
 
     def rate(subscribe) -> float:
         run = _Workload(*_env_and_actions(settings, "sine", cycles))
@@ -308,14 +316,8 @@ def bench_evaluators(generation: int = 32, repeats: int = 3) -> dict:
     """Episodes/s of a generation's evaluation (``generation`` noisy get-up trials of the committed
     get-up, the default run's world) for the process pool and for Ray actors, on 1 and 2 workers;
     the seconds per generation, and Ray's overhead over the pool (its extra time / the pool's)."""
-    from nao_lab.behaviours import xml_io
-    from nao_lab.optimisers.evaluator import EvalJob, ProcessEvaluator, WorldSpec
-    from nao_lab.optimisers.ray_evaluator import RayEvaluator
-    from nao_lab.sim.simulator import ServerSettings
-    from nao_lab.tasks.getup import GetUpSettings
-
     spec = WorldSpec(0, preset("sim", "pybullet"), RefereeSettings(),
-                     ServerSettings(beam_noise_xy=0.01, beam_noise_angle=2.0, noise_joint=0.2, noise_command=0.05),
+                     ServerSettings(**conf_keys("noise/evaluation")),
                      GetUpSettings())
     behaviour = xml_io.load(ROOT / "experiments" / "getup" / "best_getup_a.xml")
     jobs = [EvalJob(behaviour, seed=k) for k in range(generation)]
@@ -400,11 +402,6 @@ PPO_ENVS = 16  # worlds per collector worker (optimiser.envs_per_worker of the e
 
 
 def _ppo_spec():
-    from nao_lab.optimisers.evaluator import WorldSpec
-    from nao_lab.rewards.getup import GetUpRewardSettings
-    from nao_lab.sim.simulator import ServerSettings
-    from nao_lab.tasks.getup import GetUpSettings
-
     return WorldSpec(0, preset("sim", "mujoco"), preset("referee", "penetration"), ServerSettings(),
                      GetUpSettings(fall="either"), GetUpRewardSettings(name="getup_height"), True)
 
@@ -413,9 +410,6 @@ def _raw_policy_env(args) -> float:
     """Cycles/s of the policy's environment alone, stepped with actions drawn as the untrained
     policy draws them (tanh of a Normal of std exp(-0.5)), resetting when an episode ends."""
     cycles, barrier = args
-    from nao_lab.behaviours.neural import to_targets
-    from nao_lab.tasks import policy_env
-
     env = policy_env(_ppo_spec())
     rng = np.random.default_rng(0)
     lo, hi = env.action_space.low.astype(float), env.action_space.high.astype(float)

@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
@@ -97,8 +98,6 @@ def _stop_with_the_launcher() -> None:
 
 def _hydra_dir() -> str | None:
     try:
-        from hydra.core.hydra_config import HydraConfig
-
         return HydraConfig.get().runtime.output_dir
     except Exception:  # outside a Hydra run (tests call run_experiment directly)
         return None

@@ -21,6 +21,7 @@ import copy
 import logging
 from pathlib import Path
 
+from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
@@ -38,8 +39,6 @@ WATCH_GROUPS = ("recorder",)  # watching a run changes nothing of it: a resume m
 def command_line() -> list[str]:
     """The overrides this process was started with (none outside a Hydra run)."""
     try:
-        from hydra.core.hydra_config import HydraConfig
-
         return list(HydraConfig.get().overrides.task)
     except ValueError:  # HydraConfig is not set: a test calling run_experiment directly
         return []

@@ -27,6 +27,7 @@ from typing import Optional
 import numpy as np
 import yaml  # OmegaConf's parser: its errors are PyYAML's
 from hydra.experimental.callback import Callback
+from hydra.utils import to_absolute_path
 from omegaconf import DictConfig, ListConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 from tabulate import tabulate
@@ -134,8 +135,6 @@ def summarise_grid(s: SummariseSettings) -> dict:
     """Writes summary.md, summary.csv and grid_fitness.png into ``s.dir``; returns the table."""
     if not s.dir:
         raise NaoLabError("mode=summarise needs summarise.dir=<a multirun directory> (e.g. multirun/<date>/<time>)")
-    from hydra.utils import to_absolute_path
-
     sweep = Path(to_absolute_path(s.dir))
     if not sweep.is_dir():
         raise NaoLabError(f"summarise.dir={s.dir}: no such directory")

@@ -282,7 +282,7 @@ def test_fc_portugals_getup_experiment_names_its_file_from_the_type_and_fall(com
     ("optimiser=ppo optimiser.total_frames=1000000000000", r"must be in \[1, 100000000000\]"),
     ("optimiser=ppo optimiser.minibatch=4096", "optimiser.minibatch=4096 exceeds"),
     ("optimiser=ppo optimiser.envs_per_worker=3", "must be a multiple of optimiser.workers x optimiser.envs_per_worker"),
-    ("optimiser=ppo optimiser.gamma=1.5", "optimiser.gamma in"),
+    ("optimiser=ppo optimiser.gamma=1.5", r"optimiser.gamma=1.5 must be in \(0.0, 1.0\]"),
     ("optimiser=ppo optimiser.hidden=[]", "optimiser.hidden=\\[\\] must list"),
     ("reward=getup_height reward.upright_weight=-1", "must be >= 0"),
 ])

@@ -65,18 +65,20 @@ class Distribution(StrEnum):
 
 
 @dataclass(frozen=True)
+@defaults_from("optimiser/ppo")
 class PolicyShape:
-    """What builds the networks again: sizes, activation, distribution."""
+    """What builds the networks again: sizes, activation, distribution; a policy file carries all of
+    it (the defaults, PPO's own in ``conf/optimiser/ppo.yaml``, serve a shape built in code)."""
 
     observations: int
     actions: int
-    hidden: tuple[int, ...] = (64, 64)
-    activation: Activation = Activation.tanh
-    distribution: Distribution = Distribution.tanh_normal
-    init_log_std: float = -0.5
-    obs_clip: float = 10.0
-    action_mode: ActionMode = ActionMode.absolute
-    delta_max: float = 10.0  # deg per cycle (action_mode=delta), or from the reference (residual)
+    hidden: tuple[int, ...] = CONF
+    activation: Activation = CONF
+    distribution: Distribution = CONF
+    init_log_std: float = CONF
+    obs_clip: float = CONF
+    action_mode: ActionMode = CONF
+    delta_max: float = CONF  # deg per cycle (action_mode=delta), or from the reference (residual)
     references: tuple[tuple[str, str], ...] = ()  # residual: (side, behaviour file's text) per side the task falls to
 
     def __post_init__(self) -> None:

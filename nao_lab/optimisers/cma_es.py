@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import difflib
 import logging
 import math
 import pickle
@@ -30,6 +31,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 import numpy as np
+from tqdm import tqdm
 
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import SlotBehaviour
@@ -388,8 +390,6 @@ OWN_OPTIONS = {"popsize": "optimiser.popsize", "seed": "optimiser.seed", "bounds
 
 def check_options(s: CmaSettings) -> None:
     """``optimiser.options`` are pycma's, and not those nao-lab sets itself; one line otherwise."""
-    import difflib
-
     if not s.options:
         return
     known = _cma().CMAOptions()
@@ -457,8 +457,6 @@ def _progress(s: CmaSettings, start: _State):
     """A one-line progress bar (tqdm) over the budget: the share spent of whichever limit
     (generations or wall time) is nearer, so its ETA is the run's; generation, best fitness and
     success rate beside it."""
-    from tqdm import tqdm
-
     bar = tqdm(total=1000, unit="", dynamic_ncols=True, leave=True,
                bar_format="{l_bar}{bar}| {elapsed}<{remaining} {postfix}")
 

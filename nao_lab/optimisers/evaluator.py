@@ -39,6 +39,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from tqdm import tqdm
+
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.sim.referee import RefereeSettings
@@ -291,8 +293,6 @@ def progress_bar(total: int, unit: str | None):
     exit, which can fail there and print a traceback after the run's one line."""
     if unit is None:
         return _NoBar()
-    from tqdm import tqdm
-
     return tqdm(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
 
 

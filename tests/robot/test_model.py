@@ -120,3 +120,31 @@ def test_summary_lists_every_joint():
     assert "4.6071 kg" in text and "head centre 0.540 m" in text
     assert all(name in text for name in build_robot(0).joint_names)
     assert math.isclose(build_robot(0).head_height_zero_pose, 0.54)
+
+
+def _twin(name: str) -> str:
+    return {"l": "r", "r": "l"}[name[0]] + name[1:]
+
+
+@pytest.mark.parametrize("type_id", range(5))
+def test_every_type_is_a_mirror_image_and_a_physical_body(type_id):
+    """Without ../shared: what the league's robot files imply whatever their numbers. Left and
+    right are mirror images in y (URDF y = left): each side's body has its twin's mass, size and
+    centre, each hinge its twin's anchor and bodies; every body has a positive mass and an inertia
+    a rigid body can have (positive, each moment at most the sum of the other two)."""
+    r = build_robot(type_id)
+    for name, b in r.body.items():
+        assert b.mass > 0, name
+        i = np.array(b.inertia)
+        assert (i > 0).all() and (i <= i.sum() - i + 1e-12).all(), name
+        if name[0] in "lr" and _twin(name) in r.body:
+            t = r.body[_twin(name)]
+            assert t.mass == b.mass and t.size == b.size, name
+            assert t.centre == pytest.approx((b.centre[0], -b.centre[1], b.centre[2]), abs=1e-12), name
+    for name, j in r.joint.items():
+        if name[0] not in "lr":
+            continue
+        t = r.joint[_twin(name)]
+        assert (t.parent, t.child) == (_twin(j.parent) if j.parent[0] in "lr" else j.parent, _twin(j.child)), name
+        assert t.anchor == pytest.approx((j.anchor[0], -j.anchor[1], j.anchor[2]), abs=1e-12), name
+        assert r.mirror[name][0] == t.name
