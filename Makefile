@@ -3,6 +3,8 @@ PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+LEAGUE := $(VENV)/league
+LEAGUE_STAMP := $(LEAGUE)/.installed
 
 .PHONY: setup run test bench fidelity clean
 
@@ -13,12 +15,19 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	@touch $(STAMP)
 
-setup: $(STAMP)  ## create .venv and install nao-lab with its test extras
+# the league's 2026 server (rcssservermj) in its own interpreter: its MuJoCo pin is not nao-lab's
+$(LEAGUE_STAMP): league/requirements.txt | $(STAMP)
+	$(PYTHON) -m venv $(LEAGUE)
+	$(LEAGUE)/bin/pip install --quiet --upgrade pip
+	$(LEAGUE)/bin/pip install --quiet -r league/requirements.txt
+	@touch $(LEAGUE_STAMP)
+
+setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's server) and install nao-lab with its test extras
 
 run: $(STAMP)  ## the main job: the default get-up search, adapting the committed get-up to NAO type 3
 	$(BIN)/nao-lab robot=nao3
 
-test: $(STAMP)  ## the test suite, two tests at a time (about 10 minutes on 2 cores)
+test: $(STAMP) $(LEAGUE_STAMP)  ## the test suite, two tests at a time (about 10 minutes on 2 cores)
 	$(BIN)/python -m pytest -q -rs -n 2
 
 bench: $(STAMP)  ## speed benchmarks -> bench/results.json

@@ -10,6 +10,8 @@ from hydra.utils import to_absolute_path
 # as files whether nao-lab runs from a clone or an editable install.
 ROOT = Path(__file__).resolve().parent.parent
 CONF_DIR = ROOT / "conf"
+# the league's 2026 server in an interpreter of its own (its MuJoCo pin is not ours): Makefile $(LEAGUE)
+LEAGUE_ENV = ROOT / ".venv" / "league"
 
 
 def project_path(path: str) -> Path:

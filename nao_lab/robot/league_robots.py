@@ -1,0 +1,140 @@
+"""The league's 2026 robots (the Booster T1 and K1) as the league's server defines them: read from
+the MJCF files inside the installed ``rcsssmj`` package (``.venv/league``), never copied.
+
+The MJCF names everything the protocol uses: each ``jointpos`` sensor ``q_<perceptor>`` is a
+hinge's perception (``HJ (n q_llj4)``), each actuator triple ``<effector>_tau|_pos|_vel`` its
+command (``(lle4 q dq kp kd tau)``). Read here, with the default classes applied: each hinge's
+axis, range and torque limit (``actuatorfrcrange``), each body's mass, the torso's start height,
+and the left-right mirror map (from the axes: a roll or yaw hinge turns the other way on the
+other side). Standing height, stances and fall thresholds, which come from
+playing the model, are issue 27's next step.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from nao_lab.errors import NaoLabError
+from nao_lab.paths import LEAGUE_ENV
+
+LEAGUE_ROBOTS = ("T1", "K1")
+
+
+@dataclass(frozen=True)
+class LeagueJoint:
+    perceptor: str  # the perception's name without its q_ (llj4)
+    effector: str  # the command's name (lle4)
+    mjcf: str  # the hinge's name in the MJCF (Left_Knee_Pitch)
+    axis: tuple[float, float, float]
+    range_rad: tuple[float, float]
+    max_torque: float  # N m, the actuator force range's bound
+    body: str  # the body the hinge moves
+
+
+@dataclass(frozen=True)
+class LeagueRobotSpec:
+    name: str
+    source: Path  # the MJCF file read
+    joints: tuple[LeagueJoint, ...]
+    masses: dict[str, float]  # kg per body
+    torso_height: float  # m, the torso body's position in the model (where the server places it)
+    mirror: dict[str, tuple[str, float]]  # perceptor -> (its twin, sign)
+
+    @property
+    def mass(self) -> float:
+        return sum(self.masses.values())
+
+    def joint(self, perceptor: str) -> LeagueJoint:
+        return next(j for j in self.joints if j.perceptor == perceptor)
+
+
+def mjcf_path(robot: str) -> Path:
+    """The installed server's MJCF for ``robot`` (T1, K1); one line saying how to install it."""
+    found = sorted(LEAGUE_ENV.glob(f"lib/python*/site-packages/rcsssmj/resources/robots/{robot}/robot.xml"))
+    if not found:
+        raise NaoLabError(f"robot {robot}: the league's server package is not installed in {LEAGUE_ENV} "
+                          f"(`make setup` installs it from league/requirements.txt)")
+    return found[-1]
+
+
+def _floats(text: str | None, n: int, default: tuple) -> tuple:
+    if text is None:
+        return default
+    values = tuple(float(x) for x in text.split())
+    if len(values) != n:
+        raise ValueError(f"{text!r}: {n} numbers expected")
+    return values
+
+
+def _class_defaults(root: ET.Element) -> dict[str, dict[str, str]]:
+    """The joint attributes each default class sets (nested classes inherit their parent's)."""
+    out: dict[str, dict[str, str]] = {}
+
+    def walk(node: ET.Element, inherited: dict[str, str]) -> None:
+        own = dict(inherited)
+        joint = node.find("joint")
+        if joint is not None:
+            own.update(joint.attrib)
+        out[node.get("class", "main")] = own
+        for child in node.findall("default"):
+            walk(child, own)
+
+    top = root.find("default")
+    if top is not None:
+        walk(top, {})
+    return out
+
+
+def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
+    path = path or mjcf_path(robot)
+    root = ET.parse(path).getroot()
+    classes = _class_defaults(root)
+    hinges: dict[str, tuple[dict[str, str], str]] = {}
+    masses: dict[str, float] = {}
+    world = root.find("worldbody")
+    torso = world.find("body")
+    torso_height = _floats(torso.get("pos"), 3, (0.0, 0.0, 0.0))[2]
+
+    def walk(body: ET.Element) -> None:
+        inertial = body.find("inertial")
+        if inertial is not None:
+            masses[body.get("name")] = float(inertial.get("mass"))
+        for j in body.findall("joint"):
+            attrs = dict(classes.get("main", {}))
+            attrs.update(classes.get(j.get("class", "main"), {}))
+            attrs.update(j.attrib)
+            hinges[j.get("name")] = (attrs, body.get("name"))
+        for child in body.findall("body"):
+            walk(child)
+
+    walk(torso)
+    effectors = {}
+    for a in root.find("actuator"):
+        name = a.get("name", "")
+        if name.endswith("_pos"):
+            effectors[a.get("joint")] = name[:-4]
+    joints = []
+    for sensor in root.find("sensor").findall("jointpos"):
+        perceptor, mjcf = sensor.get("name").removeprefix("q_"), sensor.get("joint")
+        attrs, body = hinges[mjcf]
+        lo, hi = _floats(attrs.get("range"), 2, (-math.pi, math.pi))
+        torque = max(abs(t) for t in _floats(attrs.get("actuatorfrcrange"), 2, (0.0, 0.0)))
+        joints.append(LeagueJoint(perceptor, effectors[mjcf], mjcf, _floats(attrs.get("axis"), 3, (0.0, 0.0, 1.0)),
+                                  (lo, hi), torque, body))
+    by_name = {j.perceptor: j for j in joints}
+    mirror = {}
+    for j in joints:
+        twin = by_name.get({"l": "r", "r": "l"}.get(j.perceptor[0], "?") + j.perceptor[1:])
+        if twin is None:
+            continue
+        # the mirror through the sagittal plane (y -> -y) maps an angular velocity (x, y, z) to
+        # (-x, y, -z): a roll or yaw hinge whose twin has the same axis turns the other way
+        reflected = (-j.axis[0], j.axis[1], -j.axis[2])
+        sign = sum(a * b for a, b in zip(reflected, twin.axis))
+        if not math.isclose(abs(sign), 1.0, abs_tol=1e-6):
+            raise NaoLabError(f"{path}: {j.mjcf} and {twin.mjcf} are not mirror images (axes {j.axis}, {twin.axis})")
+        mirror[j.perceptor] = (twin.perceptor, math.copysign(1.0, sign))
+    return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror)

@@ -1,0 +1,91 @@
+"""The league's 2026 server run by nao-lab: it starts on free ports, steps a T1 in sync mode, and
+never outlives the process that started it (real processes, the real server from .venv/league)."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from nao_lab.paths import LEAGUE_ENV
+from nao_lab.sim.league_server import LeagueServer, read_perception
+from nao_lab.sim.sexp import ProtocolError, parse
+
+needs_server = pytest.mark.skipif(not (LEAGUE_ENV / "bin" / "rcssservermj").exists(),
+                                  reason=f"{LEAGUE_ENV} is absent: `make setup` installs the league's server there")
+
+
+def test_s_expressions_parse_into_nested_atoms():
+    assert parse(b"(time (now 88.73))(HJ (n q_hj1)(ax -0.5)(vx 0.0))") == [
+        [b"time", [b"now", b"88.73"]], [b"HJ", [b"n", b"q_hj1"], [b"ax", b"-0.5"], [b"vx", b"0.0"]]]
+    for bad in (b"(time (now 1)", b"(a))"):
+        with pytest.raises(ProtocolError):
+            parse(bad)
+
+
+def _running(pid: int) -> bool:
+    """A live process (a zombie that no one reaped holds no port and runs nothing)."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@needs_server
+def test_a_t1_joins_and_is_stepped_one_cycle_per_reply():
+    with LeagueServer() as server:
+        agent = server.agent("T1")
+        first = read_perception(agent.perceive())
+        times = [first["time"]]
+        for _ in range(25):
+            agent.act()
+            times.append(read_perception(agent.perceive())["time"])
+        agent.close()
+        pid = server.pid
+    assert len(first["joints"]) == 23 and {"q_hj1", "q_llj4", "q_rlj6", "q_tj1"} <= set(first["joints"])
+    assert 0.6 < first["torso_pos"][2] < 0.75  # the T1's torso where its model puts it (0.6735 m)
+    steps = [b - a for a, b in zip(times, times[1:])]  # each time rounded to 10 ms by the server
+    assert all(0.005 < d < 0.035 for d in steps) and times[-1] - times[0] == pytest.approx(0.5, abs=0.011)
+    assert not _running(pid)
+
+
+@needs_server
+def test_two_servers_side_by_side_take_their_own_ports():
+    with LeagueServer() as a, LeagueServer() as b:
+        ports = {a.agent_port, a.monitor_port, b.agent_port, b.monitor_port}
+        assert len(ports) == 4 and a.alive() and b.alive(), (list(a.output), list(b.output))
+        for server in (a, b):
+            agent = server.agent("T1")
+            agent.perceive()
+            agent.close()
+
+
+OWNER = """
+import sys, time
+from nao_lab.sim.league_server import LeagueServer
+server = LeagueServer()
+print(server.pid, flush=True)
+time.sleep(600)
+"""
+
+
+@needs_server
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+def test_no_server_outlives_the_process_that_started_it(sig):
+    owner = subprocess.Popen([sys.executable, "-c", OWNER], stdout=subprocess.PIPE, text=True)
+    try:
+        pid = int(owner.stdout.readline())
+        assert _running(pid)
+        owner.send_signal(sig)
+        owner.wait(10)
+        deadline = time.monotonic() + 10
+        while _running(pid) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not _running(pid)
+    finally:
+        if owner.poll() is None:
+            owner.kill()
