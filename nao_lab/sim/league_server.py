@@ -13,9 +13,11 @@ from __future__ import annotations
 
 import os
 import queue
+import shutil
 import signal
 import socket
 import subprocess
+import tempfile
 import threading
 from collections import deque
 from pathlib import Path
@@ -73,11 +75,14 @@ class LeagueServer:
         raise NaoLabError(f"the league's server did not start ({tail})")
 
     def _start(self, command: Path, timeout: float) -> bool:
+        # its own directory: the server writes console.log where it runs
+        self.workdir = tempfile.mkdtemp(prefix="rcssservermj-")
         self.proc = subprocess.Popen(
             [str(command), "--sync", "--no-realtime", "--no-render", "--host", "127.0.0.1",
              "--aport", str(self.agent_port), "--mport", str(self.monitor_port)],
             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-            env=dict(os.environ, PYTHONUNBUFFERED="1"), start_new_session=True, preexec_fn=_die_with_parent)
+            env=dict(os.environ, PYTHONUNBUFFERED="1"), cwd=self.workdir, start_new_session=True,
+            preexec_fn=_die_with_parent)
         lines: queue.Queue[str | None] = queue.Queue()
 
         def pump(stream) -> None:  # keeps reading, so a chatty server never blocks on a full pipe
@@ -152,6 +157,7 @@ class LeagueServer:
         if self.monitor is not None:
             self.monitor.close()
             self.monitor = None
+        shutil.rmtree(self.workdir, ignore_errors=True)
         self.proc = None
 
     def __enter__(self) -> "LeagueServer":
