@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, forked_cli
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml")) for g in ("robot", "sim", "server", "referee")}
@@ -103,44 +103,12 @@ MISTAKES = [
 ]
 
 
-# One interpreter imports the CLI once and forks a process per command line: each child is the
-# CLI's own process from its main() on (its exit code, its two streams), without the 1.7 s import
-# that 40 separate starts would pay (100 s of the suite).
-FORKED_CLI = r"""
-import json, os, sys
-import nao_lab.cli as cli
-codes = []
-for argv, out in json.loads(sys.stdin.read()):
-    os.makedirs(out, exist_ok=True)
-    pid = os.fork()
-    if pid == 0:
-        for fd, name in ((1, "stdout"), (2, "stderr")):
-            os.dup2(os.open(os.path.join(out, name), os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
-        sys.argv = ["nao-lab", *argv]
-        code = 0
-        try:
-            cli.main()
-        except SystemExit as e:
-            code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(code)
-    codes.append(os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]))
-print(json.dumps(codes))
-"""
-
-
 @pytest.fixture(scope="module")
 def mistakes(tmp_path_factory):
-    """Every mistake's command line run once, each in its own CLI process (forked, above)."""
+    """Every mistake's command line run once, each in its own CLI process (``forked_cli``)."""
     root = tmp_path_factory.mktemp("mistakes")
-    jobs = [([f"hydra.run.dir={root / str(k)}", *args], str(root / f"out{k}")) for k, (args, _) in enumerate(MISTAKES)]
-    run = subprocess.run([sys.executable, "-c", FORKED_CLI], input=json.dumps(jobs), capture_output=True, text=True,
-                         cwd=ROOT, timeout=600, check=True)
-    codes = json.loads(run.stdout.strip().splitlines()[-1])
-    return {tuple(args): subprocess.CompletedProcess(args, code, (Path(out) / "stdout").read_text(),
-                                                     (Path(out) / "stderr").read_text())
-            for (args, _), (_, out), code in zip(MISTAKES, jobs, codes)}
+    runs = forked_cli([[f"hydra.run.dir={root / str(k)}", *args] for k, (args, _) in enumerate(MISTAKES)], root)
+    return {tuple(args): out for (args, _), out in zip(MISTAKES, runs)}
 
 
 @pytest.mark.parametrize("args, words", MISTAKES)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, forked_cli
 from tests.test_processes import NAO_LAB, RUN, _start, _until
 
 TIMEOUT = 120  # s: a refusal takes seconds; a hang fails here instead of stalling the suite
@@ -59,10 +59,8 @@ def _fifo(path: Path) -> Path:
 
 @pytest.fixture(scope="module")
 def refused(tmp_path_factory):
-    """Each crafted input's command line, all run side by side (each is a process start and a
-    refusal: one after another they cost half a minute of the suite). name -> (result, marker)."""
-    from concurrent.futures import ThreadPoolExecutor
-
+    """Each crafted input's command line, each in its own CLI process (``forked_cli``).
+    name -> (result, marker)."""
     root = tmp_path_factory.mktemp("refused")
     cases = {}
     marker = root / "ran_policy"
@@ -89,13 +87,9 @@ def refused(tmp_path_factory):
     bad.write_text('<behavior description="x" auto_head="0"><slot delta="0.2"><move id="2" angle="1e9"/></slot></behavior>')
     cases["fcp_angle"] = (["mode=evaluate", f"behaviour.file={bad}", "evaluate.trials=1"], None)
 
-    def run(item):
-        name, (args, _) = item
-        own = [] if any(a.startswith("resume=") for a in args) else [f"hydra.run.dir={root / 'runs' / name}"]
-        return name, _nao_lab(*own, *args)
-
-    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
-        return {name: (out, cases[name][1]) for name, out in pool.map(run, cases.items())}
+    argvs = [([] if any(a.startswith("resume=") for a in args) else [f"hydra.run.dir={root / 'runs' / name}"]) + args
+             for name, (args, _) in cases.items()]
+    return {name: (out, marker) for (name, (_, marker)), out in zip(cases.items(), forked_cli(argvs, root))}
 
 
 @pytest.mark.parametrize("case, words", [
