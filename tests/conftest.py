@@ -9,8 +9,14 @@ from pathlib import Path
 
 import pytest
 
+from nao_lab.paths import LEAGUE_ENV
+
 ROOT = Path(__file__).resolve().parent.parent
 SHARED = ROOT.parent / "shared"
+LEAGUE_SERVER = LEAGUE_ENV / "bin" / "rcssservermj"
+# tests that need the league's 2026 server (make setup / make test install it into .venv/league)
+needs_league_server = pytest.mark.skipif(not LEAGUE_SERVER.exists(),
+                                         reason=f"{LEAGUE_SERVER} is absent: `make setup` installs the league's server")
 
 
 def shared_file(*parts: str) -> Path:

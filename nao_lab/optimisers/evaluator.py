@@ -43,6 +43,7 @@ from tqdm import tqdm
 
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
+from nao_lab.parent_death import kill_me_with_my_parent
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab import tasks
@@ -135,12 +136,7 @@ def _init_worker(spec: WorldSpec, parent: int) -> None:
 def _die_with(parent: int) -> None:
     """Exit when the run's process dies (killed, not shut down): no orphaned worlds. ``parent``
     is the pid the run gave us: read now, our parent may already be gone (then it is 1)."""
-    try:  # Linux: the kernel kills us with our parent
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
+    kill_me_with_my_parent()
     if os.getppid() != parent:
         os._exit(0)
 

@@ -14,7 +14,6 @@ from __future__ import annotations
 import os
 import queue
 import shutil
-import signal
 import socket
 import subprocess
 import tempfile
@@ -23,6 +22,7 @@ from collections import deque
 from pathlib import Path
 
 from nao_lab.errors import NaoLabError
+from nao_lab.parent_death import kill_me_with_my_parent
 from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.sexp import frame, parse, read_frame
 
@@ -42,15 +42,6 @@ def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
-
-
-def _die_with_parent() -> None:  # runs in the child before exec
-    try:
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):  # not Linux: close() and the run's handlers stop it
-        pass
 
 
 class LeagueServer:
@@ -82,7 +73,7 @@ class LeagueServer:
              "--aport", str(self.agent_port), "--mport", str(self.monitor_port)],
             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
             env=dict(os.environ, PYTHONUNBUFFERED="1"), cwd=self.workdir, start_new_session=True,
-            preexec_fn=_die_with_parent)
+            preexec_fn=kill_me_with_my_parent)
         lines: queue.Queue[str | None] = queue.Queue()
 
         def pump(stream) -> None:  # keeps reading, so a chatty server never blocks on a full pipe

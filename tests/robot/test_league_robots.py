@@ -6,11 +6,10 @@ import math
 
 import pytest
 
-from nao_lab.paths import LEAGUE_ENV
 from nao_lab.robot.league_robots import read_league_robot
+from tests.conftest import needs_league_server
 
-pytestmark = pytest.mark.skipif(not (LEAGUE_ENV / "bin" / "rcssservermj").exists(),
-                                reason=f"{LEAGUE_ENV} is absent: `make setup` installs the league's server there")
+pytestmark = needs_league_server
 
 
 @pytest.mark.parametrize("robot, hinges, mass", [("T1", 23, 31.6), ("K1", 22, 19.7)])

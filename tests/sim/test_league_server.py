@@ -10,12 +10,9 @@ import time
 
 import pytest
 
-from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, read_perception
 from nao_lab.sim.sexp import ProtocolError, parse
-
-needs_server = pytest.mark.skipif(not (LEAGUE_ENV / "bin" / "rcssservermj").exists(),
-                                  reason=f"{LEAGUE_ENV} is absent: `make setup` installs the league's server there")
+from tests.conftest import needs_league_server as needs_server
 
 
 def test_s_expressions_parse_into_nested_atoms():
