@@ -17,9 +17,12 @@ Writes ``bench/results.json`` (fields in the README) and prints a table.
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 import multiprocessing as mp
 import os
+import statistics
+import subprocess
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -35,7 +38,9 @@ from nao_lab.optimisers.ray_evaluator import RayEvaluator
 from nao_lab.paths import ROOT
 from nao_lab.recorders.rerun import EpisodeRecorder
 from nao_lab.rewards.getup import GetUpRewardSettings
+from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.settings import conf_keys
+from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, ServerLink, league_python
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import policy_env
 from nao_lab.tasks.getup import GetUpSettings
@@ -479,6 +484,52 @@ def bench_ppo(cycles: int = 16384) -> dict:
     return out
 
 
+def _league_stand(spec) -> bytes:
+    """One cycle's commands: every joint held at zero by PD, the robot standing (legs at kp 200,
+    kd 5: at kp 80, kd 2 the T1 sags and falls within 2 s)."""
+    return "".join(f"({j.effector} 0 0 {'200 5' if j.perceptor[1] == 'l' else '20 1'} 0)" for j in spec.joints).encode()
+
+
+def _league_place(spec) -> bytes:
+    """The monitor's command that puts the robot upright on its feet (2 cm above the ground)."""
+    return f"(agent (unum 1) (team Left) (move3d -3 0 {spec.torso_height + 0.02:.3f} 1 0 0 0))".encode()
+
+
+def bench_league(cycles: int = 2000) -> dict:
+    """The league's 2026 world with one T1 standing, side by side: MuJoCo's bare ``mj_step`` on the
+    compiled model (the limit), rcsssmj's own loop in process (``league_world``, no sockets),
+    the same through nao-lab's pipe (``InProcessLink``), and the real ``rcssservermj`` in sync
+    mode (``ServerLink``)."""
+    spec = read_league_robot("T1")
+    stand = _league_stand(spec)
+    place = _league_place(spec)
+    run = subprocess.run([str(league_python()), str(WORLD_PROGRAM), "--bench", str(cycles), stand.decode(),
+                          place.decode()], capture_output=True, text=True, check=True)
+    inside = json.loads(run.stdout.strip().splitlines()[-1])
+
+    def through(link) -> float:
+        with link:
+            link.perceive()
+            link.monitor(place)
+            link.act(stand)
+            link.perceive()
+            link.act(stand)
+            start = time.perf_counter()
+            for _ in range(cycles):
+                link.perceive()
+                link.act(stand)
+            return cycles / (time.perf_counter() - start)
+
+    out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles,
+           "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
+           "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
+           "in_process_link_cycles_per_s": statistics.median(through(InProcessLink()) for _ in range(3)),
+           "server_cycles_per_s": statistics.median(through(ServerLink()) for _ in range(3))}
+    out["link_over_bare"] = out["in_process_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
+    out["link_over_server"] = out["in_process_link_cycles_per_s"] / out["server_cycles_per_s"]
+    return out
+
+
 def table(results: dict) -> str:
     """The results as plain-text tables (tabulate), one per benchmark."""
     rows = []
@@ -514,6 +565,15 @@ def table(results: dict) -> str:
         parts += ["", f"PPO collection ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker)",
                   tabulate(rows, ["workers", "raw env c/s", "collector f/s", "collector/raw", "forward ms", "update s/batch",
                                   "training f/s", "memory MB"], floatfmt=("", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".0f"))]
+    lg = results.get("league")
+    if lg:
+        rows = [["MuJoCo mj_step, 4 substeps (the limit)", lg["bare_mj_step_cycles_per_s"]],
+                ["rcsssmj's loop in process", lg["in_process_loop_cycles_per_s"]],
+                ["in process through nao-lab's pipe", lg["in_process_link_cycles_per_s"]],
+                ["rcssservermj --sync, one agent", lg["server_cycles_per_s"]]]
+        parts += ["", f"the league's 2026 world, one {lg['robot']} standing (MuJoCo {lg['mujoco']}, one core each)",
+                  tabulate(rows, ["world", "cycles/s"], floatfmt=("", ".0f")),
+                  f"in process: {lg['link_over_bare']:.2f} x bare mj_step, {lg['link_over_server']:.1f} x the server"]
     if results.get("sweep"):
         rows = [[r["preset"], " ".join(f"{k}={v}" for k, v in r["change"].items()), r["env_sine_cycles_per_s"],
                  r["head_height_after_10s"], r["max_joint_speed_over_limit"], r["ground_penetration_mm"], r["sound"]]
@@ -531,13 +591,18 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--no-evaluators", action="store_true", help="skip the pool-vs-Ray evaluation benchmark")
     parser.add_argument("--no-ppo", action="store_true", help="skip the PPO collector benchmark")
     parser.add_argument("--only-ppo", action="store_true", help="only the PPO collector benchmark (merged into --out)")
+    parser.add_argument("--no-league", action="store_true", help="skip the league 2026 world benchmark")
+    parser.add_argument("--only-league", action="store_true", help="only the league 2026 benchmark (merged into --out)")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results.json"))
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    if args.only_ppo:  # refresh the PPO figures of an existing results file
+    if args.only_ppo or args.only_league:  # refresh one benchmark's figures in an existing results file
         path = Path(args.out)
-        results = read_json(path, "--only-ppo") if path.exists() else {"presets": []}
-        results["ppo"] = bench_ppo()
+        results = read_json(path, "--only-ppo" if args.only_ppo else "--only-league") if path.exists() else {"presets": []}
+        if args.only_ppo:
+            results["ppo"] = bench_ppo()
+        if args.only_league:
+            results["league"] = bench_league()
         _write(results, path)
         return
     results = {"machine": {"cpus": os.cpu_count(), "python": os.sys.version.split()[0]},
@@ -546,7 +611,8 @@ def main(argv: list[str] | None = None) -> None:
                "server_cycles_per_s": SERVER_CYCLES_PER_S,
                "sweep": [] if args.no_sweep else sweep(args.cycles, args.presets),
                "evaluators": None if args.no_evaluators else bench_evaluators(),
-               "ppo": None if args.no_ppo else bench_ppo()}
+               "ppo": None if args.no_ppo else bench_ppo(),
+               "league": None if args.no_league else bench_league()}
     _write(results, Path(args.out))
 
 

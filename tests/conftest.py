@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -48,17 +50,26 @@ def compose():
     GlobalHydra.instance().clear()
 
 
-# One interpreter imports the CLI once and forks a process per command line: each child is the
-# CLI's own process from its main() on (its exit code, its two streams), without the 1.7 s import
-# that a separate start pays (the 44 mistakes of test_cli: 100 s of the suite).
-FORKED_CLI = r"""
-import json, os, sys
+# One interpreter per test process imports the CLI (and PyTorch, TorchRL: a PPO run's imports)
+# once and forks a child per command line: each child is the CLI's own process from its main()
+# on, in its own session (a timeout kills its workers too), its streams in files, stdin empty.
+# A separate start pays the imports each time (1.7 s for the CLI, 5 s more with PyTorch) and the
+# suite runs about 90 command lines. Tests of signals, sessions and process trees, and grids (-m:
+# joblib's workers stop at a normal interpreter exit, which a fork skips) start real `nao-lab`
+# processes of their own instead.
+FORK_SERVER = r"""
+import json, os, signal, sys, time
 import nao_lab.cli as cli
-codes = []
-for argv, out in json.loads(sys.stdin.read()):
+import tensordict, torch, torchrl  # noqa: F401
+reply = os.fdopen(os.dup(1), "w")
+for line in sys.stdin:
+    argv, cwd, out, timeout = json.loads(line)
     os.makedirs(out, exist_ok=True)
     pid = os.fork()
     if pid == 0:
+        os.setsid()
+        os.chdir(cwd)
+        os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
         for fd, name in ((1, "stdout"), (2, "stderr")):
             os.dup2(os.open(os.path.join(out, name), os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
         sys.argv = ["nao-lab", *argv]
@@ -67,20 +78,54 @@ for argv, out in json.loads(sys.stdin.read()):
             cli.main()
         except SystemExit as e:
             code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        except BaseException:
+            import traceback
+            traceback.print_exc()
+            code = 1
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)
-    codes.append(os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]))
-print(json.dumps(codes))
+    deadline = time.monotonic() + timeout
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            code = os.waitstatus_to_exitcode(status)
+            break
+        if time.monotonic() > deadline:
+            os.killpg(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            code = "timeout"
+            break
+        time.sleep(0.02)
+    print(json.dumps(code), file=reply, flush=True)
 """
+_fork_server: subprocess.Popen | None = None
+_forks = 0
 
 
-def forked_cli(argvs: list[list[str]], root: Path, cwd: Path = ROOT, timeout: float = 600) -> list:
-    """Each command line's ``CompletedProcess`` (exit code, stdout, stderr), run as forks of one
-    interpreter that imported the CLI (``FORKED_CLI``), one after another."""
-    jobs = [(argv, str(root / f"forked{k}")) for k, argv in enumerate(argvs)]
-    run = subprocess.run([sys.executable, "-c", FORKED_CLI], input=json.dumps(jobs), capture_output=True, text=True,
-                         cwd=cwd, timeout=timeout, check=True)
-    codes = json.loads(run.stdout.strip().splitlines()[-1])
-    return [subprocess.CompletedProcess(argv, code, (Path(out) / "stdout").read_text(), (Path(out) / "stderr").read_text())
-            for (argv, out), code in zip(jobs, codes)]
+def cli_run(argv: list[str], cwd: Path = ROOT, timeout: float = 600) -> subprocess.CompletedProcess:
+    """``nao-lab *argv`` run in ``cwd`` as a fork of this test process's CLI interpreter
+    (``FORK_SERVER``): its exit code and its two streams, as ``subprocess.run`` gives them."""
+    global _fork_server, _forks
+    if _fork_server is None or _fork_server.poll() is not None:  # its own session: tests signal their group
+        _fork_server = subprocess.Popen([sys.executable, "-c", FORK_SERVER], stdin=subprocess.PIPE,
+                                        stdout=subprocess.PIPE, text=True, cwd=ROOT, start_new_session=True)
+    _forks += 1
+    out = Path(tempfile.mkdtemp(prefix=f"nao-lab-cli{_forks}-"))
+    _fork_server.stdin.write(json.dumps([[str(a) for a in argv], str(cwd), str(out), timeout]) + "\n")
+    _fork_server.stdin.flush()
+    code = json.loads(_fork_server.stdout.readline())
+    if code == "timeout":
+        raise subprocess.TimeoutExpired(["nao-lab", *argv], timeout)
+    result = subprocess.CompletedProcess(["nao-lab", *argv], code, (out / "stdout").read_text(),
+                                         (out / "stderr").read_text())
+    shutil.rmtree(out, ignore_errors=True)
+    return result
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _close_fork_server():
+    yield
+    if _fork_server is not None:
+        _fork_server.stdin.close()
+        _fork_server.wait(30)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT, forked_cli
+from tests.conftest import ROOT, cli_run
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml")) for g in ("robot", "sim", "server", "referee")}
@@ -19,8 +19,7 @@ PLAIN_GROUPS = {g: sorted(p.stem for p in (ROOT / "conf" / g).glob("*.yaml"))
 
 
 def _run(tmp_path: Path, *args: str, timeout: float = 600):
-    return subprocess.run([*NAO_LAB, f"hydra.run.dir={tmp_path}", *args], capture_output=True, text=True, cwd=ROOT,
-                          timeout=timeout)  # a hang fails the test instead of the suite
+    return cli_run([f"hydra.run.dir={tmp_path}", *args], timeout=timeout)  # a hang fails the test, not the suite
 
 
 def test_every_key_has_a_comment():
@@ -105,9 +104,9 @@ MISTAKES = [
 
 @pytest.fixture(scope="module")
 def mistakes(tmp_path_factory):
-    """Every mistake's command line run once, each in its own CLI process (``forked_cli``)."""
+    """Every mistake's command line run once, each in its own CLI process (``cli_run``)."""
     root = tmp_path_factory.mktemp("mistakes")
-    runs = forked_cli([[f"hydra.run.dir={root / str(k)}", *args] for k, (args, _) in enumerate(MISTAKES)], root)
+    runs = [cli_run([f"hydra.run.dir={root / str(k)}", *args]) for k, (args, _) in enumerate(MISTAKES)]
     return {tuple(args): out for (args, _), out in zip(MISTAKES, runs)}
 
 
@@ -340,7 +339,8 @@ def test_submitit_jobs_take_their_cpus_per_task(tmp_path):
     out = subprocess.run([*NAO_LAB, "-m", "hydra/launcher=submitit_local", "hydra.launcher.cpus_per_task=1",
                           "task=getup", "optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2",
                           "task.timeout=1.5", "sim=pybullet_fast", "behaviour.slots=2,3", "behaviour.init_file=null",
-                          f"hydra.sweep.dir={tmp_path}"], capture_output=True, text=True, cwd=ROOT)
+                          f"hydra.sweep.dir={tmp_path}"],
+                         capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     for n in (0, 1):
         assert "1 worker(s)" in (tmp_path / str(n) / "nao-lab.log").read_text()

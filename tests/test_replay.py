@@ -6,7 +6,6 @@ from __future__ import annotations
 import csv
 import json
 import logging
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from dataclasses import replace
@@ -20,7 +19,7 @@ from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.config import typed
 from nao_lab.errors import NaoLabError
 from nao_lab.replay import apply_recorded, recorded_settings, restore_run_config
-from tests.conftest import ROOT
+from tests.conftest import ROOT, cli_run
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 TINY = ["optimiser.max_generations=2", "optimiser.popsize=4", "optimiser.summary_trials=2", "optimiser.workers=1",
@@ -28,7 +27,7 @@ TINY = ["optimiser.max_generations=2", "optimiser.popsize=4", "optimiser.summary
 
 
 def _run(run_dir: Path, *args: str, cwd: Path = ROOT):
-    return subprocess.run([*NAO_LAB, f"hydra.run.dir={run_dir}", *args], capture_output=True, text=True, cwd=cwd)
+    return cli_run([f"hydra.run.dir={run_dir}", *args], cwd=cwd)
 
 
 def _rows(path: Path) -> list[dict]:
@@ -154,8 +153,8 @@ def test_a_run_directory_re_runs_bit_identically(tmp_path):
     """Its .hydra/config.yaml and its files are the whole recipe: the same rows and the same XML."""
     first = _run(tmp_path / "a", *TINY)
     assert first.returncode == 0, first.stderr
-    again = subprocess.run([*NAO_LAB, f"--config-path={tmp_path / 'a' / '.hydra'}", "--config-name=config",
-                            f"hydra.run.dir={tmp_path / 'b'}"], capture_output=True, text=True, cwd=ROOT)
+    again = cli_run([f"--config-path={tmp_path / 'a' / '.hydra'}", "--config-name=config",
+                     f"hydra.run.dir={tmp_path / 'b'}"])
     assert again.returncode == 0, again.stderr
     assert _rows(tmp_path / "a" / "generations.csv") == _rows(tmp_path / "b" / "generations.csv")
     for name in ("best.xml", "result.xml", "favourite_fcp.xml"):

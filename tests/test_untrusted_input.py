@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT, forked_cli
+from tests.conftest import ROOT, cli_run
 from tests.test_processes import NAO_LAB, RUN, _start, _until
 
 TIMEOUT = 120  # s: a refusal takes seconds; a hang fails here instead of stalling the suite
@@ -59,7 +59,7 @@ def _fifo(path: Path) -> Path:
 
 @pytest.fixture(scope="module")
 def refused(tmp_path_factory):
-    """Each crafted input's command line, each in its own CLI process (``forked_cli``).
+    """Each crafted input's command line, each in its own CLI process (``cli_run``).
     name -> (result, marker)."""
     root = tmp_path_factory.mktemp("refused")
     cases = {}
@@ -89,7 +89,7 @@ def refused(tmp_path_factory):
 
     argvs = [([] if any(a.startswith("resume=") for a in args) else [f"hydra.run.dir={root / 'runs' / name}"]) + args
              for name, (args, _) in cases.items()]
-    return {name: (out, marker) for (name, (_, marker)), out in zip(cases.items(), forked_cli(argvs, root))}
+    return {name: (out, marker) for (name, (_, marker)), out in zip(cases.items(), [cli_run(argv) for argv in argvs])}
 
 
 @pytest.mark.parametrize("case, words", [

@@ -135,6 +135,10 @@ class LeagueServer:
     def agent(self, model: str = "T1", team: str = "naolab", unum: int = 1, timeout: float = 30.0) -> "LeagueAgent":
         return LeagueAgent(self.agent_port, model, team, unum, timeout)
 
+    def command(self, text: bytes) -> None:
+        """A trainer command on the monitor port (placed robot or ball, play mode)."""
+        self.monitor.sendall(frame(text))
+
     def close(self) -> None:
         if self.proc is None:
             return
@@ -167,9 +171,13 @@ class LeagueAgent:
         self.sock = socket.create_connection(("127.0.0.1", port), timeout=timeout)
         self.sock.sendall(frame(f"(init {model} {team} {unum})".encode()))
 
+    def read(self) -> bytes:
+        """This cycle's perception as the server sent it (a server that stops answering raises ``TimeoutError``)."""
+        return read_frame(self.sock)
+
     def perceive(self) -> list:
-        """This cycle's perception, parsed (a server that stops answering raises ``TimeoutError``)."""
-        return parse(read_frame(self.sock))
+        """This cycle's perception, parsed."""
+        return parse(self.read())
 
     def act(self, commands: bytes = b"") -> None:
         """This cycle's reply: ``commands`` (effector expressions), then ``(syn)``."""

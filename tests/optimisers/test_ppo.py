@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -24,7 +23,9 @@ from nao_lab.rewards.kick import KickRewardSettings
 from nao_lab.tasks.getup import GetUpSettings
 from nao_lab.tasks.kick import KickSettings
 
-NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
+from tests.conftest import cli_run  # noqa: E402
+
+NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]  # for the runs signalled here; the rest are cli_run forks
 SMALL = ["optimiser=ppo", "sim=mujoco", "reward=getup_height", "task.fall=either", "task.timeout=1.0",
          "optimiser.frames_per_batch=128", "optimiser.envs_per_worker=2", "optimiser.epochs=2",
          "optimiser.eval_every=2", "optimiser.eval_episodes=2", "optimiser.checkpoint_every=2",
@@ -32,7 +33,7 @@ SMALL = ["optimiser=ppo", "sim=mujoco", "reward=getup_height", "task.fall=either
 
 
 def _run(*args, cwd=None, timeout=300):
-    return subprocess.run(NAO_LAB + list(args), capture_output=True, text=True, timeout=timeout, cwd=cwd)
+    return cli_run(list(args), cwd=cwd or Path.cwd(), timeout=timeout)
 
 
 def _rows(path: Path) -> list[dict]:

@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from nao_lab.optimisers.evaluator import ProcessEvaluator, SerialEvaluator
+from nao_lab.optimisers.evaluator import SerialEvaluator
 from tests.optimisers.test_evaluator import JOBS, SPEC
 from tests.test_cli import TINY, _run
 

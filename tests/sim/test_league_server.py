@@ -3,6 +3,7 @@ never outlives the process that started it (real processes, the real server from
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -10,6 +11,7 @@ import time
 
 import pytest
 
+from nao_lab.sim.league_link import InProcessLink, LeagueDied, ServerLink
 from nao_lab.sim.league_server import LeagueServer, read_perception
 from nao_lab.sim.sexp import ProtocolError, parse
 from tests.conftest import needs_league_server as needs_server
@@ -63,17 +65,19 @@ def test_two_servers_side_by_side_take_their_own_ports():
 
 OWNER = """
 import sys, time
-from nao_lab.sim.league_server import LeagueServer
-server = LeagueServer()
-print(server.pid, flush=True)
+from nao_lab.sim.league_link import InProcessLink, ServerLink
+link = {"server": ServerLink, "in-process": InProcessLink}[sys.argv[1]]("T1")
+link.perceive()
+print(link.pids[0], flush=True)
 time.sleep(600)
 """
 
 
 @needs_server
+@pytest.mark.parametrize("kind", ["server", "in-process"])
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
-def test_no_server_outlives_the_process_that_started_it(sig):
-    owner = subprocess.Popen([sys.executable, "-c", OWNER], stdout=subprocess.PIPE, text=True)
+def test_no_league_world_outlives_the_process_that_started_it(sig, kind):
+    owner = subprocess.Popen([sys.executable, "-c", OWNER, kind], stdout=subprocess.PIPE, text=True)
     try:
         pid = int(owner.stdout.readline())
         assert _running(pid)
@@ -86,3 +90,17 @@ def test_no_server_outlives_the_process_that_started_it(sig):
     finally:
         if owner.poll() is None:
             owner.kill()
+
+
+@needs_server
+@pytest.mark.parametrize("kind", [ServerLink, InProcessLink])
+def test_a_league_world_that_dies_is_one_error_that_says_so(kind):
+    with kind("T1") as link:
+        link.perceive()
+        link.act()
+        link.perceive()
+        os.kill(link.pids[0], signal.SIGKILL)
+        with pytest.raises(LeagueDied, match="stopped"):
+            for _ in range(3):  # the reply may still go out: the next perception cannot come
+                link.act()
+                link.perceive()
