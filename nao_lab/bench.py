@@ -40,7 +40,7 @@ from nao_lab.recorders.rerun import EpisodeRecorder
 from nao_lab.rewards.getup import GetUpRewardSettings
 from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.settings import conf_keys
-from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, ServerLink, league_python
+from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, LeanLink, ServerLink, league_python
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import policy_env
 from nao_lab.tasks.getup import GetUpSettings
@@ -497,9 +497,9 @@ def _league_place(spec) -> bytes:
 
 def bench_league(cycles: int = 2000) -> dict:
     """The league's 2026 world with one T1 standing, side by side: MuJoCo's bare ``mj_step`` on the
-    compiled model (the limit), rcsssmj's own loop in process (``league_world``, no sockets),
-    the same through nao-lab's pipe (``InProcessLink``), and the real ``rcssservermj`` in sync
-    mode (``ServerLink``)."""
+    compiled model (the limit), rcsssmj's own loop and the lean one in the league's interpreter
+    (``league_world``), each through nao-lab's pipe (``InProcessLink``, ``LeanLink``), and the
+    real ``rcssservermj`` in sync mode (``ServerLink``). Medians of three runs for the links."""
     spec = read_league_robot("T1")
     stand = _league_stand(spec)
     place = _league_place(spec)
@@ -507,26 +507,36 @@ def bench_league(cycles: int = 2000) -> dict:
                           place.decode()], capture_output=True, text=True, check=True)
     inside = json.loads(run.stdout.strip().splitlines()[-1])
 
-    def through(link) -> float:
+    def through(link, command) -> float:
         with link:
             link.perceive()
             link.monitor(place)
-            link.act(stand)
+            link.act(command)
             link.perceive()
-            link.act(stand)
+            link.act(command)
             start = time.perf_counter()
             for _ in range(cycles):
                 link.perceive()
-                link.act(stand)
+                link.act(command)
             return cycles / (time.perf_counter() - start)
+
+    def lean() -> float:
+        link = LeanLink("T1")
+        effector = {e: k for k, e in enumerate(link.layout.effectors)}
+        command = np.zeros((5, len(effector)))
+        for j in spec.joints:
+            command[2:4, effector[j.effector]] = (200, 5) if j.perceptor[1] == "l" else (20, 1)  # _league_stand's
+        return through(link, command)
 
     out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles,
            "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
            "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
-           "in_process_link_cycles_per_s": statistics.median(through(InProcessLink()) for _ in range(3)),
-           "server_cycles_per_s": statistics.median(through(ServerLink()) for _ in range(3))}
-    out["link_over_bare"] = out["in_process_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
-    out["link_over_server"] = out["in_process_link_cycles_per_s"] / out["server_cycles_per_s"]
+           "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"],
+           "in_process_link_cycles_per_s": statistics.median(through(InProcessLink(), stand) for _ in range(3)),
+           "lean_link_cycles_per_s": statistics.median(lean() for _ in range(3)),
+           "server_cycles_per_s": statistics.median(through(ServerLink(), stand) for _ in range(3))}
+    out["lean_over_bare"] = out["lean_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
+    out["lean_over_server"] = out["lean_link_cycles_per_s"] / out["server_cycles_per_s"]
     return out
 
 
@@ -568,12 +578,15 @@ def table(results: dict) -> str:
     lg = results.get("league")
     if lg:
         rows = [["MuJoCo mj_step, 4 substeps (the limit)", lg["bare_mj_step_cycles_per_s"]],
-                ["rcsssmj's loop in process", lg["in_process_loop_cycles_per_s"]],
-                ["in process through nao-lab's pipe", lg["in_process_link_cycles_per_s"]],
-                ["rcssservermj --sync, one agent", lg["server_cycles_per_s"]]]
+                ["lean world, in the league's interpreter", lg["lean_loop_cycles_per_s"]],
+                ["lean world through nao-lab's pipe (LeanLink)", lg["lean_link_cycles_per_s"]],
+                ["rcsssmj's loop, in the league's interpreter", lg["in_process_loop_cycles_per_s"]],
+                ["rcsssmj's loop through nao-lab's pipe (InProcessLink)", lg["in_process_link_cycles_per_s"]],
+                ["rcssservermj --sync, one agent (ServerLink)", lg["server_cycles_per_s"]]]
         parts += ["", f"the league's 2026 world, one {lg['robot']} standing (MuJoCo {lg['mujoco']}, one core each)",
                   tabulate(rows, ["world", "cycles/s"], floatfmt=("", ".0f")),
-                  f"in process: {lg['link_over_bare']:.2f} x bare mj_step, {lg['link_over_server']:.1f} x the server"]
+                  f"lean through the pipe: {lg['lean_over_bare']:.2f} x bare mj_step, "
+                  f"{lg['lean_over_server']:.1f} x the server"]
     if results.get("sweep"):
         rows = [[r["preset"], " ".join(f"{k}={v}" for k, v in r["change"].items()), r["env_sine_cycles_per_s"],
                  r["head_height_after_10s"], r["max_joint_speed_over_limit"], r["ground_penetration_mm"], r["sound"]]

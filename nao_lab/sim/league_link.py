@@ -1,32 +1,38 @@
 """One robot in a league 2026 world, wherever the world runs: the seam the league's engines share.
 
-A ``LeagueLink`` carries the league's own messages, so what runs over it does not know where the
-physics is: ``perceive()`` is a cycle's perception as the server frames it, ``act(commands)``
-the reply (effector expressions; ``(syn)`` is added), ``monitor(command)`` a trainer command
-(``(agent ...)``, ``(ball ...)``, ``(playMode ...)``) applied at the end of the cycle the next
-``act`` closes. Two kinds:
+Each kind has ``perceive()`` (this cycle's perception), ``act(command)`` (the reply that closes
+the cycle) and ``monitor(command)`` (a trainer command, ``(agent ...)``, ``(ball ...)``,
+``(playMode ...)``, applied at the end of the cycle the next ``act`` closes). Three kinds:
 
+- ``ServerLink``: a real ``rcssservermj`` (``nao_lab.sim.league_server``), its agent and monitor
+  ports; the server's own text (S-expressions) both ways.
 - ``InProcessLink``: rcsssmj's simulation in a child of the league's interpreter
-  (``nao_lab.sim.league_world``), one thread, no sockets; stdin/stdout pipes.
-- ``ServerLink``: a real ``rcssservermj`` (``nao_lab.sim.league_server``), its agent and monitor ports.
+  (``nao_lab.sim.league_world.InProcessLeague``), one thread, no sockets, the same text.
+- ``LeanLink``: the same world stepped as the server steps it, without its text, vision, audio or
+  referee (``LeanLeague``): numbers both ways, ``Layout`` says where each sits and turns the
+  server's text into the same numbers (``tests/sim/test_league_conformance.py``: all three agree).
 
-Both die with their starter and leave no process behind (``close()``, or the parent-death signal).
+Each dies with its starter and leaves no process behind (``close()``, or the parent-death signal).
 """
 
 from __future__ import annotations
 
+import json
 import struct
 import subprocess
 import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+
 from nao_lab.errors import NaoLabError
 from nao_lab.parent_death import kill_me_with_my_parent
 from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, server_command
+from nao_lab.sim.sexp import parse
 
-AGENT, MONITOR = b"A", b"M"  # nao_lab.sim.league_world's tags (that module imports rcsssmj: not here)
+AGENT, MONITOR, LEAN, COMMAND = b"A", b"M", b"L", b"C"  # league_world's tags (it imports rcsssmj: not here)
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
@@ -39,18 +45,16 @@ def league_python() -> Path:
     return LEAGUE_ENV / "bin" / "python"
 
 
-class InProcessLink:
-    """The league's physics stepped by rcsssmj's own code in a child of ``.venv/league``."""
+class _Child:
+    """A child of the league's interpreter running ``league_world.py``, spoken to in frames."""
 
-    def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1) -> None:
-        if not team.isalnum():
-            raise ValueError(f"team={team!r}: letters and digits only")
+    def __init__(self, first: tuple[bytes, bytes]) -> None:
         # run as a file: it imports nothing of nao-lab (whose package needs nao-lab's interpreter)
         self.errors = tempfile.TemporaryFile()  # its warnings, read for the message if it dies (a pipe could fill)
         self.proc = subprocess.Popen([str(league_python()), str(WORLD_PROGRAM)],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.errors,
                                      start_new_session=True, preexec_fn=kill_me_with_my_parent)
-        self._send(AGENT, f"(init {model} {team} {unum})".encode())
+        self._send(*first)
 
     def _send(self, tag: bytes, msg: bytes) -> None:
         try:
@@ -59,22 +63,19 @@ class InProcessLink:
         except (BrokenPipeError, OSError) as err:
             raise self._died(err) from None
 
-    def _died(self, why) -> LeagueDied:
-        self.proc.kill()
-        self.proc.wait()
-        self.errors.seek(0)
-        tail = self.errors.read().decode(errors="replace").strip().splitlines()[-1:]
-        return LeagueDied(f"the league's in-process world stopped ({why}{'; ' + tail[0] if tail else ''})")
-
-    def perceive(self) -> bytes:
+    def _read(self) -> bytes:
         head = self.proc.stdout.read(4)
         if len(head) < 4:
             raise self._died(f"exit code {self.proc.poll()}")
         size, = struct.unpack(">I", head)
         return self.proc.stdout.read(size)
 
-    def act(self, commands: bytes = b"") -> None:
-        self._send(AGENT, commands + b"(syn)")
+    def _died(self, why) -> LeagueDied:
+        self.proc.kill()
+        self.proc.wait()
+        self.errors.seek(0)
+        tail = self.errors.read().decode(errors="replace").strip().splitlines()[-1:]
+        return LeagueDied(f"the league's in-process world stopped ({why}{'; ' + tail[0] if tail else ''})")
 
     def monitor(self, command: bytes) -> None:
         self._send(MONITOR, command)
@@ -99,6 +100,85 @@ class InProcessLink:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def _init(model: str, team: str, unum: int) -> bytes:
+    if not team.isalnum():  # the server drops a team name that is not one plain word
+        raise ValueError(f"team={team!r}: letters and digits only")
+    return f"(init {model} {team} {unum})".encode()
+
+
+class InProcessLink(_Child):
+    """The league's physics stepped by rcsssmj's own code in a child of ``.venv/league``, spoken
+    to in the server's own messages."""
+
+    def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1) -> None:
+        super().__init__((AGENT, _init(model, team, unum)))
+
+    def perceive(self) -> bytes:
+        return self._read()
+
+    def act(self, commands: bytes = b"") -> None:
+        self._send(AGENT, commands + b"(syn)")
+
+
+class LeanLink(_Child):
+    """The league's physics without the server's messages (``league_world.LeanLeague``): a
+    command is a (5, joints) array (target angle deg, target speed deg/s, kp, kd, torque N m per
+    joint, ``layout.joints`` order), a perception a ``layout``-ordered float64 vector, the values
+    the server would print."""
+
+    def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1) -> None:
+        super().__init__((LEAN, _init(model, team, unum)))
+        self.layout = Layout.from_json(json.loads(self._read()))
+
+    def perceive(self) -> np.ndarray:
+        return np.frombuffer(self._read(), dtype=np.float64)
+
+    def act(self, command: np.ndarray) -> None:
+        self._send(COMMAND, np.ascontiguousarray(command, dtype=np.float64).tobytes())
+
+
+class Layout:
+    """Where each reading sits in a perception vector, and the joints' order in a command."""
+
+    def __init__(self, joints: list[str], effectors: list[str], fields: list[tuple[str, int]]) -> None:
+        self.joints, self.effectors = tuple(joints), tuple(effectors)
+        self.slices: dict[str, slice] = {}
+        at = 0
+        for name, size in fields:
+            self.slices[name] = slice(at, at + size)
+            at += size
+        self.size = at
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Layout":
+        return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]])
+
+    def commands(self, command: np.ndarray) -> bytes:
+        """The same command as the server's text: every number as Python writes a float, which
+        reads back as the same float (so server and lean world get one command to the bit)."""
+        return "".join(f"({e} {q!r} {dq!r} {kp!r} {kd!r} {tau!r})" for e, q, dq, kp, kd, tau
+                       in zip(self.effectors, *command.tolist())).encode()
+
+    def perception(self, message: bytes) -> np.ndarray:
+        """A perception in the server's text as the lean world's vector (the readings the two share)."""
+        out = np.full(self.size, np.nan)
+        joint = {name: k for k, name in enumerate(self.joints)}
+        q, qd = self.slices["q"], self.slices["qd"]
+        for e in parse(message):
+            if not isinstance(e, list) or not e:
+                continue
+            tag = e[0]
+            if tag == b"time":
+                out[self.slices["time"]] = float(e[1][1])
+            elif tag == b"HJ":
+                fields = {f[0]: f[1] for f in e[1:]}
+                k = joint[fields[b"n"].decode()]
+                out[q.start + k], out[qd.start + k] = float(fields[b"ax"]), float(fields[b"vx"])
+            elif tag in (b"GYR", b"ACC", b"quat", b"pos"):
+                out[self.slices[{b"GYR": "gyro", b"ACC": "acc"}.get(tag, tag.decode())]] = [float(x) for x in e[2][1:]]
+        return out
 
 
 class ServerLink:

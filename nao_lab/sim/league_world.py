@@ -7,11 +7,14 @@ parsers for agent actions and monitor commands and its own perception encoder, i
 the server's default (parallel) update loop. So a command stream gives here what it gives on the
 server, without sockets, threads or sync waits (``tests/sim/test_league_conformance.py``).
 
+``LeanLeague`` steps that same world without what does not move it (perception text, action
+parsing, vision, audio, referee): numbers in and out, for searches.
+
 It imports ``rcsssmj``, so it runs in the league's interpreter (``.venv/league``): nao-lab's own
-interpreter has MuJoCo 4.0.0. ``python .../league_world.py`` (run as a file, importing nothing of nao-lab) is that child's program: frames
-on stdin (4-byte big-endian length, then a tag byte: ``A`` an agent message, ``M`` a monitor
-command), perceptions out on stdout framed as the server frames them. ``LeagueWorld`` in
-``nao_lab.sim.league_link`` starts and speaks to it. Only numpy, mujoco and rcsssmj are imported.
+interpreter has MuJoCo 4.0.0. Run as a file (it imports nothing of nao-lab), it is that child's
+program (``serve``): frames on stdin (4-byte big-endian length, a tag byte, the message), replies
+on stdout framed as the server frames them. ``nao_lab.sim.league_link`` starts and speaks to it.
+Only numpy, mujoco and rcsssmj are imported.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ import struct
 import sys
 from dataclasses import dataclass
 
-AGENT, MONITOR = b"A", b"M"  # the tag byte of a frame to the child
+AGENT, MONITOR, LEAN, COMMAND = b"A", b"M", b"L", b"C"  # the tag byte of a frame to the child
 
 
 @dataclass(frozen=True)
@@ -87,6 +90,97 @@ class InProcessLeague:
         return out or b"(syn)"
 
 
+class LeanLeague:
+    """The same world stepped without what does not move it: no perception strings, no action
+    parsing, no vision, audio or referee. Each cycle the server's actuation (``ctrl_motor``: the
+    command's targets and gains written into the ``_pos``/``_vel``/``_tau`` actuators) and its
+    4-substep ``mj_step``, then monitor commands as its post-step applies them; the perception
+    is the sensors the server reads, truncated as it truncates them, as numbers. Its physics is
+    the server's while the server's referee does nothing (fouls and out-of-field balls are for
+    the server itself to judge: ``tests/sim/test_league_conformance.py``)."""
+
+    def __init__(self, init: bytes) -> None:
+        import mujoco
+        import numpy as np
+
+        self.np, self.mujoco = np, mujoco
+        self.world = InProcessLeague()
+        self.world.join(init)
+        sim = self.world.sim
+        agent = self.world.agent = sim.add_players([self.world.joining])[0]
+        if agent is None:
+            raise ValueError(f"the league refused the agent {self.world.joining}")
+        self.model, self.data, self.substeps = sim.mj_model, sim.mj_data, sim.n_substeps
+        prefix = agent.agent_id.prefix
+        kinds = {mujoco.mjtSensor.mjSENS_JOINTPOS: "q", mujoco.mjtSensor.mjSENS_JOINTVEL: "qd",
+                 mujoco.mjtSensor.mjSENS_GYRO: "gyro", mujoco.mjtSensor.mjSENS_ACCELEROMETER: "acc",
+                 mujoco.mjtSensor.mjSENS_FRAMEQUAT: "quat", mujoco.mjtSensor.mjSENS_FRAMEPOS: "pos"}
+        found: dict[str, list] = {k: [] for k in kinds.values()}
+        self.joints: list[str] = []
+        for spec in agent.spec.sensors:  # the server's order: the perception's
+            kind = kinds.get(spec.type)
+            if kind is None:
+                continue
+            sensor = self.model.sensor(spec.name)
+            found[kind].extend(range(sensor.adr[0], sensor.adr[0] + sensor.dim[0]))
+            if kind == "q":
+                self.joints.append(spec.name[len(prefix):])
+        self.index = {k: np.array(v, dtype=np.int64) for k, v in found.items()}
+        self.effectors = [self.effector_of(name) for name in self.joints]
+        ids = lambda suffix: np.array([self.model.actuator(prefix + e + suffix).id for e in self.effectors])  # noqa: E731
+        self.tau_ids, self.pos_ids, self.vel_ids = ids("_tau"), ids("_pos"), ids("_vel")
+        self.pending: list[bytes] = []  # monitor commands for the end of this cycle
+        self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
+        sim.step([])
+
+    def cycle(self, command):
+        """One cycle of the server's loop: this cycle's perception (before the step), then the
+        step with ``command``, the reply to the perception before (None: none)."""
+        out = self.perceive()
+        self.act(command)
+        return out
+
+    @staticmethod
+    def effector_of(perceptor: str) -> str:
+        """``q_llj4`` -> ``lle4``: the league's names (the perceptor's j is the effector's e)."""
+        name = perceptor[2:] if perceptor.startswith("q_") else perceptor
+        return name.replace("j", "e", 1)
+
+    def layout(self) -> dict:
+        n = len(self.joints)
+        return {"joints": self.joints, "effectors": self.effectors,
+                "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3]]}
+
+    def perceive(self):
+        """The perception the server would print now, as float64: time, joint angles (deg) and
+        speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position."""
+        np, data, ix = self.np, self.data.sensordata, self.index
+        trunc2 = lambda v: np.trunc(v * 100) / 100.0  # noqa: E731  (rcsssmj's trunc2_vec)
+        trunc3 = lambda v: np.trunc(v * 1000) / 1000.0  # noqa: E731
+        return np.concatenate([[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
+                               trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
+                               trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]])])
+
+    def act(self, command) -> None:
+        """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,
+        as the server would parse them from text; then the step and the monitor's commands."""
+        np, model, data = self.np, self.model, self.data
+        if command is not None:
+            q, dq, kp, kd, tau = command
+            data.ctrl[self.tau_ids] = tau
+            data.ctrl[self.pos_ids] = np.radians(q)
+            data.ctrl[self.vel_ids] = np.radians(dq)
+            model.actuator_gainprm[self.pos_ids, 0] = kp
+            model.actuator_biasprm[self.pos_ids, 1] = -kp
+            model.actuator_gainprm[self.vel_ids, 0] = kd
+            model.actuator_biasprm[self.vel_ids, 2] = -kd
+        self.mujoco.mj_step(model, data, self.substeps)
+        for text in self.pending:
+            for c in self.world.commands.parse(text):
+                c.perform(self.world.sim)
+        self.pending = []
+
+
 def _read(stream, n: int) -> bytes:
     data = stream.read(n)
     if len(data) < n:
@@ -95,48 +189,80 @@ def _read(stream, n: int) -> bytes:
 
 
 def serve(inp=None, out=None) -> None:
-    """The child's loop: the first agent frame is the init; each later one ends a cycle."""
+    """The child's loop. Its first frame says how it is spoken to: ``A`` an init message, then
+    the server's own messages (``InProcessLeague``: each later ``A`` frame ends a cycle and a
+    perception goes back); ``L`` an init message, then numbers (``LeanLeague``: a JSON layout
+    goes back, then the first perception as float64, and each ``C`` frame of (5, joints) float64
+    commands ends a cycle with the next). ``M`` frames are monitor commands in either."""
     logging.disable(logging.CRITICAL)  # rcsssmj logs each join and command: the parent reads only frames
     inp = inp or sys.stdin.buffer
     if out is None:
         # MuJoCo prints its warnings on fd 1 from C: frames go out on a copy of it, and fd 1 to stderr
         out = os.fdopen(os.dup(1), "wb")
         os.dup2(2, 1)
-    world = InProcessLeague()
-    monitor: list[bytes] = []
-    first = True
-    try:
+
+    def send(reply: bytes) -> None:
+        out.write(struct.pack(">I", len(reply)) + reply)
+        out.flush()
+
+    def frames():
         while True:
             size, = struct.unpack(">I", _read(inp, 4))
             body = _read(inp, size)
-            tag, msg = body[:1], body[1:]
+            yield body[:1], body[1:]
+
+    incoming = frames()
+    monitor: list[bytes] = []
+    try:
+        tag, msg = next(incoming)
+        while tag == MONITOR:  # commands before the robot joins wait for its first cycle
+            monitor.append(msg)
+            tag, msg = next(incoming)
+        if tag == LEAN:
+            import json
+
+            import numpy as np
+
+            lean = LeanLeague(msg)
+            send(json.dumps(lean.layout()).encode())
+            lean.pending = monitor
+            send(lean.first.tobytes())
+            n = len(lean.joints)
+            for tag, msg in incoming:
+                if tag == MONITOR:
+                    lean.pending.append(msg)
+                elif tag == COMMAND:
+                    send(lean.cycle(np.frombuffer(msg, dtype=np.float64).reshape(5, n)).tobytes())
+                else:
+                    raise ValueError(f"frame {tag!r} to a lean world")
+        world = InProcessLeague()
+        world.join(msg)
+        send(world.cycle(None, monitor))
+        monitor = []
+        for tag, msg in incoming:
             if tag == MONITOR:
                 monitor.append(msg)
                 continue
-            if first:
-                world.join(msg)
-                reply = world.cycle(None, monitor)
-                first = False
-            else:
-                reply = world.cycle(msg, monitor)
+            send(world.cycle(msg, monitor))
             monitor = []
-            out.write(struct.pack(">I", len(reply)) + reply)
-            out.flush()
     except EOFError:
         return
 
 
 def bench(cycles: int, commands: bytes, place: list[bytes]) -> dict:
     """Cycles per second of this world under one command per cycle (``commands``, after the
-    monitor's ``place``), against MuJoCo's bare ``mj_step`` of 4 substeps on the same compiled
-    model and data (the limit: no perceptions, no referee, no parsing)."""
+    monitor's ``place``): rcsssmj's loop (``InProcessLeague``), the lean one (``LeanLeague``,
+    the same command as numbers), and MuJoCo's bare ``mj_step`` of 4 substeps on the same
+    compiled model and data (the limit: no perceptions, no actuation, no referee)."""
     import time
 
     import mujoco
+    import numpy as np
 
     logging.disable(logging.CRITICAL)
+    init = b"(init T1 naolab 1)"
     world = InProcessLeague()
-    world.join(b"(init T1 naolab 1)")
+    world.join(init)
     world.cycle(None, [])
     world.cycle(commands, place)
     start = time.perf_counter()
@@ -148,7 +274,20 @@ def bench(cycles: int, commands: bytes, place: list[bytes]) -> dict:
     for _ in range(cycles):
         mujoco.mj_step(model, data, world.sim.n_substeps)
     bare = cycles / (time.perf_counter() - start)
-    return {"loop_cycles_per_s": loop, "bare_mj_step_cycles_per_s": bare, "mujoco": mujoco.__version__}
+    lean = LeanLeague(init)
+    effector = {e: k for k, e in enumerate(lean.effectors)}
+    command = np.zeros((5, len(lean.effectors)))
+    for item in commands.decode().strip("()").split(")("):  # (<effector> q dq kp kd tau) ...
+        name, *values = item.split()
+        command[:, effector[name]] = [float(v) for v in values]
+    lean.pending = list(place)
+    lean.cycle(command)
+    start = time.perf_counter()
+    for _ in range(cycles):
+        lean.cycle(command)
+    lean_loop = cycles / (time.perf_counter() - start)
+    return {"loop_cycles_per_s": loop, "lean_loop_cycles_per_s": lean_loop, "bare_mj_step_cycles_per_s": bare,
+            "mujoco": mujoco.__version__}
 
 
 if __name__ == "__main__":

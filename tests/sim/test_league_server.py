@@ -9,9 +9,10 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 
-from nao_lab.sim.league_link import InProcessLink, LeagueDied, ServerLink
+from nao_lab.sim.league_link import InProcessLink, LeagueDied, LeanLink, ServerLink
 from nao_lab.sim.league_server import LeagueServer, read_perception
 from nao_lab.sim.sexp import ProtocolError, parse
 from tests.conftest import needs_league_server as needs_server
@@ -65,8 +66,8 @@ def test_two_servers_side_by_side_take_their_own_ports():
 
 OWNER = """
 import sys, time
-from nao_lab.sim.league_link import InProcessLink, ServerLink
-link = {"server": ServerLink, "in-process": InProcessLink}[sys.argv[1]]("T1")
+from nao_lab.sim.league_link import InProcessLink, LeanLink, ServerLink
+link = {"server": ServerLink, "in-process": InProcessLink, "lean": LeanLink}[sys.argv[1]]("T1")
 link.perceive()
 print(link.pids[0], flush=True)
 time.sleep(600)
@@ -74,7 +75,7 @@ time.sleep(600)
 
 
 @needs_server
-@pytest.mark.parametrize("kind", ["server", "in-process"])
+@pytest.mark.parametrize("kind", ["server", "in-process", "lean"])
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
 def test_no_league_world_outlives_the_process_that_started_it(sig, kind):
     owner = subprocess.Popen([sys.executable, "-c", OWNER, kind], stdout=subprocess.PIPE, text=True)
@@ -93,14 +94,15 @@ def test_no_league_world_outlives_the_process_that_started_it(sig, kind):
 
 
 @needs_server
-@pytest.mark.parametrize("kind", [ServerLink, InProcessLink])
+@pytest.mark.parametrize("kind", [ServerLink, InProcessLink, LeanLink])
 def test_a_league_world_that_dies_is_one_error_that_says_so(kind):
     with kind("T1") as link:
+        reply = np.zeros((5, len(link.layout.joints))) if kind is LeanLink else b""
         link.perceive()
-        link.act()
+        link.act(reply)
         link.perceive()
         os.kill(link.pids[0], signal.SIGKILL)
         with pytest.raises(LeagueDied, match="stopped"):
             for _ in range(3):  # the reply may still go out: the next perception cannot come
-                link.act()
+                link.act(reply)
                 link.perceive()
