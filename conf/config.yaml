@@ -2,7 +2,7 @@
 # any key can be overridden on the command line (nao-lab sim.time_step=0.01 robot=nao2).
 defaults:
   - nao_lab_schema        # typed schema (nao_lab/config.py): typos, wrong types and unknown choices fail at compose time
-  - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes); the league's heterogeneous types
+  - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes), the old league's heterogeneous types; t1, k1: the 2026 league's Booster robots (mode=check so far)
   - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (fast, closest to the server; ball contact fitted)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - noise@evaluate: evaluation  # the evaluation's noise (conf/noise/evaluation.yaml): evaluate.beam_noise_xy, beam_noise_angle, noise_joint, noise_command

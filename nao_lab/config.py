@@ -30,6 +30,7 @@ from nao_lab.paths import CONF_DIR
 from nao_lab.optimisers.cma_es import CmaSettings
 from nao_lab.optimisers.ppo_settings import PpoSettings
 from nao_lab.recorders.rerun import NoRecorderSettings, RerunSettings
+from nao_lab.robot.league_robots import LeagueRobotSettings
 from nao_lab.robot.model import RobotSettings
 from nao_lab.settings import CONF, at_least, check_bounds, coerce_fields, defaults_from, within
 from nao_lab.summarise import SummariseSettings
@@ -46,6 +47,7 @@ from nao_lab.tasks import TASKS, kind
 # registry: ``schemas()``)
 SCHEMAS: dict[str, type] = {
     "robot": RobotSettings,
+    "robot_league": LeagueRobotSettings,
     "sim/pybullet": PybulletSettings,
     "sim/mujoco": MujocoSettings,
     "server": ServerSettings,
@@ -133,7 +135,7 @@ class ReplaySettings:
 class Config:
     """The root: one node per group, then the keys of ``conf/config.yaml``."""
 
-    robot: RobotSettings = field(default_factory=RobotSettings)
+    robot: Any = None  # RobotSettings (a NAO type) | LeagueRobotSettings (T1, K1), chosen by the robot's file
     sim: Any = None  # an engine's settings (conf/sim/*.yaml)
     server: ServerSettings = field(default_factory=ServerSettings)
     referee: RefereeSettings = field(default_factory=RefereeSettings)
@@ -192,10 +194,12 @@ def _answers_to(cls: type) -> set[str]:
 
 
 def _group_class(group: str, node: dict) -> type:
-    """The schema of a group's node, told by the key that names its choice (``sim.engine``, else
-    ``name``)."""
+    """The schema of a group's node, told by the key that names its choice (``sim.engine``, the
+    robot's ``model`` or ``type_id``, else ``name``)."""
     if group == "sim":
         return settings_class(node.get("engine"))
+    if group == "robot":  # a NAO is a heterogeneous type, a league 2026 robot a model of the server's
+        return LeagueRobotSettings if "model" in node else RobotSettings
     name = str(node.get("name"))
     classes = [cls for key, cls in schemas().items() if key.split("/")[0] == group]
     for cls in classes:
@@ -245,7 +249,7 @@ def typed(cfg: DictConfig | dict) -> DictConfig:
     _import_modules(data.get("modules"))
     base = _schema(Config)
     try:
-        for group in ("sim", "task", "reward", "behaviour", "optimiser", "recorder"):
+        for group in ("robot", "sim", "task", "reward", "behaviour", "optimiser", "recorder"):
             base[group] = _schema(_group_class(group, data.get(group) or {}))
         return OmegaConf.merge(base, data)
     except OmegaConfBaseException as err:

@@ -17,6 +17,9 @@ from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
 from nao_lab.records import write_json
+from nao_lab.robot.league_robots import LeagueRobotSettings
+from nao_lab.sim import league_play
+from nao_lab.sim.league_link import LeanLink
 from nao_lab.skills import evaluate_skill, optimise_skill, replay_skill
 from nao_lab.summarise import summarise_grid
 from nao_lab.worlds import Parts, build_parts, make_env
@@ -44,6 +47,9 @@ def _run_mode(cfg: DictConfig) -> float | None:
 
 def _check_mode(cfg: DictConfig, out_dir: Path) -> float:
     settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
+    robot = settings(cfg.robot)
+    if isinstance(robot, LeagueRobotSettings):  # the 2026 league's robots play in their own world
+        return _check_league(cfg, robot.build())
     return _check(cfg, build_parts(cfg))
 
 
@@ -122,6 +128,24 @@ def _check(cfg: DictConfig, parts: Parts) -> float:
     log.info("passive episode from %s: %d cycles, head height %.3f m, fouls %d, sim_failed %s, %.0f cycles/s",
              cfg.env.start_pose, cfg.check.cycles, info["head_height"], info["fouls"], info["sim_failed"], rate)
     return info["head_height"]
+
+
+def _check_league(cfg: DictConfig, spec) -> float:
+    """A league 2026 robot's summary and the facts of playing it, then a passive episode: the
+    ready stance held ``check.cycles`` cycles on the lean world (the server's physics)."""
+    for line in spec.summary().splitlines():
+        log.info(line)
+    facts = league_play.measure(spec)
+    for line in facts.lines():
+        log.info(line)
+    with LeanLink(spec.name) as link:
+        ready = league_play.stance(spec, link.layout, "ready")
+        t0 = time.perf_counter()
+        heights = league_play.hold(link, league_play.placement(spec), ready, cfg.check.cycles * league_play.CYCLE)
+        rate = cfg.check.cycles / (time.perf_counter() - t0)
+    log.info("passive episode, ready stance: %d cycles, torso height %.3f m (lowest %.3f), %.0f cycles/s (lean world)",
+             cfg.check.cycles, heights[-1], heights.min(), rate)
+    return float(heights[-1])
 
 
 @dataclass(frozen=True)

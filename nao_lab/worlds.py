@@ -35,8 +35,11 @@ class Parts:
 
 
 def build_parts(cfg: DictConfig) -> Parts:
-    return Parts(robot=settings(cfg.robot).build(), sim=settings(cfg.sim), server=settings(cfg.server),
-                 referee=settings(cfg.referee))
+    robot = settings(cfg.robot).build()
+    if not isinstance(robot, RobotModel):  # a league 2026 robot: no NAO world holds it
+        raise NaoLabError(f"robot.model={robot.name}: the league's 2026 robots play only mode=check so far "
+                          f"(their tasks on the league's world are not built yet)")
+    return Parts(robot=robot, sim=settings(cfg.sim), server=settings(cfg.server), referee=settings(cfg.referee))
 
 
 def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:

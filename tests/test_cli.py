@@ -53,7 +53,7 @@ def test_help_lists_the_groups(tmp_path):
 
 
 MISTAKES = [
-    (["robot=nao7"], "Could not find 'robot/nao7'; available options in 'robot': nao0, nao1, nao2, nao3, nao4"),
+    (["robot=nao7"], "Could not find 'robot/nao7'; available options in 'robot': k1, nao0, nao1, nao2, nao3, nao4, t1"),
     (["mode=dance"], "mode: Invalid value 'dance', expected one of [run, evaluate, check, demo, replay, summarise]"),
     (["referee.mode=gentle"], "Invalid value 'gentle', expected one of [penetration, simspark]"),
     (["sim.time_step=0.003"], "must divide the control cycle"),

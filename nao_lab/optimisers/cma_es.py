@@ -31,14 +31,13 @@ from pathlib import Path
 from typing import Any, Optional
 
 import numpy as np
-from tqdm import tqdm
 
 from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
-from nao_lab.optimisers.evaluator import EvalJob, Evaluator
+from nao_lab.optimisers.evaluator import Bar, EvalJob, Evaluator
 from nao_lab.plain_files import read_json
 from nao_lab.plots import plot_fitness
 from nao_lab.records import write_json
@@ -457,7 +456,7 @@ def _progress(s: CmaSettings, start: _State):
     """A one-line progress bar (tqdm) over the budget: the share spent of whichever limit
     (generations or wall time) is nearer, so its ETA is the run's; generation, best fitness and
     success rate beside it."""
-    bar = tqdm(total=1000, unit="", dynamic_ncols=True, leave=True,
+    bar = Bar(total=1000, unit="", dynamic_ncols=True, leave=True,
                bar_format="{l_bar}{bar}| {elapsed}<{remaining} {postfix}")
 
     def spent(state: _State) -> int:

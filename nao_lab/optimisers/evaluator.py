@@ -283,13 +283,25 @@ class _NoBar:
         pass
 
 
+class Bar(tqdm):
+    """tqdm, whose bar an interrupt may catch half-built (a Ctrl-C or SIGTERM inside its
+    constructor): tqdm's ``__del__`` then fails at the interpreter's exit and prints a traceback
+    after the run's one line (seen in tests/test_processes.py). A half-built bar has nothing to close."""
+
+    def __del__(self) -> None:
+        try:
+            super().__del__()
+        except AttributeError:  # an attribute the interrupted constructor never set
+            pass
+
+
 def progress_bar(total: int, unit: str | None):
     """A progress bar over ``total`` jobs (tqdm, on stderr) named ``unit``, or nothing; use it in a
     ``with``: a bar left open by an interrupt is closed by tqdm's ``__del__`` at the interpreter's
     exit, which can fail there and print a traceback after the run's one line."""
     if unit is None:
         return _NoBar()
-    return tqdm(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
+    return Bar(total=total, desc=unit, unit="trial", dynamic_ncols=True, leave=True)
 
 
 def machine_cores() -> int:

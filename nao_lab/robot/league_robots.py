@@ -6,8 +6,9 @@ hinge's perception (``HJ (n q_llj4)``), each actuator triple ``<effector>_tau|_p
 command (``(lle4 q dq kp kd tau)``). Read here, with the default classes applied: each hinge's
 axis, range and torque limit (``actuatorfrcrange``), each body's mass, the torso's start height,
 and the left-right mirror map (from the axes: a roll or yaw hinge turns the other way on the
-other side). Standing height, stances and fall thresholds, which come from
-playing the model, are issue 27's next step.
+other side). Standing height, stances and fall thresholds come from playing the model in its
+world (``nao_lab.sim.league_play``). ``LeagueRobotSettings`` is the ``robot`` group's schema for
+them (``conf/robot/t1.yaml``, ``k1.yaml``).
 """
 
 from __future__ import annotations
@@ -19,8 +20,24 @@ from pathlib import Path
 
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import LEAGUE_ENV
+from nao_lab.settings import CONF, defaults_from
 
 LEAGUE_ROBOTS = ("T1", "K1")
+
+
+@dataclass(frozen=True)
+@defaults_from("robot/t1")
+class LeagueRobotSettings:
+    """The ``robot`` group's schema for the league's 2026 robots: which model of the server's."""
+
+    model: str = CONF
+
+    def __post_init__(self) -> None:
+        if self.model not in LEAGUE_ROBOTS:
+            raise ValueError(f"robot.model={self.model!r}: the league's 2026 robots are {', '.join(LEAGUE_ROBOTS)}")
+
+    def build(self) -> "LeagueRobotSpec":
+        return read_league_robot(self.model)
 
 
 @dataclass(frozen=True)
@@ -49,6 +66,16 @@ class LeagueRobotSpec:
 
     def joint(self, perceptor: str) -> LeagueJoint:
         return next(j for j in self.joints if j.perceptor == perceptor)
+
+    def summary(self) -> str:
+        lines = [f"{self.name} of the league's 2026 server ({self.source}): {len(self.joints)} hinges, "
+                 f"{self.mass:.2f} kg, torso placed at {self.torso_height:.4f} m"]
+        for j in self.joints:
+            lo, hi = (math.degrees(x) for x in j.range_rad)
+            twin = self.mirror.get(j.perceptor)
+            lines.append(f"  {j.perceptor:5} {j.effector:5} {j.mjcf:22} [{lo:7.1f}, {hi:6.1f}] deg  {j.max_torque:5.1f} N m"
+                         + (f"  mirror {twin[0]} x{twin[1]:+.0f}" if twin else ""))
+        return "\n".join(lines)
 
 
 def mjcf_path(robot: str) -> Path:

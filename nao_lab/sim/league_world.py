@@ -129,6 +129,7 @@ class LeanLeague:
         self.effectors = [self.effector_of(name) for name in self.joints]
         ids = lambda suffix: np.array([self.model.actuator(prefix + e + suffix).id for e in self.effectors])  # noqa: E731
         self.tau_ids, self.pos_ids, self.vel_ids = ids("_tau"), ids("_pos"), ids("_vel")
+        self.ball = self.data.joint(sim.ball.root_joint_name).qpos  # a view: the ball's centre, then its quaternion
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
@@ -149,17 +150,20 @@ class LeanLeague:
     def layout(self) -> dict:
         n = len(self.joints)
         return {"joints": self.joints, "effectors": self.effectors,
-                "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3]]}
+                "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3],
+                           ["ball", 3]]}  # the ball's centre: ground truth (the server's agents see it only by vision)
 
     def perceive(self):
         """The perception the server would print now, as float64: time, joint angles (deg) and
-        speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position."""
+        speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position;
+        then the ball's centre (m, not rounded: a trainer's truth, no perception)."""
         np, data, ix = self.np, self.data.sensordata, self.index
         trunc2 = lambda v: np.trunc(v * 100) / 100.0  # noqa: E731  (rcsssmj's trunc2_vec)
         trunc3 = lambda v: np.trunc(v * 1000) / 1000.0  # noqa: E731
         return np.concatenate([[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
                                trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
-                               trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]])])
+                               trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]),
+                               self.ball[:3]])
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,

@@ -113,3 +113,21 @@ def test_workers_are_capped_at_the_cores(caplog):
         assert pool.workers == (os.cpu_count() or 1) and "1000 workers asked for" in caplog.text
     finally:
         pool.close()
+
+
+def test_a_progress_bar_an_interrupt_caught_half_built_closes_silently():
+    """A Ctrl-C or SIGTERM inside tqdm's constructor leaves a bar without its attributes; tqdm's
+    own __del__ then raises at exit (a traceback after the run's one line), nao-lab's does not."""
+    from tqdm import tqdm
+
+    from nao_lab.optimisers.evaluator import Bar
+
+    with pytest.raises(AttributeError):
+        tqdm.__new__(tqdm).__del__()
+    Bar.__new__(Bar).__del__()
+    import io
+
+    out = io.StringIO()
+    with Bar(total=2, file=out) as bar:  # a whole bar still works
+        bar.update(2)
+    assert bar.n == 2 and "2/2" in out.getvalue()

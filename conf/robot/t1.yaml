@@ -1,0 +1,4 @@
+# The Booster T1 of the league's 2026 server (RCSSServerMJ), read from its installed MJCF.
+defaults:
+  - /schema/robot_league@_here_
+model: T1   # the server's robot model (rcsssmj/resources/robots/<model>/robot.xml): T1 | K1
