@@ -528,7 +528,7 @@ def bench_league(cycles: int = 2000) -> dict:
             command[2:4, effector[j.effector]] = (200, 5) if j.perceptor[1] == "l" else (20, 1)  # _league_stand's
         return through(link, command)
 
-    out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles,
+    out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles, "standing": inside["standing"],
            "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
            "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
            "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"],

@@ -253,11 +253,13 @@ def serve(inp=None, out=None) -> None:
         return
 
 
-def bench(cycles: int, commands: bytes, place: list[bytes]) -> dict:
+def bench(cycles: int, commands: bytes, place: list[bytes], rounds: int = 3) -> dict:
     """Cycles per second of this world under one command per cycle (``commands``, after the
     monitor's ``place``): rcsssmj's loop (``InProcessLeague``), the lean one (``LeanLeague``,
-    the same command as numbers), and MuJoCo's bare ``mj_step`` of 4 substeps on the same
-    compiled model and data (the limit: no perceptions, no actuation, no referee)."""
+    the same command as numbers), and MuJoCo's bare ``mj_step`` of 4 substeps on the lean
+    world's compiled model and data, the robot standing as in the lean loop (the limit: no
+    perceptions, no actuation, no referee). Medians of ``rounds`` interleaved rounds."""
+    import statistics
     import time
 
     import mujoco
@@ -269,15 +271,6 @@ def bench(cycles: int, commands: bytes, place: list[bytes]) -> dict:
     world.join(init)
     world.cycle(None, [])
     world.cycle(commands, place)
-    start = time.perf_counter()
-    for _ in range(cycles):
-        world.cycle(commands, [])
-    loop = cycles / (time.perf_counter() - start)
-    model, data = world.sim.mj_model, world.sim.mj_data
-    start = time.perf_counter()
-    for _ in range(cycles):
-        mujoco.mj_step(model, data, world.sim.n_substeps)
-    bare = cycles / (time.perf_counter() - start)
     lean = LeanLeague(init)
     effector = {e: k for k, e in enumerate(lean.effectors)}
     command = np.zeros((5, len(lean.effectors)))
@@ -286,12 +279,22 @@ def bench(cycles: int, commands: bytes, place: list[bytes]) -> dict:
         command[:, effector[name]] = [float(v) for v in values]
     lean.pending = list(place)
     lean.cycle(command)
-    start = time.perf_counter()
-    for _ in range(cycles):
-        lean.cycle(command)
-    lean_loop = cycles / (time.perf_counter() - start)
-    return {"loop_cycles_per_s": loop, "lean_loop_cycles_per_s": lean_loop, "bare_mj_step_cycles_per_s": bare,
-            "mujoco": mujoco.__version__}
+
+    def rate(step) -> float:
+        start = time.perf_counter()
+        for _ in range(cycles):
+            step()
+        return cycles / (time.perf_counter() - start)
+
+    out: dict[str, list[float]] = {"loop_cycles_per_s": [], "lean_loop_cycles_per_s": [], "bare_mj_step_cycles_per_s": []}
+    for _ in range(rounds):
+        out["loop_cycles_per_s"].append(rate(lambda: world.cycle(commands, [])))
+        out["lean_loop_cycles_per_s"].append(rate(lambda: lean.cycle(command)))
+        out["bare_mj_step_cycles_per_s"].append(rate(lambda: mujoco.mj_step(lean.model, lean.data, lean.substeps)))
+    result = {k: statistics.median(v) for k, v in out.items()}
+    result["mujoco"] = mujoco.__version__
+    result["standing"] = bool(lean.perceive()[-4] > 0.6)  # the torso's height, before the ball's centre
+    return result
 
 
 if __name__ == "__main__":
