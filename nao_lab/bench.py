@@ -40,7 +40,8 @@ from nao_lab.recorders.rerun import EpisodeRecorder
 from nao_lab.rewards.getup import GetUpRewardSettings
 from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.settings import conf_keys
-from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, LeanLink, ServerLink, league_python
+from nao_lab.sim import league_play
+from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, Layout, LeanLink, ServerLink, league_python
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import policy_env
 from nao_lab.tasks.getup import GetUpSettings
@@ -484,25 +485,15 @@ def bench_ppo(cycles: int = 16384) -> dict:
     return out
 
 
-def _league_stand(spec) -> bytes:
-    """One cycle's commands: every joint held at zero by PD, the robot standing (legs at kp 200,
-    kd 5: at kp 80, kd 2 the T1 sags and falls within 2 s)."""
-    return "".join(f"({j.effector} 0 0 {'200 5' if j.perceptor[1] == 'l' else '20 1'} 0)" for j in spec.joints).encode()
-
-
-def _league_place(spec) -> bytes:
-    """The monitor's command that puts the robot upright on its feet (2 cm above the ground)."""
-    return f"(agent (unum 1) (team Left) (move3d -3 0 {spec.torso_height + 0.02:.3f} 1 0 0 0))".encode()
-
-
 def bench_league(cycles: int = 2000) -> dict:
     """The league's 2026 world with one T1 standing, side by side: MuJoCo's bare ``mj_step`` on the
     compiled model (the limit), rcsssmj's own loop and the lean one in the league's interpreter
     (``league_world``), each through nao-lab's pipe (``InProcessLink``, ``LeanLink``), and the
     real ``rcssservermj`` in sync mode (``ServerLink``). Medians of three runs for the links."""
     spec = read_league_robot("T1")
-    stand = _league_stand(spec)
-    place = _league_place(spec)
+    layout = Layout.of(spec)
+    zero = league_play.stance(spec, layout, "zero")  # every joint held at 0 by the stand's PD gains
+    stand, place = layout.commands(zero), league_play.placement(spec)
     run = subprocess.run([str(league_python()), str(WORLD_PROGRAM), "--bench", str(cycles), stand.decode(),
                           place.decode()], capture_output=True, text=True, check=True)
     inside = json.loads(run.stdout.strip().splitlines()[-1])
@@ -520,20 +511,12 @@ def bench_league(cycles: int = 2000) -> dict:
                 link.act(command)
             return cycles / (time.perf_counter() - start)
 
-    def lean() -> float:
-        link = LeanLink("T1")
-        effector = {e: k for k, e in enumerate(link.layout.effectors)}
-        command = np.zeros((5, len(effector)))
-        for j in spec.joints:
-            command[2:4, effector[j.effector]] = (200, 5) if j.perceptor[1] == "l" else (20, 1)  # _league_stand's
-        return through(link, command)
-
     out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles, "standing": inside["standing"],
            "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
            "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
            "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"],
            "in_process_link_cycles_per_s": statistics.median(through(InProcessLink(), stand) for _ in range(3)),
-           "lean_link_cycles_per_s": statistics.median(lean() for _ in range(3)),
+           "lean_link_cycles_per_s": statistics.median(through(LeanLink("T1"), zero) for _ in range(3)),
            "server_cycles_per_s": statistics.median(through(ServerLink(), stand) for _ in range(3))}
     out["lean_over_bare"] = out["lean_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
     out["lean_over_server"] = out["lean_link_cycles_per_s"] / out["server_cycles_per_s"]

@@ -5,7 +5,8 @@ import pytest
 
 from nao_lab import bench
 from nao_lab.robot.league_robots import read_league_robot
-from nao_lab.sim.league_link import InProcessLink
+from nao_lab.sim import league_play
+from nao_lab.sim.league_link import InProcessLink, Layout
 from nao_lab.sim.league_server import read_perception
 from nao_lab.sim.sexp import parse
 from tests.conftest import needs_league_server
@@ -30,14 +31,17 @@ def test_sine_workload_moves_every_joint_without_fouls_or_falls(preset):
 
 @needs_league_server
 def test_the_league_workload_is_a_t1_standing():
-    """The league table's workload: the T1 placed upright and held by PD at zero stays up 4 s."""
+    """The league table's workload: the T1 placed upright and held by PD at zero stays up 4 s
+    (rcsssmj's own loop, the server's text)."""
     spec = read_league_robot("T1")
-    stand = bench._league_stand(spec)
+    layout = Layout.of(spec)
+    zero = league_play.stance(spec, layout, "zero")
+    assert not zero[0].any() and (zero[2] > 0).all()
     heights = []
     with InProcessLink("T1") as link:
         for cycle in range(200):
             heights.append(read_perception(parse(link.perceive()))["torso_pos"][2])
             if cycle == 0:
-                link.monitor(bench._league_place(spec))
-            link.act(stand)
-    assert min(heights[5:]) > 0.6 and stand.count(b"(") == len(spec.joints)
+                link.monitor(league_play.placement(spec))
+            link.act(layout.commands(zero))
+    assert min(heights[5:]) > 0.6

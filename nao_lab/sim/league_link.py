@@ -155,6 +155,18 @@ class Layout:
     def from_json(cls, d: dict) -> "Layout":
         return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]])
 
+    @classmethod
+    def of(cls, spec) -> "Layout":
+        """The layout a lean world of ``spec`` (a ``LeagueRobotSpec``) reports, without starting
+        one: its joints in the MJCF's order (its sensors' too: the conformance test checks it)."""
+        n = len(spec.joints)
+        return cls([f"q_{j.perceptor}" for j in spec.joints], [j.effector for j in spec.joints],
+                   [("time", 1), ("q", n), ("qd", n), ("gyro", 3), ("acc", 3), ("quat", 4), ("pos", 3), ("ball", 3)])
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Layout) and (self.joints, self.effectors, self.slices) == (
+            other.joints, other.effectors, other.slices)
+
     def commands(self, command: np.ndarray) -> bytes:
         """The same command as the server's text: every number as Python writes a float, which
         reads back as the same float (so server and lean world get one command to the bit)."""

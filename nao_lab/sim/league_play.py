@@ -43,18 +43,23 @@ def stance(spec: LeagueRobotSpec, layout: Layout, name: str) -> np.ndarray:
     return command
 
 
-def placement(spec: LeagueRobotSpec, lying: str | None = None, team: str = "Left", unum: int = 1) -> bytes:
+def placement(spec: LeagueRobotSpec, lying: str | None = None, team: str = "Left", unum: int = 1,
+              offset: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> bytes:
     """The monitor's command putting the robot upright on its feet (2 cm up), or lying on its
-    ``back`` or ``front`` (its torso turned 90 deg about the y axis, 30 cm up: it drops)."""
-    x, y = FIELD_SPOT
+    ``back`` or ``front`` (its torso turned 90 deg about the y axis, 30 cm up: it drops), on
+    ``FIELD_SPOT`` moved by ``offset`` (dx m, dy m, a turn about the vertical in rad)."""
+    dx, dy, yaw = offset
+    x, y = FIELD_SPOT[0] + dx, FIELD_SPOT[1] + dy
     if lying is None:
-        z, quat = spec.torso_height + 0.02, (1.0, 0.0, 0.0, 0.0)
+        z, pitch = spec.torso_height + 0.02, 0.0
     elif lying in ("back", "front"):
-        half = math.radians(-90 if lying == "back" else 90) / 2  # back: the chest (x) turned to the sky
-        z, quat = 0.3, (math.cos(half), 0.0, math.sin(half), 0.0)
+        z, pitch = 0.3, math.radians(-90 if lying == "back" else 90)  # back: the chest (x) turned to the sky
     else:
         raise ValueError(f"lying={lying!r}: back or front")
-    return (f"(agent (unum {unum}) (team {team}) (move3d {x} {y} {z:.4f} "
+    # the turn about z after the tilt about y: q = q_z(yaw) q_y(pitch), (w x y z)
+    cz, sz, cy, sy = math.cos(yaw / 2), math.sin(yaw / 2), math.cos(pitch / 2), math.sin(pitch / 2)
+    quat = (cz * cy, -sz * sy, cz * sy, sz * cy)
+    return (f"(agent (unum {unum}) (team {team}) (move3d {x:.4f} {y:.4f} {z:.4f} "
             f"{' '.join(f'{v:.6f}' for v in quat)}))").encode()
 
 
@@ -91,11 +96,12 @@ def hold(link: LeanLink, place: bytes, command: np.ndarray, seconds: float) -> n
 
 
 def measure(spec: LeagueRobotSpec) -> LeagueRobotFacts:
-    """Play the robot in each stance and lying on each side on a lean world of its own."""
+    """Play the robot in each stance and lying on each side, one after another on one lean world
+    (each placement resets its pose, its joints and their speeds)."""
     out = {}
-    for key, lying, name in (("zero", None, "zero"), ("ready", None, "ready"), ("back", "back", "limp"),
-                             ("front", "front", "limp")):
-        with LeanLink(spec.name) as link:
+    with LeanLink(spec.name) as link:
+        for key, lying, name in (("zero", None, "zero"), ("ready", None, "ready"), ("back", "back", "limp"),
+                                 ("front", "front", "limp")):
             out[key] = hold(link, placement(spec, lying), stance(spec, link.layout, name), SETTLE)
     lying = max(out["back"][-1], out["front"][-1])
     fall = (lying + out["ready"][-1]) / 2
