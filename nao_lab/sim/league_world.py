@@ -19,11 +19,25 @@ Only numpy, mujoco and rcsssmj are imported.
 
 from __future__ import annotations
 
+import json
 import logging
 import os
+import statistics
 import struct
 import sys
+import time
 from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from rcsssmj.games.soccer.game_phase import GamePhase
+from rcsssmj.games.soccer.server.soccer_action_parser import SoccerActionParser
+from rcsssmj.games.soccer.server.soccer_command_parser import SoccerCommandParser
+from rcsssmj.games.soccer.sim.soccer_referee import SoccerReferee
+from rcsssmj.games.soccer.sim.soccer_sim import SoccerSimulation
+from rcsssmj.games.soccer.soccer_fields import create_soccer_field
+from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
+from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
 
 AGENT, MONITOR, LEAN, COMMAND = b"A", b"M", b"L", b"C"  # the tag byte of a frame to the child
 
@@ -42,15 +56,6 @@ class InProcessLeague:
 
     def __init__(self) -> None:
         # the server's defaults (rcsssmj.__main__): the default rule book, its field, phase 0
-        from rcsssmj.games.soccer.game_phase import GamePhase
-        from rcsssmj.games.soccer.server.soccer_action_parser import SoccerActionParser
-        from rcsssmj.games.soccer.server.soccer_command_parser import SoccerCommandParser
-        from rcsssmj.games.soccer.sim.soccer_referee import SoccerReferee
-        from rcsssmj.games.soccer.sim.soccer_sim import SoccerSimulation
-        from rcsssmj.games.soccer.soccer_fields import create_soccer_field
-        from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
-        from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
-
         rules = create_soccer_rule_book(SoccerRuleBooks.SSIM.value)
         self.sim = SoccerSimulation(field=create_soccer_field(rules.default_field_version.value), rules=rules,
                                     referee=SoccerReferee(), initial_game_phase=GamePhase.from_value(0))
@@ -100,10 +105,6 @@ class LeanLeague:
     the server itself to judge: ``tests/sim/test_league_conformance.py``)."""
 
     def __init__(self, init: bytes) -> None:
-        import mujoco
-        import numpy as np
-
-        self.np, self.mujoco = np, mujoco
         self.world = InProcessLeague()
         self.world.join(init)
         sim = self.world.sim
@@ -157,7 +158,7 @@ class LeanLeague:
         """The perception the server would print now, as float64: time, joint angles (deg) and
         speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position;
         then the ball's centre (m, not rounded: a trainer's truth, no perception)."""
-        np, data, ix = self.np, self.data.sensordata, self.index
+        data, ix = self.data.sensordata, self.index
         trunc2 = lambda v: np.trunc(v * 100) / 100.0  # noqa: E731  (rcsssmj's trunc2_vec)
         trunc3 = lambda v: np.trunc(v * 1000) / 1000.0  # noqa: E731
         return np.concatenate([[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
@@ -168,7 +169,7 @@ class LeanLeague:
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,
         as the server would parse them from text; then the step and the monitor's commands."""
-        np, model, data = self.np, self.model, self.data
+        model, data = self.model, self.data
         if command is not None:
             q, dq, kp, kd, tau = command
             data.ctrl[self.tau_ids] = tau
@@ -178,7 +179,7 @@ class LeanLeague:
             model.actuator_biasprm[self.pos_ids, 1] = -kp
             model.actuator_gainprm[self.vel_ids, 0] = kd
             model.actuator_biasprm[self.vel_ids, 2] = -kd
-        self.mujoco.mj_step(model, data, self.substeps)
+        mujoco.mj_step(model, data, self.substeps)
         for text in self.pending:
             for c in self.world.commands.parse(text):
                 c.perform(self.world.sim)
@@ -223,10 +224,6 @@ def serve(inp=None, out=None) -> None:
             monitor.append(msg)
             tag, msg = next(incoming)
         if tag == LEAN:
-            import json
-
-            import numpy as np
-
             lean = LeanLeague(msg)
             send(json.dumps(lean.layout()).encode())
             lean.pending = monitor
@@ -259,12 +256,6 @@ def bench(cycles: int, commands: bytes, place: list[bytes], rounds: int = 3) -> 
     the same command as numbers), and MuJoCo's bare ``mj_step`` of 4 substeps on the lean
     world's compiled model and data, the robot standing as in the lean loop (the limit: no
     perceptions, no actuation, no referee). Medians of ``rounds`` interleaved rounds."""
-    import statistics
-    import time
-
-    import mujoco
-    import numpy as np
-
     logging.disable(logging.CRITICAL)
     init = b"(init T1 naolab 1)"
     world = InProcessLeague()
@@ -299,8 +290,6 @@ def bench(cycles: int, commands: bytes, place: list[bytes], rounds: int = 3) -> 
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--bench":  # --bench CYCLES COMMANDS PLACE...
-        import json
-
         print(json.dumps(bench(int(sys.argv[2]), sys.argv[3].encode(), [a.encode() for a in sys.argv[4:]])))
     else:
         serve()
