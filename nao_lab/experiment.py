@@ -17,6 +17,8 @@ from omegaconf import DictConfig
 
 from nao_lab.config import Mode, settings, typed
 from nao_lab.records import write_json
+from nao_lab.recorders.league_rerun import send_league_episode
+from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream
 from nao_lab.robot.league_robots import LeagueRobotSettings
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import LeanLink
@@ -49,7 +51,7 @@ def _check_mode(cfg: DictConfig, out_dir: Path) -> float:
     settings(cfg.check), settings(cfg.env)  # their ranges, before any world is built
     robot = settings(cfg.robot)
     if isinstance(robot, LeagueRobotSettings):  # the 2026 league's robots play in their own world
-        return _check_league(cfg, robot.build())
+        return _check_league(cfg, robot.build(), out_dir)
     return _check(cfg, build_parts(cfg))
 
 
@@ -130,21 +132,32 @@ def _check(cfg: DictConfig, parts: Parts) -> float:
     return info["head_height"]
 
 
-def _check_league(cfg: DictConfig, spec) -> float:
+def _check_league(cfg: DictConfig, spec, out_dir: Path) -> float:
     """A league 2026 robot's summary and the facts of playing it, then a passive episode: the
-    ready stance held ``check.cycles`` cycles on the lean world (the server's physics)."""
+    ready stance held ``check.cycles`` cycles on the lean world (the server's physics), recorded
+    for Rerun with the robot's meshes if ``recorder=rerun``."""
     for line in spec.summary().splitlines():
         log.info(line)
     facts = league_play.measure(spec)
     for line in facts.lines():
         log.info(line)
-    with LeanLink(spec.name) as link:
+    recorder = settings(cfg.recorder)
+    recording = isinstance(recorder, RerunSettings)
+    seen: list = []
+    with LeanLink(spec.name, poses=recording) as link:
         ready = league_play.stance(spec, link.layout, "ready")
         t0 = time.perf_counter()
-        heights = league_play.hold(link, league_play.placement(spec), ready, cfg.check.cycles * league_play.CYCLE)
+        heights = league_play.hold(link, league_play.placement(spec), ready, cfg.check.cycles * league_play.CYCLE, seen)
         rate = cfg.check.cycles / (time.perf_counter() - t0)
+        layout = link.layout
     log.info("passive episode, ready stance: %d cycles, torso height %.3f m (lowest %.3f), %.0f cycles/s (lean world)",
              cfg.check.cycles, heights[-1], heights.min(), rate)
+    if recording:  # recorder=rerun: the episode drawn with the robot's meshes
+        rec = open_stream(recorder, out_dir, f"check {spec.name}")
+        try:
+            send_league_episode(rec, spec, layout, np.array(seen), "check")
+        finally:
+            close_stream(rec, recorder.flush_timeout)
     return float(heights[-1])
 
 

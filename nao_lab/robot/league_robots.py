@@ -52,6 +52,16 @@ class LeagueJoint:
 
 
 @dataclass(frozen=True)
+class Visual:
+    """A mesh the MJCF draws a body with (its ``visual`` class: no contact, no mass)."""
+
+    body: str
+    mesh: Path  # the STL file, inside the installed package
+    pos: tuple[float, float, float]  # in the body's frame
+    quat: tuple[float, float, float, float]  # w, x, y, z, in the body's frame
+
+
+@dataclass(frozen=True)
 class LeagueRobotSpec:
     name: str
     source: Path  # the MJCF file read
@@ -59,6 +69,8 @@ class LeagueRobotSpec:
     masses: dict[str, float]  # kg per body
     torso_height: float  # m, the torso body's position in the model (where the server places it)
     mirror: dict[str, tuple[str, float]]  # perceptor -> (its twin, sign)
+    bodies: tuple[str, ...] = ()  # every body, the MJCF's order (the torso first)
+    visuals: tuple[Visual, ...] = ()
 
     @property
     def mass(self) -> float:
@@ -125,7 +137,18 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
     torso = world.find("body")
     torso_height = _floats(torso.get("pos"), 3, (0.0, 0.0, 0.0))[2]
 
+    compiler = root.find("compiler")
+    mesh_dir = path.parent / (compiler.get("meshdir", "") if compiler is not None else "")
+    meshes = {m.get("name"): mesh_dir / m.get("file") for m in root.iter("mesh") if m.get("file")}
+    bodies: list[str] = []
+    visuals: list[Visual] = []
+
     def walk(body: ET.Element) -> None:
+        bodies.append(body.get("name"))
+        for g in body.findall("geom"):
+            if g.get("class") == "visual" and g.get("mesh") in meshes:
+                visuals.append(Visual(body.get("name"), meshes[g.get("mesh")], _floats(g.get("pos"), 3, (0.0, 0.0, 0.0)),
+                                      _floats(g.get("quat"), 4, (1.0, 0.0, 0.0, 0.0))))
         inertial = body.find("inertial")
         if inertial is not None:
             masses[body.get("name")] = float(inertial.get("mass"))
@@ -164,4 +187,4 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
         if not math.isclose(abs(sign), 1.0, abs_tol=1e-6):
             raise NaoLabError(f"{path}: {j.mjcf} and {twin.mjcf} are not mirror images (axes {j.axis}, {twin.axis})")
         mirror[j.perceptor] = (twin.perceptor, math.copysign(1.0, sign))
-    return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror)
+    return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror, tuple(bodies), tuple(visuals))

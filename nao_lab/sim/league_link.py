@@ -32,7 +32,7 @@ from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, server_command
 from nao_lab.sim.sexp import parse
 
-AGENT, MONITOR, LEAN, COMMAND = b"A", b"M", b"L", b"C"  # league_world's tags (it imports rcsssmj: not here)
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND = b"A", b"M", b"L", b"P", b"C"  # league_world's tags (it imports rcsssmj)
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
@@ -128,8 +128,9 @@ class LeanLink(_Child):
     joint, ``layout.joints`` order), a perception a ``layout``-ordered float64 vector, the values
     the server would print."""
 
-    def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1) -> None:
-        super().__init__((LEAN, _init(model, team, unum)))
+    def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1, poses: bool = False) -> None:
+        """``poses``: each perception ends with every body's world position and quaternion (w x y z)."""
+        super().__init__((LEAN_POSES if poses else LEAN, _init(model, team, unum)))
         self.layout = Layout.from_json(json.loads(self._read()))
 
     def perceive(self) -> np.ndarray:
@@ -142,8 +143,9 @@ class LeanLink(_Child):
 class Layout:
     """Where each reading sits in a perception vector, and the joints' order in a command."""
 
-    def __init__(self, joints: list[str], effectors: list[str], fields: list[tuple[str, int]]) -> None:
-        self.joints, self.effectors = tuple(joints), tuple(effectors)
+    def __init__(self, joints: list[str], effectors: list[str], fields: list[tuple[str, int]],
+                 bodies: list[str] = ()) -> None:
+        self.joints, self.effectors, self.bodies = tuple(joints), tuple(effectors), tuple(bodies)
         self.slices: dict[str, slice] = {}
         at = 0
         for name, size in fields:
@@ -153,7 +155,7 @@ class Layout:
 
     @classmethod
     def from_json(cls, d: dict) -> "Layout":
-        return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]])
+        return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]], d.get("bodies", []))
 
     @classmethod
     def of(cls, spec) -> "Layout":

@@ -83,12 +83,16 @@ class LeagueRobotFacts:
                 f"fallen below {self.fall_height:.3f} m"]
 
 
-def hold(link: LeanLink, place: bytes, command: np.ndarray, seconds: float) -> np.ndarray:
-    """Torso heights, one a cycle, of the robot placed by ``place`` and held by ``command``."""
+def hold(link: LeanLink, place: bytes, command: np.ndarray, seconds: float, seen: list | None = None) -> np.ndarray:
+    """Torso heights, one a cycle, of the robot placed by ``place`` and held by ``command``
+    (``seen``: each cycle's whole perception appended to it, from the placement on)."""
     z = link.layout.slices["pos"].start + 2
     heights = []
     for cycle in range(round(seconds / CYCLE)):
-        heights.append(link.perceive()[z])
+        got = link.perceive()
+        heights.append(got[z])
+        if seen is not None and cycle >= 2:
+            seen.append(got)
         if cycle == 0:
             link.monitor(place)
         link.act(command)

@@ -39,7 +39,7 @@ from rcsssmj.games.soccer.soccer_fields import create_soccer_field
 from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
 from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
 
-AGENT, MONITOR, LEAN, COMMAND = b"A", b"M", b"L", b"C"  # the tag byte of a frame to the child
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND = b"A", b"M", b"L", b"P", b"C"  # the tag byte of a frame to the child
 
 
 @dataclass(frozen=True)
@@ -104,7 +104,7 @@ class LeanLeague:
     the server's while the server's referee does nothing (fouls and out-of-field balls are for
     the server itself to judge: ``tests/sim/test_league_conformance.py``)."""
 
-    def __init__(self, init: bytes) -> None:
+    def __init__(self, init: bytes, poses: bool = False) -> None:
         self.world = InProcessLeague()
         self.world.join(init)
         sim = self.world.sim
@@ -131,6 +131,11 @@ class LeanLeague:
         ids = lambda suffix: np.array([self.model.actuator(prefix + e + suffix).id for e in self.effectors])  # noqa: E731
         self.tau_ids, self.pos_ids, self.vel_ids = ids("_tau"), ids("_pos"), ids("_vel")
         self.ball = self.data.joint(sim.ball.root_joint_name).qpos  # a view: the ball's centre, then its quaternion
+        # every body of the robot, the MJCF's order, when asked for (a recorder draws them): their
+        # world poses as MuJoCo's last forward pass left them (with the sensors)
+        self.bodies = [self.model.body(i).name[len(prefix):] for i in range(self.model.nbody)
+                       if self.model.body(i).name.startswith(prefix)] if poses else []
+        self.body_ids = np.array([self.model.body(prefix + b).id for b in self.bodies], dtype=np.int64)
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
@@ -152,7 +157,9 @@ class LeanLeague:
         n = len(self.joints)
         return {"joints": self.joints, "effectors": self.effectors,
                 "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3],
-                           ["ball", 3]]}  # the ball's centre: ground truth (the server's agents see it only by vision)
+                           ["ball", 3]]  # the ball's centre: ground truth (the server's agents see it only by vision)
+                + ([["body_pos", 3 * len(self.bodies)], ["body_quat", 4 * len(self.bodies)]] if self.bodies else []),
+                "bodies": self.bodies}
 
     def perceive(self):
         """The perception the server would print now, as float64: time, joint angles (deg) and
@@ -161,10 +168,12 @@ class LeanLeague:
         data, ix = self.data.sensordata, self.index
         trunc2 = lambda v: np.trunc(v * 100) / 100.0  # noqa: E731  (rcsssmj's trunc2_vec)
         trunc3 = lambda v: np.trunc(v * 1000) / 1000.0  # noqa: E731
-        return np.concatenate([[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
-                               trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
-                               trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]),
-                               self.ball[:3]])
+        parts = [[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
+                 trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
+                 trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3]]
+        if self.bodies:
+            parts += [self.data.xpos[self.body_ids].ravel(), self.data.xquat[self.body_ids].ravel()]
+        return np.concatenate(parts)
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,
@@ -223,8 +232,8 @@ def serve(inp=None, out=None) -> None:
         while tag == MONITOR:  # commands before the robot joins wait for its first cycle
             monitor.append(msg)
             tag, msg = next(incoming)
-        if tag == LEAN:
-            lean = LeanLeague(msg)
+        if tag in (LEAN, LEAN_POSES):
+            lean = LeanLeague(msg, poses=tag == LEAN_POSES)
             send(json.dumps(lean.layout()).encode())
             lean.pending = monitor
             send(lean.first.tobytes())

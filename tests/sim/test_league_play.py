@@ -60,3 +60,22 @@ def test_a_league_robot_in_a_nao_mode_is_one_line(tmp_path):
                    "behaviour.file=experiments/getup/best_getup_a.xml"])
     assert out.returncode == 2 and "play only mode=check so far" in out.stdout + out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_mode_check_records_the_t1_with_its_meshes_for_rerun(tmp_path):
+    """recorder=rerun: every visual mesh of the MJCF logged once in its body, every body moved
+    every cycle of the passive episode, the torso's height and each joint as series."""
+    from tests.recorders.test_rerun import _rows
+
+    out = cli_run([f"hydra.run.dir={tmp_path}", "robot=t1", "mode=check", "check.cycles=50", "recorder=rerun"])
+    assert out.returncode == 0, out.stderr[-2000:]
+    rows, static = _rows(tmp_path / "recording.rrd")
+    spec = read_league_robot("T1")
+    meshes = {p for p in static if "/mesh" in p}
+    assert len(meshes) == len(spec.visuals) == 24
+    assert all(p.startswith(f"/check/T1/{v.body}/mesh") for p, v in zip(sorted(meshes, key=lambda p: int(p.rsplit("mesh", 1)[1])),
+                                                                      spec.visuals))
+    cycles = 50 - 2  # from the cycle the placement shows
+    for body in spec.bodies:
+        assert rows[f"/check/T1/{body}"] == cycles, body
+    assert rows["/check/series/torso_height"] == cycles and rows["/check/series/joints/rlj4"] == cycles
