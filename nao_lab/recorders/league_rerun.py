@@ -34,8 +34,8 @@ def send_league_episode(rec, spec: LeagueRobotSpec, layout, perceptions: np.ndar
                          columns=rr.Transform3D.columns(translation=pos[:, i], quaternion=quat[:, i]))
     for k, v in enumerate(spec.visuals):
         path = f"{robot}/{v.body}/mesh{k}"
-        rec.log(path, rr.Transform3D(translation=v.pos, quaternion=rr.Quaternion(xyzw=_xyzw(np.array(v.quat)))),
-                static=True)
+        rec.log(path, rr.Transform3D(translation=v.pos, quaternion=rr.Quaternion(xyzw=_xyzw(np.array(v.quat))),
+                                     scale=v.scale), static=True)
         rec.log(path, rr.Asset3D(path=v.mesh), static=True)
     rec.send_columns(f"{root}/ball", indexes=index, columns=rr.Points3D.columns(positions=p[:, s["ball"]]))
     rec.log(f"{root}/ball", rr.Points3D.from_fields(radii=0.11, colors=[_BALL]), static=True)

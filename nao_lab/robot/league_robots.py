@@ -59,6 +59,7 @@ class Visual:
     mesh: Path  # the STL file, inside the installed package
     pos: tuple[float, float, float]  # in the body's frame
     quat: tuple[float, float, float, float]  # w, x, y, z, in the body's frame
+    scale: tuple[float, float, float] = (1.0, 1.0, 1.0)  # the mesh's (the right side mirrors the left's STL: 1 -1 1)
 
 
 @dataclass(frozen=True)
@@ -139,7 +140,8 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
 
     compiler = root.find("compiler")
     mesh_dir = path.parent / (compiler.get("meshdir", "") if compiler is not None else "")
-    meshes = {m.get("name"): mesh_dir / m.get("file") for m in root.iter("mesh") if m.get("file")}
+    meshes = {m.get("name"): (mesh_dir / m.get("file"), _floats(m.get("scale"), 3, (1.0, 1.0, 1.0)))
+              for m in root.iter("mesh") if m.get("file")}
     bodies: list[str] = []
     visuals: list[Visual] = []
 
@@ -147,8 +149,9 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
         bodies.append(body.get("name"))
         for g in body.findall("geom"):
             if g.get("class") == "visual" and g.get("mesh") in meshes:
-                visuals.append(Visual(body.get("name"), meshes[g.get("mesh")], _floats(g.get("pos"), 3, (0.0, 0.0, 0.0)),
-                                      _floats(g.get("quat"), 4, (1.0, 0.0, 0.0, 0.0))))
+                mesh, scale = meshes[g.get("mesh")]
+                visuals.append(Visual(body.get("name"), mesh, _floats(g.get("pos"), 3, (0.0, 0.0, 0.0)),
+                                      _floats(g.get("quat"), 4, (1.0, 0.0, 0.0, 0.0)), scale))
         inertial = body.find("inertial")
         if inertial is not None:
             masses[body.get("name")] = float(inertial.get("mass"))

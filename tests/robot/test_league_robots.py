@@ -33,3 +33,14 @@ def test_the_mirror_map_pairs_left_and_right_and_its_signs_match_the_ranges(robo
         lo, hi = r.joint(name).range_rad
         assert sorted((sign * lo, sign * hi)) == pytest.approx(list(r.joint(twin).range_rad))
     assert r.mirror["llj2"][1] == -1 and r.mirror["llj3"][1] == -1 and r.mirror["llj4"][1] == 1  # roll, yaw, pitch
+
+
+@pytest.mark.parametrize("robot, right, left_file", [("T1", "AR1", "AL1.STL"), ("K1", "Right_Arm_1", "Left_Arm_1.STL")])
+def test_each_body_is_drawn_by_the_meshes_its_mjcf_names_the_right_side_mirrored(robot, right, left_file):
+    r = read_league_robot(robot)
+    assert r.bodies[0] == "torso" and set(r.masses) <= set(r.bodies)
+    assert {v.body for v in r.visuals} <= set(r.bodies) and all(v.mesh.is_file() for v in r.visuals)
+    # a right part drawn from its left twin's file, mirrored through the sagittal plane (read off the MJCF)
+    (arm,) = [v for v in r.visuals if v.body == right]
+    assert arm.mesh.name == left_file and arm.scale == (1.0, -1.0, 1.0)
+    assert sum(v.scale == (1.0, 1.0, 1.0) for v in r.visuals) > len(r.visuals) / 2  # the rest as they are
