@@ -153,10 +153,11 @@ def test_a_bad_choice_fails_when_the_config_is_composed(compose, override, key):
 
 
 def test_import_nao_lab_registers_the_environments_with_the_tasks_time_limits():
-    code = "import gymnasium as gym, nao_lab; print(*(i in gym.registry for i in nao_lab.envs.ENV_IDS))"
+    ids = ["NaoLab/Nao-v0", "NaoLab/GetUp-v0", "NaoLab/Kick-v0", "NaoLab/TargetedKick-v0", "NaoLab/T1-v0", "NaoLab/K1-v0"]
+    code = f"import gymnasium as gym, nao_lab; print(*(i in gym.registry for i in {ids!r}))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["True"] * 4
+    assert out.stdout.split() == ["True"] * len(ids)
     import gymnasium as gym
 
     from nao_lab.robot.facts import CYCLE

@@ -68,7 +68,10 @@ class _Child:
         if len(head) < 4:
             raise self._died(f"exit code {self.proc.poll()}")
         size, = struct.unpack(">I", head)
-        return self.proc.stdout.read(size)
+        body = self.proc.stdout.read(size)
+        if len(body) < size:  # it died while it wrote
+            raise self._died(f"a frame cut short, exit code {self.proc.poll()}")
+        return body
 
     def _died(self, why) -> LeagueDied:
         self.proc.kill()
