@@ -19,6 +19,7 @@ from nao_lab.config import Mode, settings, typed
 from nao_lab.records import write_json
 from nao_lab.recorders.league_rerun import send_league_episode
 from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream
+from nao_lab.robot.facts import CYCLE
 from nao_lab.robot.league_robots import LeagueRobotSettings
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import LeanLink
@@ -147,7 +148,7 @@ def _check_league(cfg: DictConfig, spec, out_dir: Path) -> float:
     with LeanLink(spec.name, poses=recording) as link:
         ready = league_play.stance(spec, link.layout, "ready")
         t0 = time.perf_counter()
-        heights = league_play.hold(link, league_play.placement(spec), ready, cfg.check.cycles * league_play.CYCLE, seen)
+        heights = league_play.hold(link, league_play.placement(spec), ready, cfg.check.cycles * CYCLE, seen)
         rate = cfg.check.cycles / (time.perf_counter() - t0)
         layout = link.layout
     log.info("passive episode, ready stance: %d cycles, torso height %.3f m (lowest %.3f), %.0f cycles/s (lean world)",

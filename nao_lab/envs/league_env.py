@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from nao_lab.robot.facts import CYCLE
 from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import InProcessLink, Layout, LeanLink, ServerLink
@@ -50,7 +51,7 @@ class LeagueEnv(gym.Env):
             raise ValueError(f"settle={settle} must be >= 0 and max_seconds={max_seconds} > 0")
         self.robot = read_league_robot(robot)
         self.start, self.world, self.settle, self.noise = start, world, settle, start_noise
-        self.max_cycles = round(max_seconds / league_play.CYCLE)
+        self.max_cycles = round(max_seconds / CYCLE)
         self.layout = Layout.of(self.robot)
         self._text = world != "lean"
         lo = np.array([math.degrees(j.range_rad[0]) for j in self.robot.joints])
@@ -80,7 +81,7 @@ class LeagueEnv(gym.Env):
 
     def _info(self, p: np.ndarray) -> dict:
         # the episode's own time: the world's clock runs on across episodes
-        return {"torso_height": float(p[self.layout.slices["pos"]][2]), "time": self.cycles * league_play.CYCLE,
+        return {"torso_height": float(p[self.layout.slices["pos"]][2]), "time": self.cycles * CYCLE,
                 "cycles": self.cycles}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -92,7 +93,7 @@ class LeagueEnv(gym.Env):
         yaw = math.radians(self.np_random.uniform(-self.noise.yaw, self.noise.yaw))
         lying = None if self.start == "standing" else self.start
         self.link.monitor(league_play.placement(self.robot, lying, offset=(float(dx), float(dy), yaw)))
-        for _ in range(max(2, round(self.settle / league_play.CYCLE))):  # the placement shows after 2 cycles
+        for _ in range(max(2, round(self.settle / CYCLE))):  # the placement shows after 2 cycles
             self._act(self._hold)
             self._last = self._perceive()
         self.cycles = 0

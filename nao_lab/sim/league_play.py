@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nao_lab.robot.facts import CYCLE  # the one cycle fact: the 2026 server keeps 20 ms (4 steps of world.xml's 5 ms)
 from nao_lab.robot.league_robots import LeagueRobotSpec
 from nao_lab.sim.league_link import LeanLink, Layout
 
@@ -21,7 +22,6 @@ STAND_GAINS = {"legs": (200.0, 5.0), "rest": (20.0, 1.0)}  # kp N m/rad, kd N m 
 LIMP_GAINS = (5.0, 0.5)  # lying: joints only held against flopping
 READY_BEND = 15.0  # deg: hip pitch -b, knee 2b, ankle pitch -b (torso upright, feet flat)
 SETTLE = 3.0  # s a stance is held before its height is read
-CYCLE = 0.02  # s, the 2026 server's cycle (4 steps of world.xml's 5 ms)
 FIELD_SPOT = (-3.0, 0.0)  # m, where robots are placed: own half, clear of the ball's centre spot
 
 
