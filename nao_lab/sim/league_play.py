@@ -21,6 +21,7 @@ from nao_lab.sim.league_link import LeanLink, Layout
 STAND_GAINS = {"legs": (200.0, 5.0), "rest": (20.0, 1.0)}  # kp N m/rad, kd N m s/rad: at kp 80 the T1 sags and falls
 LIMP_GAINS = (5.0, 0.5)  # lying: joints only held against flopping
 READY_BEND = 15.0  # deg: hip pitch -b, knee 2b, ankle pitch -b (torso upright, feet flat)
+READY_ARMS = 75.0  # deg of shoulder roll that lowers the arms (the zero pose holds them out sideways)
 SETTLE = 3.0  # s a stance is held before its height is read
 FIELD_SPOT = (-3.0, 0.0)  # m, where robots are placed: own half, clear of the ball's centre spot
 
@@ -34,11 +35,17 @@ def stance(spec: LeagueRobotSpec, layout: Layout, name: str) -> np.ndarray:
     if name not in ("zero", "ready", "limp"):
         raise ValueError(f"stance {name!r}: zero, ready or limp")
     command = np.zeros((5, len(layout.joints)))
-    bend = READY_BEND if name == "ready" else 0.0
-    targets = {"lj1": -bend, "lj4": 2 * bend, "lj5": -bend}  # both legs (l/r prefix stripped)
+    bend, arms = (READY_BEND, READY_ARMS) if name == "ready" else (0.0, 0.0)
+    # both sides (the l/r prefix stripped); the left arm's roll lowers it when negative, the right's
+    # when positive (the mirror map's sign of the roll)
+    targets = {"lj1": -bend, "lj4": 2 * bend, "lj5": -bend, "aj2": -arms}
     for j in spec.joints:
         k = layout.joints.index(f"q_{j.perceptor}")
-        command[0, k] = targets.get(j.perceptor[1:], 0.0) if _is_leg(j.perceptor) else 0.0
+        side, rest = j.perceptor[0], j.perceptor[1:]
+        q = targets.get(rest, 0.0) if side in "lr" else 0.0
+        if side == "r":
+            q *= spec.mirror[f"l{rest}"][1]  # a roll turns the other way on the right
+        command[0, k] = q
         command[2:4, k] = LIMP_GAINS if name == "limp" else STAND_GAINS["legs" if _is_leg(j.perceptor) else "rest"]
     return command
 
@@ -77,7 +84,7 @@ class LeagueRobotFacts:
 
     def lines(self) -> list[str]:
         return [f"stands at {self.standing_height:.3f} m (zero stance{'' if self.stands_zero else ': FALLS'}), "
-                f"{self.ready_height:.3f} m (ready stance, knees {2 * READY_BEND:.0f} deg"
+                f"{self.ready_height:.3f} m (ready stance: knees {2 * READY_BEND:.0f} deg, arms down"
                 f"{'' if self.stands_ready else ': FALLS'})",
                 f"lies at {self.lying_back_height:.3f} m on its back, {self.lying_front_height:.3f} m on its front; "
                 f"fallen below {self.fall_height:.3f} m"]

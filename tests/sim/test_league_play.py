@@ -30,6 +30,9 @@ def test_the_ready_stance_bends_the_knees_and_lying_on_the_back_faces_up():
         ready = league_play.stance(spec, link.layout, "ready")
         knee = link.layout.joints.index("q_rlj4")
         assert ready[0, knee] == 2 * league_play.READY_BEND and ready[2, knee] == league_play.STAND_GAINS["legs"][0]
+        # the arms lowered: the left shoulder's roll negative, the right's positive (the zero pose holds them out)
+        left, right = (ready[0, link.layout.joints.index(f"q_{side}aj2")] for side in "lr")
+        assert left == -league_play.READY_ARMS and right == league_play.READY_ARMS
         league_play.hold(link, league_play.placement(spec, "back"), league_play.stance(spec, link.layout, "limp"), 2.0)
         w, x, y, z = link.perceive()[link.layout.slices["quat"]]
     # the torso's x axis (its chest) in the world: up when it lies on its back
