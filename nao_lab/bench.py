@@ -498,7 +498,9 @@ def bench_league(cycles: int = 2000) -> dict:
                           place.decode()], capture_output=True, text=True, check=True)
     inside = json.loads(run.stdout.strip().splitlines()[-1])
 
-    def through(link, command) -> float:
+    memory: dict[str, list[float]] = {"in_process": [], "lean": [], "server": []}
+
+    def through(kind: str, link, command) -> float:
         with link:
             link.perceive()
             link.monitor(place)
@@ -509,15 +511,21 @@ def bench_league(cycles: int = 2000) -> dict:
             for _ in range(cycles):
                 link.perceive()
                 link.act(command)
-            return cycles / (time.perf_counter() - start)
+            rate = cycles / (time.perf_counter() - start)
+            # the world's own process (the child, or the server), resident, after the run
+            memory[kind].append(psutil.Process(link.pids[0]).memory_info().rss / 2**20)
+            return rate
 
     out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles, "standing": inside["standing"],
            "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
            "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
            "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"],
-           "in_process_link_cycles_per_s": statistics.median(through(InProcessLink(), stand) for _ in range(3)),
-           "lean_link_cycles_per_s": statistics.median(through(LeanLink("T1"), zero) for _ in range(3)),
-           "server_cycles_per_s": statistics.median(through(ServerLink(), stand) for _ in range(3))}
+           "in_process_link_cycles_per_s": statistics.median(through("in_process", InProcessLink(), stand)
+                                                             for _ in range(3)),
+           "lean_link_cycles_per_s": statistics.median(through("lean", LeanLink("T1"), zero) for _ in range(3)),
+           "server_cycles_per_s": statistics.median(through("server", ServerLink(), stand) for _ in range(3))}
+    for kind, mb in memory.items():
+        out[f"{kind}_memory_mb"] = statistics.median(mb)
     out["lean_over_bare"] = out["lean_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
     out["lean_over_server"] = out["lean_link_cycles_per_s"] / out["server_cycles_per_s"]
     return out
@@ -569,7 +577,10 @@ def table(results: dict) -> str:
         parts += ["", f"the league's 2026 world, one {lg['robot']} standing (MuJoCo {lg['mujoco']}, one core each)",
                   tabulate(rows, ["world", "cycles/s"], floatfmt=("", ".0f")),
                   f"lean through the pipe: {lg['lean_over_bare']:.2f} x bare mj_step, "
-                  f"{lg['lean_over_server']:.1f} x the server"]
+                  f"{lg['lean_over_server']:.1f} x the server",
+                  f"memory per world (its process, resident): lean {lg.get('lean_memory_mb', float('nan')):.0f} MB, "
+                  f"rcsssmj's loop {lg.get('in_process_memory_mb', float('nan')):.0f} MB, "
+                  f"the server {lg.get('server_memory_mb', float('nan')):.0f} MB"]
     if results.get("sweep"):
         rows = [[r["preset"], " ".join(f"{k}={v}" for k, v in r["change"].items()), r["env_sine_cycles_per_s"],
                  r["head_height_after_10s"], r["max_joint_speed_over_limit"], r["ground_penetration_mm"], r["sound"]]
