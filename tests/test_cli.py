@@ -110,7 +110,6 @@ def mistakes(tmp_path_factory):
     return {tuple(args): out for (args, _), out in zip(MISTAKES, runs)}
 
 
-@pytest.mark.xdist_group("cli_mistakes")  # one process computes its module fixture once
 @pytest.mark.parametrize("args, words", MISTAKES)
 def test_user_mistakes_get_a_clear_error_and_no_traceback(mistakes, args, words):
     out = mistakes[tuple(args)]

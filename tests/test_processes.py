@@ -100,7 +100,6 @@ def whole(tmp_path_factory) -> Path:
     return run_dir
 
 
-@pytest.mark.xdist_group("uninterrupted_summary")  # one process runs the fixture's whole run once
 @pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
 def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_path, sig, whole):
     cut = _start(tmp_path / "cut", *SUMMARY_RUN)
@@ -118,7 +117,6 @@ def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_pa
     assert (whole / "result.xml").read_text() == (tmp_path / "cut" / "result.xml").read_text()
 
 
-@pytest.mark.xdist_group("uninterrupted_summary")  # one process runs the fixture's whole run once
 def test_an_interrupt_in_the_first_generation_resumes_to_the_uninterrupted_result(tmp_path, whole):
     """SIGTERM while generation 1 is evaluated (its workers still starting): before the fix the
     checkpoint of generation 0 could not be resumed (pycma's data files were not there yet)."""

@@ -92,7 +92,6 @@ def refused(tmp_path_factory):
     return {name: (out, marker) for (name, (_, marker)), out in zip(cases.items(), [cli_run(argv) for argv in argvs])}
 
 
-@pytest.mark.xdist_group("refused")  # one process runs the module fixture's command lines once
 @pytest.mark.parametrize("case, words", [
     ("policy", "holds more than tensors and plain data"),  # mode=evaluate behaviour=neural
     ("init_policy", "optimiser.init_policy="),  # optimiser=ppo's warm start
@@ -140,7 +139,6 @@ def test_an_old_format_policy_is_refused_and_converts_to_the_same_weights(tmp_pa
     assert (tmp_path / "old.pt.bak").exists()
 
 
-@pytest.mark.xdist_group("refused")  # one process runs the module fixture's command lines once
 @pytest.mark.parametrize("case", ["fifo", "dev_zero"])
 def test_a_checkpoint_that_is_a_pipe_or_a_device_is_refused_at_once(refused, case):
     _one_line(refused[case][0], "is not a regular file")
@@ -184,12 +182,10 @@ def test_a_disk_full_at_the_start_is_one_line(tmp_path):
     _one_line(out, "No space left on device: a run needs at least 1 MB free")
 
 
-@pytest.mark.xdist_group("refused")  # one process runs the module fixture's command lines once
 def test_a_summarise_directory_whose_overrides_are_a_mapping_is_one_line(refused):
     _one_line(refused["summarise"][0], "overrides.yaml: not a list of overrides (a dict)")
 
 
-@pytest.mark.xdist_group("refused")  # one process runs the module fixture's command lines once
 def test_an_fcp_file_with_an_angle_past_a_turn_is_one_line(refused):
     _one_line(refused["fcp_angle"][0], "angle 1e+09 of id 2 is beyond +-360 deg")
 

@@ -20,7 +20,7 @@ from nao_lab.sim import league_play
 from nao_lab.sim.league_link import InProcessLink, LeanLink, ServerLink
 from tests.conftest import needs_league_server
 
-pytestmark = [needs_league_server, pytest.mark.xdist_group("league_conformance")]  # one process plays the three worlds once
+pytestmark = needs_league_server
 
 CYCLES = 500  # 10 s
 PLACED = 1  # the cycle whose reply carries the first placement (applied at that cycle's end)
