@@ -27,8 +27,8 @@ setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's
 run: $(STAMP)  ## the main job: the default get-up search, adapting the committed get-up to NAO type 3
 	$(BIN)/nao-lab robot=nao3
 
-test: $(STAMP) $(LEAGUE_STAMP)  ## the test suite, three tests at a time on 2 cores (most wait on processes of their own; about 10 minutes)
-	$(BIN)/python -m pytest -q -rs -n 3
+test: $(STAMP) $(LEAGUE_STAMP)  ## the test suite, two tests at a time (10 to 12 minutes on 2 cores)
+	$(BIN)/python -m pytest -q -rs -n 2
 
 bench: $(STAMP)  ## speed benchmarks -> bench/results.json
 	$(BIN)/python -m nao_lab.bench
