@@ -149,6 +149,7 @@ class Layout:
     def __init__(self, joints: list[str], effectors: list[str], fields: list[tuple[str, int]],
                  bodies: list[str] = ()) -> None:
         self.joints, self.effectors, self.bodies = tuple(joints), tuple(effectors), tuple(bodies)
+        self._joint = {name.encode(): k for k, name in enumerate(self.joints)}  # a perception's HJ name -> index
         self.slices: dict[str, slice] = {}
         at = 0
         for name, size in fields:
@@ -181,7 +182,6 @@ class Layout:
     def perception(self, message: bytes) -> np.ndarray:
         """A perception in the server's text as the lean world's vector (the readings the two share)."""
         out = np.full(self.size, np.nan)
-        joint = {name: k for k, name in enumerate(self.joints)}
         q, qd = self.slices["q"], self.slices["qd"]
         for e in parse(message):
             if not isinstance(e, list) or not e:
@@ -191,7 +191,7 @@ class Layout:
                 out[self.slices["time"]] = float(e[1][1])
             elif tag == b"HJ":
                 fields = {f[0]: f[1] for f in e[1:]}
-                k = joint[fields[b"n"].decode()]
+                k = self._joint[fields[b"n"]]
                 out[q.start + k], out[qd.start + k] = float(fields[b"ax"]), float(fields[b"vx"])
             elif tag in (b"GYR", b"ACC", b"quat", b"pos"):
                 out[self.slices[{b"GYR": "gyro", b"ACC": "acc"}.get(tag, tag.decode())]] = [float(x) for x in e[2][1:]]

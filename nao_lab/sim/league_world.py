@@ -95,6 +95,16 @@ class InProcessLeague:
         return out or b"(syn)"
 
 
+def trunc2(v):
+    """rcsssmj's ``trunc2_vec``: towards zero, to 0.01."""
+    return np.trunc(v * 100) / 100.0
+
+
+def trunc3(v):
+    """rcsssmj's ``trunc3_vec``: towards zero, to 0.001."""
+    return np.trunc(v * 1000) / 1000.0
+
+
 class LeanLeague:
     """The same world stepped without what does not move it: no perception strings, no action
     parsing, no vision, audio or referee. Each cycle the server's actuation (``ctrl_motor``: the
@@ -166,8 +176,6 @@ class LeanLeague:
         speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position;
         then the ball's centre (m, not rounded: a trainer's truth, no perception)."""
         data, ix = self.data.sensordata, self.index
-        trunc2 = lambda v: np.trunc(v * 100) / 100.0  # noqa: E731  (rcsssmj's trunc2_vec)
-        trunc3 = lambda v: np.trunc(v * 1000) / 1000.0  # noqa: E731
         parts = [[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
                  trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
                  trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3]]
