@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import fcntl
 import json
 import shutil
 import subprocess
@@ -19,6 +20,23 @@ LEAGUE_SERVER = LEAGUE_ENV / "bin" / "rcssservermj"
 # tests that need the league's 2026 server (make setup / make test install it into .venv/league)
 needs_league_server = pytest.mark.skipif(not LEAGUE_SERVER.exists(),
                                          reason=f"{LEAGUE_SERVER} is absent: `make setup` installs the league's server")
+
+
+def once_per_session(tmp_path_factory, name: str, make) -> Path:
+    """A directory ``make(dir)`` fills once for the whole session, whichever test process asks
+    first (the others wait for it): a module fixture is computed once per xdist process, and the
+    slow ones (a whole optimisation) should not be computed twice."""
+    base = tmp_path_factory.getbasetemp()
+    root = base.parent if base.name.startswith("popen-gw") else base  # xdist: the processes' shared parent
+    out, done = root / f"once-{name}", root / f"once-{name}.done"
+    with open(root / f"once-{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(out, ignore_errors=True)
+            out.mkdir()
+            make(out)
+            done.touch()
+    return out
 
 
 def shared_file(*parts: str) -> Path:

@@ -102,17 +102,9 @@ MISTAKES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def mistakes(tmp_path_factory):
-    """Every mistake's command line run once, each in its own CLI process (``cli_run``)."""
-    root = tmp_path_factory.mktemp("mistakes")
-    runs = [cli_run([f"hydra.run.dir={root / str(k)}", *args]) for k, (args, _) in enumerate(MISTAKES)]
-    return {tuple(args): out for (args, _), out in zip(MISTAKES, runs)}
-
-
 @pytest.mark.parametrize("args, words", MISTAKES)
-def test_user_mistakes_get_a_clear_error_and_no_traceback(mistakes, args, words):
-    out = mistakes[tuple(args)]
+def test_user_mistakes_get_a_clear_error_and_no_traceback(tmp_path, args, words):
+    out = cli_run([f"hydra.run.dir={tmp_path}", *args])  # each its own CLI process (a fork: about a second)
     assert out.returncode == 2, out.stderr[-2000:]
     text = out.stderr + out.stdout
     errors = [ln for ln in text.splitlines() if "[ERROR]" in ln or ln.startswith("error:")]

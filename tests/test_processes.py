@@ -14,7 +14,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, once_per_session
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 RUN = ["optimiser.popsize=4", "optimiser.workers=2", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
@@ -94,10 +94,12 @@ SUMMARY_RUN = ("optimiser.max_generations=2", "optimiser.summary_trials=30")
 
 @pytest.fixture(scope="module")
 def whole(tmp_path_factory) -> Path:
-    """The uninterrupted run both signals are compared with (run once: the same args, the same result)."""
-    run_dir = tmp_path_factory.mktemp("whole")
-    assert _start(run_dir, *SUMMARY_RUN).wait(timeout=300) == 0
-    return run_dir
+    """The uninterrupted run the interrupted ones are compared with (run once a session: the same
+    args, the same result)."""
+    def make(run_dir: Path) -> None:
+        assert _start(run_dir, *SUMMARY_RUN).wait(timeout=300) == 0
+
+    return once_per_session(tmp_path_factory, "uninterrupted-run", make)
 
 
 @pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
