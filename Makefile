@@ -5,21 +5,24 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 LEAGUE := $(VENV)/league
 LEAGUE_STAMP := $(LEAGUE)/.installed
+# the two interpreters install side by side (about half the set-up time on 2 cores); no .pyc
+# compiled ahead for every installed module (torch's thousands): Python compiles what it imports
+PIP := pip install --quiet --no-compile --disable-pip-version-check
+MAKEFLAGS += -j2
 
 .PHONY: setup run test bench fidelity clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(BIN)/$(PIP) -e '.[test]'
 	@touch $(STAMP)
 
 # the league's 2026 server (rcssservermj) in its own interpreter: its MuJoCo pin is not nao-lab's
-$(LEAGUE_STAMP): league/requirements.txt | $(STAMP)
+$(LEAGUE_STAMP): league/requirements.txt
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(LEAGUE)
-	$(LEAGUE)/bin/pip install --quiet --upgrade pip
-	$(LEAGUE)/bin/pip install --quiet -r league/requirements.txt
+	$(LEAGUE)/bin/$(PIP) -r league/requirements.txt
 	@touch $(LEAGUE_STAMP)
 
 setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's server) and install nao-lab with its test extras

@@ -2,8 +2,8 @@
 # any key can be overridden on the command line (nao-lab sim.time_step=0.01 robot=nao2).
 defaults:
   - nao_lab_schema        # typed schema (nao_lab/config.py): typos, wrong types and unknown choices fail at compose time
-  - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes), the old league's heterogeneous types; t1, k1: the 2026 league's Booster robots (mode=check so far)
-  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (fast, closest to the server; ball contact fitted)
+  - sim: pybullet         # physics: pybullet (faithful, default) | pybullet_fast (sound and fast) | mujoco (fast, closest to the server; ball contact fitted) | league_mujoco, league (the 2026 robots' in-process world, the real rcssservermj); before robot, whose file may choose it
+  - robot: nao0           # NAO type: nao0 (standard) .. nao4 (toes), the old league's heterogeneous types; t1, k1: the 2026 league's Booster robots (their own engine: sim=league_mujoco, chosen by their file)
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - noise@evaluate: evaluation  # the evaluation's noise (conf/noise/evaluation.yaml): evaluate.beam_noise_xy, beam_noise_angle, noise_joint, noise_command
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
@@ -13,6 +13,7 @@ defaults:
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
   - optional task_optimiser: ${task}_${optimiser}_${behaviour}  # the trio's own tweaks, if it has a file (getup_cma_slots: refine the committed get-up)
+  - optional robot_task: ${robot}_${task}  # the robot and task's own, if they have a file (t1_getup: the T1's stand and no NAO init)
   - _self_
   - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma | kick_mujoco (conf/experiment/)
   - override hydra/launcher: joblib  # -m grids run in parallel here; jobs x workers never exceed the cores (workers=0: a share each)

@@ -36,6 +36,7 @@ from nao_lab.settings import CONF, at_least, check_bounds, coerce_fields, defaul
 from nao_lab.summarise import SummariseSettings
 from nao_lab.sim.poses import StartPoseName
 from nao_lab.sim.engines import settings_class
+from nao_lab.sim.league_settings import LeagueWorldSettings
 from nao_lab.sim.mujoco_backend import MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
@@ -50,6 +51,7 @@ SCHEMAS: dict[str, type] = {
     "robot_league": LeagueRobotSettings,
     "sim/pybullet": PybulletSettings,
     "sim/mujoco": MujocoSettings,
+    "sim/league": LeagueWorldSettings,
     "server": ServerSettings,
     "referee": RefereeSettings,
     "behaviour": BehaviourSettings,

@@ -26,6 +26,14 @@ def nao(**kwargs: Any) -> NaoEnv:
     return NaoEnv(**_settings(kwargs))
 
 
+def league(robot: str = "T1", sim: Any = "league_mujoco", start_pose: str = "standing_bent_knees",
+           **kwargs: Any) -> NaoEnv:
+    """``NaoLab/T1-v0``, ``NaoLab/K1-v0``: a league 2026 robot alone on the league's engine
+    (``sim="league"``: on a real rcssservermj), standing in its ready stance (``start_pose``:
+    ``fall_back``, ``fall_forward`` lying as a get-up starts)."""
+    return NaoEnv(robot=robot, **_settings(dict(kwargs, sim=sim, start_pose=start_pose)))
+
+
 def getup(task=None, **kwargs: Any) -> NaoEnv:
     """``NaoLab/GetUp-v0``: ``task`` a ``GetUpSettings`` (``fall="either"``: a side drawn per
     episode), ``reward`` a ``GetUpRewardSettings`` (None: eq. 5.7 at the end)."""

@@ -30,7 +30,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.plain_files import read_bounded
 
 log = logging.getLogger("nao_lab")
-IDENTITY = {"task.name": "task", "robot.type_id": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
+IDENTITY = {"task.name": "task", "robot.type_id": "robot", "robot.model": "robot", "sim.engine": "sim"}  # key -> the group that chooses it
 BUDGET_KEYS = ("optimiser.max_generations", "optimiser.total_frames", "optimiser.max_wall_time", "optimiser.workers",
                "evaluate.workers")
 WATCH_GROUPS = ("recorder",)  # watching a run changes nothing of it: a resume may record, or stop recording
@@ -64,7 +64,8 @@ def _set_by(key: str, keys: set[str], groups: bool = True) -> bool:
 def recorded_settings(cfg: DictConfig) -> dict[str, str]:
     """What a behaviour file written by this run records of how it is played."""
     task = settings(cfg.task)
-    out = {"robot.type_id": to_attribute(cfg.robot.type_id), "task.name": to_attribute(task.name),
+    robot = "robot.model" if "model" in cfg.robot else "robot.type_id"  # a league 2026 robot's, a NAO's
+    out = {robot: to_attribute(cfg.robot[robot.split(".")[1]]), "task.name": to_attribute(task.name),
            "sim.engine": to_attribute(cfg.sim.engine)}
     out.update({f"task.{k}": to_attribute(getattr(task, k)) for k in type(task).RECORDED})
     sim = settings(cfg.sim)  # the engine's fitted contacts (a ball's bounce off the robot), where it has them
@@ -81,6 +82,12 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
         # a get-up's slots played as a kick (or the other way) judge nothing; a kick is a targeted kick's start
         raise NaoLabError(f"{where} was made for task.name={recorded['task.name']} (this run has "
                           f"{to_attribute(cfg.task.name)}): add task={recorded['task.name']} to play it")
+    mine = "robot.model" if "model" in cfg.robot else "robot.type_id"
+    for theirs in {"robot.model", "robot.type_id"} - {mine}:  # a NAO's file on a T1, or a T1's on a NAO
+        if theirs in recorded:
+            hint = f"robot=nao{recorded[theirs]}" if theirs.endswith("type_id") else f"robot={recorded[theirs].lower()}"
+            raise NaoLabError(f"{where} was made for {theirs}={recorded[theirs]} (this run has {mine}="
+                              f"{to_attribute(OmegaConf.select(cfg, mine))}): add {hint} to play it")
     cfg = copy.deepcopy(cfg)
     if "sim.engine" in recorded:  # a file older than its engine's newer settings was made with their old values;
         engine = recorded["sim.engine"]  # the engine first: it decides whether the rest apply
@@ -110,7 +117,9 @@ def apply_recorded(cfg: DictConfig, recorded: dict[str, str], where: str, overri
                 other_engine = other_engine or key == "sim.engine"
                 continue
             group = IDENTITY[key]
-            hint = f"robot=nao{value}" if group == "robot" else f"{group}={value}"  # the engines' presets are named so
+            # the robots' and engines' presets are named so (robot=nao3, robot=t1, sim=mujoco)
+            hint = f"{group}={value}" if group != "robot" else (f"robot=nao{value}" if key.endswith("type_id")
+                                                               else f"robot={str(value).lower()}")
             raise NaoLabError(f"{where} was made for {key}={text} (this run has {to_attribute(current)}): "
                               f"add {hint}, or name {group}= on the command line to play it here anyway")
         if _set_by(key, keys, groups=False):  # a group's choice (task=kick) leaves the file's keys

@@ -18,7 +18,8 @@ from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import evaluate_behaviour, trial_seed
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator, ProcessEvaluator, SerialEvaluator, WorldSpec, machine_cores
 from nao_lab.optimisers.ray_evaluator import RayEvaluator
-from nao_lab.robot.model import RobotModel
+from nao_lab.robot import LeagueRobotSpec, RobotModel
+from nao_lab.sim.engines import check_robot
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks.kick import target_grid
@@ -28,18 +29,16 @@ from nao_lab.tasks.kick import target_grid
 class Parts:
     """The world's settings, translated from the config once."""
 
-    robot: RobotModel
+    robot: RobotModel | LeagueRobotSpec
     sim: Any  # the engine's settings (nao_lab.sim.engines)
     server: ServerSettings
     referee: RefereeSettings
 
 
 def build_parts(cfg: DictConfig) -> Parts:
-    robot = settings(cfg.robot).build()
-    if not isinstance(robot, RobotModel):  # a league 2026 robot: no NAO world holds it
-        raise NaoLabError(f"robot.model={robot.name}: the league's 2026 robots play only mode=check so far "
-                          f"(their tasks on the league's world are not built yet)")
-    return Parts(robot=robot, sim=settings(cfg.sim), server=settings(cfg.server), referee=settings(cfg.referee))
+    robot, sim = settings(cfg.robot).build(), settings(cfg.sim)
+    check_robot(robot, sim)  # a T1 on a NAO engine, a NAO on the league's: one line
+    return Parts(robot=robot, sim=sim, server=settings(cfg.server), referee=settings(cfg.referee))
 
 
 def make_env(parts: Parts, start_pose: str, action_mode: str = "targets", ball: bool = False, task=None) -> NaoEnv:
@@ -58,11 +57,22 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: 
         server = replace(server, beam_noise_xy=e.beam_noise_xy, beam_noise_angle=e.beam_noise_angle,
                          noise_joint=e.noise_joint, noise_command=e.noise_command)
     task, reward = settings(cfg.task), settings(cfg.reward)
+    if neural and not isinstance(parts.robot, RobotModel):
+        raise NaoLabError(f"a policy's episodes (optimiser=ppo, behaviour=neural) on the {parts.robot.name} are not "
+                          "built yet: its slot behaviours are (optimiser=cma)")
     try:
         tasks.check(task, reward, parts.robot, neural)
     except ValueError as err:
         raise NaoLabError(str(err)) from None
     return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward, neural, observe_action)
+
+
+def check_recordable(robot) -> None:
+    """Refuse, in one line, a Rerun recording of a behaviour's episodes on a league 2026 robot
+    (``mode=check robot=t1 recorder=rerun`` draws it; the episode recorder is the NAO's so far)."""
+    if not isinstance(robot, RobotModel):
+        raise NaoLabError(f"recorder=rerun records the {robot.name}'s episodes only in mode=check so far "
+                          "(recorder=none for this mode)")
 
 
 def worker_count(n: int, key: str) -> int:

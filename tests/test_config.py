@@ -204,7 +204,7 @@ def test_gymnasium_make_gives_the_faithful_preset_unless_told():
         assert kick.observation_space.contains(obs)
     finally:
         env.close(), fast.close(), kick.close()
-    with pytest.raises(ValueError, match="is not a preset: choose one of mujoco, pybullet, pybullet_fast"):
+    with pytest.raises(ValueError, match="is not a preset: choose one of league, league_mujoco, mujoco, pybullet, pybullet_fast"):
         preset("sim", "bullet")
 
 
@@ -216,11 +216,11 @@ def test_tasks_use_only_the_simulators_and_environments_public_interface():
             assert needle not in text, f"{path.relative_to(ROOT)} uses {needle}"
 
 
-def test_nao_env_builds_its_backend_from_the_engine_registry():
+def test_nao_env_builds_its_simulator_from_the_engine_registry():
     from nao_lab.envs import nao_env
 
     text = Path(nao_env.__file__).read_text()
-    assert "PybulletBackend" not in text and "make_backend" in text
+    assert "PybulletBackend" not in text and "make_simulator" in text
 
 
 @pytest.mark.parametrize("experiment", EXPERIMENTS)

@@ -93,7 +93,8 @@ def test_the_committed_files_record_how_their_figures_were_made():
         if path.name == "init.xml":  # a run's copy of the file it started from, made wherever that was
             continue
         rec = xml_io.recorded(path)
-        made_on = "mujoco" if "mujoco" in str(path) or path.name in MUJOCO_MADE else "pybullet"
+        made_on = ("league" if "league" in path.parts else  # the league's 2026 robots' (experiments/league)
+                   "mujoco" if "mujoco" in str(path) or path.name in MUJOCO_MADE else "pybullet")
         assert "behaviour.profile" in rec and rec["sim.engine"] == made_on, path
 
 

@@ -5,7 +5,7 @@ name: getup             # the task
 fall: back              # back | front: which way the robot falls before getting up
 start: fall             # fall: a real fall from standing | placed: put down lying | fall_zero: a fall, then FC Portugal's Get_Up state 0 (its Zero pose until calm)
 timeout: 10.0           # s after the behaviour starts; the dissertation's 10 s
-standing_height: 0.54   # m, head height standing (the zero pose)
+standing_height: null   # m, head height standing; null: the robot's (a NAO's 0.54, type 0's in the zero pose, robot/facts.py; a T1's or K1's in its ready stance, read as its world starts)
 stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
 stand_hold: 0.5         # s the head must stay up (torso upright) to count as a stable stand
 after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)

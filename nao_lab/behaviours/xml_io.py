@@ -107,12 +107,29 @@ def _float(value: str | None, what: str, where: str, line: int) -> float:
     return x
 
 
-def _joint_by_fcp_id(robot: RobotModel) -> dict[str, str]:
-    return {j.fcp_id: j.name for j in robot.joints}
+def _file_id(robot, joint) -> str:
+    """A joint's id in the dissertation's format: FC Portugal's name for a NAO's (``lleg1``), the
+    server's perceptor name for a league 2026 robot's (``llj1``: it has no FC Portugal names)."""
+    return joint.fcp_id if isinstance(robot, RobotModel) else joint.name
 
 
-def _joint_by_index(robot: RobotModel) -> dict[int, str]:
-    return {j.index: j.name for j in robot.joints}
+def _joint_by_fcp_id(robot) -> dict[str, str]:
+    return {_file_id(robot, j): j.name for j in robot.joints}
+
+
+def writes_fcp(robot) -> bool:
+    """Can ``robot``'s behaviours be written in FC Portugal's format? (Its ids are the NAO's.)"""
+    return isinstance(robot, RobotModel)
+
+
+def _nao_only(robot, where: str) -> None:
+    if not isinstance(robot, RobotModel):
+        raise BehaviourFileError(f"{where}: FC Portugal's numeric format is the NAO's; a {robot.name} behaviour "
+                                 f"names its joints (<move id=\"llj1\" .../>, the server's perceptor names)")
+
+
+def _joint_by_index(robot) -> dict[int, str]:
+    return {j.index: j.name for j in robot.joints} if isinstance(robot, RobotModel) else {}
 
 
 def detect_format(root: _Element) -> str:
@@ -132,6 +149,8 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
     fmt = fmt or detect_format(root)
     if fmt not in FORMATS:
         raise ValueError(f"behaviour format {fmt!r}: choose one of {', '.join(FORMATS)}")
+    if fmt == "fcp":
+        _nao_only(robot, where)
     by_name, by_index = _joint_by_fcp_id(robot), _joint_by_index(robot)
     slots = []
     for el in root.children:
@@ -223,6 +242,8 @@ def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = 
     robot = robot or build_robot(0)
     if fmt not in FORMATS:
         raise ValueError(f"behaviour format {fmt!r}: choose one of {', '.join(FORMATS)}")
+    if fmt == "fcp":
+        _nao_only(robot, behaviour.name)
     lines = ['<?xml version="1.0" encoding="utf-8"?>']
     # how the file is played, as attributes both formats' readers pass over (nao_lab.replay)
     played = {**behaviour.recorded, "behaviour.profile": behaviour.profile.value}
@@ -243,7 +264,7 @@ def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = 
                     angle = -angle
                 ident = str(j.index)
             else:
-                ident = j.fcp_id
+                ident = _file_id(robot, j)
             lines.append(f"        <move id=\"{ident}\" angle=\"{float(angle)!r}\"/>")
         lines.append("    </slot>")
     lines.append("</behavior>")

@@ -7,6 +7,13 @@ rewards nothing and ends only when the simulation fails. Tasks (get-up, kick) pl
 through ``task`` (extra observations, reward, termination) and recorders through
 ``hooks``.
 
+The league's 2026 robots (``robot="T1"``, ``"K1"``: ``NaoLab/T1-v0``, ``NaoLab/K1-v0``) live in
+the same environment on the league's engine (``sim`` a ``LeagueWorldSettings``:
+``nao_lab.sim.league_sim``): their joints in the MJCF's order, each target held by the server's
+PD law with the settings' gains, their sensors as the server reports them (its frame), their
+starts the monitor's placements (``standing_zero``, ``standing_bent_knees``: the ready stance,
+``fall_back``/``lying_face_up``, ``fall_forward``/``lying_face_down``). No recorders yet.
+
 ### Action Space
 ``action_mode="targets"`` (default): ``Box`` of the 20 controlled joints' target angles in
 **degrees**, FC Portugal order without head1/head2 (type 4: 22, with the toes), bounded by
@@ -98,12 +105,14 @@ import numpy as np
 
 from nao_lab.recorders.hooks import EpisodeHooks
 from nao_lab.recorders.records import CycleRecord, RecordMaker, outcome_terms
-from nao_lab.robot.model import RobotModel, build_robot
-from nao_lab.sim.engines import make_backend
-from nao_lab.sim.poses import start_pose as check_pose
+from nao_lab.robot import LeagueRobotSpec, robot_of
+from nao_lab.robot.model import RobotModel
+from nao_lab.sim.engines import make_simulator
+from nao_lab.sim.league_settings import LeagueWorldSettings
+from nao_lab.sim.poses import check_start
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
-from nao_lab.sim.simulator import Perception, ServerSettings, Simulator
+from nao_lab.sim.simulator import Perception, ServerSettings
 
 ACTION_MODES = ("targets", "targets_all", "speeds")
 
@@ -146,7 +155,7 @@ class EnvTask(Protocol):
 class NaoEnv(gym.Env):
     metadata = {"render_modes": []}
 
-    def __init__(self, robot: int | RobotModel = 0, sim: Any = None, referee: RefereeSettings | None = None,
+    def __init__(self, robot: int | str | RobotModel | LeagueRobotSpec = 0, sim: Any = None, referee: RefereeSettings | None = None,
                  server: ServerSettings | None = None, start_pose: str = "standing_zero",
                  action_mode: str = "targets", ball: bool = False, task: EnvTask | None = None,
                  max_cycles: int | None = None, observe_action: bool = False) -> None:
@@ -154,19 +163,21 @@ class NaoEnv(gym.Env):
             if isinstance(value, str):
                 raise TypeError(f"{key}={value!r}: NaoEnv takes settings objects (nao_lab.config.preset({key!r}, "
                                 f"{value!r}); gymnasium.make takes a preset's name)")
-        # None: the classes' defaults, the faithful engine's (read from conf's default presets)
-        sim = PybulletSettings() if sim is None else sim
+        self.robot = robot_of(robot) if isinstance(robot, (int, str)) else robot
+        # None: the classes' defaults, the faithful engine's (read from conf's default presets), or
+        # for a league 2026 robot its league's world
+        if sim is None:
+            sim = PybulletSettings() if isinstance(self.robot, RobotModel) else LeagueWorldSettings()
         referee = RefereeSettings() if referee is None else referee
         server = ServerSettings() if server is None else server
         if action_mode not in ACTION_MODES:
             raise ValueError(f"env.action_mode={action_mode!r}: choose one of {', '.join(ACTION_MODES)}")
-        self.robot = robot if isinstance(robot, RobotModel) else build_robot(int(robot))
-        check_pose(start_pose)
+        check_start(self.robot, start_pose)
         self.start_pose, self.action_mode, self.task = start_pose, action_mode, task
         if max_cycles is not None and max_cycles < 1:
             raise ValueError(f"max_cycles={max_cycles} must be >= 1 (None: no limit)")
         self.max_cycles = max_cycles
-        self.sim = Simulator(self.robot, make_backend(self.robot, sim, ball=ball), referee, server)
+        self.sim = make_simulator(self.robot, sim, referee, server, ball=ball)
         self.hooks = EpisodeHooks()
         self._open = False  # an episode has begun (on_reset) and not yet ended (on_episode_end)
         self._cycle = 0  # steps since the reset

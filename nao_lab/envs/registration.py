@@ -17,9 +17,9 @@ ENV_IDS = {  # id -> (entry point, kwargs)
     "NaoLab/GetUp-v0": ("nao_lab.gym_entry:getup", {}),
     "NaoLab/Kick-v0": ("nao_lab.gym_entry:kick", {}),
     "NaoLab/TargetedKick-v0": ("nao_lab.gym_entry:targeted_kick", {}),
-    # the league's 2026 robots in their world (nao_lab.envs.league_env; world="server" on rcssservermj)
-    "NaoLab/T1-v0": ("nao_lab.envs.league_env:LeagueEnv", {"robot": "T1"}),
-    "NaoLab/K1-v0": ("nao_lab.envs.league_env:LeagueEnv", {"robot": "K1"}),
+    # the league's 2026 robots in their world (sim="league": on a real rcssservermj)
+    "NaoLab/T1-v0": ("nao_lab.gym_entry:league", {"robot": "T1", "max_cycles": round(10.0 / F.CYCLE)}),
+    "NaoLab/K1-v0": ("nao_lab.gym_entry:league", {"robot": "K1", "max_cycles": round(10.0 / F.CYCLE)}),
 }
 
 

@@ -380,7 +380,8 @@ class CmaRun:
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
-        xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
+        if xml_io.writes_fcp(self.robot):  # FC Portugal's numeric format has only the NAO's joints
+            xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
 
 
 OWN_OPTIONS = {"popsize": "optimiser.popsize", "seed": "optimiser.seed", "bounds": "the encoding's unit box",

@@ -44,6 +44,7 @@ from tqdm import tqdm
 from nao_lab.behaviours.slots import SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.parent_death import kill_me_with_my_parent
+from nao_lab.sim.league_link import LeagueDied
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab import tasks
@@ -109,12 +110,21 @@ class SerialEvaluator:
         out = []
         with progress_bar(len(jobs), progress) as bar:
             for j in jobs:
-                try:
-                    out.append(run_job(self.task, j))
-                except Exception as err:  # the job's own failure, not the run's
-                    out.append(raised_outcome(self.spec, err, f"the trial with seed {j.seed}"))
+                out.append(self._run(j))
                 bar.update(1)
         return out
+
+    def _run(self, job: EvalJob, retries: int = 3):
+        for attempt in range(retries + 1):
+            try:
+                return run_job(self.task, job)
+            except LeagueDied as err:  # the world died (the league's server): a new one, and the trial again
+                log.error("%s: a new world%s", err, f", the trial (seed {job.seed}) again" if attempt < retries else "")
+                self.task.env.close()
+                self.task = build_task(self.spec)
+            except Exception as err:  # the job's own failure, not the run's
+                return raised_outcome(self.spec, err, f"the trial with seed {job.seed}")
+        return tasks.failed_outcome(self.spec.task)
 
     def close(self) -> None:
         if self.task is not None:  # closing twice is harmless
@@ -151,7 +161,19 @@ def _die_with(parent: int) -> None:
 
 def _run(job: EvalJob):
     assert _TASK is not None
-    return run_job(_TASK, job)
+    return run_job_in_worker(_TASK, job)
+
+
+def run_job_in_worker(task, job: EvalJob):
+    """``run_job`` in a worker process (a pool's, an actor's): a world that died under it (the
+    league's server, ``LeagueDied``) ends the worker, so the evaluator replaces it, world and all,
+    and runs the job again, as for any worker's death."""
+    try:
+        return run_job(task, job)
+    except LeagueDied as err:
+        log.error("%s: this worker is replaced and its trial (seed %d) runs again", err, job.seed)
+        logging.shutdown()
+        os._exit(3)
 
 
 class ProcessEvaluator:

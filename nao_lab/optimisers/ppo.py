@@ -44,7 +44,7 @@ from nao_lab.paths import project_path
 from nao_lab.optimisers.ppo_settings import Logger, PpoSettings  # noqa: F401  (PpoSettings: this optimiser's)
 from nao_lab.plain_files import load_tensors, save_tensors
 from nao_lab.plots import plot_learning
-from nao_lab.robot.model import build_robot
+from nao_lab.robot import robot_of
 from nao_lab import tasks
 from nao_lab.tasks import PolicyRunner, policy_env
 
@@ -106,7 +106,7 @@ class PpoRun:
         its policy file."""
         if self.o.action_mode != ActionMode.residual:
             return ()
-        return references(load_teachers(self.o.teachers, self.spec.task, build_robot(self.spec.robot_type)),
+        return references(load_teachers(self.o.teachers, self.spec.task, robot_of(self.spec.robot_type)),
                           self.spec.task)
 
     # -- the networks and the loss ---------------------------------------------------------------
@@ -302,7 +302,7 @@ class PpoRun:
         cloning, DAgger rounds; ``imitation.csv`` gets a row per epoch, ``evaluation.csv`` the
         clone's evaluation at iteration 0, and a checkpoint keeps the clone (a resume starts there)."""
         o = self.o
-        teachers = load_teachers(o.teachers, self.spec.task, build_robot(self.spec.robot_type))
+        teachers = load_teachers(o.teachers, self.spec.task, robot_of(self.spec.robot_type))
         gen = torch.Generator().manual_seed(o.seed)
         squash = o.distribution == Distribution.tanh_normal
         demos = None

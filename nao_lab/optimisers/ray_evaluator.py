@@ -20,7 +20,7 @@ import os
 import sys
 
 from nao_lab.errors import NaoLabError
-from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, machine_cores, run_job, schedule
+from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, machine_cores, run_job_in_worker, schedule
 
 log = logging.getLogger("nao_lab")
 
@@ -35,7 +35,7 @@ class _World:
         return os.getpid()
 
     def run(self, job: EvalJob):
-        return run_job(self.task, job)
+        return run_job_in_worker(self.task, job)
 
 
 def _reachable(address: str, timeout: float = 5.0) -> None:

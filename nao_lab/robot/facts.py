@@ -18,6 +18,9 @@ from __future__ import annotations
 RSG_PI = 3.14159265
 MAX_JOINT_SPEED = RSG_PI * 351.77 / 180.0  # rad/s, every joint unless a type overrides it
 MAX_MOTOR_TORQUE = 10.0  # N*m, hingejoint.rsg FMax, every joint
+# m: the head's height standing in the zero pose that every type's get-up is judged against (type 0's,
+# the dissertation's h; types 1 and 3 stand taller, so they reach it sooner)
+STANDING_HEAD_HEIGHT = 0.54
 
 # Body sizes (rsg x, y, z extents, m) and masses (kg). Spheres: radius. Capsule: radius, cylinder length.
 TORSO = {"box": (0.1, 0.1, 0.18), "mass": 1.2171}

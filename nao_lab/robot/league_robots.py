@@ -15,14 +15,23 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
+
+import numpy as np
 
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import LEAGUE_ENV
 from nao_lab.settings import CONF, defaults_from
 
 LEAGUE_ROBOTS = ("T1", "K1")
+# rad/s: the pace nao-lab moves a league robot's joint to a pose with (a behaviour's after move):
+# the server's PD law has no speed cap, so this is the NAO's (7.03 deg a cycle), not a motor's
+POSE_SPEED = 6.1395
+READY_BEND = 15.0  # deg: the ready stance's hip pitch -b, knee 2b, ankle pitch -b (torso upright, feet flat)
+READY_ARMS = 75.0  # deg of shoulder roll that lowers the arms (the zero pose holds them out sideways)
+HEAD_SITE = "head-vismarker"  # the MJCF's own marker of the head: the point a get-up's head height is
 
 
 @dataclass(frozen=True)
@@ -50,6 +59,45 @@ class LeagueJoint:
     max_torque: float  # N m, the actuator force range's bound
     body: str  # the body the hinge moves
 
+    # what the slot players, encodings and environments read of any robot's joint (as the NAO's Joint)
+    @property
+    def name(self) -> str:
+        return self.perceptor
+
+    @property
+    def lower(self) -> float:
+        return self.range_rad[0]
+
+    @property
+    def upper(self) -> float:
+        return self.range_rad[1]
+
+    @property
+    def range_deg(self) -> tuple[float, float]:
+        return (math.degrees(self.range_rad[0]), math.degrees(self.range_rad[1]))
+
+    @property
+    def max_speed(self) -> float:
+        return POSE_SPEED
+
+    @property
+    def limb(self) -> str:
+        """head, larm, rarm, waist, lleg, rleg: the perceptor's first letters (hj, laj, tj, llj)."""
+        side, kind = self.perceptor[0], self.perceptor[1]
+        if side in "lr":
+            return side + ("leg" if kind == "l" else "arm")
+        return "head" if side == "h" else "waist"
+
+
+@dataclass(frozen=True)
+class Link:
+    """One body on the way from the torso to the head: its place in its parent and its hinge."""
+
+    pos: tuple[float, float, float]
+    quat: tuple[float, float, float, float]  # w, x, y, z
+    axis: tuple[float, float, float] | None = None  # its hinge's, in its own frame (None: fixed)
+    perceptor: str | None = None
+
 
 @dataclass(frozen=True)
 class Visual:
@@ -72,13 +120,64 @@ class LeagueRobotSpec:
     mirror: dict[str, tuple[str, float]]  # perceptor -> (its twin, sign)
     bodies: tuple[str, ...] = ()  # every body, the MJCF's order (the torso first)
     visuals: tuple[Visual, ...] = ()
+    head_chain: tuple[Link, ...] = ()  # torso -> the head's body
+    head_point: tuple[float, float, float] = (0.0, 0.0, 0.0)  # HEAD_SITE in the head's body
+    held_joints: tuple[str, ...] = field(default=("hj1", "hj2"))  # head and neck: held by a policy's tasks
 
     @property
     def mass(self) -> float:
         return sum(self.masses.values())
 
-    def joint(self, perceptor: str) -> LeagueJoint:
-        return next(j for j in self.joints if j.perceptor == perceptor)
+    @property
+    def type_id(self) -> str:
+        """The robot's key, as a NAO's heterogeneous type is its: what a worker builds it from
+        (``nao_lab.robot.build_robot``) and what a behaviour file records (``robot.model``)."""
+        return self.name
+
+    @cached_property
+    def joint(self) -> dict[str, LeagueJoint]:
+        return {j.perceptor: j for j in self.joints}
+
+    @cached_property
+    def joint_names(self) -> tuple[str, ...]:
+        return tuple(j.perceptor for j in self.joints)
+
+    @cached_property
+    def controlled_joints(self) -> tuple[str, ...]:
+        return tuple(n for n in self.joint_names if n not in self.held_joints)
+
+    def pose_deg(self, name: str) -> np.ndarray:
+        """A named stance's joint angles (deg, ``joints`` order): ``zero``, every joint at 0 (the
+        arms held out sideways), or ``bent_knees``, the ready stance (knees bent ``2 READY_BEND``,
+        torso upright, feet flat, arms lowered ``READY_ARMS``)."""
+        if name not in ("zero", "bent_knees"):
+            raise ValueError(f"pose {name!r}: a league robot has zero and bent_knees (its ready stance)")
+        bend, arms = (READY_BEND, READY_ARMS) if name == "bent_knees" else (0.0, 0.0)
+        # both sides (the l/r prefix stripped); the left arm's roll lowers it when negative, the
+        # right's when positive (the mirror map's sign of the roll)
+        targets = {"lj1": -bend, "lj4": 2 * bend, "lj5": -bend, "aj2": -arms}
+        q = np.zeros(len(self.joints))
+        for k, j in enumerate(self.joints):
+            side, rest = j.perceptor[0], j.perceptor[1:]
+            if side in "lr":
+                q[k] = targets.get(rest, 0.0) * (self.mirror[f"l{rest}"][1] if side == "r" else 1.0)
+        return q
+
+    def head_offset(self, q_deg: np.ndarray) -> np.ndarray:
+        """The head's point (``HEAD_SITE``) in the torso's frame, the joints at ``q_deg``
+        (``joints`` order): the head joints turn it, nothing else does."""
+        index = self._joint_index
+        rot, pos = np.eye(3), np.zeros(3)
+        for link in self.head_chain:
+            pos = pos + rot @ np.asarray(link.pos)
+            rot = rot @ _quat_matrix(link.quat)
+            if link.axis is not None:
+                rot = rot @ _axis_matrix(link.axis, math.radians(q_deg[index[link.perceptor]]))
+        return pos + rot @ np.asarray(self.head_point)
+
+    @cached_property
+    def _joint_index(self) -> dict[str, int]:
+        return {j.perceptor: k for k, j in enumerate(self.joints)}
 
     def summary(self) -> str:
         lines = [f"{self.name} of the league's 2026 server ({self.source}): {len(self.joints)} hinges, "
@@ -89,6 +188,19 @@ class LeagueRobotSpec:
             lines.append(f"  {j.perceptor:5} {j.effector:5} {j.mjcf:22} [{lo:7.1f}, {hi:6.1f}] deg  {j.max_torque:5.1f} N m"
                          + (f"  mirror {twin[0]} x{twin[1]:+.0f}" if twin else ""))
         return "\n".join(lines)
+
+
+def _quat_matrix(q: tuple[float, float, float, float]) -> np.ndarray:
+    w, x, y, z = np.asarray(q) / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def _axis_matrix(axis: tuple[float, float, float], angle: float) -> np.ndarray:
+    a = np.asarray(axis) / np.linalg.norm(axis)
+    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
 
 
 def mjcf_path(robot: str) -> Path:
@@ -144,9 +256,25 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
               for m in root.iter("mesh") if m.get("file")}
     bodies: list[str] = []
     visuals: list[Visual] = []
+    sensed = {s.get("joint"): s.get("name").removeprefix("q_") for s in root.find("sensor").findall("jointpos")}
+    head: list = []  # (chain, point) of the body holding HEAD_SITE
 
-    def walk(body: ET.Element) -> None:
+    def walk(body: ET.Element, chain: tuple[Link, ...] = ()) -> None:
         bodies.append(body.get("name"))
+        hinge = body.find("joint")
+        if chain or body is not torso:  # the torso is the frame the chain starts in
+            axis = None
+            if hinge is not None and hinge.get("name") in sensed:
+                attrs = dict(classes.get("main", {}))
+                attrs.update(classes.get(hinge.get("class", "main"), {}))
+                attrs.update(hinge.attrib)
+                axis = _floats(attrs.get("axis"), 3, (0.0, 0.0, 1.0))
+            chain = chain + (Link(_floats(body.get("pos"), 3, (0.0, 0.0, 0.0)),
+                                  _floats(body.get("quat"), 4, (1.0, 0.0, 0.0, 0.0)), axis,
+                                  sensed.get(hinge.get("name")) if axis is not None else None),)
+        for site in body.findall("site"):
+            if site.get("name") == HEAD_SITE:
+                head[:] = [chain, _floats(site.get("pos"), 3, (0.0, 0.0, 0.0))]
         for g in body.findall("geom"):
             if g.get("class") == "visual" and g.get("mesh") in meshes:
                 mesh, scale = meshes[g.get("mesh")]
@@ -161,9 +289,11 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
             attrs.update(j.attrib)
             hinges[j.get("name")] = (attrs, body.get("name"))
         for child in body.findall("body"):
-            walk(child)
+            walk(child, chain)
 
     walk(torso)
+    if not head:
+        raise NaoLabError(f"{path}: no site {HEAD_SITE!r}: the head's height cannot be told")
     effectors = {}
     for a in root.find("actuator"):
         name = a.get("name", "")
@@ -190,4 +320,5 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
         if not math.isclose(abs(sign), 1.0, abs_tol=1e-6):
             raise NaoLabError(f"{path}: {j.mjcf} and {twin.mjcf} are not mirror images (axes {j.axis}, {twin.axis})")
         mirror[j.perceptor] = (twin.perceptor, math.copysign(1.0, sign))
-    return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror, tuple(bodies), tuple(visuals))
+    return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror, tuple(bodies), tuple(visuals),
+                           head[0], head[1])

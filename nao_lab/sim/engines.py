@@ -1,26 +1,50 @@
 """The physics engines, keyed by ``sim.engine``: the one seam a new engine plugs into.
 
 Each entry is the engine's settings dataclass (the ``sim`` group's schema for its presets,
-``conf/sim/<preset>.yaml``) and its ``PhysicsBackend``. A new engine is a new backend module
-(its settings class and its backend), an entry here and its preset files.
+``conf/sim/<preset>.yaml``) and what builds a robot's simulator from them: a NAO engine's
+``PhysicsBackend`` wrapped in the emulated league server (``Simulator``), or the league's 2026
+worlds for its own robots (``LeagueSimulator``). A new engine is a new module (its settings class
+and its backend or simulator), an entry here and its preset files.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 from nao_lab.errors import NaoLabError
+from nao_lab.robot.league_robots import LeagueRobotSpec
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.backend import PhysicsBackend
+from nao_lab.sim.league_settings import LeagueWorldSettings
 from nao_lab.sim.mujoco_backend import MujocoBackend, MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings, Simulator
 
-# engine -> (settings class, backend class)
-ENGINES: dict[str, tuple[type, type]] = {
-    "pybullet": (PybulletSettings, PybulletBackend),
-    "mujoco": (MujocoSettings, MujocoBackend),
+
+def _nao_world(backend: type):
+    def build(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool) -> Simulator:
+        return Simulator(robot, backend(robot, settings, ball=ball), referee, server)
+    build.backend = backend
+    return build
+
+
+def _league_world(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool):
+    from nao_lab.sim.league_sim import LeagueSimulator  # its links start the league's interpreter: only when asked
+
+    return LeagueSimulator(robot, settings, server, ball=ball)
+
+
+# engine -> (settings class, the robots it holds, simulator builder)
+ENGINES: dict[str, tuple[type, type, Any]] = {
+    "pybullet": (PybulletSettings, RobotModel, _nao_world(PybulletBackend)),
+    "mujoco": (MujocoSettings, RobotModel, _nao_world(MujocoBackend)),
+    "league": (LeagueWorldSettings, LeagueRobotSpec, _league_world),
 }
+PRESETS_FOR = {RobotModel: "sim=pybullet, pybullet_fast or mujoco", LeagueRobotSpec: "sim=league_mujoco or league"}
 
 
-def _entry(engine: str) -> tuple[type, type]:
+def _entry(engine: str) -> tuple[type, type, Any]:
     if engine not in ENGINES:
         raise NaoLabError(f"sim.engine={engine!r} is not an engine: choose one of {', '.join(ENGINES)}")
     return ENGINES[engine]
@@ -31,9 +55,27 @@ def settings_class(engine: str) -> type:
     return _entry(engine)[0]
 
 
-def make_backend(robot: RobotModel, settings, ball: bool = False) -> PhysicsBackend:
-    """A world of ``settings.engine`` holding ``robot`` (and the ball)."""
-    cls, backend = _entry(settings.engine)
+def check_robot(robot, settings) -> None:
+    """Refuse, in one line, a robot the engine cannot hold (a T1 on a NAO engine, a NAO on the league's)."""
+    _, holds, _ = _entry(settings.engine)
+    if not isinstance(robot, holds):
+        name = getattr(robot, "name", None) or f"NAO type {robot.type_id}"
+        raise NaoLabError(f"sim.engine={settings.engine} cannot hold {name}: play it on "
+                          f"{PRESETS_FOR[type(robot)]}")
+
+
+def make_simulator(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool = False):
+    """The simulator of ``settings.engine`` holding ``robot`` (and the ball)."""
+    cls, _, build = _entry(settings.engine)
     if not isinstance(settings, cls):
         raise TypeError(f"sim.engine={settings.engine!r} needs {cls.__name__}, not {type(settings).__name__}")
-    return backend(robot, settings, ball=ball)
+    check_robot(robot, settings)
+    return build(robot, settings, referee, server, ball)
+
+
+def make_backend(robot: RobotModel, settings, ball: bool = False) -> PhysicsBackend:
+    """A NAO world of ``settings.engine`` holding ``robot`` (and the ball), without the server around it."""
+    cls, _, build = _entry(settings.engine)
+    if not isinstance(settings, cls) or not hasattr(build, "backend"):
+        raise TypeError(f"sim.engine={settings.engine!r} has no NAO backend for {type(settings).__name__}")
+    return build.backend(robot, settings, ball=ball)

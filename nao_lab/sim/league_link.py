@@ -32,7 +32,7 @@ from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, server_command
 from nao_lab.sim.sexp import parse
 
-AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND = b"A", b"M", b"L", b"P", b"C"  # league_world's tags (it imports rcsssmj)
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET = b"A", b"M", b"L", b"P", b"C", b"R"  # league_world's tags (it imports rcsssmj)
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
@@ -118,6 +118,10 @@ class InProcessLink(_Child):
     def __init__(self, model: str = "T1", team: str = "naolab", unum: int = 1) -> None:
         super().__init__((AGENT, _init(model, team, unum)))
 
+    def reset(self) -> bool:
+        """Nothing (False): rcsssmj's world runs on, as the server's does (``ServerLink.reset``)."""
+        return False
+
     def perceive(self) -> bytes:
         return self._read()
 
@@ -138,6 +142,12 @@ class LeanLink(_Child):
 
     def perceive(self) -> np.ndarray:
         return np.frombuffer(self._read(), dtype=np.float64)
+
+    def reset(self) -> bool:
+        """The world as it was when the robot joined (``LeanLeague.reset``): its first perception
+        is the next ``perceive``."""
+        self._send(RESET, b"")
+        return True
 
     def act(self, command: np.ndarray) -> None:
         self._send(COMMAND, np.ascontiguousarray(command, dtype=np.float64).tobytes())
@@ -240,6 +250,13 @@ class ServerLink:
             time.sleep(self.MONITOR_LEAD)
         self.server.command(command)
         self._placed = True
+
+    def reset(self) -> bool:
+        """Nothing (False): the server's world runs on between trials, as in a game (each trial's placement
+        puts the robot down afresh). A new server would not make trials repeat either: its world
+        steps freely until an agent joins, a number of steps that depends on timing, and MuJoCo's
+        warm start carries that into every later contact (the lean world's ``reset`` is exact)."""
+        return False
 
     @property
     def pids(self) -> list[int]:

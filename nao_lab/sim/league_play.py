@@ -15,13 +15,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from nao_lab.robot.facts import CYCLE  # the one cycle fact: the 2026 server keeps 20 ms (4 steps of world.xml's 5 ms)
-from nao_lab.robot.league_robots import LeagueRobotSpec
+from nao_lab.robot.league_robots import READY_BEND, LeagueRobotSpec
 from nao_lab.sim.league_link import LeanLink, Layout
+from nao_lab.sim.league_settings import LeagueWorldSettings
 
-STAND_GAINS = {"legs": (200.0, 5.0), "rest": (20.0, 1.0)}  # kp N m/rad, kd N m s/rad: at kp 80 the T1 sags and falls
+_GAINS = LeagueWorldSettings()  # conf/sim/league_mujoco.yaml: the gains a stance is held with, as a behaviour's targets
+STAND_GAINS = {"legs": (_GAINS.kp_legs, _GAINS.kd_legs), "rest": (_GAINS.kp_rest, _GAINS.kd_rest)}
 LIMP_GAINS = (5.0, 0.5)  # lying: joints only held against flopping
-READY_BEND = 15.0  # deg: hip pitch -b, knee 2b, ankle pitch -b (torso upright, feet flat)
-READY_ARMS = 75.0  # deg of shoulder roll that lowers the arms (the zero pose holds them out sideways)
 SETTLE = 3.0  # s a stance is held before its height is read
 FIELD_SPOT = (-3.0, 0.0)  # m, where robots are placed: own half, clear of the ball's centre spot
 
@@ -35,17 +35,10 @@ def stance(spec: LeagueRobotSpec, layout: Layout, name: str) -> np.ndarray:
     if name not in ("zero", "ready", "limp"):
         raise ValueError(f"stance {name!r}: zero, ready or limp")
     command = np.zeros((5, len(layout.joints)))
-    bend, arms = (READY_BEND, READY_ARMS) if name == "ready" else (0.0, 0.0)
-    # both sides (the l/r prefix stripped); the left arm's roll lowers it when negative, the right's
-    # when positive (the mirror map's sign of the roll)
-    targets = {"lj1": -bend, "lj4": 2 * bend, "lj5": -bend, "aj2": -arms}
-    for j in spec.joints:
+    q = spec.pose_deg("bent_knees" if name == "ready" else "zero")
+    for k_spec, j in enumerate(spec.joints):
         k = layout.joints.index(f"q_{j.perceptor}")
-        side, rest = j.perceptor[0], j.perceptor[1:]
-        q = targets.get(rest, 0.0) if side in "lr" else 0.0
-        if side == "r":
-            q *= spec.mirror[f"l{rest}"][1]  # a roll turns the other way on the right
-        command[0, k] = q
+        command[0, k] = q[k_spec]
         command[2:4, k] = LIMP_GAINS if name == "limp" else STAND_GAINS["legs" if _is_leg(j.perceptor) else "rest"]
     return command
 

@@ -39,7 +39,7 @@ from rcsssmj.games.soccer.soccer_fields import create_soccer_field
 from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
 from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
 
-AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND = b"A", b"M", b"L", b"P", b"C"  # the tag byte of a frame to the child
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET = b"A", b"M", b"L", b"P", b"C", b"R"  # the tag byte of a frame to the child
 
 
 @dataclass(frozen=True)
@@ -149,6 +149,19 @@ class LeanLeague:
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
+        # the world as it stands now, restored by ``reset``: every trial starts in a world as fresh
+        # as a new server's (MuJoCo's warm starts and the gains a command left would carry one
+        # trial's history into the next)
+        self._fresh = mujoco.MjData(self.model)
+        mujoco.mj_copyData(self._fresh, self.model, self.data)
+        self._gains = (self.model.actuator_gainprm.copy(), self.model.actuator_biasprm.copy())
+
+    def reset(self):
+        """Back to the world as it was when the robot joined; its first perception again."""
+        mujoco.mj_copyData(self.data, self.model, self._fresh)
+        self.model.actuator_gainprm[:], self.model.actuator_biasprm[:] = self._gains
+        self.pending = []
+        return self.first
 
     def cycle(self, command):
         """One cycle of the server's loop: this cycle's perception (before the step), then the
@@ -251,6 +264,8 @@ def serve(inp=None, out=None) -> None:
                     lean.pending.append(msg)
                 elif tag == COMMAND:
                     send(lean.cycle(np.frombuffer(msg, dtype=np.float64).reshape(5, n)).tobytes())
+                elif tag == RESET:
+                    send(lean.reset().tobytes())
                 else:
                     raise ValueError(f"frame {tag!r} to a lean world")
         world = InProcessLeague()

@@ -22,6 +22,7 @@ from enum import StrEnum
 import numpy as np
 
 from nao_lab.robot import facts as F
+from nao_lab.robot.league_robots import LeagueRobotSpec
 from nao_lab.robot.model import RobotModel
 
 # FC Portugal poses: {fcp index: degrees in FCP's sign convention}; unlisted joints are 0.
@@ -60,7 +61,11 @@ def fcp_to_raw(robot: RobotModel, fcp_deg: dict[int, float]) -> np.ndarray:
     return q
 
 
-def named_joint_angles(robot: RobotModel, name: str) -> np.ndarray:
+def named_joint_angles(robot: RobotModel | LeagueRobotSpec, name: str) -> np.ndarray:
+    """The named joint set's angles (rad, the robot's joint order); a league 2026 robot has its own
+    zero and bent_knees (its ready stance: ``LeagueRobotSpec.pose_deg``)."""
+    if isinstance(robot, LeagueRobotSpec):
+        return np.radians(robot.pose_deg(str(name)))
     if name not in FCP_POSES:
         raise ValueError(f"unknown pose {name!r}: choose one of {', '.join(FCP_POSES)}")
     return fcp_to_raw(robot, FCP_POSES[name])
@@ -111,6 +116,22 @@ START_POSES: dict[str, StartPose] = {
 
 
 assert set(START_POSES) == {p.value for p in StartPoseName}
+
+
+# a league 2026 robot's starts, the monitor's placements (nao_lab.sim.league_play.placement): the pose
+# -> (the side it is laid on, None: on its feet; the stance held while it settles)
+LEAGUE_STARTS: dict[str, tuple[str | None, str]] = {
+    "standing_zero": (None, "zero"), "standing_bent_knees": (None, "ready"),
+    "lying_face_up": ("back", "limp"), "fall_back": ("back", "limp"),
+    "lying_face_down": ("front", "limp"), "fall_forward": ("front", "limp")}
+
+
+def check_start(robot, name: str, key: str = "env.start_pose") -> None:
+    """Refuse (``ValueError``, naming ``key``) a start pose the robot cannot start from."""
+    start_pose(name)
+    if isinstance(robot, LeagueRobotSpec) and name not in LEAGUE_STARTS:
+        raise ValueError(f"{key}: {robot.name} cannot start from {name} (the league's monitor places it: "
+                         f"{', '.join(LEAGUE_STARTS)})")
 
 
 def start_pose(name: str) -> StartPose:

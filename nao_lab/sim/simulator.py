@@ -56,6 +56,19 @@ class ServerSettings:
         check_bounds(self, "server")  # finite first: a NaN is no noise level
 
 
+def sensor_noise(s: ServerSettings, rng: np.random.Generator, q: np.ndarray, gyro: np.ndarray,
+                 acc: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The server settings' Gaussian noise on the joint angles, the gyro and the accelerometer,
+    drawn in that order (a league robot's simulator draws the same)."""
+    if s.noise_joint > 0:
+        q = q + rng.normal(0.0, s.noise_joint, q.shape)
+    if s.noise_gyro > 0:
+        gyro = gyro + rng.normal(0.0, s.noise_gyro, 3)
+    if s.noise_acc > 0:
+        acc = acc + rng.normal(0.0, s.noise_acc, 3)
+    return q, gyro, acc
+
+
 @dataclass
 class Perception:
     """What the robot senses in one cycle (league units), plus the ground truth tasks need."""
@@ -186,6 +199,11 @@ class Simulator:
         return self.backend.roll_ball(stop_speed, max_cycles, each)
 
     @property
+    def standing_head_height(self) -> float:
+        """m: the head height standing that a get-up is judged against (``task.standing_height: null``)."""
+        return F.STANDING_HEAD_HEIGHT
+
+    @property
     def in_flight_deg(self) -> np.ndarray:
         """Degrees each joint will still move under the commands sent but not yet realised."""
         return self.delay.in_flight * self.cycle * _DEG
@@ -290,12 +308,7 @@ class Simulator:
 
         s = self.server
         if rng is not None:
-            if s.noise_joint > 0:
-                q = q + rng.normal(0.0, s.noise_joint, q.shape)
-            if s.noise_gyro > 0:
-                gyro = gyro + rng.normal(0.0, s.noise_gyro, 3)
-            if s.noise_acc > 0:
-                acc = acc + rng.normal(0.0, s.noise_acc, 3)
+            q, gyro, acc = sensor_noise(s, rng, q, gyro, acc)
             if s.noise_frp > 0:  # drawn now, so the random stream does not depend on who reads what
                 frp = {k: (pt, f + rng.normal(0.0, s.noise_frp, 3)) for k, (pt, f) in frp().items()}
         # NaN anywhere in the state reaches the fastest-body speed (and NaN <= x is False);

@@ -15,7 +15,7 @@ from typing import Any
 from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape
 from nao_lab.envs.nao_env import NaoEnv
 from nao_lab.robot.facts import CYCLE
-from nao_lab.robot.model import build_robot
+from nao_lab.robot import robot_of
 from nao_lab.tasks import getup, kick
 from nao_lab.tasks.kind import Figure, TaskKind
 
@@ -79,7 +79,7 @@ def slot_env(spec) -> NaoEnv:
     """The environment a slot behaviour is played in for ``spec`` (a world spec): the task's
     episode, every joint driven (head included), ending itself. What a slot behaviour cannot play
     (a per-step reward, a side drawn per episode) is a ``ValueError``."""
-    robot = build_robot(spec.robot_type)
+    robot = robot_of(spec.robot_type)
     check(spec.task, spec.reward, robot)
     return make_env(spec.task, reward=spec.reward, robot=robot, sim=spec.sim,
                     referee=spec.referee, server=spec.server, action_mode="targets_all", truncate=False)
@@ -94,7 +94,7 @@ def policy_env(spec, observe_action: bool = False) -> NaoEnv:
     """The environment a policy acts in for ``spec`` (a world spec: robot type, engine, referee,
     server, task, reward): the task's episode, truncated at its timeout. What a policy cannot play
     (a reward that gates on slots) is a ``ValueError``."""
-    robot = build_robot(spec.robot_type)
+    robot = robot_of(spec.robot_type)
     check(spec.task, spec.reward, robot, neural=True)
     return make_env(spec.task, reward=spec.reward, robot=robot, sim=spec.sim,
                     referee=spec.referee, server=spec.server, action_mode="targets", observe_action=observe_action)

@@ -19,7 +19,7 @@ import math
 from dataclasses import dataclass, replace
 from enum import StrEnum
 from pathlib import Path
-from typing import ClassVar
+from typing import ClassVar, Optional
 
 import numpy as np
 
@@ -29,8 +29,9 @@ from nao_lab.rewards.getup import (PER_STEP, GetUpReward, GetUpRewardSettings, G
                                    upright)
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.plots import pyplot, save
+from nao_lab.robot.facts import STANDING_HEAD_HEIGHT
 from nao_lab.settings import CONF, choices, coerce_fields, defaults_from, within
-from nao_lab.sim.poses import Pose, StartPoseName, named_joint_angles
+from nao_lab.sim.poses import Pose, StartPoseName, check_start, named_joint_angles
 from nao_lab.stats import wilson_interval
 from nao_lab.tasks.kind import Figure, Motion, TaskKind
 
@@ -63,7 +64,7 @@ class GetUpSettings:
     fall: Fall = CONF
     start: Start = CONF
     timeout: float = within(CONF, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
-    standing_height: float = CONF  # m, head standing
+    standing_height: Optional[float] = CONF  # m, head standing (None: the robot's, its simulator's standing_head_height)
     stand_tolerance: float = CONF  # m below standing_height that still counts as standing
     stand_hold: float = within(CONF, 0.0, 600.0)  # s of standing (head high, torso upright) to count as a stable stand
     after_pose: Pose = CONF  # pose held once the behaviour is over
@@ -90,13 +91,19 @@ class GetUpSettings:
                     "near_foul_depth", "near_foul_penalty", "sway_penalty"):
             if not getattr(self, key) >= 0:
                 raise ValueError(f"task.{key}={getattr(self, key)} must be >= 0")
-        if not self.standing_height > 0:
+        if self.standing_height is not None and not self.standing_height > 0:
             raise ValueError(f"task.standing_height={self.standing_height} must be > 0 m")
         bad = [str(x) for x in self.extra_starts if str(x) not in StartPoseName.__members__]
         if bad:
             raise ValueError(f"task.extra_starts: {bad[0]!r} is no start pose: choose from {choices(StartPoseName)}")
         if not 0 <= self.extra_share <= 1:
             raise ValueError(f"task.extra_share={self.extra_share} must be within [0, 1]")
+
+    @property
+    def standing(self) -> float:
+        """m: the head height a stand is judged against: ``standing_height``, or where it is None
+        (the robot's own) and no world has said it yet, a NAO's (``robot/facts.py``)."""
+        return self.standing_height if self.standing_height is not None else STANDING_HEAD_HEIGHT
 
     @property
     def start_pose(self) -> str:
@@ -181,7 +188,7 @@ class StandJudge:
 
     def __init__(self, s: GetUpSettings, cycle: float) -> None:
         self.cycle = cycle
-        self.threshold = s.standing_height - s.stand_tolerance
+        self.threshold = s.standing - s.stand_tolerance
         self.stand_cycles = max(1, round(s.stand_hold / cycle))
         self.still_cycles = round(s.still_time / cycle)
         self.reset()
@@ -227,7 +234,7 @@ def score(trace: GetUpTrace, s: GetUpSettings, r: GetUpRewardSettings) -> tuple[
     signal for the search once most trials succeed."""
     if s.time_floor > 0 and trace.dt < s.time_floor:
         trace = replace(trace, dt=s.time_floor)
-    reward = r.score(trace, standing=s.standing_height, tolerance=s.stand_tolerance, limit=s.timeout)
+    reward = r.score(trace, standing=s.standing, tolerance=s.stand_tolerance, limit=s.timeout)
     fitness = reward
     for term in penalties(trace, s).values():  # in order, one at a time: the same float as written out
         fitness += term
@@ -354,6 +361,8 @@ class GetUpEpisode:
 
     def on_reset(self, env: NaoEnv, p) -> None:
         self.env = env
+        if self.settings.standing_height is None:  # the robot's own: the world knows it once it has started
+            self.settings = replace(self.settings, standing_height=env.sim.standing_head_height)
         if self.judge is None:
             self.judge = StandJudge(self.settings, env.sim.cycle)
         self.judge.reset()
@@ -388,7 +397,7 @@ class GetUpEpisode:
         self._done = stood or stuck or timed_out
         terms: dict[str, float] = {}
         if r.per_step:
-            terms[r.name.value] = r.step(h, self._h_best, judge.standing, s.standing_height)
+            terms[r.name.value] = r.step(h, self._h_best, judge.standing, s.standing)
         self._h_best = max(self._h_best, h)
         if r.upright_weight > 0:
             terms["upright"] = r.upright_weight * upright(cos_tilt)
@@ -397,7 +406,7 @@ class GetUpEpisode:
         if p.fouls:
             terms["fouls"] = -s.foul_penalty * len(p.fouls)
         if stood and r.per_step and r.stand_to_timeout:
-            terms["stand_to_timeout"] = r.rest_of_stand(self._limit - self._k, s.standing_height)
+            terms["stand_to_timeout"] = r.rest_of_stand(self._limit - self._k, s.standing)
         if self._done or truncating or failed:
             self.outcome = self._finish(failed)
             if not r.per_step:
@@ -469,6 +478,9 @@ def check(settings: GetUpSettings, reward, robot, neural: bool = False) -> None:
     if reward is not None:  # None: the episode's default, eq. 5.7
         check_reward(reward, neural)
     check_settings(settings, neural)
+    for pose in settings.start_poses:  # the robot can start there (a league robot: the monitor's placements)
+        check_start(robot, pose, "task.start")
+    named_joint_angles(robot, settings.after_pose)  # and hold this pose after
 
 
 def failed() -> GetUpOutcome:

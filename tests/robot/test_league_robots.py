@@ -19,7 +19,7 @@ def test_each_hinge_has_its_protocol_names_range_and_torque(robot, hinges, mass)
     for j in r.joints:
         assert j.effector == j.perceptor[:-2] + "e" + j.perceptor[-1]  # the protocol's j -> e (llj4 -> lle4)
         assert j.range_rad[0] < j.range_rad[1] and j.max_torque > 0 and math.isclose(sum(a * a for a in j.axis), 1.0)
-    knee = r.joint("llj4")
+    knee = r.joint["llj4"]
     assert knee.mjcf == "Left_Knee_Pitch" and knee.range_rad[0] == 0.0 and knee.max_torque >= 40  # the XL/XXL class
 
 
@@ -30,8 +30,8 @@ def test_the_mirror_map_pairs_left_and_right_and_its_signs_match_the_ranges(robo
     assert sides == {j.perceptor for j in r.joints if j.perceptor[0] in "lr"} and len(sides) == 20
     for name, (twin, sign) in r.mirror.items():
         assert r.mirror[twin] == (name, sign)
-        lo, hi = r.joint(name).range_rad
-        assert sorted((sign * lo, sign * hi)) == pytest.approx(list(r.joint(twin).range_rad))
+        lo, hi = r.joint[name].range_rad
+        assert sorted((sign * lo, sign * hi)) == pytest.approx(list(r.joint[twin].range_rad))
     assert r.mirror["llj2"][1] == -1 and r.mirror["llj3"][1] == -1 and r.mirror["llj4"][1] == 1  # roll, yaw, pitch
 
 

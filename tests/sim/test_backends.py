@@ -16,6 +16,7 @@ from nao_lab.config import preset
 from nao_lab.robot import build_robot
 from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import axis_angle
+from nao_lab.robot.model import RobotModel
 from nao_lab.sim import mujoco_backend as MB
 from nao_lab.sim.backend import StartState
 from nao_lab.sim.engines import ENGINES, make_backend
@@ -24,7 +25,8 @@ from nao_lab.sim.simulator import ServerSettings, Simulator
 from tests.conftest import shared_file
 
 PRESETS = {"pybullet": "pybullet", "mujoco": "mujoco"}  # engine -> its preset in conf/sim
-assert set(PRESETS) == set(ENGINES), "every engine is in the suite"
+# every NAO engine is in the suite (the league's is the league's own: tests/sim/test_league_*.py)
+assert set(PRESETS) == {e for e, (_, holds, _) in ENGINES.items() if holds is RobotModel}, "every engine is in the suite"
 
 
 @pytest.fixture(params=sorted(PRESETS))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from nao_lab.robot import league_robots
 from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import LeanLink
@@ -29,10 +30,10 @@ def test_the_ready_stance_bends_the_knees_and_lying_on_the_back_faces_up():
     with LeanLink("T1") as link:
         ready = league_play.stance(spec, link.layout, "ready")
         knee = link.layout.joints.index("q_rlj4")
-        assert ready[0, knee] == 2 * league_play.READY_BEND and ready[2, knee] == league_play.STAND_GAINS["legs"][0]
+        assert ready[0, knee] == 2 * league_robots.READY_BEND and ready[2, knee] == league_play.STAND_GAINS["legs"][0]
         # the arms lowered: the left shoulder's roll negative, the right's positive (the zero pose holds them out)
         left, right = (ready[0, link.layout.joints.index(f"q_{side}aj2")] for side in "lr")
-        assert left == -league_play.READY_ARMS and right == league_play.READY_ARMS
+        assert left == -league_robots.READY_ARMS and right == league_robots.READY_ARMS
         league_play.hold(link, league_play.placement(spec, "back"), league_play.stance(spec, link.layout, "limp"), 2.0)
         w, x, y, z = link.perceive()[link.layout.slices["quat"]]
     # the torso's x axis (its chest) in the world: up when it lies on its back
@@ -56,13 +57,6 @@ def test_mode_check_summarises_a_league_robot_and_plays_it(tmp_path, robot, heig
     assert "hinges" in text and "stands at" in text and "fallen below" in text
     final = float(text.split("torso height ")[1].split()[0])
     assert final > height  # the ready stance held
-
-
-def test_a_league_robot_in_a_nao_mode_is_one_line(tmp_path):
-    out = cli_run([f"hydra.run.dir={tmp_path}", "robot=t1", "mode=evaluate",
-                   "behaviour.file=experiments/getup/best_getup_a.xml"])
-    assert out.returncode == 2 and "play only mode=check so far" in out.stdout + out.stderr
-    assert "Traceback" not in out.stderr
 
 
 def test_mode_check_records_the_t1_with_its_meshes_for_rerun(tmp_path):

@@ -1,0 +1,189 @@
+"""A league 2026 robot (T1, K1) as the simulator every task drives: the league's engine.
+
+``LeagueSimulator`` has ``Simulator``'s face (``reset(pose, rng)``, ``step_targets(q, rng)``,
+``last``, ``cycle``) over one of the league's worlds (``nao_lab.sim.league_link``): ``lean``, the
+server's physics in the league's own interpreter without its text; ``in_process``, rcsssmj's own
+loop; ``server``, a real ``rcssservermj`` started for it. So the get-up's one definition
+(``nao_lab.tasks.getup``) plays a T1 as it plays a NAO, and the league's server judges it.
+
+What differs from the NAO's emulated server, and why:
+
+- A command is the server's PD law, ``tau = kp (q* - q) + kd (0 - dq)``, per joint: each cycle's
+  targets with the gains of ``LeagueWorldSettings`` (the legs', the rest's), recorded in every
+  behaviour file made with them. There is no speed cap, so nothing is in flight.
+- Starts are the monitor's placements (``league_play.placement``): standing in a stance, or
+  lying on the back or front, dropped from 30 cm and held limp ``settle`` s: the fall a get-up
+  starts from. Beam noise (``server.beam_noise_*``) moves and turns the placement.
+- The perception is the server's (deg, deg/s, its frame), with the server settings' Gaussian
+  joint, gyro and accelerometer noise; the head's point is the torso's pose and the head
+  joints' angles through the MJCF's chain (``LeagueRobotSpec.head_offset``), so every world
+  gives the same number. The ground is touched unless the accelerometer reads free fall (the
+  server reports no contacts: the same rule on every world).
+- The server's referee judges no self-collision in 0.2.1: no fouls are reported here either.
+"""
+
+from __future__ import annotations
+
+import math
+import numpy as np
+
+from nao_lab.errors import NaoLabError
+from nao_lab.robot.facts import CYCLE
+from nao_lab.robot.league_robots import LeagueRobotSpec
+from nao_lab.sim import league_play
+from nao_lab.sim.league_link import InProcessLink, Layout, LeanLink, ServerLink
+from nao_lab.sim.poses import LEAGUE_STARTS
+from nao_lab.sim.league_settings import LeagueWorld, LeagueWorldSettings
+from nao_lab.sim.simulator import Perception, ServerSettings, sensor_noise
+
+FREE_FALL = 2.0  # m/s^2: a specific force below this is a robot in the air (1 g at rest, ~0 falling)
+STAND_SETTLE = 2.0  # s the ready stance is held, once per world, to read the standing head height
+
+
+LINKS = {LeagueWorld.lean: LeanLink, LeagueWorld.in_process: InProcessLink, LeagueWorld.server: ServerLink}
+
+
+class _Raw:
+    """What tasks read of a league perception beyond the sensors (``Perception.raw``)."""
+
+    def __init__(self, torso_rot: np.ndarray, touching: bool) -> None:
+        self.torso_rot, self._touching = torso_rot, touching
+        self.ball_vel = None
+
+    def touching(self) -> bool:
+        return self._touching
+
+
+def _rotation(w: float, x: float, y: float, z: float) -> np.ndarray:
+    n = math.sqrt(w * w + x * x + y * y + z * z) or 1.0
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+class LeagueSimulator:
+    """One league robot in one league world (started on the first reset, kept across episodes)."""
+
+    def __init__(self, robot: LeagueRobotSpec, settings: LeagueWorldSettings, server: ServerSettings,
+                 ball: bool = False) -> None:
+        if ball:
+            raise NaoLabError("the kicks on the league's 2026 robots are not built yet: task=getup plays them")
+        self.robot, self.settings, self.server = robot, settings, server
+        self.cycle = CYCLE
+        self.layout = Layout.of(robot)
+        self._text = settings.world != LeagueWorld.lean
+        n = len(robot.joints)
+        self._command = np.zeros((5, n))  # q deg, dq, kp, kd, tau: the layout's order is the robot's
+        legs = np.array([j.perceptor[1] == "l" for j in robot.joints])
+        self._command[2] = np.where(legs, settings.kp_legs, settings.kp_rest)
+        self._command[3] = np.where(legs, settings.kd_legs, settings.kd_rest)
+        self._lo = np.array([j.range_deg[0] for j in robot.joints])
+        self._hi = np.array([j.range_deg[1] for j in robot.joints])
+        self._stances = {name: league_play.stance(robot, self.layout, name) for name in ("zero", "ready", "limp")}
+        s = self.layout.slices
+        self._ball = s["ball"].start
+        self._s = (s["time"].start, s["q"], s["qd"], s["gyro"], s["acc"], s["quat"], s["pos"])
+        self.link = None
+        self.last: Perception | None = None
+        self.time, self._cycles = 0.0, 0
+        self.standing_head_height: float | None = None  # m, the ready stance's (read when the world starts)
+
+    # -- the world ----------------------------------------------------------------------
+    def _perceive(self) -> np.ndarray:
+        got = self.link.perceive()
+        return self.layout.perception(got) if self._text else got
+
+    def _act(self, command: np.ndarray) -> None:
+        self.link.act(self.layout.commands(command) if self._text else command)
+
+    def _start(self) -> None:
+        self.link = LINKS[self.settings.world](self.robot.name)
+        self._perceive()
+        # the standing head height a get-up is judged against (task.standing_height: null)
+        self.link.monitor(league_play.placement(self.robot))
+        vec = None
+        for _ in range(round(STAND_SETTLE / CYCLE)):
+            self._act(self._stances["ready"])
+            vec = self._perceive()
+        self.standing_head_height = float(self._perception(vec, None).head_pos[2])
+
+    def _fresh(self) -> None:
+        """The lean world as new, so a trial does not depend on the ones before it (a search's
+        fitness repeats); the server's world runs on (``ServerLink.reset``)."""
+        if self.link is None:
+            self._start()  # which plays the stand: the world is no longer fresh
+        if self.link.reset():  # the lean world restored (its first perception follows); the others run on
+            self._perceive()
+
+    # -- episodes -----------------------------------------------------------------------
+    def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
+        if pose not in LEAGUE_STARTS:
+            raise NaoLabError(f"start pose {pose!r}: a league robot starts from {', '.join(LEAGUE_STARTS)}")
+        self._fresh()
+        lying, stance = LEAGUE_STARTS[pose]
+        s = self.server
+        dx = dy = yaw = 0.0
+        if rng is not None and s.beam_noise_xy > 0:
+            dx, dy = (float(v) for v in rng.normal(0.0, s.beam_noise_xy, 2))
+        if rng is not None and s.beam_noise_angle > 0:
+            yaw = math.radians(float(rng.normal(0.0, s.beam_noise_angle)))
+        self.link.monitor(league_play.placement(self.robot, lying, offset=(dx, dy, yaw)))
+        hold = self._stances[stance]
+        vec = None
+        for _ in range(max(2, round(self.settings.settle / CYCLE))):  # the placement shows after 2 cycles
+            self._act(hold)
+            vec = self._perceive()
+        self.time, self._cycles = 0.0, 0
+        self.last = self._perception(vec, rng)
+        return self.last
+
+    def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
+        """One cycle holding target angles (rad, the robot's joint order) by the PD gains."""
+        command = self._command.copy()
+        command[0] = np.minimum(np.maximum(np.degrees(target), self._lo), self._hi)
+        self._act(command)
+        vec = self._perceive()
+        self._cycles += 1
+        self.time = self._cycles * CYCLE
+        self.last = self._perception(vec, rng)
+        return self.last
+
+    def step(self, speeds, rng=None) -> Perception:
+        raise NaoLabError("a league robot takes joint targets (the server's PD law), not speeds: "
+                          "env action_mode=targets or targets_all")
+
+    @property
+    def in_flight_deg(self) -> np.ndarray:
+        """Nothing is in flight: the server's PD law takes each cycle's targets as they come."""
+        return np.zeros(len(self.robot.joints))
+
+    @property
+    def deepest_penetration(self) -> float:
+        return 0.0  # self-collision is not judged (see the module's docstring)
+
+    def refresh(self) -> Perception:
+        return self.last
+
+    def close(self) -> None:
+        if self.link is not None:
+            self.link.close()
+            self.link = None
+
+    # -- sensing ------------------------------------------------------------------------
+    def _perception(self, vec: np.ndarray, rng: np.random.Generator | None) -> Perception:
+        _, sq, sqd, sg, sa, squat, spos = self._s
+        q, qd = vec[sq].copy(), vec[sqd].copy()
+        gyro, acc = vec[sg].copy(), vec[sa].copy()
+        w, x, y, z = vec[squat]
+        pos = vec[spos].copy()
+        rot = _rotation(w, x, y, z)
+        head = pos + rot @ self.robot.head_offset(q)
+        # the ball's slot is the lean world's truth, absent from the server's text (NaN there)
+        failed = not (np.isfinite(vec[: self._ball]).all() and np.abs(pos).max() < 1e3)
+        touching = bool(np.linalg.norm(acc) >= FREE_FALL)
+        if rng is not None:
+            q, gyro, acc = sensor_noise(self.server, rng, q, gyro, acc)
+        return Perception(time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, head_pos=head, torso_pos=pos,
+                          torso_quat=np.array([x, y, z, w]), ball_pos=None,
+                          frozen=np.zeros(len(q), bool), sim_failed=bool(failed), raw=_Raw(rot, touching))

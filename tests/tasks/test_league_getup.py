@@ -1,0 +1,166 @@
+"""The get-up's one definition on a league 2026 robot: the T1 through the same task, encoding,
+CMA-ES run and evaluation as a NAO, on the league's world and judged by the league's server."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.optimisers.encoding import SlotEncoding
+from nao_lab.optimisers.evaluator import EvalJob, ProcessEvaluator, SerialEvaluator, WorldSpec
+from nao_lab.robot import robot_of
+from nao_lab.sim.league_settings import LeagueWorldSettings
+from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simulator import ServerSettings
+from nao_lab.tasks.getup import GetUpSettings
+from tests.conftest import ROOT, cli_run, needs_league_server
+
+pytestmark = needs_league_server
+
+T1 = robot_of("T1")
+
+
+def test_the_head_is_where_the_mjcf_puts_it_and_turns_with_the_neck():
+    q = np.zeros(len(T1.joints))
+    # torso -> H1 (0.0625, 0, 0.243) -> H2 (0, 0, 0.06185) -> head-vismarker (0.01, 0, 0.11)
+    assert T1.head_offset(q) == pytest.approx([0.0725, 0.0, 0.41485])
+    q[T1.joint_names.index("hj2")] = 90.0  # the head pitched 90 deg about y: the marker's (0.01, 0, 0.11) -> (0.11, 0, -0.01)
+    assert T1.head_offset(q) == pytest.approx([0.0625 + 0.11, 0.0, 0.243 + 0.06185 - 0.01])
+    q[T1.joint_names.index("hj1")] = 90.0  # then turned 90 deg left about z: forward becomes left
+    assert T1.head_offset(q) == pytest.approx([0.0625, 0.11, 0.243 + 0.06185 - 0.01])
+
+
+def test_the_t1_encodes_its_left_joints_and_mirrors_them():
+    enc = SlotEncoding(T1, slots=2, symmetric=True)
+    left = [j for j in T1.controlled_joints if j[0] == "l"]
+    assert enc.dimension == 2 * (len(left) + 1) == 22  # 4 arm and 6 leg joints, and the delta
+    b = enc.decode(np.full(enc.dimension, 0.8))
+    for joint in left:
+        twin, sign = T1.mirror[joint]
+        assert b.slots[0].targets[twin] == pytest.approx(sign * b.slots[0].targets[joint])
+    assert "hj1" not in b.slots[0].targets and "tj1" not in b.slots[0].targets  # the head is held, the waist kept
+
+
+def test_a_t1_behaviour_names_its_joints_in_the_file_and_fc_portugals_format_is_refused(tmp_path):
+    b = SlotBehaviour((Slot(0.3, {"llj4": 40.0, "rlj4": 40.0}),), recorded={"robot.model": "T1"})
+    text = xml_io.dumps(b, T1)
+    assert '<move id="llj4" angle="40.0"/>' in text
+    assert xml_io.loads(text, T1).slots == b.slots
+    with pytest.raises(xml_io.BehaviourFileError, match="numeric format is the NAO's"):
+        xml_io.dumps(b, T1, "fcp")
+    fcp = '<behavior description="x" auto_head="1"><slot delta="0.2"><move id="6" angle="10"/></slot></behavior>'
+    with pytest.raises(xml_io.BehaviourFileError, match="numeric format is the NAO's"):
+        xml_io.loads(fcp, T1)
+
+
+SPEC = WorldSpec("T1", LeagueWorldSettings(), RefereeSettings(), ServerSettings(beam_noise_xy=0.01, beam_noise_angle=2.0,
+                                                                                noise_joint=0.2),
+                 GetUpSettings(fall="back", timeout=3.0, stand_tolerance=0.05, after_pose="bent_knees"))
+SIT_UP = SlotBehaviour((Slot(0.4, {"llj1": -80.0, "rlj1": -80.0, "llj4": 100.0, "rlj4": 100.0}),
+                        Slot(0.4, {"laj1": -60.0, "raj1": -60.0})))
+
+
+def test_a_trial_does_not_depend_on_the_trials_before_it():
+    jobs = [EvalJob(SIT_UP, seed) for seed in (5, 6, 5, 7)]
+    serial = SerialEvaluator(SPEC)
+    try:
+        alone = serial.evaluate(jobs)
+    finally:
+        serial.close()
+    assert alone[0] == alone[2]  # the same seed later in the same world: the same trial
+    assert alone[0] != alone[1]  # and the noise does differ between seeds
+    pool = ProcessEvaluator(SPEC, 2)
+    try:
+        spread = pool.evaluate(jobs[::-1])[::-1]  # other workers, another order
+    finally:
+        pool.close()
+    assert spread == alone
+    assert all(math.isfinite(o.fitness) and not o.sim_failed for o in alone)
+    # the T1 lying on its back: its head starts far below the stand it is judged against (~1 m)
+    assert all(o.final_height < 0.9 for o in alone)
+
+
+def test_the_league_server_starts_a_trial_where_the_lean_world_does():
+    """A trial on rcssservermj (sim=league) and on the lean world: the same placement, settle and
+    first second of slots, to the sensors' rounding. (Later they drift apart: the server's world
+    steps freely until the agent joins, and MuJoCo's warm start carries that into every contact.)"""
+    import numpy as np
+
+    from nao_lab.sim.league_sim import LeagueSimulator
+
+    seen = {}
+    for world in ("lean", "server"):
+        sim = LeagueSimulator(T1, LeagueWorldSettings(world=world), SPEC.server)
+        try:
+            p = sim.reset("fall_back", np.random.default_rng(3))
+            heights = [p.head_pos[2]]
+            targets = np.radians(T1.pose_deg("bent_knees"))
+            for _ in range(50):
+                heights.append(sim.step_targets(targets).head_pos[2])
+            seen[world] = (p.q, p.torso_pos, np.array(heights), sim.standing_head_height)
+        finally:
+            sim.close()
+    (q, pos, h, stand), (q2, pos2, h2, stand2) = seen["lean"], seen["server"]
+    assert np.abs(q - q2).max() <= 0.011 and np.abs(pos - pos2).max() <= 0.0011  # deg, m: one rounding step
+    assert np.abs(h - h2).max() < 0.002 and stand == pytest.approx(stand2, abs=0.002)
+    assert 0.9 < stand < 1.1 and h[0] < 0.3  # the T1's head: about 1 m up standing, near the ground lying
+
+
+TINY = ["optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2", "optimiser.workers=1",
+        "task.timeout=2.0", "task.still_time=0.3"]
+
+
+def test_a_t1_get_up_is_searched_written_and_judged_on_the_server(tmp_path):
+    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", "task=getup", "optimiser=cma", *TINY])
+    assert run.returncode == 0, run.stderr[-3000:]
+    result = tmp_path / "run" / "result.xml"
+    recorded = xml_io.recorded(result)
+    assert recorded["robot.model"] == "T1" and recorded["sim.engine"] == "league" and recorded["sim.kp_legs"] == "200.0"
+    assert not (tmp_path / "run" / "result_fcp.xml").exists()  # FC Portugal's format: a NAO's only
+    judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", "sim=league",
+                      f"behaviour.file={result}", "evaluate.trials=2", "evaluate.workers=1", "task.timeout=2.0"])
+    assert judged.returncode == 0, judged.stderr[-3000:]
+    figures = json.loads((tmp_path / "judged" / "evaluation.json").read_text())
+    assert figures["trials"] == 2 and figures["played_with"]["sim.kp_legs"] == "200.0"
+
+
+@pytest.mark.parametrize("args, words", [
+    (["robot=t1", "sim=pybullet"], "sim.engine=pybullet cannot hold T1: play it on sim=league_mujoco or league"),
+    (["robot=nao0", "sim=league"], "sim.engine=league cannot hold NAO type 0"),
+    (["robot=t1", "mode=evaluate", f"behaviour.file={ROOT / 'experiments/getup/best_getup_a.xml'}"],
+     "was made for robot.type_id=0 (this run has robot.model=T1): add robot=nao0"),
+    (["robot=t1", "task.start=fall_zero"], "T1 cannot start from fall_back_zero"),
+    (["robot=t1", "task.after_pose=squat"], "a league robot has zero and bent_knees"),
+])
+def test_what_a_league_robot_cannot_play_is_one_line(tmp_path, args, words):
+    out = cli_run([f"hydra.run.dir={tmp_path}", *args, "optimiser.max_generations=1"])
+    assert out.returncode == 2, out.stderr[-2000:]
+    text = out.stdout + out.stderr
+    errors = [ln for ln in text.splitlines() if "[ERROR]" in ln]
+    assert len(errors) == 1 and words in errors[0], text
+    assert "Traceback" not in text
+
+
+def test_a_server_that_dies_is_one_line_and_its_trial_runs_again_on_a_new_one(caplog):
+    import os
+    import signal
+
+    spec = WorldSpec("T1", LeagueWorldSettings(world="server"), SPEC.referee, SPEC.server,
+                     GetUpSettings(fall="back", timeout=0.6, stand_tolerance=0.05, after_pose="bent_knees"))
+    ev = SerialEvaluator(spec)
+    try:
+        first = ev.evaluate([EvalJob(SIT_UP, 1)])[0]
+        dead = ev.task.env.sim.link.pids[0]
+        os.kill(dead, signal.SIGKILL)
+        again = ev.evaluate([EvalJob(SIT_UP, 1)])[0]
+        assert ev.task.env.sim.link.pids[0] != dead
+    finally:
+        ev.close()
+    assert math.isfinite(again.fitness) and not again.sim_failed and again.cycles == first.cycles
+    died = [r.getMessage() for r in caplog.records if "stopped answering" in r.getMessage()]
+    assert len(died) == 1 and "a new world, the trial (seed 1) again" in died[0]
