@@ -164,3 +164,42 @@ def test_a_server_that_dies_is_one_line_and_its_trial_runs_again_on_a_new_one(ca
     assert math.isfinite(again.fitness) and not again.sim_failed and again.cycles == first.cycles
     died = [r.getMessage() for r in caplog.records if "stopped answering" in r.getMessage()]
     assert len(died) == 1 and "a new world, the trial (seed 1) again" in died[0]
+
+
+def test_a_run_on_the_server_killed_outright_leaves_no_server_behind(tmp_path):
+    """kill -9 of a mode=evaluate sim=league run whose two workers each play on a server of their own."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import psutil
+
+    proc = subprocess.Popen([sys.executable, "-m", "nao_lab.cli", f"hydra.run.dir={tmp_path}", "mode=evaluate", "robot=t1",
+                             "sim=league", f"behaviour.file={_sit_up_file(tmp_path)}", "evaluate.trials=40",
+                             "evaluate.workers=2"], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    try:
+        deadline = time.time() + 120
+        servers = []
+        while time.time() < deadline and len(servers) < 2:
+            time.sleep(0.2)
+            try:
+                servers = [p for p in psutil.Process(proc.pid).children(recursive=True) if "rcssservermj" in " ".join(p.cmdline())]
+            except psutil.Error:
+                servers = []
+        assert len(servers) == 2, "two servers, one a worker"
+        everything = psutil.Process(proc.pid).children(recursive=True)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+        _, alive = psutil.wait_procs(everything, timeout=15)
+        assert [p for p in alive if p.is_running() and p.status() != psutil.STATUS_ZOMBIE] == []
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def _sit_up_file(tmp_path):
+    path = tmp_path / "sit_up.xml"
+    xml_io.save(SlotBehaviour(SIT_UP.slots, recorded={"robot.model": "T1", "task.name": "getup"}), path, T1)
+    return path
