@@ -25,9 +25,7 @@ from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
 from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream, send_blueprint
 from nao_lab.records import write_json
 from nao_lab.played import played_world
-from nao_lab.robot import robot_of
-from nao_lab.worlds import (build_parts, check_recordable, evaluator_workers, make_evaluator, play_trials, world_spec,
-                            worker_count)
+from nao_lab.worlds import build_parts, evaluator_workers, make_evaluator, play_trials, world_spec, worker_count
 from nao_lab.replay import check_own_run, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
@@ -108,7 +106,6 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     try:
         with _interrupts():  # from the workers' start: a Ctrl-C or kill at any phase ends the run cleanly
             if isinstance(recorder, RerunSettings):
-                check_recordable(robot)
                 run.watcher = RunWatcher(recorder, spec, eval_spec, out_dir, f"{cfg.task.name} {o.name} {out_dir.name}",
                                          resumed=checkpoint is not None)
             run.evaluator = make_evaluator(spec, workers, o.evaluator, o.ray_address)
@@ -212,7 +209,6 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
         log.info("mode=replay records with recorder=rerun's defaults (recorder=%s records nothing)", recorder.name)
         recorder = RerunSettings()
     cfg, spec, behaviour = played_world(cfg, "replay")
-    check_recordable(robot_of(spec.robot_type))
     if not r.noise:  # the behaviour as designed: no server noise, the ball where the task puts it
         spec = replace(spec, server=replace(spec.server, **{k: 0.0 for k in NOISE_KEYS}),
                        task=spec.task.noiseless())

@@ -67,14 +67,6 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: 
     return WorldSpec(parts.robot.type_id, parts.sim, parts.referee, server, task, reward, neural, observe_action)
 
 
-def check_recordable(robot) -> None:
-    """Refuse, in one line, a Rerun recording of a behaviour's episodes on a league 2026 robot
-    (``mode=check robot=t1 recorder=rerun`` draws it; the episode recorder is the NAO's so far)."""
-    if not isinstance(robot, RobotModel):
-        raise NaoLabError(f"recorder=rerun records the {robot.name}'s episodes only in mode=check so far "
-                          "(recorder=none for this mode)")
-
-
 def worker_count(n: int, key: str) -> int:
     """Worker processes for ``key`` (0: every core this job may use). In a grid the cores are
     shared (``job_cores``): 0 takes this job's share, and an explicit count beyond it, which would

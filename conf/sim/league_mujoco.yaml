@@ -13,3 +13,4 @@ kp_legs: 200.0    # N m/rad, hips, knees, ankles
 kd_legs: 5.0      # N m s/rad
 kp_rest: 20.0     # N m/rad, head, arms, waist
 kd_rest: 1.0      # N m s/rad
+poses: false      # the lean world also reports every body's pose each cycle: what a Rerun recording draws (set by it; a little slower)

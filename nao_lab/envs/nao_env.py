@@ -12,7 +12,8 @@ the same environment on the league's engine (``sim`` a ``LeagueWorldSettings``:
 ``nao_lab.sim.league_sim``): their joints in the MJCF's order, each target held by the server's
 PD law with the settings' gains, their sensors as the server reports them (its frame), their
 starts the monitor's placements (``standing_zero``, ``standing_bent_knees``: the ready stance,
-``fall_back``/``lying_face_up``, ``fall_forward``/``lying_face_down``). No recorders yet.
+``fall_back``/``lying_face_up``, ``fall_forward``/``lying_face_down``). Recorders see them on
+the lean world with every body's pose (``LeagueWorldSettings.recording()``).
 
 ### Action Space
 ``action_mode="targets"`` (default): ``Box`` of the 20 controlled joints' target angles in
@@ -104,7 +105,7 @@ import gymnasium as gym
 import numpy as np
 
 from nao_lab.recorders.hooks import EpisodeHooks
-from nao_lab.recorders.records import CycleRecord, RecordMaker, outcome_terms
+from nao_lab.recorders.records import CycleRecord, RecordMaker, outcome_terms, record_maker
 from nao_lab.robot import LeagueRobotSpec, robot_of
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.engines import make_simulator
@@ -239,7 +240,7 @@ class NaoEnv(gym.Env):
 
     def _record(self, p: Perception, terms: dict[str, float] | None = None) -> CycleRecord:
         if self._maker is None:
-            self._maker = RecordMaker(self.robot)
+            self._maker = record_maker(self.robot)
         notes = self._notes if not terms else dict(self._notes, reward_terms=terms)
         targets = None if self.action_mode == "speeds" else self._targets
         self._last_record = self._maker.make(self._cycle, p, targets, notes)

@@ -11,6 +11,7 @@ and recording stops; the run goes on.
 from __future__ import annotations
 
 import logging
+from dataclasses import replace
 from pathlib import Path
 
 from nao_lab.behaviours.slots import SlotBehaviour
@@ -25,7 +26,9 @@ class EpisodeFilm:
     """Plays jobs in one world of its own and records each as an episode of ``rec``."""
 
     def __init__(self, rec, spec: WorldSpec, joints: bool = True) -> None:
-        self.rec, self.spec, self.joints = rec, spec, joints
+        # a world a recorder watches may report more (a league robot's lean world: every body's pose)
+        recording = getattr(spec.sim, "recording", None)
+        self.rec, self.spec, self.joints = rec, replace(spec, sim=recording()) if recording else spec, joints
         self._evaluator: SerialEvaluator | None = None
         self.labels: list[str] = []
 

@@ -16,6 +16,18 @@ def _xyzw(wxyz: np.ndarray) -> np.ndarray:
     return np.concatenate([wxyz[..., 1:], wxyz[..., :1]], axis=-1)
 
 
+def log_meshes(rec, spec: LeagueRobotSpec, robot: str) -> None:
+    """Every mesh the MJCF draws the robot with, static, at its place under ``robot/<body>``
+    (each body's entity then moves with its pose)."""
+    import rerun as rr
+
+    for k, v in enumerate(spec.visuals):
+        path = f"{robot}/{v.body}/mesh{k}"
+        rec.log(path, rr.Transform3D(translation=v.pos, quaternion=rr.Quaternion(xyzw=_xyzw(np.array(v.quat))),
+                                     scale=v.scale), static=True)
+        rec.log(path, rr.Asset3D(path=v.mesh), static=True)
+
+
 def send_league_episode(rec, spec: LeagueRobotSpec, layout, perceptions: np.ndarray, root: str) -> None:
     """``perceptions``: (cycles, layout.size) from a lean world that reports body poses."""
     import rerun as rr  # the SDK's import only when recording
@@ -32,11 +44,7 @@ def send_league_episode(rec, spec: LeagueRobotSpec, layout, perceptions: np.ndar
     for i, body in enumerate(layout.bodies):
         rec.send_columns(f"{robot}/{body}", indexes=index,
                          columns=rr.Transform3D.columns(translation=pos[:, i], quaternion=quat[:, i]))
-    for k, v in enumerate(spec.visuals):
-        path = f"{robot}/{v.body}/mesh{k}"
-        rec.log(path, rr.Transform3D(translation=v.pos, quaternion=rr.Quaternion(xyzw=_xyzw(np.array(v.quat))),
-                                     scale=v.scale), static=True)
-        rec.log(path, rr.Asset3D(path=v.mesh), static=True)
+    log_meshes(rec, spec, robot)
     rec.send_columns(f"{root}/ball", indexes=index, columns=rr.Points3D.columns(positions=p[:, s["ball"]]))
     rec.log(f"{root}/ball", rr.Points3D.from_fields(radii=0.11, colors=[_BALL]), static=True)
     rec.send_columns(f"{root}/series/torso_height", indexes=index,

@@ -15,7 +15,9 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from nao_lab.errors import NaoLabError
 from nao_lab.robot.kinematics import ChainKernel
+from nao_lab.robot.league_robots import LeagueRobotSpec
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.simulator import Perception
 
@@ -79,6 +81,42 @@ class RecordMaker:
             ball_pos=np.array(ball_pos), ball_vel=np.array(ball_vel), head_height=last.head_height,
             torso_tilt=last.torso_tilt, fouls=(), frozen=last.frozen, slot=last.slot, target_xy=last.target_xy,
             rollout=True)
+
+
+class LeagueRecordMaker:
+    """``CycleRecord``s of a league 2026 robot: its bodies where the lean world reports them
+    (``LeagueWorldSettings.poses``), its angles as the server reports them."""
+
+    def __init__(self, robot: LeagueRobotSpec) -> None:
+        self.robot = robot
+        self.body_names = tuple(robot.bodies)
+
+    def make(self, cycle: int, p: Perception, targets: np.ndarray | None, notes: dict) -> CycleRecord:
+        raw = p.raw
+        if raw.body_pos is None:
+            raise NaoLabError("a league robot's recording needs its bodies' poses: LeagueWorldSettings.recording()")
+        cos_tilt = min(1.0, max(-1.0, float(raw.torso_rot[2, 2])))
+        return CycleRecord(
+            cycle=cycle, time=float(p.time), body_pos=np.array(raw.body_pos), body_rot=_matrices(raw.body_quat),
+            q=np.array(p.q), targets=None if targets is None else targets * _DEG, ball_pos=None, ball_vel=None,
+            head_height=float(p.head_pos[2]), torso_tilt=math.degrees(math.acos(cos_tilt)), fouls=(), frozen=(),
+            slot=int(notes.get("slot", -1)), target_xy=notes.get("target_xy"),
+            reward_terms=dict(notes.get("reward_terms", {})), sim_failed=bool(p.sim_failed))
+
+
+def record_maker(robot):
+    """The record maker of ``robot``'s family (a NAO's, a league 2026 robot's)."""
+    return RecordMaker(robot) if isinstance(robot, RobotModel) else LeagueRecordMaker(robot)
+
+
+def _matrices(wxyz: np.ndarray) -> np.ndarray:
+    """(n, 4) unit quaternions w, x, y, z -> (n, 3, 3) rotation matrices."""
+    q = np.asarray(wxyz, float)
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+                     np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+                     np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)], 1)
 
 
 def outcome_terms(outcome) -> dict[str, float]:

@@ -28,6 +28,7 @@ import numpy as np
 
 from nao_lab.errors import NaoLabError
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
+from nao_lab.recorders.league_rerun import log_meshes
 from nao_lab.recorders.records import CycleRecord, quaternions
 from nao_lab.robot.model import RobotModel
 
@@ -233,11 +234,15 @@ def _send_episode(rec, robot: RobotModel, root: str, records: list[CycleRecord],
     pos = np.stack([r.body_pos for r in records])  # (T, n, 3)
     rot = np.stack([r.body_rot for r in records])  # (T, n, 3, 3)
     quat = quaternions(rot.reshape(-1, 3, 3)).reshape(len(records), -1, 4)  # one call for the episode
+    nao = isinstance(robot, RobotModel)
     for i, b in enumerate(robot.bodies):
-        path = f"{root}/robot/{b.name}"
-        rec.log(path, _shape(rr, b), static=True)
+        path = f"{root}/robot/{b.name if nao else b}"
+        if nao:  # a NAO's colliders; a league robot's meshes, below
+            rec.log(path, _shape(rr, b), static=True)
         rec.send_columns(path, indexes=index, columns=rr.Transform3D.columns(translation=pos[:, i],
                                                                             quaternion=quat[:, i]))
+    if not nao:
+        log_meshes(rec, robot, f"{root}/robot")
     with_ball = [k for k, r in enumerate(records) if r.ball_pos is not None]
     if with_ball:
         rec.log(f"{root}/ball", rr.Points3D.from_fields(radii=0.042, colors=[_BALL]), static=True)

@@ -5,10 +5,11 @@ targets are held with. Their own module, so the stances (``league_play``) and th
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 from typing import ClassVar
 
+from nao_lab.errors import NaoLabError
 from nao_lab.robot.facts import CYCLE
 from nao_lab.settings import CONF, at_least, check_bounds, defaults_from, within
 
@@ -33,6 +34,7 @@ class LeagueWorldSettings:
     kd_legs: float = at_least(CONF)  # N m s/rad
     kp_rest: float = at_least(CONF)
     kd_rest: float = at_least(CONF)
+    poses: bool = CONF  # the lean world also reports every body's pose each cycle (what a recording draws)
 
     # what a behaviour file records of how it is played (nao_lab.replay): the gains it sends
     RECORDED: ClassVar[tuple[str, ...]] = ("kp_legs", "kd_legs", "kp_rest", "kd_rest")
@@ -49,3 +51,11 @@ class LeagueWorldSettings:
     @property
     def cycle(self) -> float:
         return CYCLE
+
+    def recording(self) -> "LeagueWorldSettings":
+        """These settings for a world a recorder watches: the lean world with every body's pose
+        (the server reports only the torso's, so its episodes are drawn from the lean world)."""
+        if self.world != LeagueWorld.lean:
+            raise NaoLabError(f"recorder=rerun draws a league robot from the lean world (sim.world=lean), "
+                              f"not sim.world={self.world.value}: it reports every body's pose")
+        return replace(self, poses=True)

@@ -44,10 +44,12 @@ LINKS = {LeagueWorld.lean: LeanLink, LeagueWorld.in_process: InProcessLink, Leag
 
 
 class _Raw:
-    """What tasks read of a league perception beyond the sensors (``Perception.raw``)."""
+    """What tasks read of a league perception beyond the sensors (``Perception.raw``), and with
+    ``poses`` every body's world position and quaternion (w x y z, the MJCF's body order)."""
 
-    def __init__(self, torso_rot: np.ndarray, touching: bool) -> None:
+    def __init__(self, torso_rot: np.ndarray, touching: bool, body_pos=None, body_quat=None) -> None:
         self.torso_rot, self._touching = torso_rot, touching
+        self.body_pos, self.body_quat = body_pos, body_quat
         self.ball_vel = None
 
     def touching(self) -> bool:
@@ -88,6 +90,7 @@ class LeagueSimulator:
         self.last: Perception | None = None
         self.time, self._cycles = 0.0, 0
         self.standing_head_height: float | None = None  # m, the ready stance's (read when the world starts)
+        self._bodies: tuple[slice, slice] | None = None  # where the bodies' poses sit (settings.poses)
 
     # -- the world ----------------------------------------------------------------------
     def _perceive(self) -> np.ndarray:
@@ -98,7 +101,12 @@ class LeagueSimulator:
         self.link.act(self.layout.commands(command) if self._text else command)
 
     def _start(self) -> None:
-        self.link = LINKS[self.settings.world](self.robot.name)
+        world = self.settings.world
+        self.link = LeanLink(self.robot.name, poses=True) if self.settings.poses and world == LeagueWorld.lean \
+            else LINKS[world](self.robot.name)
+        if self.settings.poses:
+            layout = self.link.layout
+            self._bodies = (layout.slices["body_pos"], layout.slices["body_quat"])
         self._perceive()
         # the standing head height a get-up is judged against (task.standing_height: null)
         self.link.monitor(league_play.placement(self.robot))
@@ -186,4 +194,6 @@ class LeagueSimulator:
             q, gyro, acc = sensor_noise(self.server, rng, q, gyro, acc)
         return Perception(time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, head_pos=head, torso_pos=pos,
                           torso_quat=np.array([x, y, z, w]), ball_pos=None,
-                          frozen=np.zeros(len(q), bool), sim_failed=bool(failed), raw=_Raw(rot, touching))
+                          frozen=np.zeros(len(q), bool), sim_failed=bool(failed),
+                          raw=_Raw(rot, touching, *((vec[b].reshape(-1, k) for b, k in zip(self._bodies, (3, 4)))
+                                                    if self._bodies else ())))

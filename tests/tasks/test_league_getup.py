@@ -203,3 +203,26 @@ def _sit_up_file(tmp_path):
     path = tmp_path / "sit_up.xml"
     xml_io.save(SlotBehaviour(SIT_UP.slots, recorded={"robot.model": "T1", "task.name": "getup"}), path, T1)
     return path
+
+
+def test_a_replayed_t1_get_up_is_recorded_with_its_meshes_and_its_episode_is_the_trial(tmp_path):
+    """mode=replay robot=t1: every MJCF mesh once, every body moved each cycle of the episode, the
+    head's height and joints as series; the recorded episode's outcome is mode=evaluate's trial."""
+    from tests.recorders.test_rerun import _rows
+
+    path = _sit_up_file(tmp_path)
+    out = cli_run([f"hydra.run.dir={tmp_path / 'replay'}", "mode=replay", "robot=t1", f"behaviour.file={path}",
+                   "replay.noise=true", "task.timeout=1.0"])
+    assert out.returncode == 0, out.stderr[-2000:]
+    judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", f"behaviour.file={path}",
+                      "evaluate.trials=1", "evaluate.workers=1", "task.timeout=1.0"])
+    assert judged.returncode == 0, judged.stderr[-2000:]
+    replayed = json.loads((tmp_path / "replay" / "replay.json").read_text())
+    assert replayed["outcomes"][0]["fitness"] == json.loads((tmp_path / "judged" / "evaluation.json").read_text())["fitness_mean"]
+    rows, static = _rows(tmp_path / "replay" / "recording.rrd")
+    root = f"/episodes/{replayed['episodes'][0]}"
+    assert len({p for p in static if "/mesh" in p}) == len(T1.visuals) == 24
+    cycles = replayed["outcomes"][0]["cycles"] + 1  # and the reset's
+    for body in T1.bodies:
+        assert rows[f"{root}/robot/{body}"] == cycles, body
+    assert rows[f"{root}/series/head_height"] == cycles and rows[f"{root}/series/joints/rlj4/angle"] == cycles
