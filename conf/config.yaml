@@ -13,7 +13,8 @@ defaults:
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
   - optional task_optimiser: ${task}_${optimiser}_${behaviour}  # the trio's own tweaks, if it has a file (getup_cma_slots: refine the committed get-up)
-  - optional robot_task: ${robot}_${task}  # the robot and task's own, if they have a file (t1_getup: the T1's stand and no NAO init)
+  - optional robot_task: ${robot}_${task}  # the robot and task's own, if they have a file (t1_getup: the T1's stand)
+  - optional robot_search: ${robot}_${task}_${optimiser}_${behaviour}  # the robot's own search, if it has a file (t1_getup_cma_slots: no NAO init)
   - _self_
   - experiment: null      # a whole setup as one diff: getup_a | getup_a_robust | getup_b | fcp_getup | kick_cma | kick_mujoco (conf/experiment/)
   - override hydra/launcher: joblib  # -m grids run in parallel here; jobs x workers never exceed the cores (workers=0: a share each)

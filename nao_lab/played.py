@@ -41,6 +41,11 @@ def played_policy(cfg: DictConfig):
             for key in sorted(k for k in keys if k.startswith(group + ".")):  # a key set on top of the file's
                 OmegaConf.update(theirs, key[len(group) + 1:], OmegaConf.select(given, key), merge=False)
             mine[group] = OmegaConf.to_container(theirs)
+    theirs, chosen = made.get("robot") or {}, mine.get("robot") or {}
+    if ("model" in theirs) != ("model" in chosen):  # a NAO's policy on a T1, or a T1's on a NAO
+        made_for = f"robot.model={theirs['model']}" if "model" in theirs else f"robot.type_id={theirs.get('type_id')}"
+        hint = f"robot={theirs['model'].lower()}" if "model" in theirs else f"robot=nao{theirs.get('type_id')}"
+        raise NaoLabError(f"behaviour.checkpoint={path} was made for {made_for}: add {hint} to play it")
     played = typed(mine)
     recorded = {f"{g}.{k}": str(v) for g in ("robot", "task") for k, v in (made.get(g) or {}).items()}
     parts = build_parts(played)

@@ -57,9 +57,6 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: 
         server = replace(server, beam_noise_xy=e.beam_noise_xy, beam_noise_angle=e.beam_noise_angle,
                          noise_joint=e.noise_joint, noise_command=e.noise_command)
     task, reward = settings(cfg.task), settings(cfg.reward)
-    if neural and not isinstance(parts.robot, RobotModel):
-        raise NaoLabError(f"a policy's episodes (optimiser=ppo, behaviour=neural) on the {parts.robot.name} are not "
-                          "built yet: its slot behaviours are (optimiser=cma)")
     try:
         tasks.check(task, reward, parts.robot, neural)
     except ValueError as err:

@@ -327,7 +327,7 @@ class GetUpEpisode:
     def __init__(self, settings: GetUpSettings, reward: GetUpRewardSettings | None = None) -> None:
         self.settings, self.reward_settings = settings, check_reward(reward or GetUpRewardSettings(), neural=True)
         self.observation_terms = [
-            Term("head_height", [0.0], [1.0], lambda p: np.array([p.head_pos[2]])),
+            Term("head_height", [0.0], [2.0], lambda p: np.array([p.head_pos[2]])),  # m: a T1's stands at 1.06
             Term("up", [-1.0] * 3, [1.0] * 3, lambda p: np.asarray(p.torso_rot[2, :], float)),
         ]
         if settings.observe_time:  # a clock: what lets a policy play a timed key-frame motion (a slot teacher's)

@@ -226,3 +226,22 @@ def test_a_replayed_t1_get_up_is_recorded_with_its_meshes_and_its_episode_is_the
     for body in T1.bodies:
         assert rows[f"{root}/robot/{body}"] == cycles, body
     assert rows[f"{root}/series/head_height"] == cycles and rows[f"{root}/series/joints/rlj4/angle"] == cycles
+
+
+def test_a_t1_policy_is_trained_with_ppo_and_judged_on_the_server(tmp_path):
+    """optimiser=ppo robot=t1: TorchRL's PPO over the same get-up episode on the lean world; its
+    policy played on rcssservermj; a NAO told to play it is one line."""
+    from tests.optimisers.test_ppo import SMALL
+
+    small = [a for a in SMALL if not a.startswith(("sim=", "optimiser.summary_trials", "evaluate."))]
+    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", *small, "optimiser.total_frames=256",
+                   "optimiser.summary_trials=2", "evaluate.workers=1"])
+    assert run.returncode == 0, run.stderr[-3000:]
+    policy = tmp_path / "run" / "policy.pt"
+    judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", "sim=league", "behaviour=neural",
+                      f"behaviour.checkpoint={policy}", "evaluate.trials=2", "evaluate.workers=1"])
+    assert judged.returncode == 0, judged.stderr[-3000:]
+    assert json.loads((tmp_path / "judged" / "evaluation.json").read_text())["trials"] == 2
+    nao = cli_run([f"hydra.run.dir={tmp_path / 'nao'}", "mode=evaluate", "robot=nao0", "behaviour=neural",
+                   f"behaviour.checkpoint={policy}"])
+    assert nao.returncode == 2 and "was made for robot.model=T1: add robot=t1" in nao.stdout + nao.stderr
