@@ -19,7 +19,11 @@ What differs from the NAO's emulated server, and why:
   joints' angles through the MJCF's chain (``LeagueRobotSpec.head_offset``), so every world
   gives the same number. The ground is touched unless the accelerometer reads free fall (the
   server reports no contacts: the same rule on every world).
-- The server's referee judges no self-collision in 0.2.1: no fouls are reported here either.
+- The server's referee judges no self-collision in 0.2.1, and its robots' limbs collide (MuJoCo
+  contacts between the robot's own geoms): the lean world reports each cycle's deepest one, and an
+  episode's deepest is its ``deepest_penetration`` (``penetration_max_mm`` among the get-up's
+  figures); no foul is counted from it (the league has no such rule now). The server's text
+  has no contacts: there it is NaN, "not measured".
 """
 
 from __future__ import annotations
@@ -85,6 +89,8 @@ class LeagueSimulator:
         self._stances = {name: league_play.stance(robot, self.layout, name) for name in ("zero", "ready", "limp")}
         s = self.layout.slices
         self._ball = s["ball"].start
+        self._self = s["self"].start  # the lean world's self-contact: depth (m), count
+        self._deepest = 0.0
         self._s = (s["time"].start, s["q"], s["qd"], s["gyro"], s["acc"], s["quat"], s["pos"])
         self.link = None
         self.last: Perception | None = None
@@ -143,6 +149,7 @@ class LeagueSimulator:
             self._act(hold)
             vec = self._perceive()
         self.time, self._cycles = 0.0, 0
+        self._deepest = 0.0  # the episode's (its start's lying contacts are not the behaviour's)
         self.last = self._perception(vec, rng)
         return self.last
 
@@ -154,6 +161,7 @@ class LeagueSimulator:
         vec = self._perceive()
         self._cycles += 1
         self.time = self._cycles * CYCLE
+        self._deepest = max(self._deepest, vec[self._self])  # NaN from the server's text: not measured
         self.last = self._perception(vec, rng)
         return self.last
 
@@ -168,7 +176,9 @@ class LeagueSimulator:
 
     @property
     def deepest_penetration(self) -> float:
-        return 0.0  # self-collision is not judged (see the module's docstring)
+        """m: this episode's deepest contact between two of the robot's own bodies (the lean
+        world's MuJoCo contacts; NaN where the world is the server's text, which reports none)."""
+        return float(self._deepest) if not self._text else math.nan
 
     def refresh(self) -> Perception:
         return self.last

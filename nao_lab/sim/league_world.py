@@ -146,6 +146,10 @@ class LeanLeague:
         self.bodies = [self.model.body(i).name[len(prefix):] for i in range(self.model.nbody)
                        if self.model.body(i).name.startswith(prefix)] if poses else []
         self.body_ids = np.array([self.model.body(prefix + b).id for b in self.bodies], dtype=np.int64)
+        # the robot's own geoms: a contact between two of them is a self-collision, which the
+        # server's referee (0.2.1) does not judge and nao-lab reports
+        names = [self.model.body(self.model.geom_bodyid[g]).name for g in range(self.model.ngeom)]
+        self.own_geom = np.array([n.startswith(prefix) for n in names], dtype=bool)
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
@@ -180,7 +184,8 @@ class LeanLeague:
         n = len(self.joints)
         return {"joints": self.joints, "effectors": self.effectors,
                 "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3],
-                           ["ball", 3]]  # the ball's centre: ground truth (the server's agents see it only by vision)
+                           ["ball", 3],  # the ball's centre: ground truth (the server's agents see it only by vision)
+                           ["self", 2]]  # the deepest self-contact's penetration (m) and the self-contacts' count
                 + ([["body_pos", 3 * len(self.bodies)], ["body_quat", 4 * len(self.bodies)]] if self.bodies else []),
                 "bodies": self.bodies}
 
@@ -191,10 +196,23 @@ class LeanLeague:
         data, ix = self.data.sensordata, self.index
         parts = [[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
                  trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
-                 trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3]]
+                 trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3],
+                 self.self_contact()]
         if self.bodies:
             parts += [self.data.xpos[self.body_ids].ravel(), self.data.xquat[self.body_ids].ravel()]
         return np.concatenate(parts)
+
+    def self_contact(self) -> list[float]:
+        """[the deepest penetration (m, >= 0) among contacts between two of the robot's own geoms,
+        how many there are] after the last step."""
+        n = self.data.ncon
+        if n == 0:
+            return [0.0, 0.0]
+        c = self.data.contact
+        own = self.own_geom[c.geom1[:n]] & self.own_geom[c.geom2[:n]]
+        if not own.any():
+            return [0.0, 0.0]
+        return [float(max(0.0, -c.dist[:n][own].min())), float(own.sum())]
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,
@@ -316,7 +334,7 @@ def bench(cycles: int, commands: bytes, place: list[bytes], rounds: int = 3) -> 
         out["bare_mj_step_cycles_per_s"].append(rate(lambda: mujoco.mj_step(lean.model, lean.data, lean.substeps)))
     result = {k: statistics.median(v) for k, v in out.items()}
     result["mujoco"] = mujoco.__version__
-    result["standing"] = bool(lean.perceive()[-4] > 0.6)  # the torso's height, before the ball's centre
+    result["standing"] = bool(lean.perceive()[-6] > 0.6)  # the torso's height, before the ball's centre and self-contact
     return result
 
 

@@ -446,10 +446,13 @@ def describe(f: dict) -> str:
     """One log line of the get-up's figures (``summarise``'s)."""
     lo, hi = f["success_ci95"]
     dur = f"{f['duration_mean']:.3f} s" if f["duration_mean"] else "-"
+    deepest = f["penetration_max_mm"]
+    measured = deepest is not None and math.isfinite(deepest)  # a league server's world reports no contacts
     return (f"success {100 * f['success_rate']:.1f}% (95% CI {100 * lo:.1f}-{100 * hi:.1f}%) over {f['trials']} trials, "
             f"mean time to stand {dur}, fouls {f['fouls_mean']:.3f} per trial "
             f"({f['fouls_mean_stood'] or 0:.3f} in the trials that stood), "
-            f"deepest self-penetration {f['penetration_max_mm']:.1f} mm beyond resting overlap")
+            + (f"deepest self-penetration {deepest:.1f} mm beyond resting overlap" if measured
+               else "self-penetration not measured (the league's server reports no contacts)"))
 
 
 def plot_distribution(out: Path, outcomes: list[GetUpOutcome], title: str) -> Path | None:

@@ -112,7 +112,7 @@ def test_the_league_server_starts_a_trial_where_the_lean_world_does():
 
 
 TINY = ["optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2", "optimiser.workers=1",
-        "task.timeout=2.0", "task.still_time=0.3"]
+        "task.timeout=1.0", "task.still_time=0.3"]
 
 
 def test_a_t1_get_up_is_searched_written_and_judged_on_the_server(tmp_path):
@@ -123,7 +123,7 @@ def test_a_t1_get_up_is_searched_written_and_judged_on_the_server(tmp_path):
     assert recorded["robot.model"] == "T1" and recorded["sim.engine"] == "league" and recorded["sim.kp_legs"] == "200.0"
     assert not (tmp_path / "run" / "result_fcp.xml").exists()  # FC Portugal's format: a NAO's only
     judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", "sim=league",
-                      f"behaviour.file={result}", "evaluate.trials=2", "evaluate.workers=1", "task.timeout=2.0"])
+                      f"behaviour.file={result}", "evaluate.trials=2", "evaluate.workers=1", "task.timeout=1.0"])
     assert judged.returncode == 0, judged.stderr[-3000:]
     figures = json.loads((tmp_path / "judged" / "evaluation.json").read_text())
     assert figures["trials"] == 2 and figures["played_with"]["sim.kp_legs"] == "200.0"
@@ -245,3 +245,38 @@ def test_a_t1_policy_is_trained_with_ppo_and_judged_on_the_server(tmp_path):
     nao = cli_run([f"hydra.run.dir={tmp_path / 'nao'}", "mode=evaluate", "robot=nao0", "behaviour=neural",
                    f"behaviour.checkpoint={policy}"])
     assert nao.returncode == 2 and "was made for robot.model=T1: add robot=t1" in nao.stdout + nao.stderr
+
+
+def test_the_lean_world_reports_the_robots_own_limbs_colliding_and_the_server_not_measured():
+    """rcsssmj 0.2.1's referee judges no self-collision: nao-lab reports the deepest contact between
+    the robot's own geoms (MuJoCo's), none standing, some with the legs crossed; NaN on the server."""
+    from nao_lab.sim.league_sim import LeagueSimulator
+    from nao_lab.tasks.getup import describe, summarise
+
+    sim = LeagueSimulator(T1, LeagueWorldSettings(), ServerSettings())
+    try:
+        sim.reset("standing_bent_knees")
+        q = T1.pose_deg("bent_knees")
+        for _ in range(25):
+            sim.step_targets(np.radians(q))
+        assert sim.deepest_penetration == 0.0
+        q[T1.joint_names.index("llj2")], q[T1.joint_names.index("rlj2")] = -40.0, 40.0  # the hips rolled in: legs cross
+        for _ in range(50):
+            sim.step_targets(np.radians(q))
+        assert 0.001 < sim.deepest_penetration < 0.05
+    finally:
+        sim.close()
+    server = SerialEvaluator(WorldSpec("T1", LeagueWorldSettings(world="server"), SPEC.referee, SPEC.server,
+                                       replace_task(SPEC.task, timeout=0.4)))
+    try:
+        outs = server.evaluate([EvalJob(SIT_UP, 1)])
+    finally:
+        server.close()
+    assert math.isnan(outs[0].deepest)
+    assert "self-penetration not measured" in describe(summarise(outs))
+
+
+def replace_task(task, **changes):
+    from dataclasses import replace
+
+    return replace(task, **changes)
