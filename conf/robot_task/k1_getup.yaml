@@ -5,4 +5,5 @@
 task:
   after_pose: bent_knees  # the K1's ready stance (knees bent 30 deg, arms down), held once the behaviour is over
   stand_tolerance: 0.05   # m below the ready stance's head height (about 0.85 m) that still counts as standing
+  stand_ceiling: 0.05     # m above it: a head higher is a robot in the air
   time_floor: 0.0         # s: the dissertation's equations (the NAO's pair file floors them at 1.5 s)

@@ -7,6 +7,7 @@ start: fall             # fall: a real fall from standing | placed: put down lyi
 timeout: 10.0           # s after the behaviour starts; the dissertation's 10 s
 standing_height: null   # m, head height standing; null: the robot's (a NAO's 0.54, type 0's in the zero pose, robot/facts.py; a T1's or K1's in its ready stance, read as its world starts)
 stand_tolerance: 0.02   # m below standing_height that still counts as standing (the zero pose rests 1 mm low)
+stand_ceiling: null     # m above standing_height beyond which the head is in the air, not standing (null: no limit; a NAO of type 1 or 3 stands 4-6 cm higher)
 stand_hold: 0.5         # s the head must stay up (torso upright) to count as a stable stand
 after_pose: zero        # pose held once the behaviour is over: zero | bent_knees (FC Portugal's Zero_Bent_Knees)
 after_move: harmonised  # how the joints reach it: harmonised (straight in joint space, each limb's joints arriving together,

@@ -178,7 +178,7 @@ class Layout:
         n = len(spec.joints)
         return cls([f"q_{j.perceptor}" for j in spec.joints], [j.effector for j in spec.joints],
                    [("time", 1), ("q", n), ("qd", n), ("gyro", 3), ("acc", 3), ("quat", 4), ("pos", 3), ("ball", 3),
-                    ("self", 2)])
+                    ("self", 3)])
 
     def __eq__(self, other) -> bool:
         return isinstance(other, Layout) and (self.joints, self.effectors, self.slices) == (

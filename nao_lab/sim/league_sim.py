@@ -17,8 +17,9 @@ What differs from the NAO's emulated server, and why:
 - The perception is the server's (deg, deg/s, its frame), with the server settings' Gaussian
   joint, gyro and accelerometer noise; the head's point is the torso's pose and the head
   joints' angles through the MJCF's chain (``LeagueRobotSpec.head_offset``), so every world
-  gives the same number. The ground is touched unless the accelerometer reads free fall (the
-  server reports no contacts: the same rule on every world).
+  gives the same number. The ground is touched when the lean world has a contact between the
+  robot and anything else; the server reports no contacts, so there the accelerometer's free
+  fall says it (which a spinning robot's torso does not read: a cruder test).
 - The server's referee judges no self-collision in 0.2.1, and its robots' limbs collide (MuJoCo
   contacts between the robot's own geoms): the lean world reports each cycle's deepest one, and an
   episode's deepest is its ``deepest_penetration`` (``penetration_max_mm`` among the get-up's
@@ -40,7 +41,7 @@ from nao_lab.sim.poses import LEAGUE_STARTS
 from nao_lab.sim.league_settings import LeagueWorld, LeagueWorldSettings
 from nao_lab.sim.simulator import Perception, ServerSettings, sensor_noise
 
-FREE_FALL = 2.0  # m/s^2: a specific force below this is a robot in the air (1 g at rest, ~0 falling)
+FREE_FALL = 2.0  # m/s^2: a specific force below this is a robot in the air (1 g at rest, ~0 falling): the server's test
 STAND_SETTLE = 2.0  # s the ready stance is held, once per world, to read the standing head height
 
 
@@ -199,7 +200,8 @@ class LeagueSimulator:
         head = pos + rot @ self.robot.head_offset(q)
         # the ball's slot is the lean world's truth, absent from the server's text (NaN there)
         failed = not (np.isfinite(vec[: self._ball]).all() and np.abs(pos).max() < 1e3)
-        touching = bool(np.linalg.norm(acc) >= FREE_FALL)
+        ground = vec[self._self + 2]  # the lean world's contacts with the ground (NaN from the server's text)
+        touching = bool(ground > 0) if not math.isnan(ground) else bool(np.linalg.norm(acc) >= FREE_FALL)
         if rng is not None:
             q, gyro, acc = sensor_noise(self.server, rng, q, gyro, acc)
         return Perception(time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, head_pos=head, torso_pos=pos,

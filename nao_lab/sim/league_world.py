@@ -185,7 +185,7 @@ class LeanLeague:
         return {"joints": self.joints, "effectors": self.effectors,
                 "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3],
                            ["ball", 3],  # the ball's centre: ground truth (the server's agents see it only by vision)
-                           ["self", 2]]  # the deepest self-contact's penetration (m) and the self-contacts' count
+                           ["self", 3]]  # the deepest self-contact's penetration (m), the self-contacts' and the ground's count
                 + ([["body_pos", 3 * len(self.bodies)], ["body_quat", 4 * len(self.bodies)]] if self.bodies else []),
                 "bodies": self.bodies}
 
@@ -204,15 +204,16 @@ class LeanLeague:
 
     def self_contact(self) -> list[float]:
         """[the deepest penetration (m, >= 0) among contacts between two of the robot's own geoms,
-        how many there are] after the last step."""
+        how many there are, how many contacts the robot has with anything else (the ground)]
+        after the last step."""
         n = self.data.ncon
         if n == 0:
-            return [0.0, 0.0]
+            return [0.0, 0.0, 0.0]
         c = self.data.contact
-        own = self.own_geom[c.geom1[:n]] & self.own_geom[c.geom2[:n]]
-        if not own.any():
-            return [0.0, 0.0]
-        return [float(max(0.0, -c.dist[:n][own].min())), float(own.sum())]
+        first, second = self.own_geom[c.geom1[:n]], self.own_geom[c.geom2[:n]]
+        own, ground = first & second, first ^ second
+        deepest = float(max(0.0, -c.dist[:n][own].min())) if own.any() else 0.0
+        return [deepest, float(own.sum()), float(ground.sum())]
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,

@@ -66,6 +66,7 @@ class GetUpSettings:
     timeout: float = within(CONF, 0.0, 600.0, open_lo=True)  # s after the behaviour starts (600 s: 30,000 cycles)
     standing_height: Optional[float] = CONF  # m, head standing (None: the robot's, its simulator's standing_head_height)
     stand_tolerance: float = CONF  # m below standing_height that still counts as standing
+    stand_ceiling: Optional[float] = CONF  # m above standing_height beyond which the head is in the air, not standing (None: no limit)
     stand_hold: float = within(CONF, 0.0, 600.0)  # s of standing (head high, torso upright) to count as a stable stand
     after_pose: Pose = CONF  # pose held once the behaviour is over
     after_move: AfterMove = CONF  # how the joints reach it
@@ -87,6 +88,8 @@ class GetUpSettings:
         coerce_fields(self, "task")
         if self.name != "getup":
             raise ValueError(f"task.name={self.name!r}: these are the get-up's settings")
+        if self.stand_ceiling is not None and not self.stand_ceiling >= 0:
+            raise ValueError(f"task.stand_ceiling={self.stand_ceiling} must be >= 0 m (null: no limit)")
         for key in ("stand_hold", "still_time", "stand_tolerance", "foul_penalty", "airborne_penalty", "time_floor",
                     "near_foul_depth", "near_foul_penalty", "sway_penalty"):
             if not getattr(self, key) >= 0:
@@ -189,6 +192,7 @@ class StandJudge:
     def __init__(self, s: GetUpSettings, cycle: float) -> None:
         self.cycle = cycle
         self.threshold = s.standing - s.stand_tolerance
+        self.ceiling = math.inf if s.stand_ceiling is None else s.standing + s.stand_ceiling  # above: in the air
         self.stand_cycles = max(1, round(s.stand_hold / cycle))
         self.still_cycles = round(s.still_time / cycle)
         self.reset()
@@ -203,7 +207,7 @@ class StandJudge:
     def observe(self, k: int, h: float, cos_tilt: float) -> bool:
         """Cycle ``k`` (1-based) with head height ``h`` (m) and the torso's cos tilt: has the
         robot now stood stably?"""
-        self.standing = h >= self.threshold and cos_tilt > self.UPRIGHT
+        self.standing = self.threshold <= h <= self.ceiling and cos_tilt > self.UPRIGHT
         if self.standing:
             self.up_run += 1
             self.tilt_max = max(self.tilt_max, math.acos(min(1.0, cos_tilt)))

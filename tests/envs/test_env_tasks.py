@@ -76,6 +76,10 @@ def test_the_stand_judge_needs_the_hold_upright_and_ends_a_still_robot():
     j.reset()
     assert not j.observe(1, 0.51, up)  # below 0.54 - 0.02
     assert [j.lying_still(0.2) for _ in range(6)] == [False] * 5 + [True]  # the first cycle sets where it lies
+    flying = StandJudge(GetUpSettings(stand_hold=0.1, standing_height=1.0, stand_ceiling=0.05), 0.02)
+    assert not any(flying.observe(k, 1.06, up) for k in range(1, 8))  # above 1.0 + 0.05: in the air
+    assert [flying.observe(k, 1.04, up) for k in range(8, 13)] == [False] * 4 + [True]  # landed: the hold counts from here
+    assert flying.stood_at == pytest.approx(8 * 0.02)
 
 
 def test_the_getup_environment_stands_where_the_slot_episode_stands():

@@ -259,7 +259,7 @@ def test_the_lean_world_reports_the_robots_own_limbs_colliding_and_the_server_no
         q = T1.pose_deg("bent_knees")
         for _ in range(25):
             sim.step_targets(np.radians(q))
-        assert sim.deepest_penetration == 0.0
+        assert sim.deepest_penetration == 0.0 and sim.last.touching()  # feet on the ground: the lean world's contacts
         q[T1.joint_names.index("llj2")], q[T1.joint_names.index("rlj2")] = -40.0, 40.0  # the hips rolled in: legs cross
         for _ in range(50):
             sim.step_targets(np.radians(q))
