@@ -7,8 +7,6 @@ from nao_lab import bench
 from nao_lab.robot.league_robots import read_league_robot
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import InProcessLink, Layout
-from nao_lab.sim.league_server import read_perception
-from nao_lab.sim.sexp import parse
 from tests.conftest import needs_league_server
 
 
@@ -40,7 +38,7 @@ def test_the_league_workload_is_a_t1_standing():
     heights = []
     with InProcessLink("T1") as link:
         for cycle in range(200):
-            heights.append(read_perception(parse(link.perceive()))["torso_pos"][2])
+            heights.append(layout.perception(link.perceive())[layout.slices["pos"]][2])
             if cycle == 0:
                 link.monitor(league_play.placement(spec))
             link.act(layout.commands(zero))

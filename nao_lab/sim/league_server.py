@@ -185,23 +185,3 @@ class LeagueAgent:
 
     def close(self) -> None:
         self.sock.close()
-
-
-def read_perception(items: list) -> dict:
-    """The fields of a parsed perception nao-lab reads: ``time`` (s), ``joints`` {perceptor name:
-    (angle deg, speed deg/s)}, ``torso_pos`` (m), ``torso_quat`` (w, x, y, z), as the server rounds them."""
-    out: dict = {"joints": {}}
-    for e in items:
-        if not isinstance(e, list) or not e:
-            continue
-        tag = e[0]
-        if tag == b"time":
-            out["time"] = float(e[1][1])
-        elif tag == b"HJ":
-            fields = {f[0]: f[1] for f in e[1:]}
-            out["joints"][fields[b"n"].decode()] = (float(fields[b"ax"]), float(fields[b"vx"]))
-        elif tag == b"pos":
-            out["torso_pos"] = tuple(float(x) for x in e[2][1:])
-        elif tag == b"quat":
-            out["torso_quat"] = tuple(float(x) for x in e[2][1:])
-    return out

@@ -12,8 +12,9 @@ import time
 import numpy as np
 import pytest
 
-from nao_lab.sim.league_link import InProcessLink, LeagueDied, LeanLink, ServerLink
-from nao_lab.sim.league_server import LeagueServer, read_perception
+from nao_lab.robot import robot_of
+from nao_lab.sim.league_link import InProcessLink, Layout, LeagueDied, LeanLink, ServerLink
+from nao_lab.sim.league_server import LeagueServer
 from nao_lab.sim.sexp import ProtocolError, parse
 from tests.conftest import needs_league_server as needs_server
 
@@ -39,15 +40,16 @@ def _running(pid: int) -> bool:
 def test_a_t1_joins_and_is_stepped_one_cycle_per_reply():
     with LeagueServer() as server:
         agent = server.agent("T1")
-        first = read_perception(agent.perceive())
-        times = [first["time"]]
+        layout = Layout.of(robot_of("T1"))  # every joint of the MJCF, named as the perception names them
+        first = layout.perception(agent.read())
+        times = [first[layout.slices["time"]][0]]
         for _ in range(25):
             agent.act()
-            times.append(read_perception(agent.perceive())["time"])
+            times.append(layout.perception(agent.read())[layout.slices["time"]][0])
         agent.close()
         pid = server.pid
-    assert len(first["joints"]) == 23 and {"q_hj1", "q_llj4", "q_rlj6", "q_tj1"} <= set(first["joints"])
-    assert 0.6 < first["torso_pos"][2] < 0.75  # the T1's torso where its model puts it (0.6735 m)
+    assert np.isfinite(first[layout.slices["q"]]).all() and len(layout.joints) == 23  # all 23 perceived
+    assert 0.6 < first[layout.slices["pos"]][2] < 0.75  # the T1's torso where its model puts it (0.6735 m)
     steps = [b - a for a, b in zip(times, times[1:])]  # each time rounded to 10 ms by the server
     assert all(0.005 < d < 0.035 for d in steps) and times[-1] - times[0] == pytest.approx(0.5, abs=0.011)
     assert not _running(pid)
