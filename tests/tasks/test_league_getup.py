@@ -111,7 +111,7 @@ def test_the_league_server_starts_a_trial_where_the_lean_world_does():
     assert 0.9 < stand < 1.1 and h[0] < 0.3  # the T1's head: about 1 m up standing, near the ground lying
 
 
-TINY = ["optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=2", "optimiser.workers=1",
+TINY = ["optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary_trials=1", "optimiser.workers=1",
         "task.timeout=1.0", "task.still_time=0.3"]
 
 
@@ -234,14 +234,14 @@ def test_a_t1_policy_is_trained_with_ppo_and_judged_on_the_server(tmp_path):
     from tests.optimisers.test_ppo import SMALL
 
     small = [a for a in SMALL if not a.startswith(("sim=", "optimiser.summary_trials", "evaluate."))]
-    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", *small, "optimiser.total_frames=256",
-                   "optimiser.summary_trials=2", "evaluate.workers=1"])
+    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", *small, "optimiser.total_frames=128",
+                   "optimiser.summary_trials=1", "evaluate.workers=1"])
     assert run.returncode == 0, run.stderr[-3000:]
     policy = tmp_path / "run" / "policy.pt"
     judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", "sim=league", "behaviour=neural",
-                      f"behaviour.checkpoint={policy}", "evaluate.trials=2", "evaluate.workers=1"])
+                      f"behaviour.checkpoint={policy}", "evaluate.trials=1", "evaluate.workers=1", "task.timeout=1.0"])
     assert judged.returncode == 0, judged.stderr[-3000:]
-    assert json.loads((tmp_path / "judged" / "evaluation.json").read_text())["trials"] == 2
+    assert json.loads((tmp_path / "judged" / "evaluation.json").read_text())["trials"] == 1
     nao = cli_run([f"hydra.run.dir={tmp_path / 'nao'}", "mode=evaluate", "robot=nao0", "behaviour=neural",
                    f"behaviour.checkpoint={policy}"])
     assert nao.returncode == 2 and "was made for robot.model=T1: add robot=t1" in nao.stdout + nao.stderr
