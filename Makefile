@@ -5,9 +5,10 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 LEAGUE := $(VENV)/league
 LEAGUE_STAMP := $(LEAGUE)/.installed
-# the two interpreters install side by side (about half the set-up time on 2 cores); no .pyc
-# compiled ahead for every installed module (torch's thousands): Python compiles what it imports
-PIP := pip install --quiet --no-compile --disable-pip-version-check
+# the two interpreters install side by side (2 cores). pip compiles every module's .pyc as it
+# installs: keep it, where PYTHONDONTWRITEBYTECODE is set (this machine, CI) nothing else ever
+# writes them, and every process would compile torch afresh (the suite took 13 min 24 s so)
+PIP := pip install --quiet --disable-pip-version-check
 MAKEFLAGS += -j2
 
 .PHONY: setup run test bench fidelity clean
