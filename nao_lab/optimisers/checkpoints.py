@@ -37,12 +37,18 @@ def _key() -> bytes:
     except FileNotFoundError:
         pass
     path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
-    except FileExistsError:  # another run made it meanwhile
-        return path.read_bytes()
+    # written whole under another name, then linked into place: a run starting beside this one
+    # reads either no key or the whole key, never a half-written one
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
     with os.fdopen(fd, "wb") as fh:
         fh.write(secrets.token_bytes(32))
+    try:
+        os.link(tmp, path)
+    except FileExistsError:  # another run made it meanwhile: theirs is the key
+        pass
+    finally:
+        tmp.unlink(missing_ok=True)
     return path.read_bytes()
 
 

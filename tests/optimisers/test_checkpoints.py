@@ -46,9 +46,9 @@ class _Boom:
     (lambda p: p.mkdir(), "is a directory"),
 ], ids=["empty", "random-bytes", "a-pickled-list", "a-crafted-pickle", "truncated", "tampered", "wrong-content",
         "a-directory"])
-def test_a_bad_checkpoint_is_refused_unread_in_one_line(tmp_path, make, why):
+def test_a_bad_checkpoint_is_refused_unread_in_one_line(tmp_path, monkeypatch, make, why):
     path = tmp_path / "checkpoint.pkl"
-    os.chdir(tmp_path)
+    monkeypatch.chdir(tmp_path)  # where a crafted pickle's command would write
     make(path)
     with pytest.raises(NaoLabError, match=why) as err:
         checkpoints.load(path, "resume=x")
@@ -70,11 +70,10 @@ def test_a_failed_write_keeps_the_last_good_checkpoint_and_no_temporary_file(tmp
     def full(self, *args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(Path, "replace", full)
-    with pytest.raises(NaoLabError, match="No space left on device"):
-        checkpoints.save(path, {**BLOB, "es": 99})
-    monkeypatch.undo()
-    os.environ["XDG_CONFIG_HOME"] = str(tmp_path / "config")
+    with pytest.MonkeyPatch.context() as disk:  # only the write fails: this user's key stays the fixture's
+        disk.setattr(Path, "replace", full)
+        with pytest.raises(NaoLabError, match="No space left on device"):
+            checkpoints.save(path, {**BLOB, "es": 99})
     assert checkpoints.load(path, "resume=x") == BLOB
     assert not path.with_name("checkpoint.pkl.tmp").exists()
 
@@ -114,3 +113,19 @@ def test_a_stale_temporary_file_is_cleaned_up(tmp_path):
     stale = path.with_name("checkpoint.pkl.tmp")
     stale.write_bytes(b"half a checkpoint")  # a write cut short by kill -9
     assert checkpoints.load(path, "resume=x") == BLOB and not stale.exists()
+
+
+def _a_runs_key(_) -> bytes:
+    return checkpoints._key()
+
+
+def test_runs_starting_together_on_a_fresh_machine_share_one_whole_key(tmp_path, monkeypatch):
+    """Eight processes asking for the key at once, none there yet: one key, whole, for all (a run
+    that read a key half written would sign checkpoints no other run can read)."""
+    import multiprocessing
+
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "fresh"))
+    with multiprocessing.get_context("fork").Pool(8) as pool:
+        keys = pool.map(_a_runs_key, range(8))
+    assert len(set(keys)) == 1 and len(keys[0]) == 32
+    assert [p.name for p in checkpoints.key_file().parent.iterdir()] == ["checkpoint.key"]  # no temporary left
