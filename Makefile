@@ -5,11 +5,11 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 LEAGUE := $(VENV)/league
 LEAGUE_STAMP := $(LEAGUE)/.installed
-# the two interpreters install side by side (2 cores), then compile every module's .pyc on all
-# cores (pip's own compiling runs on one): where PYTHONDONTWRITEBYTECODE is set (this machine, CI)
-# nothing else ever writes them, and every process would compile torch afresh (13 min 24 s so)
-PIP := pip install --quiet --no-compile --disable-pip-version-check
-COMPILE := -m compileall -q -j 0
+# the two interpreters install side by side (2 cores). pip compiles every module's .pyc as it
+# installs: keep it, where PYTHONDONTWRITEBYTECODE is set (this machine, CI) nothing else ever
+# writes them, and every process would compile torch afresh (the suite took 13 min 24 s so;
+# compileall -j 0 after pip --no-compile took 37 s longer than pip's own)
+PIP := pip install --quiet --disable-pip-version-check
 MAKEFLAGS += -j2
 
 .PHONY: setup run test bench fidelity clean
@@ -18,7 +18,6 @@ $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/$(PIP) -e '.[test]'
-	$(BIN)/python $(COMPILE) $(VENV)/lib >/dev/null || true  # a few files (torch's 3.12-only helpers) do not compile: skipped, as pip skips them
 	@touch $(STAMP)
 
 # the league's 2026 server (rcssservermj) in its own interpreter: its MuJoCo pin is not nao-lab's
@@ -26,7 +25,6 @@ $(LEAGUE_STAMP): league/requirements.txt
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(LEAGUE)
 	$(LEAGUE)/bin/$(PIP) -r league/requirements.txt
-	$(LEAGUE)/bin/python $(COMPILE) $(LEAGUE)/lib >/dev/null || true
 	@touch $(LEAGUE_STAMP)
 
 setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's server) and install nao-lab with its test extras
@@ -34,8 +32,8 @@ setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's
 run: $(STAMP)  ## the main job: the default get-up search, adapting the committed get-up to NAO type 3
 	$(BIN)/nao-lab robot=nao3
 
-test: $(STAMP) $(LEAGUE_STAMP)  ## the test suite, two tests at a time, the slowest first (about 10 minutes on 2 cores)
-	$(BIN)/python -m pytest -q -rs -n 2 --dist worksteal
+test: $(STAMP) $(LEAGUE_STAMP)  ## the test suite, two tests at a time (about 12 minutes on 2 cores, set-up included)
+	$(BIN)/python -m pytest -q -rs -n 2
 
 bench: $(STAMP)  ## speed benchmarks -> bench/results.json
 	$(BIN)/python -m nao_lab.bench

@@ -22,19 +22,6 @@ needs_league_server = pytest.mark.skipif(not LEAGUE_SERVER.exists(),
                                          reason=f"{LEAGUE_SERVER} is absent: `make setup` installs the league's server")
 
 
-# the modules whose tests take longest (real processes, servers, Ray, PPO), run first: with the
-# test processes stealing work from each other (make test's --dist worksteal), the suite ends with
-# its quick tests spread over both, not with one process alone on a minute-long one
-SLOW_FIRST = ("tests/optimisers/test_ray.py", "tests/test_processes.py", "tests/optimisers/test_ppo.py",
-              "tests/tasks/test_league_getup.py", "tests/test_untrusted_input.py", "tests/test_fidelity.py",
-              "tests/recorders/test_rerun.py", "tests/test_replay.py", "tests/test_cli.py")
-
-
-def pytest_collection_modifyitems(items) -> None:
-    rank = {name: k for k, name in enumerate(SLOW_FIRST)}
-    items.sort(key=lambda item: rank.get(item.nodeid.split("::")[0], len(SLOW_FIRST)))  # stable: the rest keep their order
-
-
 def once_per_session(tmp_path_factory, name: str, make) -> Path:
     """A directory ``make(dir)`` fills once for the whole session, whichever test process asks
     first (the others wait for it): a module fixture is computed once per xdist process, and the
