@@ -1,0 +1,2 @@
+- experiment=t1_getup
+- optimiser.workers=1

@@ -1,0 +1,3 @@
+- experiment=t1_getup
+- task.fall=front
+- optimiser.workers=1
