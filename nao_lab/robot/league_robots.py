@@ -170,7 +170,7 @@ class LeagueRobotSpec:
         rot, pos = np.eye(3), np.zeros(3)
         for link in self.head_chain:
             pos = pos + rot @ np.asarray(link.pos)
-            rot = rot @ _quat_matrix(link.quat)
+            rot = rot @ quat_matrix(link.quat)
             if link.axis is not None:
                 rot = rot @ _axis_matrix(link.axis, math.radians(q_deg[index[link.perceptor]]))
         return pos + rot @ np.asarray(self.head_point)
@@ -190,8 +190,12 @@ class LeagueRobotSpec:
         return "\n".join(lines)
 
 
-def _quat_matrix(q: tuple[float, float, float, float]) -> np.ndarray:
-    w, x, y, z = np.asarray(q) / np.linalg.norm(q)
+def quat_matrix(q) -> np.ndarray:
+    """A quaternion (w, x, y, z; any length) as its rotation matrix: the MJCF's body frames, and
+    each cycle's torso pose of a league robot (``nao_lab.sim.league_sim``)."""
+    w, x, y, z = (float(v) for v in q)
+    n = math.sqrt(w * w + x * x + y * y + z * z) or 1.0
+    w, x, y, z = w / n, x / n, y / n, z / n
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])

@@ -34,7 +34,7 @@ import numpy as np
 
 from nao_lab.errors import NaoLabError
 from nao_lab.robot.facts import CYCLE
-from nao_lab.robot.league_robots import LeagueRobotSpec
+from nao_lab.robot.league_robots import LeagueRobotSpec, quat_matrix
 from nao_lab.sim import league_play
 from nao_lab.sim.league_link import InProcessLink, Layout, LeanLink, ServerLink
 from nao_lab.sim.poses import LEAGUE_STARTS
@@ -59,14 +59,6 @@ class _Raw:
 
     def touching(self) -> bool:
         return self._touching
-
-
-def _rotation(w: float, x: float, y: float, z: float) -> np.ndarray:
-    n = math.sqrt(w * w + x * x + y * y + z * z) or 1.0
-    w, x, y, z = w / n, x / n, y / n, z / n
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 class LeagueSimulator:
@@ -156,8 +148,8 @@ class LeagueSimulator:
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
         """One cycle holding target angles (rad, the robot's joint order) by the PD gains."""
-        command = self._command.copy()
-        command[0] = np.minimum(np.maximum(np.degrees(target), self._lo), self._hi)
+        command = self._command  # its targets row rewritten in place: the link sends it at once
+        np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=command[0])
         self._act(command)
         vec = self._perceive()
         self._cycles += 1
@@ -196,7 +188,7 @@ class LeagueSimulator:
         gyro, acc = vec[sg].copy(), vec[sa].copy()
         w, x, y, z = vec[squat]
         pos = vec[spos].copy()
-        rot = _rotation(w, x, y, z)
+        rot = quat_matrix((w, x, y, z))
         head = pos + rot @ self.robot.head_offset(q)
         # the ball's slot is the lean world's truth, absent from the server's text (NaN there)
         failed = not (np.isfinite(vec[: self._ball]).all() and np.abs(pos).max() < 1e3)
