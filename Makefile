@@ -5,11 +5,15 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 LEAGUE := $(VENV)/league
 LEAGUE_STAMP := $(LEAGUE)/.installed
-# the two interpreters install side by side (2 cores). pip compiles every module's .pyc as it
-# installs: keep it, where PYTHONDONTWRITEBYTECODE is set (this machine, CI) nothing else ever
-# writes them, and every process would compile torch afresh (the suite took 13 min 24 s so;
-# compileall -j 0 after pip --no-compile took 37 s longer than pip's own)
-PIP := pip install --quiet --disable-pip-version-check
+# the two interpreters install side by side (2 cores), by uv (pinned, from the registry): it
+# fetches and unpacks in parallel (about 60 s for both against pip's 139 s here) and compiles every
+# module's .pyc. Keep the compiling: where PYTHONDONTWRITEBYTECODE is set (this machine, CI)
+# nothing else ever writes them, and every process would compile torch afresh (the suite took
+# 13 min 24 s so). uv reads no pip configuration: the machine's own wheel directory (pip's
+# PIP_FIND_LINKS, where the CPU-only torch lies) is handed to it.
+UV_VERSION := 0.13.15
+FIND_LINKS := $(foreach d,$(PIP_FIND_LINKS),--find-links $(d))
+UV_INSTALL = $(1)/bin/uv pip install --quiet --python $(1)/bin/python --compile-bytecode $(FIND_LINKS)
 MAKEFLAGS += -j2
 
 .PHONY: setup run test bench fidelity clean
@@ -17,14 +21,16 @@ MAKEFLAGS += -j2
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/$(PIP) -e '.[test]'
+	$(BIN)/pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
+	$(call UV_INSTALL,$(VENV)) -e '.[test]'
 	@touch $(STAMP)
 
 # the league's 2026 server (rcssservermj) in its own interpreter: its MuJoCo pin is not nao-lab's
 $(LEAGUE_STAMP): league/requirements.txt
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
 	$(PYTHON) -m venv $(LEAGUE)
-	$(LEAGUE)/bin/$(PIP) -r league/requirements.txt
+	$(LEAGUE)/bin/pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
+	$(call UV_INSTALL,$(LEAGUE)) -r league/requirements.txt
 	@touch $(LEAGUE_STAMP)
 
 setup: $(STAMP) $(LEAGUE_STAMP)  ## create .venv (and .venv/league, the league's server) and install nao-lab with its test extras

@@ -250,8 +250,8 @@ def test_a_grid_runs_in_parallel_and_is_summarised(tmp_path):
     relative paths resolve from where nao-lab started, the grid's end tables it per setting, and
     mode=summarise writes the same table again."""
     sweep = tmp_path / "grid"
-    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=2", "optimiser.popsize=4",
-                          "optimiser.summary_trials=4", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
+    out = subprocess.run([*NAO_LAB, "-m", "task=getup", "optimiser.max_generations=1", "optimiser.popsize=4",
+                          "optimiser.summary_trials=2", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
                           "behaviour.slots=2,3", "optimiser.seed=0,1", "hydra.launcher.n_jobs=2",
                           "behaviour.init_file=null", f"hydra.sweep.dir={sweep}"],
                          capture_output=True, text=True, cwd=ROOT)

@@ -14,7 +14,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from tests.conftest import ROOT, once_per_session
+from tests.conftest import ROOT, cli_run, once_per_session
 
 NAO_LAB = [sys.executable, "-m", "nao_lab.cli"]
 RUN = ["optimiser.popsize=4", "optimiser.workers=2", "task.timeout=1.5", "task.still_time=0.3", "sim=pybullet_fast",
@@ -112,7 +112,7 @@ def test_a_run_stopped_in_its_summary_resumes_to_the_uninterrupted_result(tmp_pa
         assert cut.returncode == 130 and "Traceback" not in out + err
         assert "interrupted during the summary" in _log(tmp_path / "cut") and "resume with resume=" in _log(tmp_path / "cut")
     assert not (tmp_path / "cut" / "summary.json").exists()
-    again = subprocess.run([*NAO_LAB, f"resume={tmp_path / 'cut'}"], cwd=ROOT, capture_output=True, text=True)
+    again = cli_run([f"resume={tmp_path / 'cut'}"], timeout=300)  # no signal for this one: a fork of the imported CLI
     assert again.returncode == 0, again.stderr[-3000:]
     assert _rows(whole / "generations.csv") == _rows(tmp_path / "cut" / "generations.csv")  # no extra generation
     assert _summary(whole) == _summary(tmp_path / "cut")
@@ -133,7 +133,7 @@ def test_an_interrupt_in_the_first_generation_resumes_to_the_uninterrupted_resul
             break
     else:
         pytest.fail("three runs finished generation 1 before the signal: no interrupt landed in it")
-    again = subprocess.run([*NAO_LAB, f"resume={cut}"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    again = cli_run([f"resume={cut}"], timeout=300)
     assert again.returncode == 0, again.stderr[-3000:]
     assert "Traceback" not in again.stdout + again.stderr
     assert _rows(whole / "generations.csv") == _rows(cut / "generations.csv")

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT, cli_run
-from tests.test_processes import NAO_LAB, RUN, _start, _until
+from tests.test_processes import RUN, _start, _until
 
 TIMEOUT = 120  # s: a refusal takes seconds; a hang fails here instead of stalling the suite
 
@@ -41,7 +41,7 @@ def _crafted(path: Path, marker: Path, policy: bool = True) -> Path:
 
 
 def _nao_lab(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run([*NAO_LAB, *args], cwd=cwd, capture_output=True, text=True, timeout=TIMEOUT)
+    return cli_run(list(args), cwd=cwd, timeout=TIMEOUT)  # a fork of the imported CLI: no signal is sent to these
 
 
 def _one_line(out: subprocess.CompletedProcess, words: str) -> None:

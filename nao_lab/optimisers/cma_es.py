@@ -340,7 +340,7 @@ class CmaRun:
         outs: dict[str, list] = {k: [] for k in shapes}
         if self.settings.summary_trials > 0:
             if self.summary_evaluator:  # the search's workers give their cores (a cluster's CPUs) to the summary's
-                self.evaluator.close()
+                self.evaluator.close(keep_cluster=True)
             evaluator = self.summary_evaluator() if self.summary_evaluator else self.evaluator
             try:
                 for name, behaviour in shapes.items():

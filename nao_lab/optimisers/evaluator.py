@@ -12,8 +12,8 @@ after ``max_retries`` deaths it comes back as the task's failed outcome (NaN fit
 CMA-ES scores below the generation's worst); the other jobs are not disturbed. A job that
 raises comes back as a failed outcome at once, its traceback in the log. Workers are capped at
 the machine's cores, never see Ctrl-C (the run handles it, once) and exit within a second or two
-of their parent's death, whatever they were doing (Linux's parent-death signal, and a watch
-against the parent's pid as it was given to them).
+of the run's death, whatever they were doing (each watches the run's pid; Linux's parent-death
+signal ties them to the fork server they are forked from).
 
 Why not pebble's ProcessPool (which replaces a dead worker and names its task too): measured
 with pebble 5.1.3, a worker whose initializer raises (a world that cannot be built) is respawned
@@ -83,7 +83,9 @@ class Evaluator(Protocol):
     def evaluate(self, jobs: list[EvalJob], progress: str | None = None) -> list:
         """The outcomes of ``jobs``, in order; ``progress`` names the unit of a progress bar (None: none)."""
 
-    def close(self) -> None: ...
+    def close(self, keep_cluster: bool = False) -> None:
+        """Its workers end; ``keep_cluster``: a local Ray it started stays up for the evaluator that
+        follows it in the same run (the summary's), which would otherwise start one again (9 s here)."""
 
 
 def build_task(spec: WorldSpec):
@@ -126,34 +128,51 @@ class SerialEvaluator:
                 return raised_outcome(self.spec, err, f"the trial with seed {job.seed}")
         return tasks.failed_outcome(self.spec.task)
 
-    def close(self) -> None:
+    def close(self, keep_cluster: bool = False) -> None:
         if self.task is not None:  # closing twice is harmless
             self.task.env.close()
             self.task = None
 
 
 _TASK = None  # this worker's task (one world)
+# Workers are forked from a server process that has imported this module (its worlds' engines,
+# numba's kernels) once for the run: a spawned worker paid 1.6 s of imports each, a summary's and
+# a replaced one's again. The fork server starts with the run's first worker, signals masked as
+# that worker's (see ``_submit``), and exits when the run's process does.
+_CONTEXT = mp.get_context("forkserver")
+_CONTEXT.set_forkserver_preload([__name__])
 
 
-def _init_worker(spec: WorldSpec, parent: int) -> None:
+def _init_worker(spec: WorldSpec, run: int) -> None:
     global _TASK
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})  # SIGINT stays blocked: Ctrl-C is the run's
-    _die_with(parent)
+    _die_with(run)
     logging.getLogger().setLevel(logging.WARNING)
     _TASK = build_task(spec)
 
 
-def _die_with(parent: int) -> None:
-    """Exit when the run's process dies (killed, not shut down): no orphaned worlds. ``parent``
-    is the pid the run gave us: read now, our parent may already be gone (then it is 1)."""
+def _die_with(run: int) -> None:
+    """Exit when the run's process dies (killed, not shut down): no orphaned worlds. Our parent is
+    the run's fork server (``_CONTEXT``), which lives while any of its workers holds the pipe it
+    watches: so each worker watches the run's pid itself, and the server ends after the last
+    worker (the parent-death signal covers a server killed on its own)."""
     kill_me_with_my_parent()
-    if os.getppid() != parent:
+
+    import psutil
+
+    def gone() -> bool:  # a killed run stays a zombie until whoever started it reaps it: gone too
+        try:
+            return psutil.Process(run).status() == psutil.STATUS_ZOMBIE
+        except psutil.NoSuchProcess:
+            return True
+
+    if gone():
         os._exit(0)
 
     def watch() -> None:
         while True:
             time.sleep(0.5)
-            if os.getppid() != parent:
+            if gone():
                 os._exit(0)
 
     threading.Thread(target=watch, daemon=True).start()
@@ -192,8 +211,7 @@ class ProcessEvaluator:
         self._started = [False] * workers  # has the pool started its worker
 
     def _new_pool(self) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(1, mp_context=mp.get_context("spawn"), initializer=_init_worker,
-                                   initargs=(self.spec, os.getpid()))
+        return ProcessPoolExecutor(1, mp_context=_CONTEXT, initializer=_init_worker, initargs=(self.spec, os.getpid()))
 
     def _submit(self, k: int, job: EvalJob):
         """Submit to pool ``k``. Its first submit starts its worker, with SIGINT blocked: the mask
@@ -238,9 +256,11 @@ class ProcessEvaluator:
         return schedule(jobs, self.workers, self._submit, wait_any, collect, replace, self, progress,
                         noun="worker", hint="run with optimiser.workers=1 to see why")
 
-    def close(self) -> None:
+    def close(self, keep_cluster: bool = False) -> None:
+        for pool in self._pools:  # every worker told first, then waited for: they exit side by side
+            pool.shutdown(wait=False, cancel_futures=True)
         for pool in self._pools:
-            pool.shutdown(wait=True, cancel_futures=True)
+            pool.shutdown(wait=True)
 
 
 class WorkerDied(Exception):

@@ -23,6 +23,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.evaluator import EvalJob, WorkerDied, WorldSpec, build_task, machine_cores, run_job_in_worker, schedule
 
 log = logging.getLogger("nao_lab")
+_OWN_RAY = False  # this process started the local Ray it is connected to (and shuts it down)
 
 
 class _World:
@@ -59,9 +60,10 @@ class RayEvaluator:
         import ray
 
         self.spec, self.max_retries, self.replaced = spec, max_retries, 0
-        self._started_ray = not ray.is_initialized()
-        if self._started_ray:
+        global _OWN_RAY
+        if not ray.is_initialized():
             self._init(ray, address)
+            _OWN_RAY = True
         cpus = int(ray.cluster_resources().get("CPU", 0))
         if cpus < 1:
             raise NaoLabError(f"the Ray cluster{' at ' + address if address else ''} has no CPU to run worlds on")
@@ -117,7 +119,8 @@ class RayEvaluator:
         return schedule(jobs, self.workers, submit, wait_any, collect, replace, self, progress,
                         noun="Ray actor", hint="run with optimiser.evaluator=process to see why")
 
-    def close(self) -> None:
+    def close(self, keep_cluster: bool = False) -> None:
+        global _OWN_RAY
         import ray
 
         for a in self._actors:
@@ -126,5 +129,6 @@ class RayEvaluator:
             except Exception:  # already gone
                 pass
         self._actors = []
-        if self._started_ray and ray.is_initialized():
+        if _OWN_RAY and not keep_cluster and ray.is_initialized():
             ray.shutdown()
+            _OWN_RAY = False

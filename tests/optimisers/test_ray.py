@@ -18,8 +18,8 @@ from tests.test_cli import TINY, _run
 pytest.importorskip("ray")
 
 
-@pytest.fixture(scope="module")
-def ray_evaluator():
+@pytest.fixture
+def ray_evaluator():  # its local Ray ends with its test: a later test's Ray does not start beside it
     from nao_lab.optimisers.ray_evaluator import RayEvaluator
 
     ev = RayEvaluator(SPEC, workers=2)
@@ -53,8 +53,11 @@ def _rows(path):
 
 def test_a_cma_run_on_ray_is_the_run_on_the_pool(tmp_path):
     # generations, not wall time, bound both runs (a loaded machine would cut one short)
-    common = [*[a for a in TINY if not a.startswith(("optimiser.workers", "optimiser.max_wall_time"))],
-              "optimiser.workers=2", "optimiser.seed=3", "optimiser.max_wall_time=0"]
+    # one generation and two summary trials: Ray's start is most of the time, the rest adds no check
+    common = [*[a for a in TINY if not a.startswith(("optimiser.workers", "optimiser.max_wall_time",
+                                                     "optimiser.max_generations", "optimiser.summary_trials"))],
+              "optimiser.workers=2", "optimiser.seed=3", "optimiser.max_wall_time=0", "optimiser.max_generations=1",
+              "optimiser.summary_trials=2"]
     pool = _run(tmp_path / "pool", "task=getup", *common)
     ray = _run(tmp_path / "ray", "task=getup", *common, "optimiser.evaluator=ray")
     assert pool.returncode == 0, pool.stderr
