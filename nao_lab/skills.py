@@ -31,14 +31,21 @@ from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
 
 log = logging.getLogger("nao_lab")
-def make_encoding(b, robot, task, init) -> SlotEncoding:
-    """The search space of ``b`` (``BehaviourSettings``) for ``task``, around ``init`` if given."""
+def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding:
+    """The search space of ``b`` (``BehaviourSettings``) for ``task``, around ``init`` if given;
+    ``sim``: the engine's settings, whose ``GAINS`` a behaviour may bring (``behaviour.gains``)."""
+    gains = getattr(type(sim), "GAINS", ())
+    unknown = sorted(set(b.gains or ()) - set(gains))
+    if unknown:
+        takes = f"this engine's are {', '.join(gains)}" if gains else "this engine takes none from a behaviour (the league's does)"
+        raise NaoLabError(f"behaviour.gains.{unknown[0]}: no such gain: {takes}")
     # the pose a behaviour starts from, where the task knows it (a kick's stance; not a fall)
     stance = task.behaviour_pose
     start = None if stance is None else dict(zip(robot.joint_names, np.degrees(named_joint_angles(robot, stance))))
     try:
         return SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
-                            search_all=b.search_all_joints, start=start, profile=b.profile)
+                            search_all=b.search_all_joints, start=start, profile=b.profile,
+                            gains={k: tuple(v) for k, v in (b.gains or {}).items()})
     except ValueError as err:
         raise NaoLabError(str(err)) from None
 
@@ -83,7 +90,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
     robot = parts.robot
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     init = _initial_behaviour(b, robot, out_dir, checkpoint is not None, str(cfg.task.name)) if b.init_file else None
-    encoding = make_encoding(b, robot, spec.task, init)
+    encoding = make_encoding(b, robot, spec.task, init, parts.sim)
     workers = evaluator_workers(o.workers, "optimiser.workers", o.evaluator)
     log.info("optimising %s (%s) with %s: %d parameters, popsize %d, %d worker(s); results in %s",
              cfg.task.name, cfg.reward.name, o.name, encoding.dimension, o.popsize, workers, out_dir)

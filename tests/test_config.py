@@ -124,7 +124,7 @@ def test_every_experiment_builds_its_world_task_and_search_space(compose, experi
         if not path.exists():
             pytest.skip(f"{path} is absent: {experiment} starts from a file in ../shared beside the checkout")
         init = xml_io.load(path, parts.robot)
-    encoding = make_encoding(b, parts.robot, spec.task, init)
+    encoding = make_encoding(b, parts.robot, spec.task, init, parts.sim)
     assert encoding.dimension >= b.slots and o.popsize >= 2
     behaviour = encoding.decode(encoding.initial())
     assert behaviour.profile == b.profile and len(behaviour.slots) >= b.slots

@@ -10,4 +10,5 @@ search_radius: 45.0     # deg around init_file's angles (eq. 6.5)
 delta_min: 0.06         # s, the shortest slot (a floor against slots that only slam the joints)
 delta_max: 1.0          # s, the longest slot
 search_all_joints: false  # with init_file: also search the joints a slot does not list (centred on the target they carry)
+gains: {}               # {kp_legs: [lower, upper], ...} (command line: +behaviour.gains.kp_legs=[100,400]): PD gains searched with the slots, one set per behaviour (the league's robots: kp_legs, kd_legs, kp_rest, kd_rest; its file records them)
 file: null              # XML played by mode=evaluate (either format)

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Optional
+import math
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
 
 from nao_lab.behaviours.slots import Profile
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
@@ -22,6 +23,7 @@ class BehaviourSettings:
     delta_min: float = CONF
     delta_max: float = CONF
     search_all_joints: bool = CONF
+    gains: Dict[str, List[float]] = field(default_factory=dict)  # name -> [lower, upper]: PD gains searched with the slots
     file: Optional[str] = CONF
     name: str = CONF  # the kind of behaviour (behaviour=neural: a policy, NeuralBehaviourSettings)
 
@@ -33,6 +35,9 @@ class BehaviourSettings:
             raise ValueError(f"behaviour.delta_min={self.delta_min}, delta_max={self.delta_max}: need 0 < min <= max")
         if not self.search_radius > 0:
             raise ValueError(f"behaviour.search_radius={self.search_radius} must be > 0 deg")
+        for name, bounds in (self.gains or {}).items():
+            if len(bounds) != 2 or not 0 <= bounds[0] <= bounds[1] or not all(map(math.isfinite, bounds)):
+                raise ValueError(f"behaviour.gains.{name}={list(bounds)}: give [lower, upper] with 0 <= lower <= upper")
 
     @property
     def source(self) -> Optional[str]:

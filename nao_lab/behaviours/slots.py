@@ -49,7 +49,8 @@ class Slot:
 class SlotBehaviour:
     """An ordered list of slots, the profile they are played with, and what the XML formats
     carry around them. ``recorded`` is what a nao-lab file says of the episode it was made for
-    (config key -> value as written, e.g. ``task.after_move``: ``direct``; see ``xml_io``)."""
+    (config key -> value as written, e.g. ``task.after_move``: ``direct``; see ``xml_io``); a
+    file records a behaviour's ``gains`` there too (``sim.kp_legs``: the world it is played in)."""
 
     slots: tuple[Slot, ...]
     name: str = "behaviour"
@@ -57,6 +58,9 @@ class SlotBehaviour:
     auto_head: bool = False
     profile: Profile = Profile.sinusoidal
     recorded: dict[str, str] = field(default_factory=dict, compare=False)
+    # the PD gains it is played with, where the engine takes them (the league's: kp_legs, kd_legs,
+    # kp_rest, kd_rest), searched with its slots (behaviour.gains); empty: the world's own
+    gains: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not isinstance(self.profile, Profile):

@@ -378,7 +378,8 @@ class CmaRun:
         return f"{self.skill}, CMA-ES, {self.out.name}"
 
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
-        named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=self.recorded)
+        recorded = {**self.recorded, **{f"sim.{k}": repr(v) for k, v in behaviour.gains.items()}}  # searched gains: its world's
+        named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         if xml_io.writes_fcp(self.robot):  # FC Portugal's numeric format has only the NAO's joints
             xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")

@@ -6,7 +6,9 @@ joint axes give: roll and yaw joints flip). Each parameter is scaled to [0, 1] b
 bounds, so CMA-ES works on a unit box with one sigma for all (as pycma's ScaleCoordinates
 would): the joint's range, or with an initial solution ``init`` the interval of
 ``search_radius`` degrees around its value (eq. 6.5) within the range; deltas between
-``delta_min`` and ``delta_max``. With ``init``, a slot searches only the joints that the init
+``delta_min`` and ``delta_max``; ``gains`` (name -> bounds) adds the PD gains the whole behaviour
+is played with, after every slot's parameters (an engine that takes gains: the league's). With
+``init``, a slot searches only the joints that the init
 lists in that slot (an unlisted joint keeps its previous target, in execution and search);
 with ``search_all`` it searches every controlled joint, an unlisted one centred on the target
 it carries (the previous slot's, or ``start``'s for the first slot). ``slots`` beyond the
@@ -26,10 +28,11 @@ from nao_lab.robot.model import RobotModel
 
 @dataclass(frozen=True)
 class Param:
-    slot: int
-    joint: str | None  # None: the slot's delta
+    slot: int  # -1: the behaviour's, not a slot's (a gain)
+    joint: str | None  # None: the slot's delta (or a gain)
     lower: float
     upper: float
+    gain: str | None = None  # a PD gain searched with the slots (``gains``)
 
 
 def _carried(init: SlotBehaviour, slots: int, start: dict[str, float] | None, delta: float,
@@ -49,7 +52,7 @@ class SlotEncoding:
     def __init__(self, robot: RobotModel, slots: int, symmetric: bool = False, init: SlotBehaviour | None = None,
                  search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0,
                  search_all: bool = False, start: dict[str, float] | None = None,
-                 profile: Profile = Profile.sinusoidal) -> None:
+                 profile: Profile = Profile.sinusoidal, gains: dict[str, tuple[float, float]] | None = None) -> None:
         self.profile = Profile(profile)  # how every decoded behaviour is played
         if init is not None and slots < len(init.slots):  # never silently more than asked (a grid's slots=2,3 would match)
             raise ValueError(f"behaviour.slots={slots} is fewer than the {len(init.slots)} slots of the initial behaviour "
@@ -84,10 +87,12 @@ class SlotEncoding:
                 params.append(Param(s, j, lo, hi))
             params.append(Param(s, None, delta_min, delta_max))
             self.fixed.append({j: v for j, v in (listed or {}).items() if j not in controlled})
+        for name, (lo, hi) in (gains or {}).items():  # after every slot's: one set for the whole behaviour
+            params.append(Param(-1, None, float(lo), float(hi), gain=name))
         self.params = params
         self.lower = np.array([p.lower for p in params])
         self.upper = np.array([p.upper for p in params])
-        self.names = [f"s{p.slot}.{p.joint or 'delta'}" for p in params]
+        self.names = [f"gain.{p.gain}" if p.gain else f"s{p.slot}.{p.joint or 'delta'}" for p in params]
 
     def _init_value(self, listed: dict[str, float], joint: str) -> float:
         if joint in listed:
@@ -104,7 +109,11 @@ class SlotEncoding:
         v = self.lower + np.clip(np.asarray(x, float), 0.0, 1.0) * (self.upper - self.lower)
         slots: list[dict] = [dict(self.fixed[s]) for s in range(self.slots)]
         deltas = [0.0] * self.slots
+        gains: dict[str, float] = {}
         for p, value in zip(self.params, v):
+            if p.gain:
+                gains[p.gain] = float(value)
+                continue
             if p.joint is None:
                 deltas[p.slot] = float(value)
                 continue
@@ -113,14 +122,17 @@ class SlotEncoding:
                 other, sign = self.robot.mirror[p.joint]
                 if other != p.joint:
                     slots[p.slot][other] = float(sign * value) + 0.0
-        return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised", profile=self.profile)
+        return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised", profile=self.profile,
+                             gains=gains)
 
     def encode(self, behaviour: SlotBehaviour) -> np.ndarray:
         """Behaviour -> unit-box vector (joints it does not list take the middle of their bounds)."""
         x = np.empty(self.dimension)
         for k, p in enumerate(self.params):
-            slot = behaviour.slots[p.slot] if p.slot < len(behaviour.slots) else None
-            if p.joint is None:
+            slot = behaviour.slots[p.slot] if 0 <= p.slot < len(behaviour.slots) else None
+            if p.gain:  # its own, or those its file records it was played with
+                value = behaviour.gains.get(p.gain, float(behaviour.recorded.get(f"sim.{p.gain}", (p.lower + p.upper) / 2)))
+            elif p.joint is None:
                 value = slot.delta if slot else (p.lower + p.upper) / 2
             elif slot is not None and (p.joint in slot.targets or (self.symmetric and self.robot.mirror[p.joint][0] in slot.targets)):
                 value = self._init_value(slot.targets, p.joint)

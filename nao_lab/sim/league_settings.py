@@ -36,8 +36,10 @@ class LeagueWorldSettings:
     kd_rest: float = at_least(CONF)
     poses: bool = CONF  # the lean world also reports every body's pose each cycle (what a recording draws)
 
-    # what a behaviour file records of how it is played (nao_lab.replay): the gains it sends
-    RECORDED: ClassVar[tuple[str, ...]] = ("kp_legs", "kd_legs", "kp_rest", "kd_rest")
+    # the gains a behaviour may bring (behaviour.gains: searched with its slots), and what a behaviour
+    # file records of how it is played (nao_lab.replay): the gains it sends
+    GAINS: ClassVar[tuple[str, ...]] = ("kp_legs", "kd_legs", "kp_rest", "kd_rest")
+    RECORDED: ClassVar[tuple[str, ...]] = GAINS
 
     def __post_init__(self) -> None:
         check_bounds(self, "sim")

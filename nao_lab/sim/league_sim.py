@@ -74,9 +74,8 @@ class LeagueSimulator:
         self._text = settings.world != LeagueWorld.lean
         n = len(robot.joints)
         self._command = np.zeros((5, n))  # q deg, dq, kp, kd, tau: the layout's order is the robot's
-        legs = np.array([j.perceptor[1] == "l" for j in robot.joints])
-        self._command[2] = np.where(legs, settings.kp_legs, settings.kp_rest)
-        self._command[3] = np.where(legs, settings.kd_legs, settings.kd_rest)
+        self._legs = np.array([j.perceptor[1] == "l" for j in robot.joints])
+        self.use_gains({})
         self._lo = np.array([j.range_deg[0] for j in robot.joints])
         self._hi = np.array([j.range_deg[1] for j in robot.joints])
         self._stances = {name: league_play.stance(robot, self.layout, name) for name in ("zero", "ready", "limp")}
@@ -128,6 +127,7 @@ class LeagueSimulator:
         if pose not in LEAGUE_STARTS:
             raise NaoLabError(f"start pose {pose!r}: a league robot starts from {', '.join(LEAGUE_STARTS)}")
         self._fresh()
+        self.use_gains({})  # the settings' gains: the last episode's behaviour brought its own
         lying, stance = LEAGUE_STARTS[pose]
         s = self.server
         dx = dy = yaw = 0.0
@@ -145,6 +145,18 @@ class LeagueSimulator:
         self._deepest = 0.0  # the episode's (its start's lying contacts are not the behaviour's)
         self.last = self._perception(vec, rng)
         return self.last
+
+    def use_gains(self, gains: dict[str, float]) -> None:
+        """The PD gains the coming cycles send: ``gains`` (a behaviour's own, ``GAINS`` names) over
+        the settings' (which every reset restores)."""
+        s = self.settings
+        g = {k: getattr(s, k) for k in s.GAINS}
+        unknown = set(gains) - set(g)
+        if unknown:
+            raise ValueError(f"no such gain {sorted(unknown)[0]!r}: the league's are {', '.join(s.GAINS)}")
+        g.update(gains)
+        self._command[2] = np.where(self._legs, g["kp_legs"], g["kp_rest"])
+        self._command[3] = np.where(self._legs, g["kd_legs"], g["kd_rest"])
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
         """One cycle holding target angles (rad, the robot's joint order) by the PD gains."""

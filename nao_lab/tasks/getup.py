@@ -294,6 +294,8 @@ class GetUpTask:
         env, cycle = self.env, self.cycle
         env.reset(seed=seed, options={"motion": Motion(behaviour.cycles(cycle), behaviour.duration)})
         episode, sim = env.task, env.sim
+        if behaviour.gains:  # its own PD gains (searched with it), for this episode
+            sim.use_gains(behaviour.gains)
         player = SlotPlayer(behaviour, env.robot, cycle)
         player.start(np.radians(sim.last.q))
         self._after.reset()

@@ -85,6 +85,29 @@ def test_a_trial_does_not_depend_on_the_trials_before_it():
     assert all(o.final_height < 0.9 for o in alone)
 
 
+def test_a_behaviours_own_gains_play_its_episode_and_the_next_gets_the_worlds():
+    soft = SlotBehaviour(SIT_UP.slots, gains={"kp_legs": 20.0, "kd_legs": 0.5})
+    serial = SerialEvaluator(SPEC)
+    try:
+        fresh, softly, after = serial.evaluate([EvalJob(SIT_UP, 5), EvalJob(soft, 5), EvalJob(SIT_UP, 5)])
+    finally:
+        serial.close()
+    assert softly != fresh  # a tenth of the legs' stiffness: another episode
+    assert after == fresh  # and the world's own gains came back for the next behaviour
+
+
+def test_the_gains_are_searched_after_the_slots_within_their_bounds():
+    enc = SlotEncoding(T1, slots=2, symmetric=True, gains={"kp_legs": (100.0, 300.0), "kd_rest": (0.5, 5.0)})
+    assert enc.dimension == 22 + 2 and enc.names[-2:] == ["gain.kp_legs", "gain.kd_rest"]
+    x = np.full(enc.dimension, 0.25)
+    b = enc.decode(x)
+    assert b.gains == {"kp_legs": 150.0, "kd_rest": 1.625}
+    assert enc.encode(b) == pytest.approx(x)
+    # a file's recorded gains (a result searched so, then an init_file) are where a search starts
+    from_file = SlotBehaviour(b.slots, recorded={"sim.kp_legs": "250.0"})
+    assert enc.encode(from_file)[-2:] == pytest.approx([0.75, 0.5])  # kd_rest not recorded: the middle
+
+
 def test_the_league_server_starts_a_trial_where_the_lean_world_does():
     """A trial on rcssservermj (sim=league) and on the lean world: the same placement, settle and
     first second of slots, to the sensors' rounding. (Later they drift apart: the server's world
@@ -116,17 +139,19 @@ TINY = ["optimiser.max_generations=1", "optimiser.popsize=4", "optimiser.summary
 
 
 def test_a_t1_get_up_is_searched_written_and_judged_on_the_server(tmp_path):
-    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", "task=getup", "optimiser=cma", *TINY])
+    run = cli_run([f"hydra.run.dir={tmp_path / 'run'}", "robot=t1", "task=getup", "optimiser=cma", *TINY,
+                   "+behaviour.gains.kp_legs=[100,150]"])  # the legs' stiffness searched with the slots
     assert run.returncode == 0, run.stderr[-3000:]
     result = tmp_path / "run" / "result.xml"
     recorded = xml_io.recorded(result)
-    assert recorded["robot.model"] == "T1" and recorded["sim.engine"] == "league" and recorded["sim.kp_legs"] == "200.0"
+    assert recorded["robot.model"] == "T1" and recorded["sim.engine"] == "league" and recorded["sim.kp_rest"] == "20.0"
+    assert 100.0 <= float(recorded["sim.kp_legs"]) <= 150.0  # the result's own, not the world's 200
     assert not (tmp_path / "run" / "result_fcp.xml").exists()  # FC Portugal's format: a NAO's only
     judged = cli_run([f"hydra.run.dir={tmp_path / 'judged'}", "mode=evaluate", "robot=t1", "sim=league",
                       f"behaviour.file={result}", "evaluate.trials=2", "evaluate.workers=1", "task.timeout=1.0"])
     assert judged.returncode == 0, judged.stderr[-3000:]
     figures = json.loads((tmp_path / "judged" / "evaluation.json").read_text())
-    assert figures["trials"] == 2 and figures["played_with"]["sim.kp_legs"] == "200.0"
+    assert figures["trials"] == 2 and figures["played_with"]["sim.kp_legs"] == recorded["sim.kp_legs"]
 
 
 @pytest.mark.parametrize("args, words", [
@@ -136,6 +161,9 @@ def test_a_t1_get_up_is_searched_written_and_judged_on_the_server(tmp_path):
      "was made for robot.type_id=0 (this run has robot.model=T1): add robot=nao0"),
     (["robot=t1", "task.start=fall_zero"], "T1 cannot start from fall_back_zero"),
     (["robot=t1", "task.after_pose=squat"], "a league robot has zero and bent_knees"),
+    (["+behaviour.gains.kp_legs=[100,150]"], "behaviour.gains.kp_legs: no such gain: this engine takes none"),
+    (["robot=t1", "+behaviour.gains.kp_arms=[10,20]"], "no such gain: this engine's are kp_legs, kd_legs"),
+    (["robot=t1", "+behaviour.gains.kp_legs=[150,100]"], "behaviour.gains.kp_legs=[150.0, 100.0]: give [lower, upper]"),
 ])
 def test_what_a_league_robot_cannot_play_is_one_line(tmp_path, args, words):
     out = cli_run([f"hydra.run.dir={tmp_path}", *args, "optimiser.max_generations=1"])
