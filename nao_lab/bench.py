@@ -44,7 +44,7 @@ from nao_lab.sim import league_play
 from nao_lab.sim.league_link import WORLD_PROGRAM, InProcessLink, Layout, LeanLink, ServerLink, league_python
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import policy_env
-from nao_lab.tasks.getup import GetUpSettings
+from nao_lab.tasks.getup import AHEAD, GetUpSettings
 from nao_lab.config import preset
 from nao_lab.robot import facts as F
 from nao_lab.plain_files import read_json
@@ -516,18 +516,37 @@ def bench_league(cycles: int = 2000) -> dict:
             memory[kind].append(psutil.Process(link.pids[0]).memory_info().rss / 2**20)
             return rate
 
+    def ahead(link, command) -> float:  # the lean world, AHEAD cycles an exchange (a slot task's lookahead)
+        with link:
+            link.perceive()
+            link.monitor(place)
+            link.act(command)
+            link.perceive()
+            batch = np.repeat(np.asarray(command, float)[None], AHEAD, axis=0)
+            start = time.perf_counter()
+            for _ in range(cycles // AHEAD):
+                link.act_many(batch)
+            return (cycles // AHEAD) * AHEAD / (time.perf_counter() - start)
+
     out = {"robot": "T1", "mujoco": inside["mujoco"], "cycles": cycles, "standing": inside["standing"],
            "bare_mj_step_cycles_per_s": inside["bare_mj_step_cycles_per_s"],
            "in_process_loop_cycles_per_s": inside["loop_cycles_per_s"],
-           "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"],
-           "in_process_link_cycles_per_s": statistics.median(through("in_process", InProcessLink(), stand)
-                                                             for _ in range(3)),
-           "lean_link_cycles_per_s": statistics.median(through("lean", LeanLink("T1"), zero) for _ in range(3)),
-           "server_cycles_per_s": statistics.median(through("server", ServerLink(), stand) for _ in range(3))}
+           "lean_loop_cycles_per_s": inside["lean_loop_cycles_per_s"]}
+    # the links in turn, three rounds, medians: this machine's speed drifts by a quarter within minutes,
+    # and one link's three runs after another's would carry that drift into their ratio
+    rounds: dict[str, list[float]] = {}
+    for _ in range(3):
+        for key, run in (("in_process_link", lambda: through("in_process", InProcessLink(), stand)),
+                         ("lean_link", lambda: through("lean", LeanLink("T1"), zero)),
+                         ("lean_ahead", lambda: ahead(LeanLink("T1"), zero)),
+                         ("server", lambda: through("server", ServerLink(), stand))):
+            rounds.setdefault(key, []).append(run())
+    out.update({f"{key}_cycles_per_s": statistics.median(rates) for key, rates in rounds.items()})
     for kind, mb in memory.items():
         out[f"{kind}_memory_mb"] = statistics.median(mb)
     out["lean_over_bare"] = out["lean_link_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
     out["lean_over_server"] = out["lean_link_cycles_per_s"] / out["server_cycles_per_s"]
+    out["lean_ahead_over_bare"] = out["lean_ahead_cycles_per_s"] / out["bare_mj_step_cycles_per_s"]
     return out
 
 
@@ -571,13 +590,14 @@ def table(results: dict) -> str:
         rows = [["MuJoCo mj_step, 4 substeps (the limit)", lg["bare_mj_step_cycles_per_s"]],
                 ["lean world, in the league's interpreter", lg["lean_loop_cycles_per_s"]],
                 ["lean world through nao-lab's pipe (LeanLink)", lg["lean_link_cycles_per_s"]],
+                [f"the same, {AHEAD} cycles an exchange (a slot task's lookahead)", lg.get("lean_ahead_cycles_per_s", float("nan"))],
                 ["rcsssmj's loop, in the league's interpreter", lg["in_process_loop_cycles_per_s"]],
                 ["rcsssmj's loop through nao-lab's pipe (InProcessLink)", lg["in_process_link_cycles_per_s"]],
                 ["rcssservermj --sync, one agent (ServerLink)", lg["server_cycles_per_s"]]]
         parts += ["", f"the league's 2026 world, one {lg['robot']} standing (MuJoCo {lg['mujoco']}, one core each)",
                   tabulate(rows, ["world", "cycles/s"], floatfmt=("", ".0f")),
-                  f"lean through the pipe: {lg['lean_over_bare']:.2f} x bare mj_step, "
-                  f"{lg['lean_over_server']:.1f} x the server",
+                  f"lean through the pipe: {lg['lean_over_bare']:.2f} x bare mj_step "
+                  f"({lg.get('lean_ahead_over_bare', float('nan')):.2f} x stepped ahead), {lg['lean_over_server']:.1f} x the server",
                   f"memory per world (its process, resident): lean {lg.get('lean_memory_mb', float('nan')):.0f} MB, "
                   f"rcsssmj's loop {lg.get('in_process_memory_mb', float('nan')):.0f} MB, "
                   f"the server {lg.get('server_memory_mb', float('nan')):.0f} MB"]

@@ -43,3 +43,22 @@ def test_the_league_workload_is_a_t1_standing():
                 link.monitor(league_play.placement(spec))
             link.act(layout.commands(zero))
     assert min(heights[5:]) > 0.6
+
+
+@needs_league_server
+def test_the_league_worlds_own_bench_sees_the_t1_standing():
+    """``league_world.py --bench`` reports whether its T1 stayed up (read from the layout's torso
+    position: it once read the ball's x there and said "fallen" of a standing robot)."""
+    import json
+    import subprocess
+
+    from nao_lab.sim.league_link import WORLD_PROGRAM, league_python
+
+    spec = read_league_robot("T1")
+    layout = Layout.of(spec)
+    stand = layout.commands(league_play.stance(spec, layout, "zero"))
+    run = subprocess.run([str(league_python()), str(WORLD_PROGRAM), "--bench", "100", stand.decode(),
+                          league_play.placement(spec).decode()], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    result = json.loads(run.stdout.strip().splitlines()[-1])
+    assert result["standing"] is True and result["lean_loop_cycles_per_s"] > 0

@@ -276,6 +276,21 @@ class NaoEnv(gym.Env):
         _, _, _, terminated, truncated = self._advance(action)
         return bool(terminated), bool(truncated)
 
+    def lookahead(self, actions: list) -> None:
+        """The coming cycles' actions, known before they are taken (a slot behaviour's slots): a
+        simulator that can step them in one exchange (the lean league world) is given them now,
+        as ``drive`` will send them; each ``drive`` still takes one cycle, with the same actions."""
+        ahead = getattr(self.sim, "lookahead", None)
+        if ahead is None or self.action_mode == "speeds":
+            return
+        planned = []
+        for action in actions:
+            targets = self._targets.copy()
+            targets[self._action_idx] = np.radians(np.minimum(np.maximum(np.asarray(action, dtype=float),
+                                                                         self._action_low), self._action_high))
+            planned.append(targets)
+        ahead(planned)
+
     def _advance(self, action):
         action = np.asarray(action, dtype=float)
         if action.shape != self.action_space.shape:

@@ -32,7 +32,7 @@ from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, server_command
 from nao_lab.sim.sexp import parse
 
-AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET = b"A", b"M", b"L", b"P", b"C", b"R"  # league_world's tags (it imports rcsssmj)
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET, BATCH = b"A", b"M", b"L", b"P", b"C", b"R", b"B"  # league_world's tags (it imports rcsssmj)
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
@@ -151,6 +151,13 @@ class LeanLink(_Child):
 
     def act(self, command: np.ndarray) -> None:
         self._send(COMMAND, np.ascontiguousarray(command, dtype=np.float64).tobytes())
+
+    def act_many(self, commands: np.ndarray) -> np.ndarray:
+        """k cycles at once, (k, 5, joints) commands: their k perceptions, (k, layout.size), as k
+        ``act`` and ``perceive`` pairs would give them, in one exchange (the pipe's round trip,
+        not the physics, was about half of each cycle's time)."""
+        self._send(BATCH, np.ascontiguousarray(commands, dtype=np.float64).tobytes())
+        return np.frombuffer(self._read(), dtype=np.float64).reshape(len(commands), self.layout.size)
 
 
 class Layout:

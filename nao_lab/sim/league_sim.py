@@ -30,6 +30,8 @@ What differs from the NAO's emulated server, and why:
 from __future__ import annotations
 
 import math
+from collections import deque
+
 import numpy as np
 
 from nao_lab.errors import NaoLabError
@@ -75,6 +77,7 @@ class LeagueSimulator:
         n = len(robot.joints)
         self._command = np.zeros((5, n))  # q deg, dq, kp, kd, tau: the layout's order is the robot's
         self._legs = np.array([j.perceptor[1] == "l" for j in robot.joints])
+        self._ahead: deque = deque()  # (targets sent, perception) of cycles the lean world stepped ahead
         self.use_gains({})
         self._lo = np.array([j.range_deg[0] for j in robot.joints])
         self._hi = np.array([j.range_deg[1] for j in robot.joints])
@@ -95,6 +98,17 @@ class LeagueSimulator:
         got = self.link.perceive()
         return self.layout.perception(got) if self._text else got
 
+    def _hold(self, command: np.ndarray, cycles: int) -> np.ndarray:
+        """``cycles`` cycles of one command (a settle): the last perception. The lean world steps
+        them in one exchange."""
+        if not self._text:
+            return self.link.act_many(np.repeat(command[None], cycles, axis=0))[-1]
+        vec = None
+        for _ in range(cycles):
+            self._act(command)
+            vec = self._perceive()
+        return vec
+
     def _act(self, command: np.ndarray) -> None:
         self.link.act(self.layout.commands(command) if self._text else command)
 
@@ -108,10 +122,7 @@ class LeagueSimulator:
         self._perceive()
         # the standing head height a get-up is judged against (task.standing_height: null)
         self.link.monitor(league_play.placement(self.robot))
-        vec = None
-        for _ in range(round(STAND_SETTLE / CYCLE)):
-            self._act(self._stances["ready"])
-            vec = self._perceive()
+        vec = self._hold(self._stances["ready"], round(STAND_SETTLE / CYCLE))
         self.standing_head_height = float(self._perception(vec, None).head_pos[2])
 
     def _fresh(self) -> None:
@@ -126,6 +137,7 @@ class LeagueSimulator:
     def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
         if pose not in LEAGUE_STARTS:
             raise NaoLabError(f"start pose {pose!r}: a league robot starts from {', '.join(LEAGUE_STARTS)}")
+        self._ahead.clear()  # an episode that ended inside its lookahead: the rest is not this one's
         self._fresh()
         self.use_gains({})  # the settings' gains: the last episode's behaviour brought its own
         lying, stance = LEAGUE_STARTS[pose]
@@ -136,11 +148,7 @@ class LeagueSimulator:
         if rng is not None and s.beam_noise_angle > 0:
             yaw = math.radians(float(rng.normal(0.0, s.beam_noise_angle)))
         self.link.monitor(league_play.placement(self.robot, lying, offset=(dx, dy, yaw)))
-        hold = self._stances[stance]
-        vec = None
-        for _ in range(max(2, round(self.settings.settle / CYCLE))):  # the placement shows after 2 cycles
-            self._act(hold)
-            vec = self._perceive()
+        vec = self._hold(self._stances[stance], max(2, round(self.settings.settle / CYCLE)))  # the placement shows after 2
         self.time, self._cycles = 0.0, 0
         self._deepest = 0.0  # the episode's (its start's lying contacts are not the behaviour's)
         self.last = self._perception(vec, rng)
@@ -158,12 +166,29 @@ class LeagueSimulator:
         self._command[2] = np.where(self._legs, g["kp_legs"], g["kp_rest"])
         self._command[3] = np.where(self._legs, g["kd_legs"], g["kd_rest"])
 
+    def lookahead(self, targets: list[np.ndarray]) -> None:
+        """The coming cycles' targets (rad), known in advance (a slot behaviour's slots): the lean
+        world steps them now in one exchange, and the coming ``step_targets`` calls, given the same
+        targets one by one, take their perceptions from it. Elsewhere nothing (the server's worlds
+        run on: cycles stepped past an episode's end would be the next one's)."""
+        if self._text or not targets:
+            return
+        commands = np.repeat(self._command[None], len(targets), axis=0)
+        for k, target in enumerate(targets):
+            np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=commands[k, 0])
+        self._ahead.extend(zip(commands[:, 0], self.link.act_many(commands)))
+
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
         """One cycle holding target angles (rad, the robot's joint order) by the PD gains."""
         command = self._command  # its targets row rewritten in place: the link sends it at once
         np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=command[0])
-        self._act(command)
-        vec = self._perceive()
+        if self._ahead:  # stepped already (``lookahead``): the same targets, or the world went elsewhere
+            sent, vec = self._ahead.popleft()
+            if not np.array_equal(sent, command[0]):
+                raise RuntimeError("step_targets: these are not the targets the lookahead stepped")
+        else:
+            self._act(command)
+            vec = self._perceive()
         self._cycles += 1
         self.time = self._cycles * CYCLE
         self._deepest = max(self._deepest, vec[self._self])  # NaN from the server's text: not measured

@@ -39,7 +39,7 @@ from rcsssmj.games.soccer.soccer_fields import create_soccer_field
 from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
 from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
 
-AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET = b"A", b"M", b"L", b"P", b"C", b"R"  # the tag byte of a frame to the child
+AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET, BATCH = b"A", b"M", b"L", b"P", b"C", b"R", b"B"  # the tag byte of a frame to the child
 
 
 @dataclass(frozen=True)
@@ -247,7 +247,8 @@ def serve(inp=None, out=None) -> None:
     the server's own messages (``InProcessLeague``: each later ``A`` frame ends a cycle and a
     perception goes back); ``L`` an init message, then numbers (``LeanLeague``: a JSON layout
     goes back, then the first perception as float64, and each ``C`` frame of (5, joints) float64
-    commands ends a cycle with the next). ``M`` frames are monitor commands in either."""
+    commands ends a cycle with the next; a ``B`` frame of k such commands runs k cycles and sends
+    their k perceptions in one frame). ``M`` frames are monitor commands in either."""
     logging.disable(logging.CRITICAL)  # rcsssmj logs each join and command: the parent reads only frames
     inp = inp or sys.stdin.buffer
     if out is None:
@@ -283,6 +284,9 @@ def serve(inp=None, out=None) -> None:
                     lean.pending.append(msg)
                 elif tag == COMMAND:
                     send(lean.cycle(np.frombuffer(msg, dtype=np.float64).reshape(5, n)).tobytes())
+                elif tag == BATCH:  # k cycles' commands at once, their k perceptions in one frame back
+                    commands = np.frombuffer(msg, dtype=np.float64).reshape(-1, 5, n)
+                    send(b"".join(lean.cycle(c).tobytes() for c in commands))
                 elif tag == RESET:
                     send(lean.reset().tobytes())
                 else:
@@ -335,7 +339,12 @@ def bench(cycles: int, commands: bytes, place: list[bytes], rounds: int = 3) -> 
         out["bare_mj_step_cycles_per_s"].append(rate(lambda: mujoco.mj_step(lean.model, lean.data, lean.substeps)))
     result = {k: statistics.median(v) for k, v in out.items()}
     result["mujoco"] = mujoco.__version__
-    result["standing"] = bool(lean.perceive()[-6] > 0.6)  # the torso's height, before the ball's centre and self-contact
+    at, z = 0, None  # where the torso's height sits in a perception: the layout's "pos" field, its third
+    for name, size in lean.layout()["fields"]:
+        if name == "pos":
+            z = at + 2
+        at += size
+    result["standing"] = bool(lean.perceive()[z] > 0.6)
     return result
 
 

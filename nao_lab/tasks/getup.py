@@ -16,6 +16,7 @@ with no ground contact (hops that exploit the contact model) and nothing else.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, replace
 from enum import StrEnum
 from pathlib import Path
@@ -48,6 +49,9 @@ class Start(StrEnum):
     fall_zero = "fall_zero"  # a real fall, then FC Portugal's Get_Up state 0 (its Zero pose until calm)
 
 
+# cycles of the move to after_pose planned at once: a world that steps them in one exchange (the lean
+# league world) saves a round trip a cycle; an episode ending inside them steps at most this many too many
+AHEAD = 25
 FALLS = {("fall", "back"): "fall_back", ("fall", "front"): "fall_forward",
          ("placed", "back"): "lying_face_up", ("placed", "front"): "lying_face_down",
          ("fall_zero", "back"): "fall_back_zero", ("fall_zero", "front"): "fall_forward_zero"}
@@ -300,13 +304,32 @@ class GetUpTask:
         player.start(np.radians(sim.last.q))
         self._after.reset()
         recording = env.recording
+        plan: deque = deque()  # the coming cycles (targets, slot, acting), planned before they are taken
         while True:
+            if not plan:
+                plan.extend(self._plan(player, sim))
+                if len(plan) > 1:  # a world that can step them in one exchange does (the lean league world)
+                    env.lookahead([targets for targets, _, _ in plan])
+            targets, slot, acting = plan.popleft()
             if recording:
-                env.annotate(slot=-1 if player.done else player.slot_index)
-            targets = np.degrees(player.targets()) if not player.done else self._after.targets(sim.last.q, sim.in_flight_deg)
-            episode.acting(player.done)
+                env.annotate(slot=slot)
+            episode.acting(acting)
             if any(env.drive(targets)):  # the environment clips to the ranges
                 return episode.outcome
+
+    def _plan(self, player: SlotPlayer, sim) -> list:
+        """The next cycles whose targets read no perception: the slots' to their end; then the
+        move to ``after_pose`` from the angles sensed when it begins, ``AHEAD`` cycles at a time
+        (``fcp`` reads the angles every cycle: one). Each cycle: (targets deg, the slot it plays
+        (-1: none), whether the behaviour is over)."""
+        out = []
+        while not player.done:
+            slot = player.slot_index
+            out.append((np.degrees(player.targets()), slot, player.done))
+        if out:
+            return out
+        n = 1 if self.settings.after_move == "fcp" else AHEAD
+        return [(self._after.targets(sim.last.q, sim.in_flight_deg), -1, True) for _ in range(n)]
 
 
 class GetUpEpisode:

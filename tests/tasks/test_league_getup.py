@@ -85,6 +85,28 @@ def test_a_trial_does_not_depend_on_the_trials_before_it():
     assert all(o.final_height < 0.9 for o in alone)
 
 
+def test_the_slots_stepped_ahead_in_one_exchange_are_the_trial_stepped_cycle_by_cycle(monkeypatch):
+    """The lean world steps a behaviour's slots in one exchange (``NaoEnv.lookahead``): the same
+    outcomes as one exchange a cycle, an episode that ends inside them included."""
+    from nao_lab.envs.nao_env import NaoEnv
+
+    jobs = [EvalJob(SIT_UP, seed) for seed in (5, 6)]
+    short = WorldSpec("T1", SPEC.sim, SPEC.referee, SPEC.server, GetUpSettings(
+        fall="back", timeout=0.3, stand_tolerance=0.05, after_pose="bent_knees"))  # ends inside the slots' 0.8 s
+
+    def outcomes(spec):
+        ev = SerialEvaluator(spec)
+        try:
+            return ev.evaluate(jobs)
+        finally:
+            ev.close()
+
+    ahead, ended = outcomes(SPEC), outcomes(short)
+    monkeypatch.setattr(NaoEnv, "lookahead", lambda self, actions: None)
+    assert outcomes(SPEC) == ahead and outcomes(short) == ended
+    assert ended[0].cycles < SIT_UP.cycles(0.02)
+
+
 def test_a_behaviours_own_gains_play_its_episode_and_the_next_gets_the_worlds():
     soft = SlotBehaviour(SIT_UP.slots, gains={"kp_legs": 20.0, "kd_legs": 0.5})
     serial = SerialEvaluator(SPEC)
