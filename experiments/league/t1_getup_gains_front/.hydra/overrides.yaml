@@ -1,0 +1,3 @@
+- experiment=t1_getup_gains
+- task.fall=front
+- behaviour.init_file=experiments/league/t1_getup_front/best.xml
