@@ -1,0 +1,3 @@
+- experiment=t1_getup_gains
+- task.fall=back
+- behaviour.init_file=experiments/league/t1_getup_back/best.xml
