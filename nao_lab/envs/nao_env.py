@@ -276,6 +276,10 @@ class NaoEnv(gym.Env):
         _, _, _, terminated, truncated = self._advance(action)
         return bool(terminated), bool(truncated)
 
+    def _clipped(self, action: np.ndarray) -> np.ndarray:
+        """An action within the action space's bounds (what ``drive`` and ``lookahead`` send)."""
+        return np.minimum(np.maximum(action, self._action_low), self._action_high)
+
     def lookahead(self, actions: list) -> None:
         """The coming cycles' actions, known before they are taken (a slot behaviour's slots): a
         simulator that can step them in one exchange (the lean league world) is given them now,
@@ -286,8 +290,7 @@ class NaoEnv(gym.Env):
         planned = []
         for action in actions:
             targets = self._targets.copy()
-            targets[self._action_idx] = np.radians(np.minimum(np.maximum(np.asarray(action, dtype=float),
-                                                                         self._action_low), self._action_high))
+            targets[self._action_idx] = np.radians(self._clipped(np.asarray(action, dtype=float)))
             planned.append(targets)
         ahead(planned)
 
@@ -298,7 +301,7 @@ class NaoEnv(gym.Env):
         if not np.isfinite(action).all():
             bad = np.nonzero(~np.isfinite(action))[0][0]
             raise ValueError(f"action for joint {self.action_joints[bad]} is {action[bad]}: actions must be finite")
-        action = np.minimum(np.maximum(action, self._action_low), self._action_high)
+        action = self._clipped(action)
         if self.action_mode == "speeds":
             p = self.sim.step(action, self.np_random)
         else:

@@ -166,6 +166,10 @@ class LeagueSimulator:
         self._command[2] = np.where(self._legs, g["kp_legs"], g["kp_rest"])
         self._command[3] = np.where(self._legs, g["kd_legs"], g["kd_rest"])
 
+    def _clip_into(self, target: np.ndarray, out: np.ndarray) -> None:
+        """Targets (rad) as a command's degrees within the joints' ranges, written into ``out``."""
+        np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=out)
+
     def lookahead(self, targets: list[np.ndarray]) -> None:
         """The coming cycles' targets (rad), known in advance (a slot behaviour's slots): the lean
         world steps them now in one exchange, and the coming ``step_targets`` calls, given the same
@@ -175,13 +179,13 @@ class LeagueSimulator:
             return
         commands = np.repeat(self._command[None], len(targets), axis=0)
         for k, target in enumerate(targets):
-            np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=commands[k, 0])
+            self._clip_into(target, commands[k, 0])
         self._ahead.extend(zip(commands[:, 0], self.link.act_many(commands)))
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
         """One cycle holding target angles (rad, the robot's joint order) by the PD gains."""
         command = self._command  # its targets row rewritten in place: the link sends it at once
-        np.minimum(np.maximum(np.degrees(target), self._lo), self._hi, out=command[0])
+        self._clip_into(target, command[0])
         if self._ahead:  # stepped already (``lookahead``): the same targets, or the world went elsewhere
             sent, vec = self._ahead.popleft()
             if not np.array_equal(sent, command[0]):
