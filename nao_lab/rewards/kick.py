@@ -111,6 +111,12 @@ class KickRewardSettings:
         return REWARDS[self.name](trace)
 
     @property
+    def gated(self) -> bool:
+        """Does it read s_b, the slot of the first foot-ball contact (eq. 6.3 and its linear
+        variant)? A world that reports no contacts (the league's server) cannot score it."""
+        return self.name in (KickReward.kick_slot_gated, KickReward.kick_gated_linear)
+
+    @property
     def sense(self) -> float:
         """+1: maximised; -1: a distance, minimised (the fitness is its negative)."""
         return SENSE[self.name]

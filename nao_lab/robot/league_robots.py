@@ -32,6 +32,8 @@ POSE_SPEED = 6.1395
 READY_BEND = 15.0  # deg: the ready stance's hip pitch -b, knee 2b, ankle pitch -b (torso upright, feet flat)
 READY_ARMS = 75.0  # deg of shoulder roll that lowers the arms (the zero pose holds them out sideways)
 HEAD_SITE = "head-vismarker"  # the MJCF's own marker of the head: the point a get-up's head height is
+CAMERA_SITE = "camera"  # where the server's vision sees from (its frame: the head body's), in the head's body
+FEET = ("lfoot", "rfoot")  # the MJCF's own markers of the feet (<name>-vismarker): a kick's kicking_foot names
 
 
 @dataclass(frozen=True)
@@ -111,6 +113,16 @@ class Visual:
 
 
 @dataclass(frozen=True)
+class FootBox:
+    """A foot's collision box, as the MJCF gives it in the foot's body."""
+
+    body: str  # the body carrying the foot's marker (left_foot_link)
+    pos: tuple[float, float, float]  # the box's centre in the body's frame
+    half: tuple[float, float, float]  # half extents (MuJoCo's box size)
+    chain: tuple["Link", ...] = ()  # torso -> the foot's body
+
+
+@dataclass(frozen=True)
 class LeagueRobotSpec:
     name: str
     source: Path  # the MJCF file read
@@ -122,11 +134,22 @@ class LeagueRobotSpec:
     visuals: tuple[Visual, ...] = ()
     head_chain: tuple[Link, ...] = ()  # torso -> the head's body
     head_point: tuple[float, float, float] = (0.0, 0.0, 0.0)  # HEAD_SITE in the head's body
+    camera_point: tuple[float, float, float] = (0.0, 0.0, 0.0)  # CAMERA_SITE in the head's body
+    foot_boxes: dict[str, FootBox] = field(default_factory=dict)  # FEET -> its box (a kick's ball is placed by it)
     held_joints: tuple[str, ...] = field(default=("hj1", "hj2"))  # head and neck: held by a policy's tasks
 
     @property
     def mass(self) -> float:
         return sum(self.masses.values())
+
+    @property
+    def feet(self) -> tuple[str, ...]:
+        return tuple(self.foot_boxes)
+
+    @cached_property
+    def box_half(self) -> dict[str, np.ndarray]:
+        """Half extents of the boxes a ball is kept out of when placed: the feet's."""
+        return {name: np.asarray(box.half) for name, box in self.foot_boxes.items()}
 
     @property
     def type_id(self) -> str:
@@ -163,17 +186,38 @@ class LeagueRobotSpec:
                 q[k] = targets.get(rest, 0.0) * (self.mirror[f"l{rest}"][1] if side == "r" else 1.0)
         return q
 
-    def head_offset(self, q_deg: np.ndarray) -> np.ndarray:
-        """The head's point (``HEAD_SITE``) in the torso's frame, the joints at ``q_deg``
-        (``joints`` order): the head joints turn it, nothing else does."""
+    def _head_frame(self, q_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The head body's position and rotation in the torso's frame, the joints at ``q_deg``."""
+        return self._frame(self.head_chain, q_deg)
+
+    def foot_box_pose(self, foot: str, q_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``foot``'s box centre and rotation in the torso's frame, the joints at ``q_deg``
+        (where the lean world's truth is not at hand: the server's text)."""
+        box = self.foot_boxes[foot]
+        pos, rot = self._frame(box.chain, q_deg)
+        return pos + rot @ np.asarray(box.pos), rot
+
+    def _frame(self, chain: tuple[Link, ...], q_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         index = self._joint_index
         rot, pos = np.eye(3), np.zeros(3)
-        for link in self.head_chain:
+        for link in chain:
             pos = pos + rot @ np.asarray(link.pos)
             rot = rot @ quat_matrix(link.quat)
             if link.axis is not None:
                 rot = rot @ _axis_matrix(link.axis, math.radians(q_deg[index[link.perceptor]]))
+        return pos, rot
+
+    def head_offset(self, q_deg: np.ndarray) -> np.ndarray:
+        """The head's point (``HEAD_SITE``) in the torso's frame, the joints at ``q_deg``
+        (``joints`` order): the head joints turn it, nothing else does."""
+        pos, rot = self._head_frame(q_deg)
         return pos + rot @ np.asarray(self.head_point)
+
+    def camera_pose(self, q_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Where the server's vision sees from, in the torso's frame: ``CAMERA_SITE``'s position
+        and its rotation (the head body's: the site turns nothing)."""
+        pos, rot = self._head_frame(q_deg)
+        return pos + rot @ np.asarray(self.camera_point), rot
 
     @cached_property
     def _joint_index(self) -> dict[str, int]:
@@ -244,6 +288,13 @@ def _class_defaults(root: ET.Element) -> dict[str, dict[str, str]]:
     return out
 
 
+def _body_of_site(root: ET.Element, site: str) -> str | None:
+    for body in root.iter("body"):
+        if any(s.get("name") == site for s in body.findall("site")):
+            return body.get("name")
+    return None
+
+
 def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
     path = path or mjcf_path(robot)
     root = ET.parse(path).getroot()
@@ -262,6 +313,8 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
     visuals: list[Visual] = []
     sensed = {s.get("joint"): s.get("name").removeprefix("q_") for s in root.find("sensor").findall("jointpos")}
     head: list = []  # (chain, point) of the body holding HEAD_SITE
+    feet: dict[str, FootBox] = {}
+    camera: list = []  # (body, point) of CAMERA_SITE
 
     def walk(body: ET.Element, chain: tuple[Link, ...] = ()) -> None:
         bodies.append(body.get("name"))
@@ -279,6 +332,17 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
         for site in body.findall("site"):
             if site.get("name") == HEAD_SITE:
                 head[:] = [chain, _floats(site.get("pos"), 3, (0.0, 0.0, 0.0))]
+            if site.get("name") == CAMERA_SITE:
+                if site.get("quat") is not None:
+                    raise NaoLabError(f"{path}: the {CAMERA_SITE} site is turned in its body: nao-lab reads it unturned")
+                camera[:] = [body.get("name"), _floats(site.get("pos"), 3, (0.0, 0.0, 0.0))]
+            foot = site.get("name", "").removesuffix("-vismarker")
+            if foot in FEET:
+                boxes = [g for g in body.findall("geom") if g.get("class") == "collision" and g.get("type") == "box"]
+                if len(boxes) != 1:
+                    raise NaoLabError(f"{path}: the {foot} body {body.get('name')} has {len(boxes)} collision boxes, not one")
+                feet[foot] = FootBox(body.get("name"), _floats(boxes[0].get("pos"), 3, (0.0, 0.0, 0.0)),
+                                     _floats(boxes[0].get("size"), 3, (0.0, 0.0, 0.0)), chain)
         for g in body.findall("geom"):
             if g.get("class") == "visual" and g.get("mesh") in meshes:
                 mesh, scale = meshes[g.get("mesh")]
@@ -324,5 +388,10 @@ def read_league_robot(robot: str, path: Path | None = None) -> LeagueRobotSpec:
         if not math.isclose(abs(sign), 1.0, abs_tol=1e-6):
             raise NaoLabError(f"{path}: {j.mjcf} and {twin.mjcf} are not mirror images (axes {j.axis}, {twin.axis})")
         mirror[j.perceptor] = (twin.perceptor, math.copysign(1.0, sign))
+    head_body = _body_of_site(root, HEAD_SITE)
+    if not camera or camera[0] != head_body:
+        raise NaoLabError(f"{path}: no {CAMERA_SITE!r} site in the head's body {head_body}: its vision cannot be read")
+    if set(feet) != set(FEET):
+        raise NaoLabError(f"{path}: no foot marker {sorted(set(FEET) - set(feet))[0]}-vismarker: its feet cannot be told")
     return LeagueRobotSpec(robot, path, tuple(joints), masses, torso_height, mirror, tuple(bodies), tuple(visuals),
-                           head[0], head[1])
+                           head[0], head[1], camera[1], foot_boxes={k: feet[k] for k in FEET})

@@ -113,6 +113,11 @@ class RobotModel:
         """The joints a task drives: all but head and neck (20; 22 for type 4, with the toes)."""
         return tuple(n for n in self.joint_names if n not in self.held_joints)
 
+    @cached_property
+    def box_half(self) -> dict[str, np.ndarray]:
+        """Half extents of the collider boxes (a kick's ball is placed clear of them)."""
+        return {b.name: np.asarray(b.size) / 2 for b in self.bodies if b.collider and b.shape == "box"}
+
     @property
     def total_mass(self) -> float:
         return sum(b.mass for b in self.bodies)

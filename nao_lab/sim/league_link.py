@@ -33,6 +33,9 @@ from nao_lab.sim.league_server import LeagueServer, server_command
 from nao_lab.sim.sexp import parse
 
 AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET, BATCH = b"A", b"M", b"L", b"P", b"C", b"R", b"B"  # league_world's tags (it imports rcsssmj)
+# league_world.TRUTH: the lean world's truths, then the ball as the agent's vision sees it (distance m,
+# azimuth deg, elevation deg from the camera: the server's text's ``(See ... (B (pol d az el)))``)
+TRUTH = (("ball_vel", 3), ("feet_pos", 6), ("feet_quat", 8), ("ball_touch", 3), ("ball_seen", 3))
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
@@ -164,8 +167,9 @@ class Layout:
     """Where each reading sits in a perception vector, and the joints' order in a command."""
 
     def __init__(self, joints: list[str], effectors: list[str], fields: list[tuple[str, int]],
-                 bodies: list[str] = ()) -> None:
+                 bodies: list[str] = (), ball_radius: float | None = None) -> None:
         self.joints, self.effectors, self.bodies = tuple(joints), tuple(effectors), tuple(bodies)
+        self.ball_radius = ball_radius  # m, the world's ball (a started lean world's; None: not read)
         self._joint = {name.encode(): k for k, name in enumerate(self.joints)}  # a perception's HJ name -> index
         self.slices: dict[str, slice] = {}
         at = 0
@@ -176,7 +180,7 @@ class Layout:
 
     @classmethod
     def from_json(cls, d: dict) -> "Layout":
-        return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]], d.get("bodies", []))
+        return cls(d["joints"], d["effectors"], [tuple(f) for f in d["fields"]], d.get("bodies", []), d.get("ball_radius"))
 
     @classmethod
     def of(cls, spec) -> "Layout":
@@ -185,7 +189,7 @@ class Layout:
         n = len(spec.joints)
         return cls([f"q_{j.perceptor}" for j in spec.joints], [j.effector for j in spec.joints],
                    [("time", 1), ("q", n), ("qd", n), ("gyro", 3), ("acc", 3), ("quat", 4), ("pos", 3), ("ball", 3),
-                    ("self", 3)])
+                    ("self", 3), *TRUTH])
 
     def __eq__(self, other) -> bool:
         return isinstance(other, Layout) and (self.joints, self.effectors, self.slices) == (
@@ -211,6 +215,10 @@ class Layout:
                 fields = {f[0]: f[1] for f in e[1:]}
                 k = self._joint[fields[b"n"]]
                 out[q.start + k], out[qd.start + k] = float(fields[b"ax"]), float(fields[b"vx"])
+            elif tag == b"See":  # every second cycle; the ball only while it is in view
+                for seen in e[1:]:
+                    if isinstance(seen, list) and seen and seen[0] == b"B":
+                        out[self.slices["ball_seen"]] = [float(x) for x in seen[1][1:4]]
             elif tag in (b"GYR", b"ACC", b"quat", b"pos"):
                 out[self.slices[{b"GYR": "gyro", b"ACC": "acc"}.get(tag, tag.decode())]] = [float(x) for x in e[2][1:]]
         return out

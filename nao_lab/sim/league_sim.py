@@ -58,9 +58,21 @@ class _Raw:
         self.torso_rot, self._touching = torso_rot, touching
         self.body_pos, self.body_quat = body_pos, body_quat
         self.ball_vel = None
+        self.box_pos = self.box_rot = None  # a kick's: the feet's boxes (``LeagueSimulator.box_names``)
 
     def touching(self) -> bool:
         return self._touching
+
+
+_RADIUS: dict[str, float] = {}
+
+
+def _ball_radius(robot: str) -> float:
+    """m, the league world's ball, read once per process from a lean world's compiled model."""
+    if robot not in _RADIUS:
+        with LeanLink(robot) as link:
+            _RADIUS[robot] = float(link.layout.ball_radius)
+    return _RADIUS[robot]
 
 
 class LeagueSimulator:
@@ -68,9 +80,10 @@ class LeagueSimulator:
 
     def __init__(self, robot: LeagueRobotSpec, settings: LeagueWorldSettings, server: ServerSettings,
                  ball: bool = False) -> None:
-        if ball:
-            raise NaoLabError("the kicks on the league's 2026 robots are not built yet: task=getup plays them")
         self.robot, self.settings, self.server = robot, settings, server
+        self.ball = ball
+        self.box_names = robot.feet  # the boxes a kick places its ball clear of and measures the foot from
+        self._foot_box = np.array([robot.foot_boxes[f].pos for f in robot.feet])
         self.cycle = CYCLE
         self.layout = Layout.of(robot)
         self._text = settings.world != LeagueWorld.lean
@@ -87,6 +100,13 @@ class LeagueSimulator:
         self._self = s["self"].start  # the lean world's self-contact: depth (m), count
         self._deepest = 0.0
         self._s = (s["time"].start, s["q"], s["qd"], s["gyro"], s["acc"], s["quat"], s["pos"])
+        self._truth = (s["ball"], s["ball_vel"], s["feet_pos"], s["feet_quat"], s["ball_touch"])
+        self._seen = s["ball_seen"]
+        self._sighting: tuple[int, np.ndarray] | None = None  # the server's text: (cycle, centre) of the last sight of the ball
+        self._ball_at = np.full(3, np.nan)  # there: where the ball was last known to be (placed or seen)
+        self._vel = np.full(3, np.nan)  # there: its velocity from the last two sights
+        self._held = self._stances["ready"]  # the command the reset held: what a ball's placement holds
+        self._touch = np.zeros(3)  # the ball's contacts after the last cycle: lfoot, rfoot, the rest
         self.link = None
         self.last: Perception | None = None
         self.time, self._cycles = 0.0, 0
@@ -148,7 +168,8 @@ class LeagueSimulator:
         if rng is not None and s.beam_noise_angle > 0:
             yaw = math.radians(float(rng.normal(0.0, s.beam_noise_angle)))
         self.link.monitor(league_play.placement(self.robot, lying, offset=(dx, dy, yaw)))
-        vec = self._hold(self._stances[stance], max(2, round(self.settings.settle / CYCLE)))  # the placement shows after 2
+        self._held = self._stances[stance]
+        vec = self._hold(self._held, max(2, round(self.settings.settle / CYCLE)))  # the placement shows after 2
         self.time, self._cycles = 0.0, 0
         self._deepest = 0.0  # the episode's (its start's lying contacts are not the behaviour's)
         self.last = self._perception(vec, rng)
@@ -199,6 +220,73 @@ class LeagueSimulator:
         self.last = self._perception(vec, rng)
         return self.last
 
+    # -- the ball (a kick's: the lean world's truth) -------------------------------------
+    @property
+    def ball_radius(self) -> float:
+        """m, the world's ball (read from a lean world's model: the server's text does not say it)."""
+        return _ball_radius(self.robot.name)
+
+    def place_ball(self, pos: tuple[float, float, float], vel: tuple[float, float, float] | None = None) -> Perception:
+        """The monitor's ``(ball (pos ...) (vel ...))`` between episodes' cycles: the reset's stance
+        held the 2 cycles the placement takes to show (its clock does not run)."""
+        v = vel or (0.0, 0.0, 0.0)
+        self.link.monitor(("(ball (pos %r %r %r) (vel %r %r %r))" % (*map(float, pos), *map(float, v))).encode())
+        self.last = self._perception(self._hold(self._held, 2), None)
+        if self._text:  # placed here (the monitor places exactly); what was seen meanwhile is the ball before it
+            self._ball_at, self._sighting, self._vel = np.array(pos, float), None, np.full(3, np.nan)
+            self.last.ball_pos, self.last.raw.ball_vel = self._ball_at.copy(), self._vel.copy()
+        return self.last
+
+    def ball_contacts(self) -> tuple[str, ...] | None:
+        """The robot's parts touching the ball after the last cycle: its feet by name, ``body`` for
+        the rest; None where the world is the server's text, which reports no contacts."""
+        if self._text:
+            return None
+        touch = self._touch
+        return tuple(name for name, n in zip(self.robot.feet + ("body",), touch) if n > 0)
+
+    def _ball_seen(self, vec: np.ndarray, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The server's text: the ball's centre from the agent's vision (every second cycle, while
+        in view; else where it was last placed or seen) and its velocity from the last two sights
+        (NaN unless it was seen two sights in a row: unknown, so never taken for stopped)."""
+        d, az, el = vec[self._seen]
+        vel = np.full(3, np.nan)
+        if not math.isnan(d):
+            cam, cam_rot = self.robot.camera_pose(q)
+            a, e = math.radians(az), math.radians(el)
+            local = d * np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+            at = pos + rot @ (cam + cam_rot @ local)
+            if self._sighting is not None and 0 < self._cycles - self._sighting[0] <= 2:
+                vel = (at - self._sighting[1]) / ((self._cycles - self._sighting[0]) * CYCLE)
+            self._sighting = (self._cycles, at)
+            self._ball_at = at
+        elif self._sighting is not None and self._cycles - self._sighting[0] < 2:
+            return self._ball_at.copy(), self._vel  # between two sights: the last one's
+        self._vel = vel
+        return self._ball_at.copy(), vel
+
+    def roll_ball(self, stop_speed: float, max_cycles: int, each=None) -> tuple[np.ndarray, int]:
+        """The ball rolled on until slower than ``stop_speed`` (m/s) or ``max_cycles``: the world
+        stepped with the robot holding its last command (the league's world has no ball alone;
+        the lean world steps them in batches). Returns the ball's last centre and the cycles rolled."""
+        rolled, pos = 0, self.last.ball_pos
+        while rolled < max_cycles:
+            if self._text:  # a cycle at a time, the ball as the agent sees it
+                self._act(self._command)
+                self._cycles += 1
+                p = self._perception(self._perceive(), None)
+                seen = [(p.ball_pos, p.ball_vel)]
+            else:
+                out = self.link.act_many(np.repeat(self._command[None], min(25, max_cycles - rolled), axis=0))
+                seen = [(vec[self._truth[0]], vec[self._truth[1]]) for vec in out]
+            for pos, vel in seen:
+                rolled += 1
+                if each is not None:
+                    each(pos.copy(), vel.copy())
+                if not np.isfinite(pos).all() or float(np.linalg.norm(vel)) < stop_speed:
+                    return pos.copy(), rolled
+        return np.array(pos, float), rolled
+
     def step(self, speeds, rng=None) -> Perception:
         raise NaoLabError("a league robot takes joint targets (the server's PD law), not speeds: "
                           "env action_mode=targets or targets_all")
@@ -237,8 +325,20 @@ class LeagueSimulator:
         touching = bool(ground > 0) if not math.isnan(ground) else bool(np.linalg.norm(acc) >= FREE_FALL)
         if rng is not None:
             q, gyro, acc = sensor_noise(self.server, rng, q, gyro, acc)
+        raw = _Raw(rot, touching, *((vec[b].reshape(-1, k) for b, k in zip(self._bodies, (3, 4))) if self._bodies else ()))
+        ball = None
+        if self.ball and self._text:  # the server's text: the ball as the agent sees it, the feet by kinematics, no contacts
+            ball, raw.ball_vel = self._ball_seen(vec, vec[sq], pos, rot)  # the joints' true angles: the server's camera
+            feet = [self.robot.foot_box_pose(f, vec[sq]) for f in self.box_names]
+            raw.box_pos = np.array([pos + rot @ p for p, _ in feet])
+            raw.box_rot = np.array([rot @ r for _, r in feet])
+        elif self.ball:
+            sb, sv, sf, sfq, st = self._truth
+            ball, raw.ball_vel = vec[sb].copy(), vec[sv].copy()
+            feet, quats = vec[sf].reshape(-1, 3), vec[sfq].reshape(-1, 4)
+            raw.box_rot = np.array([quat_matrix(fq) for fq in quats])
+            raw.box_pos = feet + np.einsum("kij,kj->ki", raw.box_rot, self._foot_box)  # the boxes' centres
+            self._touch = vec[st]
         return Perception(time=self.time, q=q, qd=qd, gyro=gyro, acc=acc, head_pos=head, torso_pos=pos,
-                          torso_quat=np.array([x, y, z, w]), ball_pos=None,
-                          frozen=np.zeros(len(q), bool), sim_failed=bool(failed),
-                          raw=_Raw(rot, touching, *((vec[b].reshape(-1, k) for b, k in zip(self._bodies, (3, 4)))
-                                                    if self._bodies else ())))
+                          torso_quat=np.array([x, y, z, w]), ball_pos=ball,
+                          frozen=np.zeros(len(q), bool), sim_failed=bool(failed), raw=raw)

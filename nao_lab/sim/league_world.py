@@ -40,6 +40,11 @@ from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rul
 from rcsssmj.server.perception_encoder import DefaultPerceptionEncoder
 
 AGENT, MONITOR, LEAN, LEAN_POSES, COMMAND, RESET, BATCH = b"A", b"M", b"L", b"P", b"C", b"R", b"B"  # the tag byte of a frame to the child
+FEET = ("lfoot", "rfoot")  # the MJCF's foot markers (<prefix><foot>-vismarker), nao-lab's foot names
+# the lean world's truths beyond the server's perception (a kick's): the ball's velocity (m/s,
+# world), the feet bodies' positions and quaternions (w x y z, FEET order), the ball's contacts
+TRUTH = [["ball_vel", 3], ["feet_pos", 6], ["feet_quat", 8], ["ball_touch", 3],
+         ["ball_seen", 3]]  # the agent's sight of the ball (m, deg, deg), the server's text's: NaN here (no vision)
 
 
 @dataclass(frozen=True)
@@ -95,6 +100,9 @@ class InProcessLeague:
         return out or b"(syn)"
 
 
+_UNSEEN = [float("nan")] * 3  # the lean world has no vision: no sight of the ball
+
+
 def trunc2(v):
     """rcsssmj's ``trunc2_vec``: towards zero, to 0.01."""
     return np.trunc(v * 100) / 100.0
@@ -140,7 +148,14 @@ class LeanLeague:
         self.effectors = [self.effector_of(name) for name in self.joints]
         ids = lambda suffix: np.array([self.model.actuator(prefix + e + suffix).id for e in self.effectors])  # noqa: E731
         self.tau_ids, self.pos_ids, self.vel_ids = ids("_tau"), ids("_pos"), ids("_vel")
-        self.ball = self.data.joint(sim.ball.root_joint_name).qpos  # a view: the ball's centre, then its quaternion
+        ball = self.data.joint(sim.ball.root_joint_name)
+        self.ball, self.ball_vel = ball.qpos, ball.qvel  # views: the centre then its quaternion; world velocity then spin
+        ball_body = self.model.jnt_bodyid[ball.id]
+        self.ball_geom = self.model.geom_bodyid == ball_body
+        self.ball_radius = float(max(self.model.geom_size[self.ball_geom][:, 0]))
+        # the feet: the bodies carrying the MJCF's own foot markers (a kick's feet, nao-lab's lfoot/rfoot)
+        self.feet = np.array([self.model.site_bodyid[self.model.site(f"{prefix}{f}-vismarker").id] for f in FEET],
+                             dtype=np.int64)
         # every body of the robot, the MJCF's order, when asked for (a recorder draws them): their
         # world poses as MuJoCo's last forward pass left them (with the sensors)
         self.bodies = [self.model.body(i).name[len(prefix):] for i in range(self.model.nbody)
@@ -150,6 +165,9 @@ class LeanLeague:
         # server's referee (0.2.1) does not judge and nao-lab reports
         names = [self.model.body(self.model.geom_bodyid[g]).name for g in range(self.model.ngeom)]
         self.own_geom = np.array([n.startswith(prefix) for n in names], dtype=bool)
+        self.geom_foot = np.full(self.model.ngeom, -1, dtype=np.int64)  # which of FEET a geom belongs to (-1: none)
+        for k, body in enumerate(self.feet):
+            self.geom_foot[self.model.geom_bodyid == body] = k
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
@@ -186,8 +204,8 @@ class LeanLeague:
                 "fields": [["time", 1], ["q", n], ["qd", n], ["gyro", 3], ["acc", 3], ["quat", 4], ["pos", 3],
                            ["ball", 3],  # the ball's centre: ground truth (the server's agents see it only by vision)
                            ["self", 3]]  # the deepest self-contact's penetration (m), the self-contacts' and the ground's count
-                + ([["body_pos", 3 * len(self.bodies)], ["body_quat", 4 * len(self.bodies)]] if self.bodies else []),
-                "bodies": self.bodies}
+                + TRUTH + ([["body_pos", 3 * len(self.bodies)], ["body_quat", 4 * len(self.bodies)]] if self.bodies else []),
+                "bodies": self.bodies, "ball_radius": self.ball_radius}
 
     def perceive(self):
         """The perception the server would print now, as float64: time, joint angles (deg) and
@@ -197,7 +215,8 @@ class LeanLeague:
         parts = [[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
                  trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
                  trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3],
-                 self.self_contact()]
+                 self.self_contact(), self.ball_vel[:3], self.data.xpos[self.feet].ravel(),
+                 self.data.xquat[self.feet].ravel(), self.ball_touch(), _UNSEEN]
         if self.bodies:
             parts += [self.data.xpos[self.body_ids].ravel(), self.data.xquat[self.body_ids].ravel()]
         return np.concatenate(parts)
@@ -210,10 +229,29 @@ class LeanLeague:
         if n == 0:
             return [0.0, 0.0, 0.0]
         c = self.data.contact
-        first, second = self.own_geom[c.geom1[:n]], self.own_geom[c.geom2[:n]]
-        own, ground = first & second, first ^ second
+        g1, g2 = c.geom1[:n], c.geom2[:n]
+        first, second = self.own_geom[g1], self.own_geom[g2]
+        own, ground = first & second, (first ^ second) & ~(self.ball_geom[g1] | self.ball_geom[g2])
         deepest = float(max(0.0, -c.dist[:n][own].min())) if own.any() else 0.0
         return [deepest, float(own.sum()), float(ground.sum())]
+
+    def ball_touch(self) -> list[float]:
+        """[contacts of the ball with the left foot, with the right foot (``FEET``), with the rest
+        of the robot] after the last step."""
+        n = self.data.ncon
+        out = [0.0, 0.0, 0.0]
+        if n == 0:
+            return out
+        c = self.data.contact
+        g1, g2 = c.geom1[:n], c.geom2[:n]
+        with_ball = self.ball_geom[g1] | self.ball_geom[g2]
+        if not with_ball.any():
+            return out
+        for a, b in zip(g1[with_ball], g2[with_ball]):
+            other = b if self.ball_geom[a] else a
+            if self.own_geom[other]:
+                out[self.geom_foot[other]] += 1.0  # -1: the rest of the robot, the last slot
+        return out
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,

@@ -188,6 +188,11 @@ class Simulator:
         self.backend.place_ball(pos, vel)
         return self.refresh()
 
+    @property
+    def ball_radius(self) -> float:
+        """m: the league's ball (the 2019 rules')."""
+        return F.BALL_RADIUS
+
     def ball_contacts(self) -> tuple[str, ...]:
         """Names of the robot's bodies touching the ball now."""
         return self.backend.ball_contacts()

@@ -47,6 +47,9 @@ from nao_lab.tasks.kind import Figure, Motion, TaskKind
 STANCES = {"bent_knees": "standing_bent_knees", "zero": "standing_zero"}
 
 
+UNMEASURED = -1  # s_b where the world reports no contacts (the league's server)
+
+
 class KickName(StrEnum):
     kick = "kick"
     targeted_kick = "targeted_kick"  # the kick scene plus a target per episode
@@ -155,11 +158,14 @@ class KickOutcome:
     touched_by: str = ""  # the body that touched the ball first
     deepest: float = NO_BOXES_MET  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
     sway: float = 0.0  # rad, the torso's largest tilt from the kick's start to the end of the fall watch
+    ball_seen: bool = True  # the ball's end was seen (the league server's vision loses a ball a fallen robot cannot see: dx, dy NaN)
 
     @property
     def success(self) -> bool:
-        """A clean kick: the ball touched by a foot, sent forward, no fall and no foul."""
-        return self.touch_slot > 0 and self.dx > 0 and not self.fell and self.fouls == 0
+        """A clean kick: the ball touched by a foot (where contacts are measured), sent forward,
+        no fall and no foul."""
+        touched = self.touch_slot > 0 or self.touch_slot == UNMEASURED
+        return touched and self.dx > 0 and not self.fell and self.fouls == 0
 
     @property
     def score(self) -> float:
@@ -182,9 +188,11 @@ def check_placement(robot: RobotModel, s: KickSettings) -> None:
     rx, ry = s.robot_position
     if not (abs(rx) <= L / 2 and abs(ry) <= W / 2):
         raise ValueError(f"task.robot_position={[rx, ry]} is off the {L:g} x {W:g} m field")
-    names = [b.name for b in robot.bodies if b.collider and b.shape == "box"]
-    if s.kicking_foot not in names:
+    if s.kicking_foot not in robot.feet:
         raise ValueError(f"task.kicking_foot={s.kicking_foot!r}: choose one of {', '.join(robot.feet)}")
+    if not isinstance(robot, RobotModel):  # a league robot: its world places the ball clear of its feet (KickScene.place)
+        return
+    names = [b.name for b in robot.bodies if b.collider and b.shape == "box"]
     poses = body_poses(robot, named_joint_angles(robot, s.stance))
     size = {b.name: np.asarray(b.size) / 2 for b in robot.bodies if b.name in names}
     ground = min(float(poses[n][0][2] - np.abs(poses[n][1][2]) @ size[n]) for n in names)  # lowest corner
@@ -236,17 +244,19 @@ class KickScene:
         names = sim.box_names
         foot = now.box_pos[names.index(s.kicking_foot)]
         c, sn = math.cos(yaw), math.sin(yaw)
-        half = {b.name: np.asarray(b.size) / 2 for b in env.robot.bodies if b.name in names}
+        half = env.robot.box_half
+        radius = sim.ball_radius
         for _ in range(20):  # a noisy draw inside the foot is drawn again
             off = np.asarray(s.ball_offset, float)
             if s.ball_noise > 0:
                 off = off + rng.normal(0.0, s.ball_noise, 2)
-            ball = np.array([foot[0] + c * off[0] - sn * off[1], foot[1] + sn * off[0] + c * off[1], F.BALL_RADIUS])
-            if not any(_inside_box(ball, now.box_pos[i], now.box_rot[i], half[n], F.BALL_RADIUS)
+            ball = np.array([foot[0] + c * off[0] - sn * off[1], foot[1] + sn * off[0] + c * off[1], radius])
+            if not any(_inside_box(ball, now.box_pos[i], now.box_rot[i], half[n], radius)
                        for i, n in enumerate(names)):
                 break
         else:
-            raise ValueError(f"task.ball_noise={s.ball_noise} keeps putting the ball inside the robot")
+            raise ValueError(f"task.ball_offset={list(s.ball_offset)} (ball_noise {s.ball_noise}) keeps putting the ball "
+                             f"inside the robot")
         origin = now.torso_pos[:2].copy()
         sim.place_ball(tuple(ball))
         target = None
@@ -351,6 +361,7 @@ class KickWatch:
         self.sway = 0.0
         self.touch_slot, self.touched_by = 0, ""
         self.touched = False  # a foot met the ball (touch_slot stays 0 if it was not the foot that counts)
+        self.measured = True  # the world reports contacts (the league server's text does not: s_b is -1 then)
 
     def body(self, p: Perception, tilt_counts: bool) -> None:
         self.lowest = min(self.lowest, float(p.torso_pos[2]))
@@ -360,8 +371,12 @@ class KickWatch:
     def touch(self, sim, slot: int) -> None:
         """The first contact of a foot with the ball, during ``slot`` (1-based); with
         ``touch_by=kicking_foot`` a first contact of the other foot leaves s_b at 0 (no kick)."""
-        if not self.touched:
-            hit = [b for b in sim.ball_contacts() if b in self.feet]
+        if not self.touched and self.measured:
+            contacts = sim.ball_contacts()
+            if contacts is None:  # the world cannot say (the league server's text): not measured, never "no touch"
+                self.measured, self.touch_slot, self.touched_by = False, UNMEASURED, "not measured"
+                return
+            hit = [b for b in contacts if b in self.feet]
             if hit:
                 s = self.settings
                 by = str(s.kicking_foot) if s.kicking_foot in hit else hit[0]
@@ -382,21 +397,26 @@ class KickWatch:
                 and math.dist(p.ball_pos[:2], p.torso_pos[:2]) > s.rollout_distance and not sim.ball_contacts())
 
     def outcome(self, scene: KickScene, ball_start: np.ndarray, ball: np.ndarray, n_slots: int, fouls: int,
-                deepest: float, cycles: int, failed: bool, reward: KickRewardSettings) -> KickOutcome:
+                deepest: float, cycles: int, failed: bool, reward: KickRewardSettings, seen: bool = True) -> KickOutcome:
+        """``seen``: the ball's end is known (False: the league server's vision lost it moving)."""
         s = self.settings
+        if not seen:
+            ball = np.full(3, np.nan)
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
         trace = KickTrace(float(d[0]), float(d[1]), self.touch_slot, n_slots, (float(final[0]), float(final[1])),
                           scene.target, self.fell, fouls, max(deepest, NO_BOXES_MET), self.sway)
         fitness, value = score(trace, s, reward)
+        if not self.measured and reward.gated:  # eq. 6.3 without s_b: no number, rather than a wrong one
+            fitness, value = float("nan"), float("nan")
         L, W = s.field_size
         field_xy = np.asarray(s.robot_position) + ball[:2] - scene.origin  # the start torso is at robot_position
         error = float(math.hypot(final[0] - scene.target[0], final[1] - scene.target[1])) if scene.target else float("nan")
-        if failed or not math.isfinite(fitness):
+        if failed or not math.isfinite(fitness) or not seen:
             fitness, value = float("nan"), float("nan")
         return KickOutcome(fitness, value, trace.dx, trace.dy, self.touch_slot, trace.fell, trace.fouls, cycles, failed,
                            scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2),
-                           self.touched_by, trace.deepest, self.sway)
+                           self.touched_by, trace.deepest, self.sway, seen)
 
 
 def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
@@ -590,7 +610,10 @@ class KickEpisode:
             self._ball_goal = now
         self._done = end  # truncating, the environment ends the episode: the reward is paid all the same
         if end or truncating:
-            terms.update(self._finish(p.ball_pos if ball is None else ball, failed))
+            # a rolled-out ball is known; else the world's last sight of it, known if its speed is
+            # (the server's vision: not if it was lost from view while it moved)
+            seen = ball is not None or bool(np.isfinite(p.ball_vel).all())
+            terms.update(self._finish(p.ball_pos if ball is None else ball, failed, seen))
         return float(sum(terms.values())), terms
 
     def _settling_step(self, p: Perception) -> tuple[float, dict[str, float]]:
@@ -605,13 +628,13 @@ class KickEpisode:
             self._ball_start = p.ball_pos.copy()
         return 0.0, {}
 
-    def _finish(self, ball: np.ndarray, failed: bool) -> dict[str, float]:
+    def _finish(self, ball: np.ndarray, failed: bool, seen: bool = True) -> dict[str, float]:
         """The outcome (``outcome``) and the terms it pays on the last step."""
         r, s = self.reward_settings, self.settings
         slots = self._motion.slots if self._motion is not None else 1
         self.outcome = self.watch.outcome(self.scene, self._ball_start, ball, slots, self.env.fouls,
-                                          self.env.sim.deepest_penetration, self._k, failed, r)
-        if failed:
+                                          self.env.sim.deepest_penetration, self._k, failed, r, seen)
+        if failed or not seen:
             return {}
         o = self.outcome
         terms = {r.name.value: r.sense * o.reward}
@@ -628,12 +651,14 @@ class KickEpisode:
 def summarise(outs: list[KickOutcome]) -> dict:
     """The kick's figures over trials (Table 6.1's columns; the grid's error for targeted kicks)."""
     n = len(outs)
-    ok = [o for o in outs if not o.sim_failed]
+    ran = [o for o in outs if not o.sim_failed]
+    ok = [o for o in ran if o.ball_seen]  # the distances: the trials whose ball's end is known
     dx = np.array([o.dx for o in ok]) if ok else np.zeros(0)
     dy = np.array([o.dy for o in ok]) if ok else np.zeros(0)
     slots: dict[str, int] = {}
     hitters: dict[str, int] = {}
-    for o in ok:
+    deepest = [o.deepest for o in ran if math.isfinite(o.deepest)]  # NaN: a world that reports no contacts
+    for o in ran:
         key = str(o.touch_slot)
         slots[key] = slots.get(key, 0) + 1
         hitters[o.touched_by or "none"] = hitters.get(o.touched_by or "none", 0) + 1
@@ -645,15 +670,16 @@ def summarise(outs: list[KickOutcome]) -> dict:
         "lateral_mean": float(np.abs(dy).mean()) if len(dy) else None,
         "direction_mean_deg": float(np.degrees(np.arctan2(dy, dx)).mean()) if len(dx) else None,
         "travel_mean": float(np.hypot(dx, dy).mean()) if len(dx) else None,
-        "fall_rate": float(np.mean([o.fell for o in ok])) if ok else None,
+        "fall_rate": float(np.mean([o.fell for o in ran])) if ran else None,
         "fouls_mean": float(np.mean([o.fouls for o in outs])) if n else 0.0,
         "clean_rate": float(np.mean([o.success for o in outs])) if n else 0.0,
-        "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched, or not by the foot that counts)
+        "touch_slot_counts": dict(sorted(slots.items())),  # s_b -> trials (0: never touched, or not by the foot that counts; -1: not measured)
         "touched_by_counts": dict(sorted(hitters.items())),  # the foot that met the ball first -> trials
         # how close the trials came to a foul (the 2019 rule fouls beyond 4 mm) and to a fall
-        "penetration_max_mm": round(1000 * max(o.deepest for o in ok), 2) if ok else None,
-        "sway_mean_deg": float(np.degrees(np.mean([o.sway for o in ok]))) if ok else None,
-        "sim_failed": n - len(ok),
+        "penetration_max_mm": round(1000 * max(deepest), 2) if deepest else None,  # None: not measured (the league's server)
+        "sway_mean_deg": float(np.degrees(np.mean([o.sway for o in ran]))) if ran else None,
+        "sim_failed": n - len(ran),
+        "ball_unseen": len(ran) - len(ok),  # the league server's vision lost the moving ball (a fallen robot's): no distance
     }
     errors = np.array([o.error for o in ok if o.target is not None])
     if len(errors):
@@ -664,11 +690,18 @@ def summarise(outs: list[KickOutcome]) -> dict:
 def describe(f: dict) -> str:
     """One log line of a kick's figures (``summarise``'s)."""
     if f.get("distance_mean") is None:
-        return f"no trial finished ({f['trials']} trials)"
+        unseen = f" (the ball not seen to its end in {f['ball_unseen']})" if f.get("ball_unseen") else ""
+        return f"no trial finished ({f['trials']} trials){unseen}"
+    deepest = (f"deepest {f['penetration_max_mm']:.1f} mm" if f["penetration_max_mm"] is not None
+               else "self-penetration not measured")
+    touch = (f"first touch in slot {f['touch_slot_counts']}" if set(f["touch_slot_counts"]) != {str(UNMEASURED)}
+             else "first touch not measured (the league's server reports no contacts)")
     line = (f"distance {f['distance_mean']:.2f} m (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}), "
             f"lateral {f['lateral_mean']:.2f} m, direction {f['direction_mean_deg']:+.1f} deg, falls {100 * f['fall_rate']:.0f}%, "
-            f"fouls {f['fouls_mean']:.2f} per trial (deepest {f['penetration_max_mm']:.1f} mm), mean largest tilt "
-            f"{f['sway_mean_deg']:.0f} deg, first touch in slot {f['touch_slot_counts']} over {f['trials']} trials")
+            f"fouls {f['fouls_mean']:.2f} per trial ({deepest}), mean largest tilt "
+            f"{f['sway_mean_deg']:.0f} deg, {touch} over {f['trials']} trials")
+    if f.get("ball_unseen"):
+        line += f"; the ball not seen to its end in {f['ball_unseen']} trials (no distance: the robot's vision lost it)"
     if "error_mean" in f:
         line += f"; target error mean {f['error_mean']:.2f} m, median {f['error_median']:.2f} m"
     return line
