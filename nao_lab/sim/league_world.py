@@ -103,16 +103,6 @@ class InProcessLeague:
 _UNSEEN = [float("nan")] * 3  # the lean world has no vision: no sight of the ball
 
 
-def trunc2(v):
-    """rcsssmj's ``trunc2_vec``: towards zero, to 0.01."""
-    return np.trunc(v * 100) / 100.0
-
-
-def trunc3(v):
-    """rcsssmj's ``trunc3_vec``: towards zero, to 0.001."""
-    return np.trunc(v * 1000) / 1000.0
-
-
 class LeanLeague:
     """The same world stepped without what does not move it: no perception strings, no action
     parsing, no vision, audio or referee. Each cycle the server's actuation (``ctrl_motor``: the
@@ -145,6 +135,16 @@ class LeanLeague:
             if kind == "q":
                 self.joints.append(spec.name[len(prefix):])
         self.index = {k: np.array(v, dtype=np.int64) for k, v in found.items()}
+        # the readings in one gather, each as the server truncates it: degrees (the ones it turns),
+        # then toward zero at 0.01 (angles, speeds, gyro, accelerometer) or 0.001 (torso pose); the
+        # same float operations in the same order as rcsssmj's trunc2_vec(np.degrees(x)) and
+        # trunc3_vec, so the same numbers (tests/sim/test_league_conformance.py)
+        kinds_out = ("q", "qd", "gyro", "acc", "quat", "pos")
+        self._sensed = np.concatenate([self.index[k] for k in kinds_out])
+        self._to_deg = np.concatenate([np.full(len(self.index[k]), 180.0 / np.pi if k in ("q", "qd", "gyro") else 1.0)
+                                       for k in kinds_out])
+        self._step = np.concatenate([np.full(len(self.index[k]), 1000.0 if k in ("quat", "pos") else 100.0)
+                                     for k in kinds_out])
         self.effectors = [self.effector_of(name) for name in self.joints]
         ids = lambda suffix: np.array([self.model.actuator(prefix + e + suffix).id for e in self.effectors])  # noqa: E731
         self.tau_ids, self.pos_ids, self.vel_ids = ids("_tau"), ids("_pos"), ids("_vel")
@@ -169,6 +169,7 @@ class LeanLeague:
         for k, body in enumerate(self.feet):
             self.geom_foot[self.model.geom_bodyid == body] = k
         self.pending: list[bytes] = []  # monitor commands for the end of this cycle
+        self._gains_set = None  # the (kp, kd) rows the actuators hold now (None: the model's own)
         self.first = self.perceive()  # the cycle it joins in, as on the server: perceived, stepped, no command
         sim.step([])
         # the world as it stands now, restored by ``reset``: every trial starts in a world as fresh
@@ -182,6 +183,7 @@ class LeanLeague:
         """Back to the world as it was when the robot joined; its first perception again."""
         mujoco.mj_copyData(self.data, self.model, self._fresh)
         self.model.actuator_gainprm[:], self.model.actuator_biasprm[:] = self._gains
+        self._gains_set = None
         self.pending = []
         return self.first
 
@@ -210,48 +212,39 @@ class LeanLeague:
     def perceive(self):
         """The perception the server would print now, as float64: time, joint angles (deg) and
         speeds (deg/s), gyro (deg/s), accelerometer (m/s^2), torso quaternion (w x y z), position;
-        then the ball's centre (m, not rounded: a trainer's truth, no perception)."""
-        data, ix = self.data.sensordata, self.index
-        parts = [[int(self.data.time * 100) / 100.0], trunc2(np.degrees(data[ix["q"]])),
-                 trunc2(np.degrees(data[ix["qd"]])), trunc2(np.degrees(data[ix["gyro"]])),
-                 trunc2(data[ix["acc"]]), trunc3(data[ix["quat"]]), trunc3(data[ix["pos"]]), self.ball[:3],
-                 self.self_contact(), self.ball_vel[:3], self.data.xpos[self.feet].ravel(),
-                 self.data.xquat[self.feet].ravel(), self.ball_touch(), _UNSEEN]
+        then the ball's centre (m, not rounded: a trainer's truth, no perception), the contacts
+        (``contacts``) and the other truths (``TRUTH``)."""
+        data = self.data
+        readings = np.trunc(data.sensordata[self._sensed] * self._to_deg * self._step) / self._step
+        own, touch = self.contacts()
+        parts = [[int(data.time * 100) / 100.0], readings, self.ball[:3], own, self.ball_vel[:3],
+                 data.xpos[self.feet].ravel(), data.xquat[self.feet].ravel(), touch, _UNSEEN]
         if self.bodies:
-            parts += [self.data.xpos[self.body_ids].ravel(), self.data.xquat[self.body_ids].ravel()]
+            parts += [data.xpos[self.body_ids].ravel(), data.xquat[self.body_ids].ravel()]
         return np.concatenate(parts)
 
-    def self_contact(self) -> list[float]:
-        """[the deepest penetration (m, >= 0) among contacts between two of the robot's own geoms,
-        how many there are, how many contacts the robot has with anything else (the ground)]
-        after the last step."""
+    def contacts(self) -> tuple[list[float], list[float]]:
+        """After the last step, in one pass over MuJoCo's contacts: [the deepest penetration (m,
+        >= 0) among contacts between two of the robot's own geoms, how many there are, how many
+        contacts the robot has with anything but the ball (the ground)], and the ball's contacts
+        [with the left foot, with the right foot (``FEET``), with the rest of the robot]."""
         n = self.data.ncon
         if n == 0:
-            return [0.0, 0.0, 0.0]
+            return [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
         c = self.data.contact
         g1, g2 = c.geom1[:n], c.geom2[:n]
         first, second = self.own_geom[g1], self.own_geom[g2]
-        own, ground = first & second, (first ^ second) & ~(self.ball_geom[g1] | self.ball_geom[g2])
+        b1, b2 = self.ball_geom[g1], self.ball_geom[g2]
+        own = first & second
         deepest = float(max(0.0, -c.dist[:n][own].min())) if own.any() else 0.0
-        return [deepest, float(own.sum()), float(ground.sum())]
-
-    def ball_touch(self) -> list[float]:
-        """[contacts of the ball with the left foot, with the right foot (``FEET``), with the rest
-        of the robot] after the last step."""
-        n = self.data.ncon
-        out = [0.0, 0.0, 0.0]
-        if n == 0:
-            return out
-        c = self.data.contact
-        g1, g2 = c.geom1[:n], c.geom2[:n]
-        with_ball = self.ball_geom[g1] | self.ball_geom[g2]
-        if not with_ball.any():
-            return out
-        for a, b in zip(g1[with_ball], g2[with_ball]):
-            other = b if self.ball_geom[a] else a
-            if self.own_geom[other]:
-                out[self.geom_foot[other]] += 1.0  # -1: the rest of the robot, the last slot
-        return out
+        robot_ball = (b1 & second) | (b2 & first)
+        touch = [0.0, 0.0, 0.0]
+        if robot_ball.any():
+            foot = self.geom_foot[np.where(b1, g2, g1)[robot_ball]]  # -1: the rest of the robot
+            touch = [float(np.count_nonzero(foot == 0)), float(np.count_nonzero(foot == 1)),
+                     float(np.count_nonzero(foot < 0))]
+        ground = (first ^ second) & ~(b1 | b2)
+        return [deepest, float(own.sum()), float(ground.sum())], touch
 
     def act(self, command) -> None:
         """One cycle's command, (5, joints) float64: target angle and speed (deg), kp, kd, torque,
@@ -262,10 +255,13 @@ class LeanLeague:
             data.ctrl[self.tau_ids] = tau
             data.ctrl[self.pos_ids] = np.radians(q)
             data.ctrl[self.vel_ids] = np.radians(dq)
-            model.actuator_gainprm[self.pos_ids, 0] = kp
-            model.actuator_biasprm[self.pos_ids, 1] = -kp
-            model.actuator_gainprm[self.vel_ids, 0] = kd
-            model.actuator_biasprm[self.vel_ids, 2] = -kd
+            gains = command[2:4]
+            if self._gains_set is None or not np.array_equal(gains, self._gains_set):  # a behaviour keeps its gains
+                model.actuator_gainprm[self.pos_ids, 0] = kp
+                model.actuator_biasprm[self.pos_ids, 1] = -kp
+                model.actuator_gainprm[self.vel_ids, 0] = kd
+                model.actuator_biasprm[self.vel_ids, 2] = -kd
+                self._gains_set = gains.copy()
         mujoco.mj_step(model, data, self.substeps)
         for text in self.pending:
             for c in self.world.commands.parse(text):
