@@ -20,6 +20,11 @@ What differs from the NAO's emulated server, and why:
   gives the same number. The ground is touched when the lean world has a contact between the
   robot and anything else; the server reports no contacts, so there the accelerometer's free
   fall says it (which a spinning robot's torso does not read: a cruder test).
+- A kick's ball (``ball=True``) is placed by the monitor. On the lean world its centre, velocity
+  and contacts, and the feet's poses, are MuJoCo's truth; the server's text tells an agent none of
+  them, so there the ball is what the agent's vision sees (every second cycle, in view; its speed
+  from two sights in a row, unknown otherwise), the feet come from the joints through the MJCF's
+  chain, and ``ball_contacts()`` is None: not measured.
 - The server's referee judges no self-collision in 0.2.1, and its robots' limbs collide (MuJoCo
   contacts between the robot's own geoms): the lean world reports each cycle's deepest one, and an
   episode's deepest is its ``deepest_penetration`` (``penetration_max_mm`` among the get-up's
