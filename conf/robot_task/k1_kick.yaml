@@ -5,3 +5,4 @@ task:
   field_size: [55.0, 36.0]     # m: the league's field (rcsssmj's FIFA 7 vs 7 field, its default rule book)
   ball_offset: [0.22, 0.0]     # m from the kicking foot's box centre: the ball (r 0.11 m) 2 cm ahead of the toe
   fall_height: 0.30            # m of torso height: halfway between lying and the ready stance (nao-lab mode=check robot=k1)
+  rollout_distance: 0.0         # never rolled out: the robot shares the ball's world and may fall while it rolls, so every cycle is stepped and watched

@@ -270,28 +270,6 @@ class LeagueSimulator:
         self._vel = vel
         return self._ball_at.copy(), vel
 
-    def roll_ball(self, stop_speed: float, max_cycles: int, each=None) -> tuple[np.ndarray, int]:
-        """The ball rolled on until slower than ``stop_speed`` (m/s) or ``max_cycles``: the world
-        stepped with the robot holding its last command (the league's world has no ball alone;
-        the lean world steps them in batches). Returns the ball's last centre and the cycles rolled."""
-        rolled, pos = 0, self.last.ball_pos
-        while rolled < max_cycles:
-            if self._text:  # a cycle at a time, the ball as the agent sees it
-                self._act(self._command)
-                self._cycles += 1
-                p = self._perception(self._perceive(), None)
-                seen = [(p.ball_pos, p.ball_vel)]
-            else:
-                out = self.link.act_many(np.repeat(self._command[None], min(25, max_cycles - rolled), axis=0))
-                seen = [(vec[self._truth[0]], vec[self._truth[1]]) for vec in out]
-            for pos, vel in seen:
-                rolled += 1
-                if each is not None:
-                    each(pos.copy(), vel.copy())
-                if not np.isfinite(pos).all() or float(np.linalg.norm(vel)) < stop_speed:
-                    return pos.copy(), rolled
-        return np.array(pos, float), rolled
-
     def step(self, speeds, rng=None) -> Perception:
         raise NaoLabError("a league robot takes joint targets (the server's PD law), not speeds: "
                           "env action_mode=targets or targets_all")

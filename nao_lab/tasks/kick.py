@@ -191,6 +191,9 @@ def check_placement(robot: RobotModel, s: KickSettings) -> None:
     if s.kicking_foot not in robot.feet:
         raise ValueError(f"task.kicking_foot={s.kicking_foot!r}: choose one of {', '.join(robot.feet)}")
     if not isinstance(robot, RobotModel):  # a league robot: its world places the ball clear of its feet (KickScene.place)
+        if s.rollout_distance > 0:
+            raise ValueError(f"task.rollout_distance={s.rollout_distance}: a league robot shares the ball's world and may "
+                             f"fall while the ball rolls, so its kick steps and watches every cycle (0)")
         return
     names = [b.name for b in robot.bodies if b.collider and b.shape == "box"]
     poses = body_poses(robot, named_joint_angles(robot, s.stance))
@@ -332,6 +335,8 @@ class KickTask:
             options["target"] = target
         env.reset(seed=seed, options=options)
         episode, sim = env.task, env.sim
+        if behaviour.gains:  # its own PD gains (searched with it), for this episode
+            sim.use_gains(behaviour.gains)
         while episode.settling:  # the stance held, the ball in place
             if self._step(self._stance):
                 return episode.outcome

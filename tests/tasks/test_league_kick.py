@@ -26,7 +26,7 @@ pytestmark = needs_league_server
 T1 = robot_of("T1")
 # conf/robot_task/t1_kick.yaml's
 KICK = replace(KickSettings(), robot_position=(-3.0, 0.0), field_size=(55.0, 36.0), ball_offset=(0.24, 0.0),
-               fall_height=0.39)
+               fall_height=0.39, rollout_distance=0.0)
 READY = dict(zip(T1.joint_names, T1.pose_deg("bent_knees")))
 SHIFT = {"llj2": -5.0, "rlj2": -5.0, "llj6": 5.0, "rlj6": 5.0}  # the weight onto the left foot
 # experiments/league/t1_kick_init.py's kick: shifted, the right leg drawn back, swung, straightened into the ball
@@ -88,11 +88,16 @@ def test_a_swing_of_the_right_leg_kicks_the_ball_forward_with_the_right_foot():
     assert math.isfinite(out.fitness)
 
 
-def test_the_ball_rolled_out_is_the_ball_stepped_on_with_the_stance_held():
-    """``rollout_distance``: once the ball is far from the robot the episode rolls it on in
-    batches with the last command held; stepping every cycle gives the same ball."""
-    rolled, stepped = (_outcomes(replace(KICK, rollout_distance=d), [EvalJob(SWING, 1)])[0] for d in (1.0, 0.0))
-    assert rolled.dx == pytest.approx(stepped.dx, abs=1e-9) and rolled.dy == pytest.approx(stepped.dy, abs=1e-9)
+def test_a_league_robots_kick_is_never_rolled_out():
+    """The NAO's ball far from the robot rolls on in a world of its own; a league robot shares the
+    ball's world and may fall while it rolls (a T1 kick of 28 m fell 2 s after it in every server
+    trial while the roll-out, not watching it, said it stood), so every cycle is stepped and
+    watched, and a roll-out is refused in one line."""
+    from nao_lab.tasks.kick import check
+
+    with pytest.raises(ValueError, match="task.rollout_distance=1.0: a league robot shares the ball's world"):
+        check(replace(KICK, rollout_distance=1.0), None, T1)
+    assert not hasattr(robot_of("T1"), "roll_ball")
 
 
 def test_the_feet_by_the_mjcfs_chain_are_where_the_lean_world_has_them():
@@ -140,3 +145,21 @@ def test_the_server_judges_a_kick_by_what_its_vision_sees():
     assert lost.fell and not lost.ball_seen and math.isnan(lost.dx)
     line = describe(summarise([still, lost]))
     assert "first touch not measured" in line and "not seen to its end in 1 trials" in line
+
+
+def test_a_kicks_own_gains_play_its_episode():
+    """A behaviour's PD gains (searched with its slots, recorded in its file) are what its kick is
+    played with, as a get-up's are: otherwise a search's gains are genes that change nothing and
+    its file records gains it was never played with."""
+    soft = SlotBehaviour(SWING.slots, gains={"kp_legs": 60.0, "kd_legs": 1.0})
+    world, own, after = _outcomes(KICK, [EvalJob(SWING, 1), EvalJob(soft, 1), EvalJob(SWING, 1)])
+    same = lambda a, b: _plain(a) == _plain(b)  # noqa: E731
+    assert not same(own, world)  # a third of the legs' stiffness: another kick
+    assert same(after, world)  # and the next behaviour gets the world's gains back
+
+
+def _plain(outcome) -> tuple:
+    """An outcome's fields with NaN (an untargeted kick's error) made comparable."""
+    from dataclasses import astuple
+
+    return tuple("nan" if isinstance(v, float) and math.isnan(v) else v for v in astuple(outcome))
