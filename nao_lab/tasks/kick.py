@@ -714,10 +714,10 @@ def describe(f: dict) -> str:
 
 def plot_distribution(out: Path, outcomes: list[KickOutcome], title: str) -> Path | None:
     """An evaluation's distribution: the kick's distance and direction, and where the balls stopped."""
-    if not outcomes:
+    ok = [o for o in outcomes if not o.sim_failed and o.ball_seen]  # a ball lost from view has no distance to draw
+    if not ok:
         return None
     plt = pyplot()
-    ok = [o for o in outcomes if not o.sim_failed]
     dx = np.array([o.dx for o in ok])
     dy = np.array([o.dy for o in ok])
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(13, 4))

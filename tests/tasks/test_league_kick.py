@@ -123,7 +123,7 @@ def _targets(k: int) -> np.ndarray:
     return np.array([q[n] for n in T1.joint_names])
 
 
-def test_the_server_judges_a_kick_by_what_its_vision_sees():
+def test_the_server_judges_a_kick_by_what_its_vision_sees(tmp_path):
     """On rcssservermj (sim=league) the ball is the agent's vision of it, the feet come from the
     kinematics and no contact is reported: a ball placed in view, 1.5 m ahead, left alone, is
     seen at rest where the monitor put it; a ball kicked by a robot that falls is lost from view
@@ -145,6 +145,10 @@ def test_the_server_judges_a_kick_by_what_its_vision_sees():
     assert lost.fell and not lost.ball_seen and math.isnan(lost.dx)
     line = describe(summarise([still, lost]))
     assert "first touch not measured" in line and "not seen to its end in 1 trials" in line
+    from nao_lab.tasks.kick import plot_distribution
+
+    assert plot_distribution(tmp_path / "lost.png", [lost], "lost") is None  # nothing to draw, no traceback
+    assert plot_distribution(tmp_path / "both.png", [still, lost], "both").exists()
 
 
 def test_a_kicks_own_gains_play_its_episode():
