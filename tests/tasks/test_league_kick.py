@@ -141,7 +141,7 @@ def test_the_server_judges_a_kick_by_what_its_vision_sees(tmp_path):
     assert still.ball_seen and still.touch_slot == -1 and still.touched_by == "not measured"
     assert abs(still.dx) < 0.02 and abs(still.dy) < 0.02  # seen where it was placed, to the sight's 0.01 m
     assert math.isnan(still.fitness)  # eq. 6.3 needs s_b, which the server cannot give
-    lost, = _outcomes(KICK, [EvalJob(SWING, 1)], world="server")
+    lost, = _outcomes(replace(KICK, timeout=4.0), [EvalJob(SWING, 1)], world="server")  # fallen by 2.5 s
     assert lost.fell and not lost.ball_seen and math.isnan(lost.dx)
     line = describe(summarise([still, lost]))
     assert "first touch not measured" in line and "not seen to its end in 1 trials" in line
