@@ -695,8 +695,10 @@ def summarise(outs: list[KickOutcome]) -> dict:
 def describe(f: dict) -> str:
     """One log line of a kick's figures (``summarise``'s)."""
     if f.get("distance_mean") is None:
-        unseen = f" (the ball not seen to its end in {f['ball_unseen']})" if f.get("ball_unseen") else ""
-        return f"no trial finished ({f['trials']} trials){unseen}"
+        if f.get("ball_unseen"):  # they ran; the robot's vision lost every ball (a robot that falls cannot see it)
+            return (f"no distance: the ball not seen to its end in {f['ball_unseen']} of {f['trials']} trials (the "
+                    f"robot's vision lost it), falls {100 * f['fall_rate']:.0f}%")
+        return f"no trial finished ({f['trials']} trials)"
     deepest = (f"deepest {f['penetration_max_mm']:.1f} mm" if f["penetration_max_mm"] is not None
                else "self-penetration not measured")
     touch = (f"first touch in slot {f['touch_slot_counts']}" if set(f["touch_slot_counts"]) != {str(UNMEASURED)}

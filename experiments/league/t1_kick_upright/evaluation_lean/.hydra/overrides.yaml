@@ -1,0 +1,6 @@
+- mode=evaluate
+- robot=t1
+- task=kick
+- behaviour.file=experiments/league/t1_kick_upright/result.xml
+- evaluate.trials=200
+- evaluate.workers=1
