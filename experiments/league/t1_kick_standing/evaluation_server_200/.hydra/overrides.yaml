@@ -1,0 +1,7 @@
+- mode=evaluate
+- robot=t1
+- task=kick
+- sim=league
+- behaviour.file=experiments/league/t1_kick_standing/best.xml
+- evaluate.trials=200
+- evaluate.workers=2
