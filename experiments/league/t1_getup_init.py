@@ -1,6 +1,5 @@
-"""Writes t1_getup_back_init.xml, the T1's get-up from the back made by hand on the lean world, the
-initial solution of the T1 get-up search (experiment=t1_getup_back), as FC Portugal's get-ups were the
-NAO's. Searches from the joint ranges sat up and stayed there (experiments/league/t1_getup_back): the
+"""Writes t1_getup_back_init.xml and t1_getup_front_init.xml, the T1's get-ups made by hand on the lean
+world, the initial solutions of its get-up searches, as FC Portugal's get-ups were the NAO's. Searches from the joint ranges sat up and stayed there (experiments/league/t1_getup_back): the
 T1's hips flex only 103 deg and its shoulders reach back only 69.9 deg, so it cannot fold over its feet
 from sitting; its legs outweigh its torso, so it cannot roll back over its shoulders either. This one
 goes through a crab: (1) sit up, the hands pressed behind (arms down, shoulders back 70 deg), (2) the
@@ -10,16 +9,25 @@ at their 49.8), (5) the torso thrown up by the hips and the arms forward, landin
 of mass is over the feet, then (6-8) a rise slow enough not to carry over the toes. The arms are
 held at kp 150 (the world's 20 leaves them limp under the torso's weight).
 
+From the front it rolls onto its back first, then plays the same slots: (a) the hips extended 80 deg,
+which lifts the torso (a cobra: the legs outweigh it), (b) the waist twisted 89.9 deg (its limit), the torso onto its
+side, the left arm swung over, (c) the legs swung under it and the right one across, (d) everything
+straightened, the arms out to the sides as they lie after a fall on the back, and held until it lies
+still. Searches from the joint ranges knelt (experiments/league/t1_getup_front): the arms (18 N m)
+cannot push the chest up, and a squat with its feet flat leans the torso 19 deg forward at most, so
+no pose between lying on the front and a squat stands on the feet.
+
     .venv/bin/python experiments/league/t1_getup_init.py
     nao-lab mode=evaluate robot=t1 behaviour.file=experiments/league/t1_getup_back_init.xml            # the lean world
     nao-lab mode=evaluate robot=t1 sim=league behaviour.file=experiments/league/t1_getup_back_init.xml # rcssservermj
+    nao-lab mode=evaluate robot=t1 sim=league behaviour.file=experiments/league/t1_getup_front_init.xml
 """
 
 from pathlib import Path
 
 from nao_lab.robot.league_robots import read_league_robot
 
-OUT = Path(__file__).with_name("t1_getup_back_init.xml")
+HERE = Path(__file__).parent
 
 
 def legs(hip: float, knee: float, ankle: float) -> dict[str, float]:
@@ -33,7 +41,7 @@ def arms(pitch: float) -> dict[str, float]:
             "raj4": 0.0}
 
 
-SLOTS = (  # (delta s, targets deg)
+BACK = (  # (delta s, targets deg)
     (0.4, {**legs(-100, 0, 0), **arms(60)}),     # (1) sit up
     (0.4, {**legs(-100, 0, 0), **arms(69.9)}),     # the hands pressed behind
     (0.5, {**legs(-100, 100, -30), **arms(69.9)}),  # (2) the feet drawn in, flat
@@ -43,22 +51,37 @@ SLOTS = (  # (delta s, targets deg)
     (0.4, {**legs(-60, 100, -40), **arms(-60)}),  # (6) rising
     (0.6, {**legs(-30, 60, -30), **arms(-30)}),  # (7) slower, the centre of mass kept over the feet
 )
+LIE = {**legs(0, 0, 0), **arms(0), "laj2": 0.0, "raj2": 0.0, "tj1": 0.0}  # on the back, arms out: as after a fall
+ROLL = (
+    (0.4, {**legs(80, 0, 0), **arms(0), "tj1": 0.0}),  # (a) the cobra
+    (0.3, {**legs(80, 0, 0), **arms(0), "laj1": -180.0, "tj1": 89.9}),  # (b) the torso twisted onto its side
+    (0.3, {**legs(-60, 0, 0), **arms(0), "laj1": -180.0, "rlj2": -40.0, "tj1": 89.9}),  # (c) the legs under, across
+    (0.4, LIE),  # (d) straightened
+    (0.4, LIE),  # and still
+)
+SIDES = {"back": BACK, "front": ROLL + BACK}
 
 
 def main() -> None:
     spec = read_league_robot("T1")
+    for side, slots in SIDES.items():
+        write(spec, side, slots)
+
+
+def write(spec, side: str, slots) -> None:
+    out = HERE / f"t1_getup_{side}_init.xml"
     lines = ['<?xml version="1.0" encoding="utf-8"?>',
-             '<behavior name="t1_getup_back_init" type="SlotBehavior" robot.model="T1" task.name="getup" '
-             'sim.engine="league" task.fall="back" task.start="fall" task.after_pose="bent_knees" '
+             f'<behavior name="t1_getup_{side}_init" type="SlotBehavior" robot.model="T1" task.name="getup" '
+             f'sim.engine="league" task.fall="{side}" task.start="fall" task.after_pose="bent_knees" '
              'task.after_move="harmonised" sim.kp_legs="200.0" sim.kd_legs="5.0" sim.kp_rest="150.0" '
              'sim.kd_rest="3.0" behaviour.profile="sinusoidal">']
-    for delta, q in SLOTS:
+    for delta, q in slots:
         lines.append(f'    <slot delta="{delta}">')
         lines += [f'        <move id="{n}" angle="{q[n]:.3f}"/>' for n in spec.controlled_joints if n in q]
         lines.append("    </slot>")
     lines.append("</behavior>")
-    OUT.write_text("\n".join(lines) + "\n")
-    print(f"wrote {OUT}")
+    out.write_text("\n".join(lines) + "\n")
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
