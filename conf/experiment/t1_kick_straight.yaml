@@ -12,5 +12,6 @@ behaviour:
 reward:
   linear_weight: 0.2      # fitness per metre of dx - |dy|: straightening the 34 deg kick pays about 1.2
 optimiser:
+  sigma0: 0.05            # in the +-45 deg box: about 4.5 deg; a standing kick's neighbours at stage three's 13 deg all fell (49 generations, best -0.08 against its own 1.67)
   max_generations: 300    # continued across sittings with resume=
   workers: 1              # one core: the other is the T1 get-up's

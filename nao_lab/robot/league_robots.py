@@ -151,6 +151,16 @@ class LeagueRobotSpec:
         """Half extents of the boxes a ball is kept out of when placed: the feet's."""
         return {name: np.asarray(box.half) for name, box in self.foot_boxes.items()}
 
+    def stance_boxes(self, stance: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """``box_half``'s boxes in the named stance: (centre, rotation) in the torso's frame."""
+        q = self.pose_deg(stance)
+        return {foot: self.foot_box_pose(foot, q) for foot in self.foot_boxes}
+
+    @cached_property
+    def ball_radius(self) -> float:
+        """m, the ball of this robot's league: the installed server's."""
+        return world_ball_radius()
+
     @property
     def type_id(self) -> str:
         """The robot's key, as a NAO's heterogeneous type is its: what a worker builds it from
@@ -258,6 +268,17 @@ def mjcf_path(robot: str) -> Path:
         raise NaoLabError(f"robot {robot}: the league's server package is not installed in {LEAGUE_ENV} "
                           f"(`make setup` installs it from league/requirements.txt)")
     return found[-1]
+
+
+def world_ball_radius() -> float:
+    """m, the ball of the installed server's soccer world (its MJCF's ``ball`` sphere): what a kick
+    places clear of a league robot's feet before any world is started."""
+    found = sorted(LEAGUE_ENV.glob("lib/python*/site-packages/rcsssmj/resources/environments/soccer/world.xml"))
+    if not found:
+        raise NaoLabError(f"the league's server package is not installed in {LEAGUE_ENV} "
+                          f"(`make setup` installs it from league/requirements.txt)")
+    ball = ET.parse(found[-1]).getroot().find(".//geom[@name='ball']")
+    return float(ball.get("size").split()[0])
 
 
 def _floats(text: str | None, n: int, default: tuple) -> tuple:

@@ -119,6 +119,11 @@ class RobotModel:
         return {b.name: np.asarray(b.size) / 2 for b in self.bodies if b.collider and b.shape == "box"}
 
     @property
+    def ball_radius(self) -> float:
+        """m, the ball of this robot's league: rcssserver3d's."""
+        return F.BALL_RADIUS
+
+    @property
     def total_mass(self) -> float:
         return sum(b.mass for b in self.bodies)
 

@@ -69,17 +69,6 @@ class _Raw:
         return self._touching
 
 
-_RADIUS: dict[str, float] = {}
-
-
-def _ball_radius(robot: str) -> float:
-    """m, the league world's ball, read once per process from a lean world's compiled model."""
-    if robot not in _RADIUS:
-        with LeanLink(robot) as link:
-            _RADIUS[robot] = float(link.layout.ball_radius)
-    return _RADIUS[robot]
-
-
 class LeagueSimulator:
     """One league robot in one league world (started on the first reset, kept across episodes)."""
 
@@ -228,8 +217,8 @@ class LeagueSimulator:
     # -- the ball (a kick's: the lean world's truth) -------------------------------------
     @property
     def ball_radius(self) -> float:
-        """m, the world's ball (read from a lean world's model: the server's text does not say it)."""
-        return _ball_radius(self.robot.name)
+        """m, the world's ball (the installed server's MJCF: its text does not say it)."""
+        return self.robot.ball_radius
 
     def place_ball(self, pos: tuple[float, float, float], vel: tuple[float, float, float] | None = None) -> Perception:
         """The monitor's ``(ball (pos ...) (vel ...))`` between episodes' cycles: the reset's stance

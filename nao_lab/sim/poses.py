@@ -22,6 +22,7 @@ from enum import StrEnum
 import numpy as np
 
 from nao_lab.robot import facts as F
+from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.league_robots import LeagueRobotSpec
 from nao_lab.robot.model import RobotModel
 
@@ -69,6 +70,16 @@ def named_joint_angles(robot: RobotModel | LeagueRobotSpec, name: str) -> np.nda
     if name not in FCP_POSES:
         raise ValueError(f"unknown pose {name!r}: choose one of {', '.join(FCP_POSES)}")
     return fcp_to_raw(robot, FCP_POSES[name])
+
+
+def stance_boxes(robot: RobotModel | LeagueRobotSpec, name: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The robot's ``box_half`` boxes in the named stance: (centre, rotation) relative to the torso,
+    from its kinematics alone (a kick's placement is checked before any world is built)."""
+    if isinstance(robot, LeagueRobotSpec):
+        return robot.stance_boxes(str(name))
+    poses = body_poses(robot, named_joint_angles(robot, name))
+    torso = poses[robot.bodies[0].name][0]
+    return {n: (poses[n][0] - torso, poses[n][1]) for n in robot.box_half}
 
 
 @dataclass(frozen=True)

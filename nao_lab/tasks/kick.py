@@ -33,14 +33,12 @@ import numpy as np
 
 from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
 from nao_lab.envs.nao_env import NaoEnv, Term
-from nao_lab.robot import facts as F
-from nao_lab.robot.kinematics import body_poses
 from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace
 from nao_lab.rewards.margins import NO_BOXES_MET, near_foul_mm
 from nao_lab.plots import pyplot, save
 from nao_lab.settings import CONF, above, at_least, choices, coerce_fields, defaults_from, within
-from nao_lab.sim.poses import named_joint_angles
+from nao_lab.sim.poses import named_joint_angles, stance_boxes
 from nao_lab.sim.simulator import Perception
 from nao_lab.tasks.kind import Figure, Motion, TaskKind
 
@@ -182,30 +180,26 @@ def _inside_box(p: np.ndarray, centre: np.ndarray, rot: np.ndarray, half: np.nda
 def check_placement(robot: RobotModel, s: KickSettings) -> None:
     """Refuse a scene that cannot be set up: robot or ball off the field, ball inside the robot.
 
-    Geometric, from the stance's kinematics (the feet flat on the ground), so it runs before
-    any world is built."""
+    Geometric, from the stance's kinematics (the feet flat on the ground) and the ball of the
+    robot's league, so it runs before any world is built."""
     L, W = s.field_size
     rx, ry = s.robot_position
     if not (abs(rx) <= L / 2 and abs(ry) <= W / 2):
         raise ValueError(f"task.robot_position={[rx, ry]} is off the {L:g} x {W:g} m field")
     if s.kicking_foot not in robot.feet:
         raise ValueError(f"task.kicking_foot={s.kicking_foot!r}: choose one of {', '.join(robot.feet)}")
-    if not isinstance(robot, RobotModel):  # a league robot: its world places the ball clear of its feet (KickScene.place)
-        if s.rollout_distance > 0:
-            raise ValueError(f"task.rollout_distance={s.rollout_distance}: a league robot shares the ball's world and may "
-                             f"fall while the ball rolls, so its kick steps and watches every cycle (0)")
-        return
-    names = [b.name for b in robot.bodies if b.collider and b.shape == "box"]
-    poses = body_poses(robot, named_joint_angles(robot, s.stance))
-    size = {b.name: np.asarray(b.size) / 2 for b in robot.bodies if b.name in names}
-    ground = min(float(poses[n][0][2] - np.abs(poses[n][1][2]) @ size[n]) for n in names)  # lowest corner
-    foot, torso = poses[s.kicking_foot][0], poses[robot.bodies[0].name][0]
-    ball = np.array([foot[0] + s.ball_offset[0], foot[1] + s.ball_offset[1], ground + F.BALL_RADIUS])
-    bx, by = rx + ball[0] - torso[0], ry + ball[1] - torso[1]
+    if not isinstance(robot, RobotModel) and s.rollout_distance > 0:
+        raise ValueError(f"task.rollout_distance={s.rollout_distance}: a league robot shares the ball's world and may "
+                         f"fall while the ball rolls, so its kick steps and watches every cycle (0)")
+    boxes, half, radius = stance_boxes(robot, s.stance), robot.box_half, robot.ball_radius
+    ground = min(float(c[2] - np.abs(r[2]) @ half[n]) for n, (c, r) in boxes.items())  # the lowest corner
+    foot = boxes[s.kicking_foot][0]
+    ball = np.array([foot[0] + s.ball_offset[0], foot[1] + s.ball_offset[1], ground + radius])
+    bx, by = rx + ball[0], ry + ball[1]
     if not (abs(bx) <= L / 2 and abs(by) <= W / 2):
         raise ValueError(f"the ball at field ({bx:.2f}, {by:.2f}) m is off the {L:g} x {W:g} m field")
-    for n in names:
-        if _inside_box(ball, poses[n][0], poses[n][1], size[n], F.BALL_RADIUS):
+    for n, (c, r) in boxes.items():
+        if _inside_box(ball, c, r, half[n], radius):
             raise ValueError(f"task.ball_offset={list(s.ball_offset)} puts the ball inside the robot's {n}")
 
 

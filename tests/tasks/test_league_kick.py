@@ -58,6 +58,7 @@ def test_the_lean_worlds_layout_is_the_one_nao_lab_reads_it_by():
     with LeanLink("T1") as link:
         assert link.layout == Layout.of(T1)
         assert link.layout.ball_radius == pytest.approx(0.11)  # rcsssmj's soccer ball
+        assert T1.ball_radius == link.layout.ball_radius  # read from the MJCF, no world started, the compiled one's
 
 
 def test_the_ball_lies_still_ahead_of_the_kicking_foot():
@@ -98,6 +99,23 @@ def test_a_league_robots_kick_is_never_rolled_out():
     with pytest.raises(ValueError, match="task.rollout_distance=1.0: a league robot shares the ball's world"):
         check(replace(KICK, rollout_distance=1.0), None, T1)
     assert not hasattr(robot_of("T1"), "roll_ball")
+
+
+def test_a_ball_inside_a_league_robots_foot_is_refused_before_any_world_starts():
+    """The ball (0.11 m round, on the ground) has its centre 0.08 m above the top of the foot box
+    (0.03 m high, its toe edge 0.1115 m ahead of its centre), so it clears the toe only beyond
+    0.1115 + sqrt(0.11^2 - 0.08^2) = 0.187 m: 0.18 m is refused in one line by the stance's own
+    kinematics, before any world starts; 0.2 m and 0.24 m (the conf's) are clear."""
+    from nao_lab.tasks.kick import check
+
+    with pytest.raises(ValueError, match=r"task.ball_offset=\[0.18, 0.0\] puts the ball inside the robot's rfoot"):
+        check(replace(KICK, ball_offset=(0.18, 0.0)), None, T1)
+    with pytest.raises(ValueError, match=r"puts the ball inside the robot's lfoot"):  # beside the other foot
+        check(replace(KICK, ball_offset=(0.0, 0.2)), None, T1)
+    check(KICK, None, T1)
+    check(replace(KICK, ball_offset=(0.2, 0.0)), None, T1)
+    with pytest.raises(ValueError, match=r"the ball at field \(27.7"):  # past the 55 m field's end
+        check(replace(KICK, robot_position=(27.5, 0.0)), None, T1)
 
 
 def test_the_feet_by_the_mjcfs_chain_are_where_the_lean_world_has_them():
