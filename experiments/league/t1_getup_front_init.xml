@@ -28,7 +28,7 @@
         <move id="laj2" angle="-75.000"/>
         <move id="laj3" angle="0.000"/>
         <move id="laj4" angle="0.000"/>
-        <move id="raj1" angle="0.000"/>
+        <move id="raj1" angle="-30.000"/>
         <move id="raj2" angle="75.000"/>
         <move id="raj3" angle="0.000"/>
         <move id="raj4" angle="0.000"/>
@@ -70,7 +70,7 @@
         <move id="rlj6" angle="0.000"/>
     </slot>
     <slot delta="0.4">
-        <move id="laj1" angle="0.000"/>
+        <move id="laj1" angle="-180.000"/>
         <move id="laj2" angle="0.000"/>
         <move id="laj3" angle="0.000"/>
         <move id="laj4" angle="0.000"/>
@@ -80,13 +80,13 @@
         <move id="raj4" angle="0.000"/>
         <move id="tj1" angle="0.000"/>
         <move id="llj1" angle="0.000"/>
-        <move id="llj2" angle="0.000"/>
+        <move id="llj2" angle="10.000"/>
         <move id="llj3" angle="0.000"/>
         <move id="llj4" angle="0.000"/>
         <move id="llj5" angle="0.000"/>
         <move id="llj6" angle="0.000"/>
         <move id="rlj1" angle="0.000"/>
-        <move id="rlj2" angle="0.000"/>
+        <move id="rlj2" angle="-10.000"/>
         <move id="rlj3" angle="0.000"/>
         <move id="rlj4" angle="0.000"/>
         <move id="rlj5" angle="0.000"/>
@@ -103,13 +103,13 @@
         <move id="raj4" angle="0.000"/>
         <move id="tj1" angle="0.000"/>
         <move id="llj1" angle="0.000"/>
-        <move id="llj2" angle="0.000"/>
+        <move id="llj2" angle="10.000"/>
         <move id="llj3" angle="0.000"/>
         <move id="llj4" angle="0.000"/>
         <move id="llj5" angle="0.000"/>
         <move id="llj6" angle="0.000"/>
         <move id="rlj1" angle="0.000"/>
-        <move id="rlj2" angle="0.000"/>
+        <move id="rlj2" angle="-10.000"/>
         <move id="rlj3" angle="0.000"/>
         <move id="rlj4" angle="0.000"/>
         <move id="rlj5" angle="0.000"/>

@@ -11,9 +11,11 @@ held at kp 150 (the world's 20 leaves them limp under the torso's weight).
 
 From the front it rolls onto its back first, then plays the same slots: (a) the hips extended 80 deg,
 which lifts the torso (a cobra: the legs outweigh it), (b) the waist twisted 89.9 deg (its limit), the torso onto its
-side, the left arm swung over, (c) the legs swung under it and the right one across, (d) everything
-straightened, the arms out to the sides as they lie after a fall on the back, and held until it lies
-still. Searches from the joint ranges knelt (experiments/league/t1_getup_front): the arms (18 N m)
+side, the left arm swung over (the right one forward: along the body its hand meets the thigh), (c) the
+legs swung under it and the right one across, (d) straightened, the feet apart (crossed, they meet) and
+the left arm still overhead (brought down along the body, its hand hits the thigh), then the arms out
+to the sides as they lie after a fall on the back, held until it lies still. No self-contact deeper
+than the resting overlap in these moves (the lean world measures it; the server judges none). Searches from the joint ranges knelt (experiments/league/t1_getup_front): the arms (18 N m)
 cannot push the chest up, and a squat with its feet flat leans the torso 19 deg forward at most, so
 no pose between lying on the front and a squat stands on the feet.
 
@@ -51,12 +53,13 @@ BACK = (  # (delta s, targets deg)
     (0.4, {**legs(-60, 100, -40), **arms(-60)}),  # (6) rising
     (0.6, {**legs(-30, 60, -30), **arms(-30)}),  # (7) slower, the centre of mass kept over the feet
 )
-LIE = {**legs(0, 0, 0), **arms(0), "laj2": 0.0, "raj2": 0.0, "tj1": 0.0}  # on the back, arms out: as after a fall
+LIE = {**legs(0, 0, 0), **arms(0), "laj2": 0.0, "raj2": 0.0, "llj2": 10.0, "rlj2": -10.0, "tj1": 0.0}  # on the back,
+# arms out as after a fall, the feet apart (after the roll, brought together, they meet)
 ROLL = (
     (0.4, {**legs(80, 0, 0), **arms(0), "tj1": 0.0}),  # (a) the cobra
-    (0.3, {**legs(80, 0, 0), **arms(0), "laj1": -180.0, "tj1": 89.9}),  # (b) the torso twisted onto its side
+    (0.3, {**legs(80, 0, 0), **arms(0), "laj1": -180.0, "raj1": -30.0, "tj1": 89.9}),  # (b) onto its side
     (0.3, {**legs(-60, 0, 0), **arms(0), "laj1": -180.0, "rlj2": -40.0, "tj1": 89.9}),  # (c) the legs under, across
-    (0.4, LIE),  # (d) straightened
+    (0.4, {**LIE, "laj1": -180.0}),  # (d) straightened, the arm still over
     (0.4, LIE),  # and still
 )
 SIDES = {"back": BACK, "front": ROLL + BACK}
