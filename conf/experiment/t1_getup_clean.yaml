@@ -3,9 +3,9 @@
 # crab: a pop-up onto the feet in 0.84 s, 100% of 200 lean trials, its generation-221 best 95% of 40 on
 # rcssservermj, but its limbs meet up to 133 mm deep: a self-collision the server's referee does not judge and
 # nao-lab's 2019 rule fouls at 4 mm) searched again with every mm of self-penetration beyond 2 mm charged.
-# From the front, from the hand-made one (its roll, then the crab; stage three's back slots after the roll stand
-# in 5% of 40 lean trials): task.fall=front behaviour.init_file=experiments/league/t1_getup_front_init.xml
-# behaviour.slots=13 behaviour.symmetric=false.
+# From the front: the hand-made roll, a longer hold, then this stage's back get-up at its generation 190
+# (experiments/league/t1_getup_front_from_back.py writes it), searched as a whole: task.fall=front
+# behaviour.init_file=experiments/league/t1_getup_front_from_back.xml behaviour.slots=13 behaviour.symmetric=false.
 defaults:
   - t1_getup_hand         # everything as stage three, except:
   - _self_
