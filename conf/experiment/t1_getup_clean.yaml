@@ -3,7 +3,7 @@
 # crab: a pop-up onto the feet in 0.84 s, 100% of 200 lean trials, its generation-221 best 95% of 40 on
 # rcssservermj, but its limbs meet up to 133 mm deep: a self-collision the server's referee does not judge and
 # nao-lab's 2019 rule fouls at 4 mm) searched again with every mm of self-penetration beyond 2 mm charged.
-# From the front: the hand-made roll, a longer hold, then this stage's back get-up at its generation 190
+# From the front: the hand-made roll, a longer hold, then this stage's back get-up (its best, generation 169)
 # (experiments/league/t1_getup_front_from_back.py writes it), searched as a whole: task.fall=front
 # behaviour.init_file=experiments/league/t1_getup_front_from_back.xml behaviour.slots=13 behaviour.symmetric=false.
 defaults:

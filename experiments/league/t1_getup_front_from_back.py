@@ -4,12 +4,12 @@ searched get-up from the back, fast and tuned to the robot as a fall leaves it, 
 2 of 20 lean trials after the hand-made 0.4 s hold and in 20 of 20 after 0.8 s) followed by that get-up,
 played with its own gains (its file's).
 
-    .venv/bin/python experiments/league/t1_getup_front_from_back.py BACK.xml
+    .venv/bin/python experiments/league/t1_getup_front_from_back.py experiments/league/t1_getup_clean_back/best.xml
     nao-lab experiment=t1_getup_clean task.fall=front behaviour.init_file=experiments/league/t1_getup_front_from_back.xml \\
         behaviour.slots=13 behaviour.symmetric=false hydra.run.dir=experiments/league/t1_getup_clean_front
 
 The committed search (experiments/league/t1_getup_clean_front, its init.xml this file as written) took
-the back search's best at its generation 190 (experiments/league/t1_getup_clean_back).
+the back search's best: experiments/league/t1_getup_clean_back/best.xml (its generation 169).
 """
 
 import runpy
