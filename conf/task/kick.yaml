@@ -25,3 +25,4 @@ fall_penalty: 0.5       # fitness lost when the robot falls (eq. 6.3 units: 0.5 
 near_foul_depth: 0.0    # m of self-penetration beyond a pair's resting overlap still free of near_foul_penalty (the rule fouls at 0.004)
 near_foul_penalty: 0.0  # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
 sway_penalty: 0.0       # fitness lost per radian of the torso's largest tilt during the kick and the fall watch (0 = off)
+turn_penalty: 0.0       # fitness lost per radian of the torso's largest turn from its start heading (0 = off; a robot turned away loses its ball from view)

@@ -99,6 +99,7 @@ class KickSettings:
     near_foul_depth: float = at_least(CONF)  # m of self-penetration beyond resting overlap free of near_foul_penalty
     near_foul_penalty: float = at_least(CONF)  # fitness lost per mm beyond near_foul_depth (0: off)
     sway_penalty: float = at_least(CONF)  # fitness lost per radian of the torso's largest tilt (0: off)
+    turn_penalty: float = at_least(CONF)  # fitness lost per radian of the torso's largest turn from its start heading (0: off)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by")
@@ -157,6 +158,7 @@ class KickOutcome:
     deepest: float = NO_BOXES_MET  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
     sway: float = 0.0  # rad, the torso's largest tilt from the kick's start to the end of the fall watch
     ball_seen: bool = True  # the ball's end was seen (the league server's vision loses a ball a fallen robot cannot see: dx, dy NaN)
+    turn: float = 0.0  # rad, the torso's largest turn from its start heading, the whole episode
 
     @property
     def success(self) -> bool:
@@ -297,7 +299,7 @@ def penalties(trace, s: KickSettings) -> dict[str, float]:
     or an outcome): what the slot episode's score and the environment's return both take off."""
     return {"fouls": -(s.foul_penalty * trace.fouls), "fall": -(s.fall_penalty * float(trace.fell)),
             "near_foul": -(s.near_foul_penalty * near_foul_mm(trace.deepest, s.near_foul_depth)),
-            "sway": -(s.sway_penalty * trace.sway)}
+            "sway": -(s.sway_penalty * trace.sway), "turn": -(s.turn_penalty * trace.turn)}
 
 
 class KickTask:
@@ -354,10 +356,11 @@ class KickWatch:
     active then), when the ball has stopped or may roll on alone, and the episode's outcome
     record, scored by ``score``."""
 
-    def __init__(self, s: KickSettings, feet: set[str], torso_height: float) -> None:
+    def __init__(self, s: KickSettings, feet: set[str], torso_height: float, heading: float = 0.0) -> None:
         self.settings, self.feet = s, feet
         self.lowest = torso_height
         self.sway = 0.0
+        self.heading, self.turn = heading, 0.0  # rad: the start's, and the largest turn from it
         self.touch_slot, self.touched_by = 0, ""
         self.touched = False  # a foot met the ball (touch_slot stays 0 if it was not the foot that counts)
         self.measured = True  # the world reports contacts (the league server's text does not: s_b is -1 then)
@@ -366,6 +369,8 @@ class KickWatch:
         self.lowest = min(self.lowest, float(p.torso_pos[2]))
         if tilt_counts:
             self.sway = max(self.sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
+        turned = yaw_of(p.torso_rot) - self.heading  # every cycle: a robot turned away cannot see its ball
+        self.turn = max(self.turn, abs(math.atan2(math.sin(turned), math.cos(turned))))
 
     def touch(self, sim, slot: int) -> None:
         """The first contact of a foot with the ball, during ``slot`` (1-based); with
@@ -404,7 +409,7 @@ class KickWatch:
         d = scene.relative(ball[:2]) - scene.relative(ball_start[:2])
         final = scene.relative(ball[:2])
         trace = KickTrace(float(d[0]), float(d[1]), self.touch_slot, n_slots, (float(final[0]), float(final[1])),
-                          scene.target, self.fell, fouls, max(deepest, NO_BOXES_MET), self.sway)
+                          scene.target, self.fell, fouls, max(deepest, NO_BOXES_MET), self.sway, self.turn)
         fitness, value = score(trace, s, reward)
         if not self.measured and reward.gated:  # eq. 6.3 without s_b: no number, rather than a wrong one
             fitness, value = float("nan"), float("nan")
@@ -415,7 +420,7 @@ class KickWatch:
             fitness, value = float("nan"), float("nan")
         return KickOutcome(fitness, value, trace.dx, trace.dy, self.touch_slot, trace.fell, trace.fouls, cycles, failed,
                            scene.target, error, bool(abs(field_xy[0]) > L / 2 or abs(field_xy[1]) > W / 2),
-                           self.touched_by, trace.deepest, self.sway, seen)
+                           self.touched_by, trace.deepest, self.sway, seen, self.turn)
 
 
 def target_grid(box: tuple[float, float, float, float], nx: int, ny: int) -> list[tuple[float, float]]:
@@ -545,7 +550,7 @@ class KickEpisode:
         # a slot behaviour's cycles in which the tilt counts: its slots, then the fall watch
         self._watched = self._motion.cycles + round(self.settings.fall_watch / cycle) if self._motion is not None else 0
         self._done, self._k, self._touched_at, self.outcome = False, 0, 0, None
-        self.watch = KickWatch(self.settings, set(env.robot.feet), float(env.sim.last.torso_pos[2]))
+        self.watch = KickWatch(self.settings, set(env.robot.feet), float(env.sim.last.torso_pos[2]), self.scene.yaw)
         p = env.sim.last
         # where the ball lies when the kick begins: a slot behaviour's once it has settled
         self._ball_start = p.ball_pos.copy() if self._motion is not None else self.scene.ball_start.copy()
@@ -638,7 +643,7 @@ class KickEpisode:
         o = self.outcome
         terms = {r.name.value: r.sense * o.reward}
         charged = penalties(o, s)  # the score's
-        for name in ("fall", "fouls", "near_foul", "sway"):
+        for name in ("fall", "fouls", "near_foul", "sway", "turn"):
             if charged[name]:
                 terms[name] = charged[name]
         return terms
@@ -677,6 +682,7 @@ def summarise(outs: list[KickOutcome]) -> dict:
         # how close the trials came to a foul (the 2019 rule fouls beyond 4 mm) and to a fall
         "penetration_max_mm": round(1000 * max(deepest), 2) if deepest else None,  # None: not measured (the league's server)
         "sway_mean_deg": float(np.degrees(np.mean([o.sway for o in ran]))) if ran else None,
+        "turn_mean_deg": float(np.degrees(np.mean([o.turn for o in ran]))) if ran else None,  # the torso's largest turn
         "sim_failed": n - len(ran),
         "ball_unseen": len(ran) - len(ok),  # the league server's vision lost the moving ball (a fallen robot's): no distance
     }
@@ -691,7 +697,7 @@ def describe(f: dict) -> str:
     if f.get("distance_mean") is None:
         if f.get("ball_unseen"):  # they ran; the robot's vision lost every ball (a robot that falls cannot see it)
             return (f"no distance: the ball not seen to its end in {f['ball_unseen']} of {f['trials']} trials (the "
-                    f"robot's vision lost it), falls {100 * f['fall_rate']:.0f}%")
+                    f"robot's vision lost it), falls {100 * f['fall_rate']:.0f}%, largest turn {f['turn_mean_deg']:.0f} deg")
         return f"no trial finished ({f['trials']} trials)"
     deepest = (f"deepest {f['penetration_max_mm']:.1f} mm" if f["penetration_max_mm"] is not None
                else "self-penetration not measured")
@@ -700,7 +706,7 @@ def describe(f: dict) -> str:
     line = (f"distance {f['distance_mean']:.2f} m (best {f['distance_best']:.2f}, SEM {f['distance_sem']:.2f}), "
             f"lateral {f['lateral_mean']:.2f} m, direction {f['direction_mean_deg']:+.1f} deg, falls {100 * f['fall_rate']:.0f}%, "
             f"fouls {f['fouls_mean']:.2f} per trial ({deepest}), mean largest tilt "
-            f"{f['sway_mean_deg']:.0f} deg, {touch} over {f['trials']} trials")
+            f"{f['sway_mean_deg']:.0f} deg, turn {f['turn_mean_deg']:.0f} deg, {touch} over {f['trials']} trials")
     if f.get("ball_unseen"):
         line += f"; the ball not seen to its end in {f['ball_unseen']} trials (no distance: the robot's vision lost it)"
     if "error_mean" in f:

@@ -87,13 +87,16 @@ def test_fall_and_foul_penalties():
 
 def test_margin_penalties_cost_per_mm_and_per_radian():
     """Hand-worked: a 16 m straight kick (eq. 6.3: 2.0) 3 mm beyond resting overlap with 1 mm
-    free costs 2 mm x 0.5 = 1.0, 0.3 rad of tilt x 2.0 = 0.6; both off by default."""
-    trace = KickTrace(16.0, 0.0, 2, 2, deepest=0.003, sway=0.3)
-    s = KickSettings(near_foul_depth=0.001, near_foul_penalty=0.5, sway_penalty=2.0)
-    assert score(trace, s, R6)[0] == pytest.approx(2.0 - 1.0 - 0.6)
+    free costs 2 mm x 0.5 = 1.0, 0.3 rad of tilt x 2.0 = 0.6, a 0.5 rad turn x 0.4 = 0.2; all off
+    by default."""
+    trace = KickTrace(16.0, 0.0, 2, 2, deepest=0.003, sway=0.3, turn=0.5)
+    s = KickSettings(near_foul_depth=0.001, near_foul_penalty=0.5, sway_penalty=2.0, turn_penalty=0.4)
+    assert score(trace, s, R6)[0] == pytest.approx(2.0 - 1.0 - 0.6 - 0.2)
     assert score(trace, KickSettings(), R6)[0] == pytest.approx(2.0)
     with pytest.raises(ValueError, match="sway_penalty"):
         KickSettings(sway_penalty=-1.0)
+    with pytest.raises(ValueError, match="turn_penalty"):
+        KickSettings(turn_penalty=-1.0)
 
 
 def test_the_summary_gives_the_closest_calls():
@@ -104,6 +107,7 @@ def test_the_summary_gives_the_closest_calls():
     f = summarise(KickSettings(), outs)
     assert f["distance_mean"] == pytest.approx(3.0) and f["penetration_max_mm"] == pytest.approx(1.5)
     assert f["sway_mean_deg"] == pytest.approx(math.degrees(0.2))
+    assert f["turn_mean_deg"] == 0.0  # neither turned
 
 
 def test_targeted_kick_draws_targets_in_the_box_or_takes_the_given_one():

@@ -91,10 +91,10 @@ def test_every_kick_weight_moves_the_slot_fitness_and_the_return_together(name):
     task = KickSettings(name=name, timeout=3.0, near_foul_depth=0.0, fall_watch=2.0)
     reward = KickRewardSettings("target_distance" if name == "targeted_kick" else "kick_gated_linear")
     target = (5.0, 1.0) if name == "targeted_kick" else None
-    weights = [{"sway_penalty": 1.5}, {"near_foul_penalty": 0.4}]
+    weights = [{"sway_penalty": 1.5}, {"near_foul_penalty": 0.4}, {"turn_penalty": 2.0}]
     if name == "kick":
         weights.append({"linear_weight": 0.5})
-    _each_weight_moves_both(task, reward, weights, kick, 4, ("sway", "deepest"), target)
+    _each_weight_moves_both(task, reward, weights, kick, 4, ("sway", "deepest", "turn"), target)
     # flailing, the robot falls and fouls
     falls = [{"fall_penalty": 3.0}, {"foul_penalty": 2.5}]
     _each_weight_moves_both(replace(task, settle_time=0.0), reward, falls, _flail(7), 4, ("fell", "fouls"), target)

@@ -1,0 +1,14 @@
+# @package _global_
+# The T1's kick, stage five: stage four's best (experiment=t1_kick_straight, 165 generations: 13.6 m, +0.6 deg,
+# no fall over 40 lean trials) searched again facing its kick. Stage four straightened the ball by turning the
+# robot: it spins 98 deg left on its standing foot within 0.5 s of the kick, so on rcssservermj its vision loses
+# the ball (no distance in 40 of 40 trials); here every radian of the torso's largest turn costs.
+defaults:
+  - t1_kick_straight      # everything as stage four, except:
+  - _self_
+behaviour:
+  init_file: experiments/league/t1_kick_straight/best.xml  # stage four's best (its gains recorded)
+task:
+  turn_penalty: 1.0       # per radian of the torso's largest turn from its start heading: the 98 deg spin costs 1.7
+optimiser:
+  max_generations: 300    # continued across sittings with resume=
