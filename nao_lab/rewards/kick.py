@@ -32,7 +32,7 @@ class KickTrace:
     fouls: int = 0
     deepest: float = NO_BOXES_MET  # m: the deepest self-penetration beyond the pair's resting overlap (negative: a gap)
     sway: float = 0.0  # rad: the torso's largest tilt from vertical from the kick's start to the end of the fall watch
-    turn: float = 0.0  # rad: the torso's largest turn from its start heading, the whole episode
+    turn: float = 0.0  # rad: the torso's largest turn from its start heading while within 60 deg of upright
 
 
 def kick_distance(t: KickTrace) -> float:

@@ -158,7 +158,7 @@ class KickOutcome:
     deepest: float = NO_BOXES_MET  # m, the deepest self-penetration beyond resting overlap (a foul's margin)
     sway: float = 0.0  # rad, the torso's largest tilt from the kick's start to the end of the fall watch
     ball_seen: bool = True  # the ball's end was seen (the league server's vision loses a ball a fallen robot cannot see: dx, dy NaN)
-    turn: float = 0.0  # rad, the torso's largest turn from its start heading, the whole episode
+    turn: float = 0.0  # rad, the torso's largest turn from its start heading while within 60 deg of upright
 
     @property
     def success(self) -> bool:
@@ -369,8 +369,9 @@ class KickWatch:
         self.lowest = min(self.lowest, float(p.torso_pos[2]))
         if tilt_counts:
             self.sway = max(self.sway, math.acos(min(1.0, float(p.torso_rot[2, 2]))))
-        turned = yaw_of(p.torso_rot) - self.heading  # every cycle: a robot turned away cannot see its ball
-        self.turn = max(self.turn, abs(math.atan2(math.sin(turned), math.cos(turned))))
+        if p.torso_rot[2, 2] > 0.5:  # every cycle the torso is within 60 deg of upright (a lying one has no heading)
+            turned = yaw_of(p.torso_rot) - self.heading  # a robot turned away cannot see its ball
+            self.turn = max(self.turn, abs(math.atan2(math.sin(turned), math.cos(turned))))
 
     def touch(self, sim, slot: int) -> None:
         """The first contact of a foot with the ball, during ``slot`` (1-based); with

@@ -163,8 +163,9 @@ def test_the_server_judges_a_kick_by_what_its_vision_sees(tmp_path):
     assert lost.fell and not lost.ball_seen and math.isnan(lost.dx)
     line = describe(summarise([still, lost]))
     assert "first touch not measured" in line and "not seen to its end in 1 trials" in line
-    assert describe(summarise([lost])) == ("no distance: the ball not seen to its end in 1 of 1 trials (the robot's "
-                                           "vision lost it), falls 100%")
+    assert describe(summarise([lost])).startswith("no distance: the ball not seen to its end in 1 of 1 trials (the "
+                                                  "robot's vision lost it), falls 100%, largest turn ")
+    assert lost.turn < math.radians(60)  # measured while it stood: a lying torso has no heading
     from nao_lab.tasks.kick import plot_distribution
 
     assert plot_distribution(tmp_path / "lost.png", [lost], "lost") is None  # nothing to draw, no traceback
