@@ -1,0 +1,5 @@
+- experiment=t1_getup_clean
+- task.fall=front
+- behaviour.init_file=experiments/league/t1_getup_front_from_back.xml
+- behaviour.slots=13
+- behaviour.symmetric=false

@@ -1,0 +1,294 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="best" type="SlotBehavior" robot.model="T1" task.name="getup" sim.engine="league" task.fall="front" task.start="fall" task.after_pose="bent_knees" task.after_move="harmonised" sim.kp_legs="285.2611043765439" sim.kd_legs="6.133094415486899" sim.kp_rest="122.47376494900156" sim.kd_rest="5.229891883570305" behaviour.profile="sinusoidal">
+    <slot delta="0.3389700111343349">
+        <move id="laj1" angle="7.153881923928985"/>
+        <move id="laj2" angle="-76.94047186868467"/>
+        <move id="laj3" angle="3.3257273192874095"/>
+        <move id="laj4" angle="-0.033909217654979784"/>
+        <move id="raj1" angle="-4.768780083833178"/>
+        <move id="raj2" angle="70.6818863806079"/>
+        <move id="raj3" angle="-42.81408295289845"/>
+        <move id="raj4" angle="0.7906742859866552"/>
+        <move id="tj1" angle="-3.8509995261140944"/>
+        <move id="llj1" angle="79.78006317804572"/>
+        <move id="llj2" angle="2.2281017350029213"/>
+        <move id="llj3" angle="9.093269027466519"/>
+        <move id="llj4" angle="8.938495706186972"/>
+        <move id="llj5" angle="-16.0058991718876"/>
+        <move id="llj6" angle="0.13914963192359764"/>
+        <move id="rlj1" angle="79.0820035848284"/>
+        <move id="rlj2" angle="-13.877905561003942"/>
+        <move id="rlj3" angle="-20.808861277018835"/>
+        <move id="rlj4" angle="9.558318518720972"/>
+        <move id="rlj5" angle="-3.720757233112799"/>
+        <move id="rlj6" angle="6.179009270159707"/>
+    </slot>
+    <slot delta="0.10819298576252219">
+        <move id="laj1" angle="-162.13284122692565"/>
+        <move id="laj2" angle="-87.7759607880466"/>
+        <move id="laj3" angle="11.557491981296913"/>
+        <move id="laj4" angle="-9.493445686189922"/>
+        <move id="raj1" angle="-51.129724532244026"/>
+        <move id="raj2" angle="83.14125781980378"/>
+        <move id="raj3" angle="40.51615705225616"/>
+        <move id="raj4" angle="5.89276772030236"/>
+        <move id="tj1" angle="89.93706371445197"/>
+        <move id="llj1" angle="71.24392256361813"/>
+        <move id="llj2" angle="3.2017170655932574"/>
+        <move id="llj3" angle="-13.32912708464099"/>
+        <move id="llj4" angle="6.805107690146654"/>
+        <move id="llj5" angle="8.3345880876128"/>
+        <move id="llj6" angle="11.33518387425994"/>
+        <move id="rlj1" angle="88.68092539456748"/>
+        <move id="rlj2" angle="-8.348443511464993"/>
+        <move id="rlj3" angle="38.06408628702562"/>
+        <move id="rlj4" angle="3.9787326799254594"/>
+        <move id="rlj5" angle="17.531528554011068"/>
+        <move id="rlj6" angle="-6.3949808316343955"/>
+    </slot>
+    <slot delta="0.33673281324786786">
+        <move id="laj1" angle="-189.32702748136924"/>
+        <move id="laj2" angle="-91.83025829240478"/>
+        <move id="laj3" angle="17.8583196587007"/>
+        <move id="laj4" angle="-0.38288382001531573"/>
+        <move id="raj1" angle="-18.951153081267364"/>
+        <move id="raj2" angle="88.88098508838034"/>
+        <move id="raj3" angle="-6.857215467534154"/>
+        <move id="raj4" angle="10.76615105795743"/>
+        <move id="tj1" angle="73.9624815671805"/>
+        <move id="llj1" angle="-19.86496681468715"/>
+        <move id="llj2" angle="-10.103866711388479"/>
+        <move id="llj3" angle="-1.8383485005502536"/>
+        <move id="llj4" angle="0.1859546453570007"/>
+        <move id="llj5" angle="-9.165487429054984"/>
+        <move id="llj6" angle="25.139106146481296"/>
+        <move id="rlj1" angle="-87.76682416450457"/>
+        <move id="rlj2" angle="-45.09059091401812"/>
+        <move id="rlj3" angle="-7.497689658255403"/>
+        <move id="rlj4" angle="1.9072073692709761"/>
+        <move id="rlj5" angle="-0.09043078046315145"/>
+        <move id="rlj6" angle="0.18001388056673306"/>
+    </slot>
+    <slot delta="0.07123207793353117">
+        <move id="laj1" angle="-179.44502264126305"/>
+        <move id="laj2" angle="42.702566244064116"/>
+        <move id="laj3" angle="16.642733508901472"/>
+        <move id="laj4" angle="-4.765514884308239"/>
+        <move id="raj1" angle="0.989840877144637"/>
+        <move id="raj2" angle="-12.146360893433268"/>
+        <move id="raj3" angle="-39.238549497223275"/>
+        <move id="raj4" angle="1.4974872611611991"/>
+        <move id="tj1" angle="-22.111950273356275"/>
+        <move id="llj1" angle="3.803428514212058"/>
+        <move id="llj2" angle="-2.650823403231092"/>
+        <move id="llj3" angle="4.73136912675848"/>
+        <move id="llj4" angle="4.489912687594626"/>
+        <move id="llj5" angle="2.798145476089708"/>
+        <move id="llj6" angle="-23.386682718100676"/>
+        <move id="rlj1" angle="12.42677801829229"/>
+        <move id="rlj2" angle="-3.1996844957131145"/>
+        <move id="rlj3" angle="-15.886930883247057"/>
+        <move id="rlj4" angle="15.152283831648099"/>
+        <move id="rlj5" angle="17.68163418776807"/>
+        <move id="rlj6" angle="1.102318741386238"/>
+    </slot>
+    <slot delta="0.6816305309113417">
+        <move id="laj1" angle="36.3894283568105"/>
+        <move id="laj2" angle="-22.11144409317931"/>
+        <move id="laj3" angle="-8.347453660565805"/>
+        <move id="laj4" angle="-9.8741563811028"/>
+        <move id="raj1" angle="3.1589264909385832"/>
+        <move id="raj2" angle="20.10023890676048"/>
+        <move id="raj3" angle="15.712405286062214"/>
+        <move id="raj4" angle="8.844407470501011"/>
+        <move id="tj1" angle="-10.10213534626211"/>
+        <move id="llj1" angle="7.851747152367878"/>
+        <move id="llj2" angle="21.882103349962748"/>
+        <move id="llj3" angle="11.168918848688925"/>
+        <move id="llj4" angle="8.995064732935578"/>
+        <move id="llj5" angle="-7.946450965425406"/>
+        <move id="llj6" angle="-14.565854880265237"/>
+        <move id="rlj1" angle="-13.110577554515022"/>
+        <move id="rlj2" angle="-5.741361954905685"/>
+        <move id="rlj3" angle="-1.9110259736078206"/>
+        <move id="rlj4" angle="10.533245483173058"/>
+        <move id="rlj5" angle="6.678667670956671"/>
+        <move id="rlj6" angle="17.485227409902336"/>
+    </slot>
+    <slot delta="0.060967245598959885">
+        <move id="laj1" angle="54.86867643042761"/>
+        <move id="laj2" angle="-62.98117806867809"/>
+        <move id="laj3" angle="68.72613661905302"/>
+        <move id="laj4" angle="-39.99419374119255"/>
+        <move id="raj1" angle="54.9830876082949"/>
+        <move id="raj2" angle="76.00516227243307"/>
+        <move id="raj3" angle="28.360687797419985"/>
+        <move id="raj4" angle="11.052774649340169"/>
+        <move id="llj1" angle="-102.69750817975587"/>
+        <move id="llj2" angle="21.301622897778785"/>
+        <move id="llj3" angle="43.00887213778885"/>
+        <move id="llj4" angle="17.063522884740166"/>
+        <move id="llj5" angle="-9.75482124276607"/>
+        <move id="llj6" angle="-24.986026066035343"/>
+        <move id="rlj1" angle="-93.8992954018683"/>
+        <move id="rlj2" angle="-2.523806125666354"/>
+        <move id="rlj3" angle="-22.836769719495905"/>
+        <move id="rlj4" angle="0.020262126193120004"/>
+        <move id="rlj5" angle="-9.512670882777897"/>
+        <move id="rlj6" angle="6.334881536024689"/>
+    </slot>
+    <slot delta="0.06269445699152874">
+        <move id="laj1" angle="61.31597274242831"/>
+        <move id="laj2" angle="-95.89789500932511"/>
+        <move id="laj3" angle="-11.531497700327833"/>
+        <move id="laj4" angle="-7.144646705543629"/>
+        <move id="raj1" angle="60.010378222161734"/>
+        <move id="raj2" angle="81.75399986166711"/>
+        <move id="raj3" angle="10.025604341447135"/>
+        <move id="raj4" angle="6.792814529393434"/>
+        <move id="llj1" angle="-88.2779778760824"/>
+        <move id="llj2" angle="-2.040761316498765"/>
+        <move id="llj3" angle="50.195403762404545"/>
+        <move id="llj4" angle="1.1721543831476648"/>
+        <move id="llj5" angle="-38.67865919131777"/>
+        <move id="llj6" angle="1.7412688130449183"/>
+        <move id="rlj1" angle="-102.44895516748174"/>
+        <move id="rlj2" angle="-13.67181434544053"/>
+        <move id="rlj3" angle="-20.067030961967447"/>
+        <move id="rlj4" angle="9.196908679613173"/>
+        <move id="rlj5" angle="-40.868456963513566"/>
+        <move id="rlj6" angle="16.333081817226855"/>
+    </slot>
+    <slot delta="0.07160261878058694">
+        <move id="laj1" angle="69.57056218442395"/>
+        <move id="laj2" angle="-92.83120617841799"/>
+        <move id="laj3" angle="-68.20831016148423"/>
+        <move id="laj4" angle="-16.789730488286565"/>
+        <move id="raj1" angle="41.93178082784469"/>
+        <move id="raj2" angle="99.39300175532159"/>
+        <move id="raj3" angle="-48.341234815775124"/>
+        <move id="raj4" angle="3.480986586080477"/>
+        <move id="llj1" angle="-22.991475287117268"/>
+        <move id="llj2" angle="3.7245246640199277"/>
+        <move id="llj3" angle="-39.88407836195195"/>
+        <move id="llj4" angle="132.56735220536262"/>
+        <move id="llj5" angle="-17.651812626764908"/>
+        <move id="llj6" angle="-20.181395655588915"/>
+        <move id="rlj1" angle="-90.59887144739632"/>
+        <move id="rlj2" angle="-10.74089979357803"/>
+        <move id="rlj3" angle="52.07475303465329"/>
+        <move id="rlj4" angle="117.83848610782502"/>
+        <move id="rlj5" angle="-34.56842812187142"/>
+        <move id="rlj6" angle="17.45955938709293"/>
+    </slot>
+    <slot delta="0.06574141289549809">
+        <move id="laj1" angle="56.29801409350953"/>
+        <move id="laj2" angle="-79.42316246503975"/>
+        <move id="laj3" angle="-6.738328538317894"/>
+        <move id="laj4" angle="-10.436736407987333"/>
+        <move id="raj1" angle="62.15043812960308"/>
+        <move id="raj2" angle="91.12919616724975"/>
+        <move id="raj3" angle="-34.635098216401644"/>
+        <move id="raj4" angle="1.5117108776795989"/>
+        <move id="llj1" angle="-38.42751390059479"/>
+        <move id="llj2" angle="14.946094641296092"/>
+        <move id="llj3" angle="-48.807727935198244"/>
+        <move id="llj4" angle="76.12938341398262"/>
+        <move id="llj5" angle="17.940666263818898"/>
+        <move id="llj6" angle="13.768619985487504"/>
+        <move id="rlj1" angle="-4.10138129448395"/>
+        <move id="rlj2" angle="-3.788129423065101"/>
+        <move id="rlj3" angle="47.051922352655104"/>
+        <move id="rlj4" angle="83.36515822965538"/>
+        <move id="rlj5" angle="13.62293366354259"/>
+        <move id="rlj6" angle="-4.985671412088767"/>
+    </slot>
+    <slot delta="0.06098473104814411">
+        <move id="laj1" angle="67.53378517459142"/>
+        <move id="laj2" angle="-89.41427798537924"/>
+        <move id="laj3" angle="31.675815485311198"/>
+        <move id="laj4" angle="-11.161870505823622"/>
+        <move id="raj1" angle="69.89874356334222"/>
+        <move id="raj2" angle="96.64229627898011"/>
+        <move id="raj3" angle="13.98235974621722"/>
+        <move id="raj4" angle="1.6223947452985532"/>
+        <move id="llj1" angle="-14.337823724439811"/>
+        <move id="llj2" angle="25.7424207816022"/>
+        <move id="llj3" angle="-45.67879280651508"/>
+        <move id="llj4" angle="103.58914208465619"/>
+        <move id="llj5" angle="-33.18860296278771"/>
+        <move id="llj6" angle="-0.39153401763371676"/>
+        <move id="rlj1" angle="-10.001149548704602"/>
+        <move id="rlj2" angle="-10.537116379743537"/>
+        <move id="rlj3" angle="37.447958555543224"/>
+        <move id="rlj4" angle="121.59912129585551"/>
+        <move id="rlj5" angle="-49.36996927852886"/>
+        <move id="rlj6" angle="-10.738908918586574"/>
+    </slot>
+    <slot delta="0.08219108724427329">
+        <move id="laj1" angle="-128.68441461297016"/>
+        <move id="laj2" angle="-50.58459525924293"/>
+        <move id="laj3" angle="8.923831396436675"/>
+        <move id="laj4" angle="-8.334548167555752"/>
+        <move id="raj1" angle="-137.85926184154926"/>
+        <move id="raj2" angle="26.633129660546302"/>
+        <move id="raj3" angle="15.707681265898572"/>
+        <move id="raj4" angle="12.011190919691119"/>
+        <move id="llj1" angle="-82.71824815880784"/>
+        <move id="llj2" angle="-10.95514393131163"/>
+        <move id="llj3" angle="-4.916542588986388"/>
+        <move id="llj4" angle="120.38361406174664"/>
+        <move id="llj5" angle="-41.79731983890734"/>
+        <move id="llj6" angle="-18.968318968355824"/>
+        <move id="rlj1" angle="-100.20698830336413"/>
+        <move id="rlj2" angle="-23.73456597383944"/>
+        <move id="rlj3" angle="39.26188583347378"/>
+        <move id="rlj4" angle="129.36661083745798"/>
+        <move id="rlj5" angle="-45.93541072772367"/>
+        <move id="rlj6" angle="12.624366833262382"/>
+    </slot>
+    <slot delta="0.06078068016008509">
+        <move id="laj1" angle="-83.00680481751198"/>
+        <move id="laj2" angle="-89.81018970860262"/>
+        <move id="laj3" angle="-24.78253843254162"/>
+        <move id="laj4" angle="-5.4959800032301445"/>
+        <move id="raj1" angle="-102.78936245094874"/>
+        <move id="raj2" angle="72.17906288133946"/>
+        <move id="raj3" angle="-34.37349720855363"/>
+        <move id="raj4" angle="4.412667350561615"/>
+        <move id="llj1" angle="-85.14697376021422"/>
+        <move id="llj2" angle="32.47874636822826"/>
+        <move id="llj3" angle="49.70331531982189"/>
+        <move id="llj4" angle="85.32302437769019"/>
+        <move id="llj5" angle="-15.6101332814046"/>
+        <move id="llj6" angle="-21.392204796712395"/>
+        <move id="rlj1" angle="-99.80050488449207"/>
+        <move id="rlj2" angle="-32.14895648505985"/>
+        <move id="rlj3" angle="34.3021877441163"/>
+        <move id="rlj4" angle="106.86421189939182"/>
+        <move id="rlj5" angle="-36.92148158012925"/>
+        <move id="rlj6" angle="2.7544259943334772"/>
+    </slot>
+    <slot delta="0.294397977495909">
+        <move id="laj1" angle="1.0895387891556965"/>
+        <move id="laj2" angle="-49.47506540890195"/>
+        <move id="laj3" angle="85.92398977740547"/>
+        <move id="laj4" angle="-47.22754582270112"/>
+        <move id="raj1" angle="-42.72989625260192"/>
+        <move id="raj2" angle="56.00692402211635"/>
+        <move id="raj3" angle="71.99077198520638"/>
+        <move id="raj4" angle="19.912774567030986"/>
+        <move id="llj1" angle="0.08047088530535262"/>
+        <move id="llj2" angle="3.245912692465204"/>
+        <move id="llj3" angle="11.201505013283715"/>
+        <move id="llj4" angle="23.69778366612599"/>
+        <move id="llj5" angle="-21.282791084725034"/>
+        <move id="llj6" angle="1.7244756160646553"/>
+        <move id="rlj1" angle="-14.778342725926507"/>
+        <move id="rlj2" angle="-3.3990642654314343"/>
+        <move id="rlj3" angle="11.248638859428638"/>
+        <move id="rlj4" angle="41.52499086696655"/>
+        <move id="rlj5" angle="-16.499498849096945"/>
+        <move id="rlj6" angle="12.160964839094632"/>
+    </slot>
+</behavior>

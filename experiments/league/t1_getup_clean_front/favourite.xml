@@ -1,0 +1,294 @@
+<?xml version="1.0" encoding="utf-8"?>
+<behavior name="favourite" type="SlotBehavior" robot.model="T1" task.name="getup" sim.engine="league" task.fall="front" task.start="fall" task.after_pose="bent_knees" task.after_move="harmonised" sim.kp_legs="267.9891376169187" sim.kd_legs="5.921718422135403" sim.kp_rest="116.35647862732338" sim.kd_rest="5.072260326103853" behaviour.profile="sinusoidal">
+    <slot delta="0.29251981642513225">
+        <move id="laj1" angle="15.303119958781963"/>
+        <move id="laj2" angle="-80.57822692251433"/>
+        <move id="laj3" angle="5.727300576895949"/>
+        <move id="laj4" angle="-0.08167709171197401"/>
+        <move id="raj1" angle="-4.790883507609159"/>
+        <move id="raj2" angle="75.19856304031143"/>
+        <move id="raj3" angle="-44.12431234993348"/>
+        <move id="raj4" angle="0.011962981952897994"/>
+        <move id="tj1" angle="-3.7732875154140118"/>
+        <move id="llj1" angle="78.28711178264166"/>
+        <move id="llj2" angle="1.3635927828152994"/>
+        <move id="llj3" angle="11.998592600573396"/>
+        <move id="llj4" angle="5.332112884438667"/>
+        <move id="llj5" angle="-10.37661814645395"/>
+        <move id="llj6" angle="2.6538010297087915"/>
+        <move id="rlj1" angle="80.89368309393478"/>
+        <move id="rlj2" angle="-18.156868581605842"/>
+        <move id="rlj3" angle="-22.138450325686758"/>
+        <move id="rlj4" angle="9.005277274558626"/>
+        <move id="rlj5" angle="-3.575591217272212"/>
+        <move id="rlj6" angle="5.363157467780308"/>
+    </slot>
+    <slot delta="0.06600802251636484">
+        <move id="laj1" angle="-158.57257638061375"/>
+        <move id="laj2" angle="-89.69629628407395"/>
+        <move id="laj3" angle="8.809762173517008"/>
+        <move id="laj4" angle="-9.674087588529375"/>
+        <move id="raj1" angle="-60.1858207963693"/>
+        <move id="raj2" angle="81.94423509368696"/>
+        <move id="raj3" angle="38.972595840652275"/>
+        <move id="raj4" angle="3.549294497317083"/>
+        <move id="tj1" angle="89.85120997707386"/>
+        <move id="llj1" angle="68.41926973042209"/>
+        <move id="llj2" angle="5.729940577851806"/>
+        <move id="llj3" angle="-7.922900214706935"/>
+        <move id="llj4" angle="7.896374497997417"/>
+        <move id="llj5" angle="7.2966685171406525"/>
+        <move id="llj6" angle="9.428841648315135"/>
+        <move id="rlj1" angle="86.11458796151513"/>
+        <move id="rlj2" angle="-7.335753283780136"/>
+        <move id="rlj3" angle="32.598787708361485"/>
+        <move id="rlj4" angle="5.7292145170083435"/>
+        <move id="rlj5" angle="19.81487537248917"/>
+        <move id="rlj6" angle="-7.610575630533024"/>
+    </slot>
+    <slot delta="0.37897360929703444">
+        <move id="laj1" angle="-189.63346630833166"/>
+        <move id="laj2" angle="-91.59160132209225"/>
+        <move id="laj3" angle="12.573804072679842"/>
+        <move id="laj4" angle="-0.6048120662594414"/>
+        <move id="raj1" angle="-19.022097472544164"/>
+        <move id="raj2" angle="86.4947103443026"/>
+        <move id="raj3" angle="-6.705687044354356"/>
+        <move id="raj4" angle="12.635096671073955"/>
+        <move id="tj1" angle="74.38235781114723"/>
+        <move id="llj1" angle="-17.276165118278996"/>
+        <move id="llj2" angle="-10.61268707514492"/>
+        <move id="llj3" angle="-2.7177565022404764"/>
+        <move id="llj4" angle="1.2553338577696656"/>
+        <move id="llj5" angle="-12.438385341807404"/>
+        <move id="llj6" angle="25.066309357897545"/>
+        <move id="rlj1" angle="-96.08678097467299"/>
+        <move id="rlj2" angle="-43.63205862359429"/>
+        <move id="rlj3" angle="-7.5829557830404895"/>
+        <move id="rlj4" angle="1.9619780847265724"/>
+        <move id="rlj5" angle="0.9800937601698436"/>
+        <move id="rlj6" angle="0.6114988498223504"/>
+    </slot>
+    <slot delta="0.08373542687572638">
+        <move id="laj1" angle="-173.79427966342678"/>
+        <move id="laj2" angle="41.88880933761672"/>
+        <move id="laj3" angle="14.866688220852986"/>
+        <move id="laj4" angle="-2.235631276192059"/>
+        <move id="raj1" angle="0.4283543494255966"/>
+        <move id="raj2" angle="-13.086366363732658"/>
+        <move id="raj3" angle="-39.687741626080715"/>
+        <move id="raj4" angle="0.5829629996229581"/>
+        <move id="tj1" angle="-24.440157529264955"/>
+        <move id="llj1" angle="1.6801906168847012"/>
+        <move id="llj2" angle="-1.0277123018843355"/>
+        <move id="llj3" angle="3.111164229706894"/>
+        <move id="llj4" angle="3.342023528820817"/>
+        <move id="llj5" angle="1.5522652925181148"/>
+        <move id="llj6" angle="-24.069482084733973"/>
+        <move id="rlj1" angle="5.534733926327867"/>
+        <move id="rlj2" angle="-3.659565698039792"/>
+        <move id="rlj3" angle="-15.894490895184909"/>
+        <move id="rlj4" angle="13.15372522975972"/>
+        <move id="rlj5" angle="19.234453556388942"/>
+        <move id="rlj6" angle="0.2899537540515631"/>
+    </slot>
+    <slot delta="0.6744703905956042">
+        <move id="laj1" angle="34.90330923464383"/>
+        <move id="laj2" angle="-22.60114272356569"/>
+        <move id="laj3" angle="-13.373128707112386"/>
+        <move id="laj4" angle="-7.829687857113655"/>
+        <move id="raj1" angle="12.691026442740608"/>
+        <move id="raj2" angle="22.505189483318546"/>
+        <move id="raj3" angle="18.52722997776798"/>
+        <move id="raj4" angle="12.497490882856706"/>
+        <move id="tj1" angle="-8.44756010885996"/>
+        <move id="llj1" angle="5.507052707420186"/>
+        <move id="llj2" angle="20.38229929245922"/>
+        <move id="llj3" angle="13.969910405845255"/>
+        <move id="llj4" angle="8.23439592153206"/>
+        <move id="llj5" angle="-6.254666277380444"/>
+        <move id="llj6" angle="-12.617716734619021"/>
+        <move id="rlj1" angle="-11.320889797442774"/>
+        <move id="rlj2" angle="-3.3309641764416114"/>
+        <move id="rlj3" angle="0.4768293147693683"/>
+        <move id="rlj4" angle="10.904635155315663"/>
+        <move id="rlj5" angle="6.597881526491399"/>
+        <move id="rlj6" angle="16.79897585823202"/>
+    </slot>
+    <slot delta="0.06526481643053023">
+        <move id="laj1" angle="53.60804287030582"/>
+        <move id="laj2" angle="-62.96437893248047"/>
+        <move id="laj3" angle="64.72199311993738"/>
+        <move id="laj4" angle="-41.36011456591001"/>
+        <move id="raj1" angle="53.471021563997084"/>
+        <move id="raj2" angle="74.20468567708127"/>
+        <move id="raj3" angle="23.44640825089201"/>
+        <move id="raj4" angle="9.760304848466445"/>
+        <move id="llj1" angle="-101.43246021838556"/>
+        <move id="llj2" angle="20.420111401891024"/>
+        <move id="llj3" angle="40.32056267633357"/>
+        <move id="llj4" angle="14.569666153079764"/>
+        <move id="llj5" angle="-7.952924754966709"/>
+        <move id="llj6" angle="-25.026310245098557"/>
+        <move id="rlj1" angle="-93.1280987637867"/>
+        <move id="rlj2" angle="-3.2590905151076157"/>
+        <move id="rlj3" angle="-24.092121725108136"/>
+        <move id="rlj4" angle="0.012383171123974026"/>
+        <move id="rlj5" angle="-12.012806202099185"/>
+        <move id="rlj6" angle="6.611018477368887"/>
+    </slot>
+    <slot delta="0.060018097718845656">
+        <move id="laj1" angle="65.52931242068077"/>
+        <move id="laj2" angle="-95.36086524767913"/>
+        <move id="laj3" angle="-6.587252705896972"/>
+        <move id="laj4" angle="-9.394133802832613"/>
+        <move id="raj1" angle="56.838149454372605"/>
+        <move id="raj2" angle="86.64557061997945"/>
+        <move id="raj3" angle="19.931348486721397"/>
+        <move id="raj4" angle="4.213854289765509"/>
+        <move id="llj1" angle="-89.9759632545479"/>
+        <move id="llj2" angle="0.05209695244907486"/>
+        <move id="llj3" angle="50.20859514017705"/>
+        <move id="llj4" angle="0.15040839767225875"/>
+        <move id="llj5" angle="-41.6784859934114"/>
+        <move id="llj6" angle="-0.8634170866514879"/>
+        <move id="rlj1" angle="-102.54674887868389"/>
+        <move id="rlj2" angle="-14.198603675173558"/>
+        <move id="rlj3" angle="-21.627637132640082"/>
+        <move id="rlj4" angle="9.884743423947357"/>
+        <move id="rlj5" angle="-39.61990860127608"/>
+        <move id="rlj6" angle="18.182869819122672"/>
+    </slot>
+    <slot delta="0.06899738497136303">
+        <move id="laj1" angle="68.20705147896425"/>
+        <move id="laj2" angle="-92.76377283993828"/>
+        <move id="laj3" angle="-63.83679470054162"/>
+        <move id="laj4" angle="-16.31078471961422"/>
+        <move id="raj1" angle="39.464223926542914"/>
+        <move id="raj2" angle="99.36962572296227"/>
+        <move id="raj3" angle="-46.96476812683113"/>
+        <move id="raj4" angle="4.341976959866328"/>
+        <move id="llj1" angle="-22.727295428825443"/>
+        <move id="llj2" angle="2.128029930458549"/>
+        <move id="llj3" angle="-38.3905443995839"/>
+        <move id="llj4" angle="129.24709997872446"/>
+        <move id="llj5" angle="-16.395152200155785"/>
+        <move id="llj6" angle="-24.755216692372223"/>
+        <move id="rlj1" angle="-94.11460593381408"/>
+        <move id="rlj2" angle="-10.162293269863405"/>
+        <move id="rlj3" angle="44.399126204963636"/>
+        <move id="rlj4" angle="115.91063855608715"/>
+        <move id="rlj5" angle="-32.768952912808885"/>
+        <move id="rlj6" angle="17.24513964748803"/>
+    </slot>
+    <slot delta="0.06737023769198318">
+        <move id="laj1" angle="57.229662483742025"/>
+        <move id="laj2" angle="-79.16562703761717"/>
+        <move id="laj3" angle="-3.6015329023764053"/>
+        <move id="laj4" angle="-9.583173283531394"/>
+        <move id="raj1" angle="64.21890369375063"/>
+        <move id="raj2" angle="94.10877534581483"/>
+        <move id="raj3" angle="-34.90367367216434"/>
+        <move id="raj4" angle="1.392086626115131"/>
+        <move id="llj1" angle="-40.02602104817683"/>
+        <move id="llj2" angle="15.17809882177733"/>
+        <move id="llj3" angle="-50.521566036029455"/>
+        <move id="llj4" angle="75.76025396362334"/>
+        <move id="llj5" angle="19.5879190424264"/>
+        <move id="llj6" angle="17.030153264225447"/>
+        <move id="rlj1" angle="-5.567038209586585"/>
+        <move id="rlj2" angle="-4.363499949406297"/>
+        <move id="rlj3" angle="47.60831617672011"/>
+        <move id="rlj4" angle="84.60454721734908"/>
+        <move id="rlj5" angle="12.27496258799988"/>
+        <move id="rlj6" angle="-4.950443112680574"/>
+    </slot>
+    <slot delta="0.06137555806494233">
+        <move id="laj1" angle="66.14020807503286"/>
+        <move id="laj2" angle="-89.07094347625775"/>
+        <move id="laj3" angle="30.0668250647984"/>
+        <move id="laj4" angle="-8.78972121943579"/>
+        <move id="raj1" angle="69.69224984944782"/>
+        <move id="raj2" angle="94.65421765847574"/>
+        <move id="raj3" angle="13.10811700869202"/>
+        <move id="raj4" angle="1.0621372949705743"/>
+        <move id="llj1" angle="-15.184133766048133"/>
+        <move id="llj2" angle="26.259224243229873"/>
+        <move id="llj3" angle="-44.20726494728763"/>
+        <move id="llj4" angle="97.72444839878968"/>
+        <move id="llj5" angle="-33.30010541365598"/>
+        <move id="llj6" angle="0.30871542876773006"/>
+        <move id="rlj1" angle="-8.541218501558845"/>
+        <move id="rlj2" angle="-8.548005586670307"/>
+        <move id="rlj3" angle="30.413324224951126"/>
+        <move id="rlj4" angle="125.14268292663687"/>
+        <move id="rlj5" angle="-49.762762880201045"/>
+        <move id="rlj6" angle="-16.43409878106432"/>
+    </slot>
+    <slot delta="0.09205534594024381">
+        <move id="laj1" angle="-126.71329693784958"/>
+        <move id="laj2" angle="-55.274464241017185"/>
+        <move id="laj3" angle="12.614547375506831"/>
+        <move id="laj4" angle="-8.650950086559767"/>
+        <move id="raj1" angle="-141.6874396225001"/>
+        <move id="raj2" angle="31.20800730724183"/>
+        <move id="raj3" angle="20.348691318682356"/>
+        <move id="raj4" angle="6.302763481186428"/>
+        <move id="llj1" angle="-81.54069650683101"/>
+        <move id="llj2" angle="-8.160462724177574"/>
+        <move id="llj3" angle="-5.87236645130244"/>
+        <move id="llj4" angle="122.02579008636158"/>
+        <move id="llj5" angle="-43.03682753855715"/>
+        <move id="llj6" angle="-18.589893433078736"/>
+        <move id="rlj1" angle="-100.3540249668098"/>
+        <move id="rlj2" angle="-24.10738322748048"/>
+        <move id="rlj3" angle="41.49348188621047"/>
+        <move id="rlj4" angle="128.25431501119493"/>
+        <move id="rlj5" angle="-46.55893183356047"/>
+        <move id="rlj6" angle="16.361221182123327"/>
+    </slot>
+    <slot delta="0.06760716043322194">
+        <move id="laj1" angle="-81.23469000922807"/>
+        <move id="laj2" angle="-91.24267998848242"/>
+        <move id="laj3" angle="-21.535998140280313"/>
+        <move id="laj4" angle="-5.465990621832894"/>
+        <move id="raj1" angle="-98.62855385186475"/>
+        <move id="raj2" angle="70.68978541464179"/>
+        <move id="raj3" angle="-36.68581302809041"/>
+        <move id="raj4" angle="2.9407780752714463"/>
+        <move id="llj1" angle="-84.2036659887006"/>
+        <move id="llj2" angle="30.51330030509304"/>
+        <move id="llj3" angle="49.78087162831462"/>
+        <move id="llj4" angle="89.12306873587849"/>
+        <move id="llj5" angle="-12.187583560022894"/>
+        <move id="llj6" angle="-20.120275628533438"/>
+        <move id="rlj1" angle="-102.82521792000144"/>
+        <move id="rlj2" angle="-28.27507671286736"/>
+        <move id="rlj3" angle="28.145985984521538"/>
+        <move id="rlj4" angle="107.9370607350979"/>
+        <move id="rlj5" angle="-34.060325794253465"/>
+        <move id="rlj6" angle="3.3996088159035693"/>
+    </slot>
+    <slot delta="0.2748820720820704">
+        <move id="laj1" angle="3.3263124543545644"/>
+        <move id="laj2" angle="-50.95009098355744"/>
+        <move id="laj3" angle="96.01288290319576"/>
+        <move id="laj4" angle="-49.49252213033094"/>
+        <move id="raj1" angle="-45.29082376877925"/>
+        <move id="raj2" angle="58.62422386824937"/>
+        <move id="raj3" angle="76.85399737572183"/>
+        <move id="raj4" angle="16.14436889989026"/>
+        <move id="llj1" angle="3.750494812059948"/>
+        <move id="llj2" angle="5.842968030954935"/>
+        <move id="llj3" angle="9.99248734525196"/>
+        <move id="llj4" angle="21.507332422547037"/>
+        <move id="llj5" angle="-23.902595448016342"/>
+        <move id="llj6" angle="-0.11193539001282105"/>
+        <move id="rlj1" angle="-13.454821530026727"/>
+        <move id="rlj2" angle="2.894289735677738"/>
+        <move id="rlj3" angle="8.466084829653312"/>
+        <move id="rlj4" angle="39.20194697022968"/>
+        <move id="rlj5" angle="-18.219476608310522"/>
+        <move id="rlj6" angle="14.661756405533623"/>
+    </slot>
+</behavior>
