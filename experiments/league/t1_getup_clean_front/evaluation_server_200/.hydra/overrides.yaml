@@ -1,0 +1,5 @@
+- mode=evaluate
+- robot=t1
+- sim=league
+- behaviour.file=experiments/league/t1_getup_clean_front/result.xml
+- evaluate.trials=200
