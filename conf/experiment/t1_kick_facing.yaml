@@ -9,7 +9,7 @@ defaults:
 behaviour:
   init_file: experiments/league/t1_kick_straight/best.xml  # stage four's best (its gains recorded)
 task:
-  turn_penalty: 3.0       # per radian of the torso's largest turn from its start heading: the 98 deg spin costs 5.1 (at 1.0 a
-                          # search kept a 61 deg turn for an 18 m kick: its ball ends outside the camera's 60 deg half-view)
+  turn_penalty: 1.0       # per radian of the torso's largest turn from its start heading: the 98 deg spin costs 1.7
+                          # (at 3.0 every neighbour of the spinning kick scored below zero for 18 generations)
 optimiser:
-  max_generations: 300    # continued across sittings with resume=
+  max_generations: 40     # a short stage: at 1.0 a radian a first run kept a 61 deg turn for an 18 m kick by generation 17
