@@ -1,8 +1,9 @@
 # @package _global_
-# The T1's kick, stage five: stage four's best (experiment=t1_kick_straight, 165 generations: 13.6 m, +0.6 deg,
-# no fall over 40 lean trials) searched again facing its kick. Stage four straightened the ball by turning the
-# robot: it spins 98 deg left on its standing foot within 0.5 s of the kick, so on rcssservermj its vision loses
-# the ball (no distance in 40 of 40 trials); here every radian of the torso's largest turn costs.
+# The T1's kick, stage five: stage four's best (experiment=t1_kick_straight, 165 generations: 16.5 m, +5.5 deg,
+# falls 2% over 40 lean trials) searched again facing its kick. Stage four straightened the ball by turning the
+# robot (its generation-143 best spun 98 deg left on its standing foot within 0.5 s of the kick, and on
+# rcssservermj its vision lost the ball in 40 of 40 trials; the committed best turns 76-79 deg, 26 of 40 lost);
+# here every radian of the torso's largest turn costs.
 defaults:
   - t1_kick_straight      # everything as stage four, except:
   - _self_

@@ -1,0 +1,5 @@
+- mode=evaluate
+- robot=t1
+- task=kick
+- behaviour.file=experiments/league/t1_kick_straight/best.xml
+- evaluate.trials=40

@@ -1,0 +1,6 @@
+- mode=evaluate
+- robot=t1
+- task=kick
+- sim=league
+- behaviour.file=experiments/league/t1_kick_straight/best.xml
+- evaluate.trials=40
