@@ -1,0 +1,3 @@
+- resume=experiments/league/t1_kick_facing
+- optimiser.max_generations=100
+- optimiser.workers=2
