@@ -27,7 +27,9 @@ no pose between lying on the front and a squat stands on the feet.
 
 from pathlib import Path
 
-from nao_lab.robot.league_robots import read_league_robot
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.slots import Slot, SlotBehaviour
+from nao_lab.robot import robot_of
 
 HERE = Path(__file__).parent
 
@@ -66,25 +68,14 @@ SIDES = {"back": BACK, "front": ROLL + BACK}
 
 
 def main() -> None:
-    spec = read_league_robot("T1")
+    t1 = robot_of("T1")
     for side, slots in SIDES.items():
-        write(spec, side, slots)
-
-
-def write(spec, side: str, slots) -> None:
-    out = HERE / f"t1_getup_{side}_init.xml"
-    lines = ['<?xml version="1.0" encoding="utf-8"?>',
-             f'<behavior name="t1_getup_{side}_init" type="SlotBehavior" robot.model="T1" task.name="getup" '
-             f'sim.engine="league" task.fall="{side}" task.start="fall" task.after_pose="bent_knees" '
-             'task.after_move="harmonised" sim.kp_legs="200.0" sim.kd_legs="5.0" sim.kp_rest="150.0" '
-             'sim.kd_rest="3.0" behaviour.profile="sinusoidal">']
-    for delta, q in slots:
-        lines.append(f'    <slot delta="{delta}">')
-        lines += [f'        <move id="{n}" angle="{q[n]:.3f}"/>' for n in spec.controlled_joints if n in q]
-        lines.append("    </slot>")
-    lines.append("</behavior>")
-    out.write_text("\n".join(lines) + "\n")
-    print(f"wrote {out}")
+        out = HERE / f"t1_getup_{side}_init.xml"
+        recorded = {"robot.model": "T1", "task.name": "getup", "sim.engine": "league", "task.fall": side,
+                    "task.start": "fall", "task.after_pose": "bent_knees", "task.after_move": "harmonised",
+                    "sim.kp_legs": "200.0", "sim.kd_legs": "5.0", "sim.kp_rest": "150.0", "sim.kd_rest": "3.0"}
+        xml_io.save(SlotBehaviour(tuple(Slot(d, dict(q)) for d, q in slots), name=out.stem, recorded=recorded), out, t1)
+        print(f"wrote {out}")
 
 
 if __name__ == "__main__":
