@@ -16,7 +16,10 @@ FIND_LINKS := $(foreach d,$(PIP_FIND_LINKS),--find-links $(d))
 UV_INSTALL = $(1)/bin/uv pip install --quiet --python $(1)/bin/python --compile-bytecode $(FIND_LINKS)
 MAKEFLAGS += -j2
 
-.PHONY: setup run test bench fidelity clean
+SHARED ?= ../shared
+SIMSPARK := $(VENV)/simspark
+
+.PHONY: setup run test bench fidelity simspark clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; nao-lab needs Python 3.11 (set PYTHON=...)"; exit 2; }
@@ -46,6 +49,14 @@ bench: $(STAMP)  ## speed benchmarks -> bench/results.json
 
 fidelity: $(STAMP)  ## replay the league server's traces -> bench/fidelity.json
 	$(BIN)/python -m nao_lab.fidelity
+
+# the NAO's league server, rcssserver3d 0.7.3, built from $(SHARED)/simspark (apt packages, so as root on
+# Debian; about 10 min on 2 cores): what sim=simspark plays on. Not part of test: its tests skip without it.
+simspark: $(SIMSPARK)/install/bin/rcssserver3d  ## build the NAO's league server into .venv/simspark (sim=simspark)
+
+$(SIMSPARK)/install/bin/rcssserver3d:
+	@test -f $(SHARED)/simspark/build.sh || { echo "error: $(SHARED)/simspark/build.sh not found (set SHARED=...)"; exit 2; }
+	ROOT=$(abspath $(SIMSPARK)) bash $(SHARED)/simspark/build.sh
 
 clean:
 	rm -rf $(VENV) outputs multirun .pytest_cache

@@ -42,9 +42,8 @@ from typing import Any, Protocol
 from tqdm import tqdm
 
 from nao_lab.behaviours.slots import SlotBehaviour
-from nao_lab.errors import NaoLabError
+from nao_lab.errors import NaoLabError, WorldDied
 from nao_lab.parent_death import kill_me_with_my_parent
-from nao_lab.sim.league_link import LeagueDied
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab import tasks
@@ -120,7 +119,7 @@ class SerialEvaluator:
         for attempt in range(retries + 1):
             try:
                 return run_job(self.task, job)
-            except LeagueDied as err:  # the world died (the league's server): a new one, and the trial again
+            except WorldDied as err:  # the world died (a server under it): a new one, and the trial again
                 log.error("%s: a new world%s", err, f", the trial (seed {job.seed}) again" if attempt < retries else "")
                 self.task.env.close()
                 self.task = build_task(self.spec)
@@ -185,11 +184,11 @@ def _run(job: EvalJob):
 
 def run_job_in_worker(task, job: EvalJob):
     """``run_job`` in a worker process (a pool's, an actor's): a world that died under it (the
-    league's server, ``LeagueDied``) ends the worker, so the evaluator replaces it, world and all,
+    league's or the old league's server, ``WorldDied``) ends the worker, so the evaluator replaces it, world and all,
     and runs the job again, as for any worker's death."""
     try:
         return run_job(task, job)
-    except LeagueDied as err:
+    except WorldDied as err:
         log.error("%s: this worker is replaced and its trial (seed %d) runs again", err, job.seed)
         logging.shutdown()
         os._exit(3)

@@ -2,8 +2,9 @@
 
 Each entry is the engine's settings dataclass (the ``sim`` group's schema for its presets,
 ``conf/sim/<preset>.yaml``) and what builds a robot's simulator from them: a NAO engine's
-``PhysicsBackend`` wrapped in the emulated league server (``Simulator``), or the league's 2026
-worlds for its own robots (``LeagueSimulator``). A new engine is a new module (its settings class
+``PhysicsBackend`` wrapped in the emulated league server (``Simulator``), the NAO's real league
+server (``SimsparkSimulator``), or the league's 2026 worlds for its own robots (``LeagueSimulator``).
+A new engine is a new module (its settings class
 and its backend or simulator), an entry here and its preset files.
 """
 
@@ -19,6 +20,8 @@ from nao_lab.sim.league_settings import LeagueWorldSettings
 from nao_lab.sim.mujoco_backend import MujocoBackend, MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.simspark_server import find_server
+from nao_lab.sim.simspark_sim import SimsparkSettings, SimsparkSimulator
 from nao_lab.sim.simulator import ServerSettings, Simulator
 
 
@@ -35,13 +38,20 @@ def _league_world(robot, settings, referee: RefereeSettings, server: ServerSetti
     return LeagueSimulator(robot, settings, server, ball=ball)
 
 
+def _simspark_world(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool):
+    return SimsparkSimulator(robot, settings, referee, server, ball=ball)
+
+
 # engine -> (settings class, the robots it holds, simulator builder)
 ENGINES: dict[str, tuple[type, type, Any]] = {
     "pybullet": (PybulletSettings, RobotModel, _nao_world(PybulletBackend)),
     "mujoco": (MujocoSettings, RobotModel, _nao_world(MujocoBackend)),
     "league": (LeagueWorldSettings, LeagueRobotSpec, _league_world),
+    "simspark": (SimsparkSettings, RobotModel, _simspark_world),
 }
-PRESETS_FOR = {RobotModel: "sim=pybullet, pybullet_fast or mujoco", LeagueRobotSpec: "sim=league_mujoco or league"}
+# engine -> what says, in one line, that its server is not installed (before any worker is started)
+INSTALLED: dict[str, Any] = {"simspark": lambda settings: find_server(settings.root)}
+PRESETS_FOR = {RobotModel: "sim=pybullet, pybullet_fast, mujoco or simspark", LeagueRobotSpec: "sim=league_mujoco or league"}
 
 
 def _entry(engine: str) -> tuple[type, type, Any]:
@@ -56,12 +66,15 @@ def settings_class(engine: str) -> type:
 
 
 def check_robot(robot, settings) -> None:
-    """Refuse, in one line, a robot the engine cannot hold (a T1 on a NAO engine, a NAO on the league's)."""
+    """Refuse, in one line, a robot the engine cannot hold (a T1 on a NAO engine, a NAO on the league's),
+    and an engine whose server is not installed."""
     _, holds, _ = _entry(settings.engine)
     if not isinstance(robot, holds):
         name = getattr(robot, "name", None) or f"NAO type {robot.type_id}"
         raise NaoLabError(f"sim.engine={settings.engine} cannot hold {name}: play it on "
                           f"{PRESETS_FOR[type(robot)]}")
+    if settings.engine in INSTALLED:
+        INSTALLED[settings.engine](settings)
 
 
 def make_simulator(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool = False):

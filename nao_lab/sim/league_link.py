@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nao_lab.errors import NaoLabError
+from nao_lab.errors import WorldDied
 from nao_lab.parent_death import kill_me_with_my_parent
 from nao_lab.paths import LEAGUE_ENV
 from nao_lab.sim.league_server import LeagueServer, server_command
@@ -39,7 +39,7 @@ TRUTH = (("ball_vel", 3), ("feet_pos", 6), ("feet_quat", 8), ("ball_touch", 3), 
 WORLD_PROGRAM = Path(__file__).with_name("league_world.py")
 
 
-class LeagueDied(NaoLabError):
+class LeagueDied(WorldDied):
     """The league's world (server or child) stopped answering: the trial is retried elsewhere."""
 
 

@@ -7,6 +7,7 @@ S-expressions (``(time (now 88.73))(GS (t 0.0)(pm BeforeKickOff))...``).
 
 from __future__ import annotations
 
+import re
 import socket
 import struct
 
@@ -17,29 +18,26 @@ class ProtocolError(Exception):
     """The peer sent something that is not the protocol (a corrupt frame, unbalanced brackets)."""
 
 
+_TOKEN = re.compile(rb"[()]|[^() \t\r\n]+")  # a bracket, or an atom: the run of bytes between brackets and blanks
+
+
 def parse(data: bytes) -> list:
     """The top-level S-expressions of ``data``: each a list of atoms (bytes) and lists."""
     stack: list[list] = [[]]
-    atom = bytearray()
-    for byte in data:
-        if byte in b"() \t\r\n":
-            if atom:
-                stack[-1].append(bytes(atom))
-                atom.clear()
-            if byte == 0x28:  # (
-                stack.append([])
-            elif byte == 0x29:  # )
-                if len(stack) == 1:
-                    raise ProtocolError(f"unbalanced ')' in {data[:80]!r}")
-                done = stack.pop()
-                stack[-1].append(done)
+    top = stack[0]
+    for token in _TOKEN.findall(data):  # the scan in C: a monitor message is thousands of tokens a cycle
+        if token == b"(":
+            stack.append([])
+        elif token == b")":
+            if len(stack) == 1:
+                raise ProtocolError(f"unbalanced ')' in {data[:80]!r}")
+            done = stack.pop()
+            stack[-1].append(done)
         else:
-            atom.append(byte)
+            stack[-1].append(token)
     if len(stack) != 1:
         raise ProtocolError(f"unbalanced '(' in {data[:80]!r}")
-    if atom:
-        stack[0].append(bytes(atom))
-    return stack[0]
+    return top
 
 
 def frame(body: bytes) -> bytes:

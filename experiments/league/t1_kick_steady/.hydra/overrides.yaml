@@ -1,0 +1,1 @@
+- experiment=t1_kick_steady

@@ -1,0 +1,1 @@
+- resume=experiments/league/t1_kick_steady
