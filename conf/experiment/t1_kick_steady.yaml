@@ -13,6 +13,6 @@ task:
   fall_penalty: 20.0      # fitness lost per fall: a 15 m kick scores about 3, so one fall in 8 trials costs 2.5
 optimiser:
   sigma0: 0.03            # in the +-45 deg box: about 2.7 deg: a neighbourhood of a kick that already stands in 92%
-  trials: 8               # noisy trials per candidate: a fall rate of 8% shows in 49% of candidates (2 trials: 15%)
+  trials: 8               # noisy trials per candidate: a fall rate of 8% shows in 49% of candidates (stage five's 4 trials: 28%)
   max_generations: 60     # continued across sittings with resume=
   workers: 2              # both cores

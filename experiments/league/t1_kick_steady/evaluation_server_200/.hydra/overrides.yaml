@@ -1,0 +1,6 @@
+- mode=evaluate
+- robot=t1
+- task=kick
+- sim=league
+- behaviour.file=experiments/league/t1_kick_steady/result.xml
+- evaluate.trials=200
