@@ -51,6 +51,7 @@ AIR = 0.05  # m above its standing height the robot is held while its joints rea
 AIR_TOLERANCE = 0.5  # deg: the joints have reached the pose (at most AIR_CYCLES cycles)
 AIR_CYCLES = 60
 LYING_POSES = ("lying_face_up", "lying_face_down")  # placed on the back or front: the trainer cannot turn a robot over
+JOIN_CYCLES = 50  # cycles after joining within which the monitor must show the robot
 GROUND = 0.01  # m: a box corner this low is on the ground (the server sends foot forces only)
 
 
@@ -197,8 +198,14 @@ class SimsparkSimulator:
             server.close()
             raise
         self._world = (server, agent, monitor)
-        self._reply = agent.first
         self._seen = 0
+        for _ in range(JOIN_CYCLES):  # the monitor sends the scene whole a cycle or two after the robot joins
+            for m in self._exchange(b"")[1]:
+                self._scene.feed(m)
+            if self._scene.torso() is not None:
+                return
+        self.close()
+        raise SimsparkDied(f"rcssserver3d's monitor stream showed no NAO torso within {JOIN_CYCLES} cycles of its joining")
 
     @property
     def pids(self) -> list[int]:

@@ -4,6 +4,7 @@ ports, a NAO placed, stepped and judged, and no server left behind by a run kill
 
 from __future__ import annotations
 
+import json
 import signal
 import subprocess
 import sys
@@ -20,6 +21,7 @@ from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simspark_server import SimsparkServer, find_server
 from nao_lab.sim.simspark_sim import SimsparkSettings, SimsparkSimulator, _Monitor
 from nao_lab.sim.simulator import ServerSettings
+from tests.conftest import ROOT, cli_run
 
 try:
     find_server()
@@ -106,7 +108,7 @@ def test_a_nao_is_set_down_standing_and_falls_back_when_told():
             p = sim.step_targets(np.radians(p.q))
         assert p.head_pos[2] > 0.5 and p.time == pytest.approx(0.5)
         p = sim.reset("fall_back")
-        assert p.head_pos[2] < 0.15 and p.torso_rot[2, 0] < -0.8  # on its back: the torso's x axis points down
+        assert p.head_pos[2] < 0.15 and p.torso_rot[2, 0] > 0.8  # on its back: its forward axis points up
         assert sim.pids and len(set(sim.pids)) == 1
     finally:
         pid = sim.pids[0] if sim.pids else None
@@ -151,3 +153,81 @@ def test_no_server_outlives_the_process_that_started_it(sig):
     finally:
         if owner.poll() is None:
             owner.kill()
+
+
+QUIET = ["evaluate.noise_joint=0", "evaluate.noise_command=0"]  # the starts still moved and turned (1 cm, 2 deg)
+
+
+@needs_server
+def test_the_committed_back_get_up_stands_on_the_server_as_the_servers_own_script_measured(tmp_path):
+    """../shared/simspark's getup_server.py (nao-lab's procedure on the server): 16 of 16, 1.46 s."""
+    run = cli_run([f"hydra.run.dir={tmp_path}", "mode=evaluate", "sim=simspark", "evaluate.trials=4",
+                   f"behaviour.file={ROOT / 'experiments/getup/best_getup_a.xml'}", *QUIET])
+    assert run.returncode == 0, run.stderr[-3000:]
+    figures = json.loads((tmp_path / "evaluation.json").read_text())
+    assert figures["trials"] == 4 and figures["success_rate"] == 1.0
+    assert figures["duration_mean"] == pytest.approx(1.46, abs=0.03)
+
+
+@needs_server
+def test_a_kick_on_the_server_places_its_ball_and_measures_where_it_stopped(tmp_path):
+    """The committed kick went 2.87 m standing on the server (experiments/kick/server/, the shared script)."""
+    run = cli_run([f"hydra.run.dir={tmp_path}", "mode=evaluate", "sim=simspark", "task=kick", "evaluate.trials=2",
+                   f"behaviour.file={ROOT / 'experiments/kick/best_kick.xml'}", *QUIET])
+    assert run.returncode == 0, run.stderr[-3000:]
+    figures = json.loads((tmp_path / "evaluation.json").read_text())
+    assert figures["distance_mean"] == pytest.approx(2.87, rel=0.05) and figures["fall_rate"] == 0.0
+    assert figures["touch_slot_counts"] == {"-1": 2}  # the server reports no contacts: not measured
+
+
+@needs_server
+def test_a_server_that_dies_is_one_line_and_its_trial_runs_again_on_a_new_one(caplog):
+    import os
+
+    from nao_lab.behaviours import xml_io
+    from nao_lab.optimisers.evaluator import EvalJob, SerialEvaluator, WorldSpec
+    from nao_lab.tasks.getup import GetUpSettings
+
+    behaviour = xml_io.load(ROOT / "experiments/getup/best_getup_a.xml", build_robot(0))
+    spec = WorldSpec(0, SimsparkSettings(), RefereeSettings(), ServerSettings(), GetUpSettings(fall="back"))
+    ev = SerialEvaluator(spec)
+    try:
+        first = ev.evaluate([EvalJob(behaviour, 1)])[0]
+        dead = ev.task.env.sim.pids[0]
+        os.kill(dead, signal.SIGKILL)
+        again = ev.evaluate([EvalJob(behaviour, 1)])[0]
+        assert ev.task.env.sim.pids[0] != dead
+    finally:
+        ev.close()
+    assert first.success and again.success and not again.sim_failed
+    died = [r.getMessage() for r in caplog.records if "rcssserver3d stopped answering" in r.getMessage()]
+    assert len(died) == 1 and "a new world, the trial (seed 1) again" in died[0]
+
+
+@needs_server
+def test_a_run_on_the_server_killed_outright_leaves_no_server_behind(tmp_path):
+    """kill -9 of a mode=evaluate sim=simspark run whose two workers each play on a server of their own."""
+    import psutil
+
+    proc = subprocess.Popen([sys.executable, "-m", "nao_lab.cli", f"hydra.run.dir={tmp_path}", "mode=evaluate",
+                             "sim=simspark", f"behaviour.file={ROOT / 'experiments/getup/best_getup_a.xml'}",
+                             "evaluate.trials=200", "evaluate.workers=2"], cwd=ROOT, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 120
+        servers = []
+        while time.time() < deadline and len(servers) < 2:
+            time.sleep(0.2)
+            try:
+                servers = [p for p in psutil.Process(proc.pid).children(recursive=True) if "rcssserver3d" in p.name()]
+            except psutil.Error:
+                servers = []
+        assert len(servers) == 2, "two servers, one a worker"
+        everything = psutil.Process(proc.pid).children(recursive=True)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+        _, alive = psutil.wait_procs(everything, timeout=15)
+        assert [p for p in alive if p.is_running() and p.status() != psutil.STATUS_ZOMBIE] == []
+    finally:
+        if proc.poll() is None:
+            proc.kill()
