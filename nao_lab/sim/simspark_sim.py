@@ -364,7 +364,7 @@ class SimsparkSimulator:
         raw = self._raw(data)
         fouls = self.referee.judge(self.time, raw.box_pos, raw.box_rot)
         self._frozen = self.referee.frozen(self.time)
-        self.last = self._perceive(raw, rng, fresh=True, fouls=fouls, data=data)
+        self.last = self._perceive(raw, rng, fresh=True, fouls=fouls)
         return self.last
 
     def step_targets(self, target: np.ndarray, rng: np.random.Generator | None = None) -> Perception:
@@ -402,6 +402,7 @@ class SimsparkSimulator:
             ball_vel = (ball - prev[2]) / self.cycle if prev is not None and prev[2] is not None else np.zeros(3)
         self._prev = (q, pos, ball)
         gyro = np.array([float(v) for v in _VEC[b"GYR"].search(data).groups()])
+        self._sensed = (gyro, np.array([float(v) for v in _VEC[b"ACC"].search(data).groups()]))
         ang = rot @ (_TO_RSG.T @ gyro) * _RAD  # the torso's (x right, y forward) -> world, rad/s
         poses = body_poses(self.robot, np.nan_to_num(q))
         t0 = poses[self._torso_name][0]
@@ -423,8 +424,7 @@ class SimsparkSimulator:
                         torso_ang_vel=ang, box_pos=box_pos, box_rot=box_rot, head_pos=head, ball_pos=ball,
                         ball_vel=ball_vel, max_link_speed=speed, contacts=contacts, touching=touching)
 
-    def _perceive(self, raw: RawState, rng: np.random.Generator | None, fresh: bool, fouls=None,
-                  data: bytes | None = None) -> Perception:
+    def _perceive(self, raw: RawState, rng: np.random.Generator | None, fresh: bool, fouls=None) -> Perception:
         if self._ball_known is not None and raw.ball_pos is not None:  # placed, not yet in a reply
             raw.ball_pos, raw.ball_vel = self._ball_known.copy(), np.zeros(3)
             if fresh:
@@ -436,8 +436,7 @@ class SimsparkSimulator:
                               torso_pos=raw.torso_pos, torso_quat=raw.torso_quat, ball_pos=raw.ball_pos,
                               frozen=self._frozen, fouls=[], sim_failed=p.sim_failed, raw=raw, _frp=p._frp)
         q, qd = raw.q * _DEG, raw.qd * _DEG
-        gyro = np.array([float(v) for v in _VEC[b"GYR"].search(data).groups()])
-        acc = np.array([float(v) for v in _VEC[b"ACC"].search(data).groups()])
+        gyro, acc = self._sensed
         if rng is not None:
             q, gyro, acc = sensor_noise(self.server, rng, q, gyro, acc)
         failed = not (math.isfinite(q.sum()) and raw.max_link_speed <= self.server.blowup_speed)

@@ -1,0 +1,4 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/getup/best_getup_a.xml
+- evaluate.trials=200

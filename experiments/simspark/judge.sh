@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Every committed NAO skill judged on the league's own server, rcssserver3d (sim=simspark; `make simspark`
+# builds it): each file over 200 noisy trials (the evaluation's noise: starts moved 1 cm and turned 2 deg,
+# joint sensors 0.2 deg, commands 0.05 rad/s) and over 16 varied starts without the sensor and command noise
+# (what ../shared/simspark/robust.py varies). Results: experiments/simspark/<name>/{noisy_200,starts_16}/
+# evaluation.json; the table in experiments/simspark/README.md. FC Portugal's: SIM=simspark
+# experiments/getup/evaluate_fcp.sh and experiments/kick/evaluate_fcp.py ... sim=simspark.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+NAO_LAB=.venv/bin/nao-lab
+judge() {  # name, file, extra keys...
+  local name=$1 file=$2; shift 2
+  $NAO_LAB mode=evaluate sim=simspark behaviour.file=$file evaluate.trials=200 "$@" \
+    hydra.run.dir=experiments/simspark/$name/noisy_200
+  $NAO_LAB mode=evaluate sim=simspark behaviour.file=$file evaluate.trials=16 evaluate.noise_joint=0 \
+    evaluate.noise_command=0 "$@" hydra.run.dir=experiments/simspark/$name/starts_16
+}
+judge getup_pybullet_back experiments/getup/best_getup_a.xml
+judge getup_mujoco_front experiments/getup/run_mujoco_front_margin/result.xml
+judge getup_mujoco_back experiments/getup/run_mujoco_back_margin/result.xml
+judge kick_mujoco experiments/kick/best_kick.xml task=kick

@@ -1,0 +1,5 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/kick/best_kick.xml
+- evaluate.trials=200
+- task=kick

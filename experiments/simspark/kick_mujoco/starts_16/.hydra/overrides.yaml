@@ -1,0 +1,7 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/kick/best_kick.xml
+- evaluate.trials=16
+- evaluate.noise_joint=0
+- evaluate.noise_command=0
+- task=kick
