@@ -1,0 +1,2 @@
+- mode=summarise
+- summarise.dir=experiments/getup/fcp_simspark

@@ -1,0 +1,6 @@
+- mode=evaluate
+- experiment=fcp_getup
+- robot=nao1
+- task.fall=front
+- sim=simspark
+- evaluate.trials=200

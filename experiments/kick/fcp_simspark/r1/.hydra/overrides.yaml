@@ -1,0 +1,5 @@
+- mode=evaluate
+- experiment=fcp_kick_r1
+- evaluate.trials=25
+- sim=simspark
+- referee.penalty=off

@@ -1,0 +1,2 @@
+- mode=summarise
+- summarise.dir=/work/main/experiments/kick/fcp_simspark

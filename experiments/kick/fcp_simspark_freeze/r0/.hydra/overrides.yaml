@@ -1,0 +1,4 @@
+- mode=evaluate
+- experiment=fcp_kick_r0
+- evaluate.trials=25
+- sim=simspark

@@ -1,0 +1,4 @@
+- mode=evaluate
+- experiment=fcp_kick_r3
+- evaluate.trials=25
+- sim=simspark

@@ -1,0 +1,4 @@
+- mode=evaluate
+- experiment=fcp_kick_r4
+- evaluate.trials=25
+- sim=simspark
