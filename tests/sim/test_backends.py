@@ -25,8 +25,10 @@ from nao_lab.sim.simulator import ServerSettings, Simulator
 from tests.conftest import shared_file
 
 PRESETS = {"pybullet": "pybullet", "mujoco": "mujoco"}  # engine -> its preset in conf/sim
-# every NAO engine is in the suite (the league's is the league's own: tests/sim/test_league_*.py)
-assert set(PRESETS) == {e for e, (_, holds, _) in ENGINES.items() if holds is RobotModel}, "every engine is in the suite"
+# every NAO engine with a physics backend is in the suite (the league's is the league's own:
+# tests/sim/test_league_*.py; the NAO's real server has no backend: tests/sim/test_simspark.py)
+assert set(PRESETS) == {e for e, (_, holds, build) in ENGINES.items()
+                        if holds is RobotModel and hasattr(build, "backend")}, "every engine is in the suite"
 
 
 @pytest.fixture(params=sorted(PRESETS))
