@@ -13,6 +13,7 @@ from hydra.errors import ConfigCompositionException
 from omegaconf import OmegaConf
 
 from nao_lab.paths import CONF_DIR
+from nao_lab.errors import NaoLabError
 from nao_lab.config import Config, preset, settings, typed
 from tests.conftest import ROOT
 
@@ -114,7 +115,12 @@ def test_every_experiment_builds_its_world_task_and_search_space(compose, experi
     from nao_lab.worlds import build_parts, world_spec
 
     cfg = typed(compose(f"experiment={experiment}"))
-    parts = build_parts(cfg)
+    try:
+        parts = build_parts(cfg)
+    except NaoLabError as err:
+        if "is not built" not in str(err):
+            raise
+        pytest.skip(f"{experiment} plays on a server not built here: {err}")
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     assert eval_spec.server.beam_noise_xy == cfg.evaluate.beam_noise_xy
     b, o = settings(cfg.behaviour), settings(cfg.optimiser)
