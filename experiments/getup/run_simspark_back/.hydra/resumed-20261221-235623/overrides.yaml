@@ -1,0 +1,2 @@
+- resume=experiments/getup/run_simspark_back
+- optimiser.max_generations=110
