@@ -1,0 +1,1 @@
+- experiment=getup_simspark_front
