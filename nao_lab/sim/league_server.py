@@ -44,6 +44,17 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+def stop(proc: subprocess.Popen, grace: float = 5.0) -> None:
+    """End a server process: asked first, killed if it has not gone within ``grace`` s."""
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(grace)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
 class LeagueServer:
     """One running ``rcssservermj`` (sync, no real time, no render) on free ports."""
 
@@ -142,13 +153,7 @@ class LeagueServer:
     def close(self) -> None:
         if self.proc is None:
             return
-        if self.proc.poll() is None:  # the server first: a monitor closed under it is a crash (above)
-            self.proc.terminate()
-            try:
-                self.proc.wait(5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        stop(self.proc)  # the server first: a monitor closed under it is a crash (above)
         if self.monitor is not None:
             self.monitor.close()
             self.monitor = None

@@ -28,7 +28,7 @@ from pathlib import Path
 from nao_lab.errors import NaoLabError, WorldDied
 from nao_lab.parent_death import kill_me_with_my_parent
 from nao_lab.paths import ROOT
-from nao_lab.sim.league_server import free_port
+from nao_lab.sim.league_server import free_port, stop
 from nao_lab.sim.sexp import frame, read_frame
 
 BUILD_HINT = ("build it with `make simspark` (../shared/simspark/build.sh into .venv/simspark, about 10 min, as root "
@@ -128,13 +128,7 @@ class SimsparkServer:
 
     def close(self) -> None:
         if self.proc is not None:
-            if self.proc.poll() is None:
-                self.proc.terminate()
-                try:
-                    self.proc.wait(5)
-                except subprocess.TimeoutExpired:
-                    self.proc.kill()
-                    self.proc.wait()
+            stop(self.proc)
             self.proc = None
         if self.home is not None:
             shutil.rmtree(self.home, ignore_errors=True)

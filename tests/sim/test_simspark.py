@@ -22,6 +22,7 @@ from nao_lab.sim.simspark_server import SimsparkServer, find_server
 from nao_lab.sim.simspark_sim import SimsparkSettings, SimsparkSimulator, _Monitor
 from nao_lab.sim.simulator import ServerSettings
 from tests.conftest import ROOT, cli_run
+from tests.sim.test_league_server import _running
 
 try:
     find_server()
@@ -114,14 +115,6 @@ def test_a_nao_is_set_down_standing_and_falls_back_when_told():
         pid = sim.pids[0] if sim.pids else None
         sim.close()
     assert pid is None or not _running(pid)
-
-
-def _running(pid: int) -> bool:
-    try:
-        with open(f"/proc/{pid}/stat") as fh:
-            return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
-    except FileNotFoundError:
-        return False
 
 
 OWNER = """
