@@ -96,6 +96,11 @@ class EvaluateSettings:
     beam_noise_angle: float = at_least(CONF)
     noise_joint: float = at_least(CONF)
     noise_command: float = at_least(CONF)
+    noise_mass: float = within(CONF, 0.0, 1.0)  # the world's noise (ServerSettings' PHYSICS_KEYS)
+    noise_torque: float = within(CONF, 0.0, 1.0)
+    noise_friction: float = within(CONF, 0.0, 2.0)
+    noise_softness: float = within(CONF, 0.0, 2.0)
+    noise_delay: float = within(CONF, 0.0, 1.0)
     target_grid: tuple[int, int] = within(CONF, 1, 100)  # at most 100 x 100 targets
 
     def __post_init__(self) -> None:

@@ -19,9 +19,12 @@ from nao_lab.optimisers.cma_es import evaluate_behaviour, trial_seed
 from nao_lab.optimisers.evaluator import EvalJob, Evaluator, ProcessEvaluator, SerialEvaluator, WorldSpec, machine_cores
 from nao_lab.optimisers.ray_evaluator import RayEvaluator
 from nao_lab.robot import LeagueRobotSpec, RobotModel
-from nao_lab.sim.engines import check_robot
+from nao_lab.sim.engines import check_noise, check_robot
 from nao_lab.sim.referee import RefereeSettings
-from nao_lab.sim.simulator import ServerSettings
+from nao_lab.sim.simulator import PHYSICS_KEYS, ServerSettings
+
+# the noise keys evaluate (conf/noise/evaluation.yaml) sets, which replace the search's in an evaluation
+EVALUATION_NOISE = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_command", *PHYSICS_KEYS)
 from nao_lab.tasks.kick import target_grid
 
 
@@ -54,8 +57,8 @@ def world_spec(cfg: DictConfig, parts: Parts, evaluation: bool = False, neural: 
     server = parts.server
     if evaluation:  # the evaluation noise replaces the search's
         e = settings(cfg.evaluate)
-        server = replace(server, beam_noise_xy=e.beam_noise_xy, beam_noise_angle=e.beam_noise_angle,
-                         noise_joint=e.noise_joint, noise_command=e.noise_command)
+        server = replace(server, **{k: getattr(e, k) for k in EVALUATION_NOISE})
+    check_noise(parts.sim, server)
     task, reward = settings(cfg.task), settings(cfg.reward)
     try:
         tasks.check(task, reward, parts.robot, neural)

@@ -4,3 +4,9 @@ beam_noise_xy: 0.01     # m, start position noise of each trial
 beam_noise_angle: 2.0   # deg, start heading noise
 noise_joint: 0.2        # deg, joint-sensor noise (what the agent's controller sees)
 noise_command: 0.05     # rad/s, noise on each realised speed command
+# the world's noise (conf/server/league.yaml documents each): none, an evaluation plays the engine as it is
+noise_mass: 0.0
+noise_torque: 0.0
+noise_friction: 0.0
+noise_softness: 0.0
+noise_delay: 0.0

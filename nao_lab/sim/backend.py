@@ -69,6 +69,24 @@ class RawState:
 
 
 @dataclass(frozen=True)
+class Physics:
+    """A world's physics as multiples of what its engine was built with (a trial's perturbed
+    world; ``NOMINAL``: as built). Plain numbers, so every engine reads the same record."""
+
+    mass: np.ndarray | None = None  # per body (model order): its mass and inertia times this; None: 1
+    torque: np.ndarray | None = None  # per joint: its motor's maximum torque times this; None: 1
+    friction: float = 1.0  # the robot-ground grip: Coulomb mu times this, or the server's slip divided by it
+    softness: float = 1.0  # the robot-ground contact's softness (CFM, or Bullet's compliance) times this
+
+    @property
+    def nominal(self) -> bool:
+        return self.mass is None and self.torque is None and self.friction == 1.0 and self.softness == 1.0
+
+
+NOMINAL = Physics()
+
+
+@dataclass(frozen=True)
 class StartState:
     """A place to put the robot: base pose plus joint angles (rad, model order)."""
 
@@ -115,5 +133,9 @@ class PhysicsBackend(Protocol):
         """Continue the ball alone (out of the robot's reach) until slower than ``stop_speed``:
         (final position, cycles rolled). The robot's world is left as it is. ``each(pos, vel)``
         is called after every cycle rolled (a recorder watching), if given."""
+
+    def perturb(self, physics: Physics) -> None:
+        """Play on with ``physics`` (multiples of the world as built; ``NOMINAL`` restores it). Engines
+        name what they can perturb in their settings' ``PERTURBS``."""
 
     def close(self) -> None: ...

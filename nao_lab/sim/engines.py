@@ -22,7 +22,7 @@ from nao_lab.sim.pybullet_backend import PybulletBackend, PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.simspark_server import find_server
 from nao_lab.sim.simspark_sim import SimsparkSettings, SimsparkSimulator
-from nao_lab.sim.simulator import ServerSettings, Simulator
+from nao_lab.sim.simulator import PHYSICS_KEYS, ServerSettings, Simulator
 
 
 def _nao_world(backend: type):
@@ -77,12 +77,24 @@ def check_robot(robot, settings) -> None:
         INSTALLED[settings.engine](settings)
 
 
+def check_noise(settings, server: ServerSettings) -> None:
+    """Refuse, in one line, a world's noise (``server.noise_mass`` ...) the engine cannot play: a real
+    server's physics is its own, and Bullet's rigid contacts have no softness to perturb."""
+    can = getattr(type(settings), "PERTURBS", ())
+    wrong = [k for k in PHYSICS_KEYS if getattr(server, k) > 0 and k not in can]
+    if wrong:
+        where = f"perturbs only {', '.join(can)}" if can else "plays its own physics, unperturbed"
+        raise NaoLabError(f"{', '.join(wrong)} > 0 on sim.engine={settings.engine}, which {where}: "
+                          "set them to 0 (or play on sim=mujoco)")
+
+
 def make_simulator(robot, settings, referee: RefereeSettings, server: ServerSettings, ball: bool = False):
     """The simulator of ``settings.engine`` holding ``robot`` (and the ball)."""
     cls, _, build = _entry(settings.engine)
     if not isinstance(settings, cls):
         raise TypeError(f"sim.engine={settings.engine!r} needs {cls.__name__}, not {type(settings).__name__}")
     check_robot(robot, settings)
+    check_noise(settings, server)
     return build(robot, settings, referee, server, ball)
 
 

@@ -39,7 +39,7 @@ from nao_lab.robot import facts as F
 from nao_lab.robot.model import Body, RobotModel
 from nao_lab.settings import CONF, above, at_least, coerce_fields, defaults_from, fraction, within
 from nao_lab.sim._mujoco_kernels import body_drag, body_velocities, fastest, ode_rows
-from nao_lab.sim.backend import Drag, RawState, StartState, substeps
+from nao_lab.sim.backend import Drag, Physics, RawState, StartState, substeps
 
 
 class Contacts(StrEnum):
@@ -79,6 +79,8 @@ class MujocoSettings:
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_erp", "ball_robot_cfm", "ball_robot_slip", "ball_robot_bounce",
                                            "ground_robot_erp", "ground_robot_cfm", "ground_robot_slip")
+    # what a trial's world noise can perturb here (Physics; the delay is the emulated server's)
+    PERTURBS: ClassVar[tuple[str, ...]] = ("noise_mass", "noise_torque", "noise_friction", "noise_softness", "noise_delay")
     # what artefacts made before these settings existed were made with: the server's mix of the
     # two surfaces (ERP (0.5 + 0.6) / 2, CFM (0.05 + 1e-4) / 2, slip (0.6 + 5e-3) / 2, the ball's bounce),
     # and the robot-ground pair the server's mix as today
@@ -238,6 +240,10 @@ class MujocoBackend:
         if ball:
             surface[self._ball_geom] = _BALL
         self._surface, self._pairs = surface, _pair_table(settings)
+        # the world as built, which a trial's Physics multiplies (perturb)
+        self._built = (m.body_mass[self._bodies].copy(), m.body_inertia[self._bodies].copy(),
+                       m.dof_frictionloss[self._dadr].copy(), self._pairs.copy(), m.geom_friction[:, 0].copy(),
+                       m.geom_solref[:, 0].copy())
         self._ode = settings.contacts == Contacts.ode
         self._snapshots: dict[int, tuple] = {}
         self._state: RawState | None = None
@@ -298,6 +304,25 @@ class MujocoBackend:
         self._target[:] = target
         self._motor_target = target[self._motor_dofs]
         d.xfrc_applied[:] = 0.0
+        self._settle()
+
+    def perturb(self, physics: Physics) -> None:
+        """The world's masses, motor torques (the hinge rows' force bound) and robot-ground contact
+        as multiples of the built ones. With contacts=ode the grip is the server's slip law, so
+        ``friction`` divides the slip (the cone is unlimited, as ODE's) and ``softness`` multiplies
+        the CFM; with contacts=soft they multiply Coulomb mu and the contacts' time constant."""
+        m, p = self.model, physics
+        mass, inertia, torque, pairs, mu, solref = self._built
+        m.body_mass[self._bodies] = mass * (1.0 if p.mass is None else p.mass)
+        m.body_inertia[self._bodies] = inertia * (1.0 if p.mass is None else p.mass[:, None])
+        m.dof_frictionloss[self._dadr] = torque * (1.0 if p.torque is None else p.torque)
+        self._pairs[:] = pairs
+        for a, b in ((_ROBOT, _FIELD), (_FIELD, _ROBOT)):
+            self._pairs[a, b, 1] = pairs[a, b, 1] * p.softness
+            self._pairs[a, b, 2] = pairs[a, b, 2] / p.friction
+        robot = self._is_robot_geom
+        m.geom_friction[robot, 0] = mu[robot] * (1.0 if self._ode else p.friction)
+        m.geom_solref[robot, 0] = solref[robot] * (1.0 if self._ode else p.softness)
         self._settle()
 
     # -- stepping --------------------------------------------------------------------------

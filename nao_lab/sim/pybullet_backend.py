@@ -36,7 +36,7 @@ with quiet_stdout():  # pybullet's C banner, buffered since import, is flushed i
 from nao_lab.robot import facts as F  # noqa: E402
 from nao_lab.robot.kinematics import ChainKernel  # noqa: E402
 from nao_lab.robot.model import RobotModel  # noqa: E402
-from nao_lab.sim.backend import Drag, RawState, StartState, substeps  # noqa: E402
+from nao_lab.sim.backend import Drag, Physics, RawState, StartState, substeps  # noqa: E402
 from nao_lab.settings import CONF, above, at_least, coerce_fields, defaults_from, fraction, within
 from nao_lab.sim.urdf import robot_urdf  # noqa: E402
 
@@ -74,6 +74,9 @@ class PybulletSettings:
 
     # what a behaviour file records of the world it was made in (nao_lab.replay), beside sim.engine
     RECORDED: ClassVar[tuple[str, ...]] = ("ball_robot_bounce",)
+    # what a trial's world noise can perturb here (Physics; the delay is the emulated server's): Bullet's
+    # rigid contacts have no softness to scale
+    PERTURBS: ClassVar[tuple[str, ...]] = ("noise_mass", "noise_torque", "noise_friction", "noise_delay")
 
     def __post_init__(self) -> None:
         coerce_fields(self, "sim")
@@ -152,6 +155,10 @@ class PybulletBackend:
         self._feet = {name: link_of[name] for name in robot.feet}
         self._all_links = list(range(n))
         self._masses = np.array([pb.getDynamicsInfo(self._robot, i, physicsClientId=c)[0] for i in range(-1, n)])
+        # the world as built, which a trial's Physics multiplies (perturb); links in the model's body order
+        self._body_links = [link_of[b.name] for b in robot.bodies]
+        self._built = (self._masses.copy(), [pb.getDynamicsInfo(self._robot, i, physicsClientId=c)[2] for i in range(-1, n)],
+                       list(self._forces), settings.lateral_friction)
         self._state: RawState | None = None
         self._contact_cache = None
         self._hold_gains = [settings.hold_gain] * n
@@ -224,6 +231,23 @@ class PybulletBackend:
         self._reference = self.state().q.copy()
 
     # -- stepping --------------------------------------------------------------------------
+    def perturb(self, physics: Physics) -> None:
+        """The links' masses and inertias, the motors' forces and the robot's Coulomb friction as
+        multiples of the built ones (``softness``: Bullet's rigid contacts have none; refused before)."""
+        c, p = self._client, physics
+        masses, inertias, forces, mu = self._built
+        scale = np.ones(len(masses))
+        if p.mass is not None:
+            scale[[i + 1 for i in self._body_links]] = p.mass
+        for i, f in enumerate(scale):
+            pb.changeDynamics(self._robot, i - 1, mass=float(masses[i] * f),
+                              localInertiaDiagonal=[float(x * f) for x in inertias[i]], lateralFriction=mu * p.friction,
+                              physicsClientId=c)
+        self._masses = masses * scale
+        torque = np.ones(len(forces)) if p.torque is None else p.torque
+        self._forces = [f * t for f, t in zip(forces, torque)]
+        self._state = self._contact_cache = None
+
     def set_joint_speeds(self, speeds: np.ndarray) -> None:
         """Motor target speeds for the coming cycle, reached with at most each joint's torque.
 

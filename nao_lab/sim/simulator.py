@@ -20,20 +20,24 @@ from nao_lab.robot import facts as F
 from nao_lab.robot.kinematics import axis_angle, lowest_point
 from nao_lab.robot.model import RobotModel
 from nao_lab.sim.actuation import CommandDelay, TargetTracker
-from nao_lab.sim.backend import PhysicsBackend, RawState, StartState
+from nao_lab.sim.backend import NOMINAL, Physics, PhysicsBackend, RawState, StartState
 from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYCLES, READY_TOLERANCE, StartPose,
                                named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
-from nao_lab.settings import CONF, at_least, above, check_bounds, defaults_from, within
+from nao_lab.settings import CONF, at_least, above, check_bounds, defaults_from, fraction, within
 
 _DEG = 180.0 / math.pi
 _RAD = math.pi / 180.0
 _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF (x fwd, y left) -> rsg (x right, y fwd)
 
 
+# the world's noise: each trial's physics perturbed (``Physics``, drawn by ``draw_physics``), so that a
+# search cannot lean on one engine's exact masses, motors and contacts (issue 28); a std of the log of
+# each factor, and noise_delay a probability
+PHYSICS_KEYS = ("noise_mass", "noise_torque", "noise_friction", "noise_softness", "noise_delay")
 NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp",
-              "noise_command")  # ServerSettings' noise, each a std >= 0
+              "noise_command", *PHYSICS_KEYS)  # ServerSettings' noise, each >= 0
 
 
 @dataclass(frozen=True)
@@ -51,9 +55,32 @@ class ServerSettings:
     noise_frp: float = at_least(CONF)  # N
     noise_command: float = at_least(CONF)  # rad/s, std of noise on every realised speed command (the agent's imprecision)
     blowup_speed: float = above(CONF)  # m/s; a body faster than this ends the episode as sim_failed
+    noise_mass: float = within(CONF, 0.0, 1.0)  # std of log(each body's mass factor): 0.05, about +-5%
+    noise_torque: float = within(CONF, 0.0, 1.0)  # std of log(each motor's torque factor)
+    noise_friction: float = within(CONF, 0.0, 2.0)  # std of log(the robot-ground grip factor), one a trial
+    noise_softness: float = within(CONF, 0.0, 2.0)  # std of log(the robot-ground softness factor), one a trial
+    noise_delay: float = fraction(CONF)  # probability that a trial's commands act one cycle later still
 
     def __post_init__(self) -> None:
         check_bounds(self, "server")  # finite first: a NaN is no noise level
+
+    @property
+    def perturbs_physics(self) -> bool:
+        return any(getattr(self, k) > 0 for k in PHYSICS_KEYS)
+
+
+def draw_physics(s: ServerSettings, rng: np.random.Generator, n_bodies: int, n_joints: int) -> tuple[Physics, int]:
+    """A trial's world (``Physics``) and its extra command delay in cycles, from the world's noise
+    of ``s``: log-normal factors (never negative, 1 the median), drawn mass, torque, friction,
+    softness, delay, each only where its noise is on (so the other noises' draws stay as they were)."""
+    def factor(std: float, n: int | None = None):
+        if std <= 0:
+            return None if n else 1.0
+        return np.exp(rng.normal(0.0, std, n)) if n else float(np.exp(rng.normal(0.0, std)))
+
+    physics = Physics(mass=factor(s.noise_mass, n_bodies), torque=factor(s.noise_torque, n_joints),
+                      friction=factor(s.noise_friction), softness=factor(s.noise_softness))
+    return physics, int(s.noise_delay > 0 and rng.random() < s.noise_delay)
 
 
 def sensor_noise(s: ServerSettings, rng: np.random.Generator, q: np.ndarray, gyro: np.ndarray,
@@ -137,6 +164,7 @@ class Simulator:
         self._hold = np.zeros(len(robot.joints))
         self._was_frozen = np.zeros(len(robot.joints), bool)
         self._snapshots: dict[str, int] = {}
+        self._perturbed = False  # the backend's physics other than as built (a trial of the world's noise)
         self.time, self._cycles = 0.0, 0
         self._prev_vel = np.zeros(3)
         self._gravity = np.array([0.0, 0.0, F.GRAVITY])
@@ -146,22 +174,36 @@ class Simulator:
     def reset(self, pose: str, rng: np.random.Generator | None = None) -> Perception:
         """Restore start pose ``pose`` (built and snapshotted on first use), with beam noise from ``rng``."""
         if pose not in self._snapshots:
+            self._set_physics(NOMINAL, 0)  # every start is built in the world as made
             self._build(start_pose(pose))
             self._snapshots[pose] = self.backend.save()
         self.backend.restore(self._snapshots[pose])
-        self.delay.reset()
         s = self.server
         if rng is not None and (s.beam_noise_xy > 0 or s.beam_noise_angle > 0):
             dx, dy = rng.normal(0.0, s.beam_noise_xy, 2) if s.beam_noise_xy > 0 else (0.0, 0.0)
             yaw = math.radians(rng.normal(0.0, s.beam_noise_angle)) if s.beam_noise_angle > 0 else 0.0
             self.backend.shift(dx, dy, yaw)
+        if rng is not None and s.perturbs_physics:
+            self._set_physics(*draw_physics(s, rng, len(self.robot.bodies), len(self.robot.joints)))
+        else:
+            self._set_physics(NOMINAL, 0)
+        self.delay.reset()
         return self._begin(rng)
+
+    def _set_physics(self, physics: Physics, extra_delay: int) -> None:
+        """This episode's world: ``physics`` in the backend, commands ``extra_delay`` cycles later still."""
+        if self._perturbed or not physics.nominal:
+            self.backend.perturb(physics)
+            self._perturbed = not physics.nominal
+        if self.delay.delay != self.server.action_delay + extra_delay:
+            self.delay = CommandDelay(len(self.robot.joints), self.server.action_delay + extra_delay)
 
     def start_from(self, start: StartState, realised: np.ndarray | None = None,
                    in_flight: np.ndarray | None = None) -> Perception:
         """Begin an episode from an arbitrary state (a recorded one, say): the robot at ``start``
         at rest, the motors running ``realised`` and ``in_flight`` the command sent last cycle."""
         self.backend.place(start)
+        self._set_physics(NOMINAL, 0)
         self.delay.reset()
         if realised is not None:
             self.delay.current = np.asarray(realised, float)
