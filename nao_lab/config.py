@@ -40,6 +40,7 @@ from nao_lab.sim.league_settings import LeagueWorldSettings
 from nao_lab.sim.mujoco_backend import MujocoSettings
 from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
+from nao_lab.sim.ensemble import EnsembleSettings
 from nao_lab.sim.simspark_sim import SimsparkSettings
 from nao_lab.sim.simulator import ServerSettings
 from nao_lab.tasks import TASKS, kind
@@ -54,6 +55,7 @@ SCHEMAS: dict[str, type] = {
     "sim/mujoco": MujocoSettings,
     "sim/league": LeagueWorldSettings,
     "sim/simspark": SimsparkSettings,
+    "sim/ensemble": EnsembleSettings,
     "server": ServerSettings,
     "referee": RefereeSettings,
     "behaviour": BehaviourSettings,
