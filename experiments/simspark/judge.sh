@@ -5,11 +5,14 @@
 # (what ../shared/simspark/robust.py varies). Results: experiments/simspark/<name>/{noisy_200,starts_16}/
 # evaluation.json; the table in experiments/simspark/README.md. FC Portugal's: SIM=simspark
 # experiments/getup/evaluate_fcp.sh and experiments/kick/evaluate_fcp.py ... sim=simspark.
+# `bash experiments/simspark/judge.sh <name> ...` judges only those.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 NAO_LAB=.venv/bin/nao-lab
+ONLY=" $* "
 judge() {  # name, file, extra keys...
   local name=$1 file=$2; shift 2
+  [[ "$ONLY" == "  " || "$ONLY" == *" $name "* ]] || return 0
   $NAO_LAB mode=evaluate sim=simspark behaviour.file=$file evaluate.trials=200 "$@" \
     hydra.run.dir=experiments/simspark/$name/noisy_200
   $NAO_LAB mode=evaluate sim=simspark behaviour.file=$file evaluate.trials=16 evaluate.noise_joint=0 \
@@ -19,3 +22,9 @@ judge getup_pybullet_back experiments/getup/best_getup_a.xml
 judge getup_mujoco_front experiments/getup/run_mujoco_front_margin/result.xml
 judge getup_mujoco_back experiments/getup/run_mujoco_back_margin/result.xml
 judge kick_mujoco experiments/kick/best_kick.xml task=kick
+# searches that carry over (README "Searches that carry over"): the MuJoCo back get-up's stage two again,
+# under the world's noise, on two engines, on two engines under the world's noise
+judge getup_mujoco_back_world experiments/getup/run_mujoco_back_world/result.xml
+judge getup_mujoco_back_world_cmd experiments/getup/run_mujoco_back_world_cmd/result.xml
+judge getup_ensemble_back experiments/getup/run_ensemble_back/result.xml
+judge getup_ensemble_world_back experiments/getup/run_ensemble_world_back/result.xml
