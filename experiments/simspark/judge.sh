@@ -28,3 +28,6 @@ judge getup_mujoco_back_world experiments/getup/run_mujoco_back_world/result.xml
 judge getup_mujoco_back_world_cmd experiments/getup/run_mujoco_back_world_cmd/result.xml
 judge getup_ensemble_back experiments/getup/run_ensemble_back/result.xml
 judge getup_ensemble_world_back experiments/getup/run_ensemble_world_back/result.xml
+# a get-up faster than FC Portugal's (issue 28, item 4): the server-made back get-up searched on MuJoCo
+# under the world's noise and 4x the command noise with a 0.9 s time floor
+judge getup_mujoco_back_fast experiments/getup/run_mujoco_back_fast/result.xml
