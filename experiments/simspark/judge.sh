@@ -23,11 +23,12 @@ judge getup_mujoco_front experiments/getup/run_mujoco_front_margin/result.xml
 judge getup_mujoco_back experiments/getup/run_mujoco_back_margin/result.xml
 judge kick_mujoco experiments/kick/best_kick.xml task=kick
 # searches that carry over (README "Searches that carry over"): the MuJoCo back get-up's stage two again,
-# under the world's noise, on two engines, on two engines under the world's noise
+# under the world's noise (and 4x the command noise), on two engines (and 4x the command noise)
 judge getup_mujoco_back_world experiments/getup/run_mujoco_back_world/result.xml
 judge getup_mujoco_back_world_cmd experiments/getup/run_mujoco_back_world_cmd/result.xml
 judge getup_ensemble_back experiments/getup/run_ensemble_back/result.xml
-judge getup_ensemble_world_back experiments/getup/run_ensemble_world_back/result.xml
+judge getup_ensemble_back_cmd experiments/getup/run_ensemble_back_cmd/result.xml
 # a get-up faster than FC Portugal's (issue 28, item 4): the server-made back get-up searched on MuJoCo
 # under the world's noise and 4x the command noise with a 0.9 s time floor
 judge getup_mujoco_back_fast experiments/getup/run_mujoco_back_fast/result.xml
+judge getup_mujoco_front_fast experiments/getup/run_mujoco_front_fast/result.xml

@@ -1,0 +1,4 @@
+- experiment=getup_ensemble
+- behaviour.init_file=experiments/getup/run_mujoco_back_margin/result.xml
+- task.fall=back
+- server.noise_command=0.2

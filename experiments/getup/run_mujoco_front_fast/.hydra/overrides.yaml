@@ -1,0 +1,5 @@
+- experiment=getup_mujoco_world
+- behaviour.init_file=experiments/getup/run_simspark_front/result.xml
+- task.fall=front
+- server.noise_command=0.2
+- task.time_floor=0.9

@@ -1,0 +1,4 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/getup/run_ensemble_back_cmd/result.xml
+- evaluate.trials=200
