@@ -95,6 +95,7 @@ def test_the_committed_files_record_how_their_figures_were_made():
         rec = xml_io.recorded(path)
         made_on = ("league" if "league" in path.parts else  # the league's 2026 robots' (experiments/league)
                    "simspark" if "simspark" in str(path) else  # searched on the NAO's league server itself
+                   "ensemble" if "ensemble" in str(path) else  # searched on MuJoCo and pybullet at once
                    "mujoco" if "mujoco" in str(path) or path.name in MUJOCO_MADE else "pybullet")
         assert "behaviour.profile" in rec and rec["sim.engine"] == made_on, path
 

@@ -1,0 +1,8 @@
+- mode=evaluate
+- task=kick
+- sim=mujoco
+- behaviour.file=experiments/kick/best_kick.xml
+- evaluate.trials=16
+- evaluate.noise_joint=0
+- evaluate.noise_command=0
+- evaluate.workers=1
