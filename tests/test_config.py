@@ -210,7 +210,7 @@ def test_gymnasium_make_gives_the_faithful_preset_unless_told():
         assert kick.observation_space.contains(obs)
     finally:
         env.close(), fast.close(), kick.close()
-    with pytest.raises(ValueError, match="is not a preset: choose one of league, league_mujoco, mujoco, pybullet, pybullet_fast"):
+    with pytest.raises(ValueError, match="is not a preset: choose one of ensemble, league, league_mujoco, mujoco, pybullet, pybullet_fast, simspark"):
         preset("sim", "bullet")
 
 
