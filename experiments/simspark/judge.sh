@@ -32,3 +32,5 @@ judge getup_ensemble_back_cmd experiments/getup/run_ensemble_back_cmd/result.xml
 # under the world's noise and 4x the command noise with a 0.9 s time floor
 judge getup_mujoco_back_fast experiments/getup/run_mujoco_back_fast/result.xml
 judge getup_mujoco_front_fast experiments/getup/run_mujoco_front_fast/result.xml
+# the front one's last stage on the server (experiment=getup_simspark_front, 0.9 s floor, 40 generations)
+judge getup_simspark_front_fast experiments/getup/run_simspark_front_fast/result.xml

@@ -1,0 +1,4 @@
+- experiment=getup_simspark_front
+- behaviour.init_file=experiments/getup/run_mujoco_front_fast/result.xml
+- task.time_floor=0.9
+- optimiser.max_generations=40

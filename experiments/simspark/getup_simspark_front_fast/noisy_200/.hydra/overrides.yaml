@@ -1,0 +1,4 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/getup/run_simspark_front_fast/result.xml
+- evaluate.trials=200

@@ -1,0 +1,6 @@
+- mode=evaluate
+- sim=simspark
+- behaviour.file=experiments/getup/run_simspark_front_fast/result.xml
+- evaluate.trials=16
+- evaluate.noise_joint=0
+- evaluate.noise_command=0
