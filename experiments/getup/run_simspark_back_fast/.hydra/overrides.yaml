@@ -1,0 +1,5 @@
+- experiment=getup_simspark
+- behaviour.init_file=experiments/getup/run_mujoco_back_fast/result.xml
+- task.fall=back
+- task.time_floor=0.9
+- optimiser.max_generations=40
