@@ -42,7 +42,7 @@ from nao_lab.sim.pybullet_backend import PybulletSettings
 from nao_lab.sim.referee import RefereeSettings
 from nao_lab.sim.ensemble import EnsembleSettings
 from nao_lab.sim.simspark_sim import SimsparkSettings
-from nao_lab.sim.simulator import ServerSettings
+from nao_lab.sim.simulator import ServerSettings, physics_noise
 from nao_lab.tasks import TASKS, kind
 
 
@@ -98,11 +98,11 @@ class EvaluateSettings:
     beam_noise_angle: float = at_least(CONF)
     noise_joint: float = at_least(CONF)
     noise_command: float = at_least(CONF)
-    noise_mass: float = within(CONF, 0.0, 1.0)  # the world's noise (ServerSettings' PHYSICS_KEYS)
-    noise_torque: float = within(CONF, 0.0, 1.0)
-    noise_friction: float = within(CONF, 0.0, 2.0)
-    noise_softness: float = within(CONF, 0.0, 2.0)
-    noise_delay: float = within(CONF, 0.0, 1.0)
+    noise_mass: float = physics_noise("noise_mass")  # the world's noise (ServerSettings' PHYSICS_KEYS, their ranges)
+    noise_torque: float = physics_noise("noise_torque")
+    noise_friction: float = physics_noise("noise_friction")
+    noise_softness: float = physics_noise("noise_softness")
+    noise_delay: float = physics_noise("noise_delay")
     target_grid: tuple[int, int] = within(CONF, 1, 100)  # at most 100 x 100 targets
 
     def __post_init__(self) -> None:

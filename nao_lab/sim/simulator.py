@@ -25,7 +25,7 @@ from nao_lab.sim.poses import (READY_CALM_CYCLES, READY_CALM_GYRO, READY_MAX_CYC
                                named_joint_angles, start_pose)
 
 from nao_lab.sim.referee import Foul, RefereeSettings, SelfCollisionReferee
-from nao_lab.settings import CONF, at_least, above, check_bounds, defaults_from, fraction, within
+from nao_lab.settings import CONF, at_least, above, check_bounds, defaults_from, within
 
 _DEG = 180.0 / math.pi
 _RAD = math.pi / 180.0
@@ -35,7 +35,14 @@ _TO_RSG = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # URDF
 # the world's noise: each trial's physics perturbed (``Physics``, drawn by ``draw_physics``), so that a
 # search cannot lean on one engine's exact masses, motors and contacts (issue 28); a std of the log of
 # each factor, and noise_delay a probability
-PHYSICS_KEYS = ("noise_mass", "noise_torque", "noise_friction", "noise_softness", "noise_delay")
+PHYSICS_RANGES = {"noise_mass": (0.0, 1.0), "noise_torque": (0.0, 1.0), "noise_friction": (0.0, 2.0),
+                  "noise_softness": (0.0, 2.0), "noise_delay": (0.0, 1.0)}  # key -> its range, wherever it is set
+PHYSICS_KEYS = tuple(PHYSICS_RANGES)
+
+
+def physics_noise(key: str):
+    """The field of the world's noise ``key`` (ServerSettings', and evaluate's that replaces it)."""
+    return within(CONF, *PHYSICS_RANGES[key])
 NOISE_KEYS = ("beam_noise_xy", "beam_noise_angle", "noise_joint", "noise_gyro", "noise_acc", "noise_frp",
               "noise_command", *PHYSICS_KEYS)  # ServerSettings' noise, each >= 0
 
@@ -55,11 +62,11 @@ class ServerSettings:
     noise_frp: float = at_least(CONF)  # N
     noise_command: float = at_least(CONF)  # rad/s, std of noise on every realised speed command (the agent's imprecision)
     blowup_speed: float = above(CONF)  # m/s; a body faster than this ends the episode as sim_failed
-    noise_mass: float = within(CONF, 0.0, 1.0)  # std of log(each body's mass factor): 0.05, about +-5%
-    noise_torque: float = within(CONF, 0.0, 1.0)  # std of log(each motor's torque factor)
-    noise_friction: float = within(CONF, 0.0, 2.0)  # std of log(the robot-ground grip factor), one a trial
-    noise_softness: float = within(CONF, 0.0, 2.0)  # std of log(the robot-ground softness factor), one a trial
-    noise_delay: float = fraction(CONF)  # probability that a trial's commands act one cycle later still
+    noise_mass: float = physics_noise("noise_mass")  # std of log(each body's mass factor): 0.05, about +-5%
+    noise_torque: float = physics_noise("noise_torque")  # std of log(each motor's torque factor)
+    noise_friction: float = physics_noise("noise_friction")  # std of log(the robot-ground grip factor), one a trial
+    noise_softness: float = physics_noise("noise_softness")  # std of log(the robot-ground softness factor), one a trial
+    noise_delay: float = physics_noise("noise_delay")  # probability that a trial's commands act one cycle later still
 
     def __post_init__(self) -> None:
         check_bounds(self, "server")  # finite first: a NaN is no noise level
