@@ -24,7 +24,7 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from nao_lab.behaviours.neural import NeuralBehaviourSettings
-from nao_lab.behaviours.settings import BehaviourSettings
+from nao_lab.behaviours.settings import BehaviourSettings, GaitBehaviourSettings
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import CONF_DIR
 from nao_lab.optimisers.cma_es import CmaSettings
@@ -60,6 +60,7 @@ SCHEMAS: dict[str, type] = {
     "referee": RefereeSettings,
     "behaviour": BehaviourSettings,
     "behaviour/neural": NeuralBehaviourSettings,
+    "behaviour/gait": GaitBehaviourSettings,
     "optimiser/cma": CmaSettings,
     "optimiser/ppo": PpoSettings,
     "recorder/none": NoRecorderSettings,

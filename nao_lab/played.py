@@ -12,7 +12,7 @@ from nao_lab.behaviours.neural import NeuralBehaviour
 from nao_lab.config import settings, typed
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import project_path
-from nao_lab.tasks import policy_env
+from nao_lab.tasks import check_plays, policy_env
 from nao_lab.replay import apply_recorded, command_line, made_before, override_keys
 from nao_lab.worlds import build_parts, world_spec
 
@@ -80,6 +80,23 @@ def played_slots(cfg: DictConfig, mode: str):
     return cfg, parts, behaviour, recorded
 
 
+def played_gait(cfg: DictConfig, mode: str):
+    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the gait, what it records)."""
+    b = settings(cfg.behaviour)
+    if not b.file:
+        raise NaoLabError(f"mode={mode} needs behaviour.file=<gait xml>")
+    world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
+    path = project_path(b.file)
+    gait = xml_io.load_gait(path)
+    cfg = apply_recorded(cfg, gait.recorded, str(b.file), command_line())
+    return cfg, build_parts(cfg), gait, gait.recorded
+
+
+def _gait_world(cfg: DictConfig, mode: str):
+    cfg, parts, behaviour, recorded = played_gait(cfg, mode)
+    return cfg, world_spec(cfg, parts, evaluation=True), behaviour, recorded
+
+
 def _slots_world(cfg: DictConfig, mode: str):
     cfg, parts, behaviour, recorded = played_slots(cfg, mode)
     return cfg, world_spec(cfg, parts, evaluation=True), behaviour, recorded
@@ -92,11 +109,12 @@ def _policy_world(cfg: DictConfig, mode: str):
 
 
 # behaviour.name -> what plays it: (cfg as played, the evaluation's world, the behaviour, what its file records)
-PLAYERS = {"slots": _slots_world, "neural": _policy_world}
+PLAYERS = {"slots": _slots_world, "neural": _policy_world, "gait": _gait_world}
 
 
 def played_world(cfg: DictConfig, mode: str, with_recorded: bool = False):
     """(cfg as played, the evaluation's world, the behaviour[, what its file records]) for
     ``behaviour.file`` (slots) or ``behaviour.checkpoint`` (``behaviour=neural``: its own world)."""
+    check_plays(str(cfg.task.name), str(cfg.behaviour.name))
     cfg, spec, behaviour, recorded = PLAYERS[str(cfg.behaviour.name)](cfg, mode)
     return (cfg, spec, behaviour, recorded) if with_recorded else (cfg, spec, behaviour)

@@ -19,6 +19,8 @@ from nao_lab.config import settings, task_schema, to_attribute
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import project_path
 from nao_lab.optimisers.cma_es import CmaRun, check_options, summarise_trials, trial_seed
+from nao_lab.behaviours.gait import NAMES as GAIT_PARAMS, GaitEncoding
+from nao_lab.behaviours.settings import GaitBehaviourSettings
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec
 from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
@@ -31,9 +33,14 @@ from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
 
 log = logging.getLogger("nao_lab")
-def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding:
-    """The search space of ``b`` (``BehaviourSettings``) for ``task``, around ``init`` if given;
-    ``sim``: the engine's settings, whose ``GAINS`` a behaviour may bring (``behaviour.gains``)."""
+def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding | GaitEncoding:
+    """The search space of ``b`` (``BehaviourSettings``, or a gait's) for ``task``, around ``init``
+    if given; ``sim``: the engine's settings, whose ``GAINS`` a behaviour may bring (``behaviour.gains``)."""
+    if isinstance(b, GaitBehaviourSettings):
+        try:
+            return GaitEncoding(init, tuple(b.searched) or GAIT_PARAMS, b.search_radius)
+        except ValueError as err:
+            raise NaoLabError(str(err)) from None
     gains = getattr(type(sim), "GAINS", ())
     unknown = sorted(set(b.gains or ()) - set(gains))
     if unknown:
@@ -85,6 +92,7 @@ def optimise_skill(cfg: DictConfig, out_dir: Path) -> float:
         check_own_run(out_dir, checkpoint.get("config", ""), "checkpoint.pkl")
         cfg = restore_run_config(cfg, checkpoint.get("config", ""), cfg.resume, command_line())
     o, b = settings(cfg.optimiser), settings(cfg.behaviour)
+    tasks.check_plays(str(cfg.task.name), b.name)
     check_options(o)
     parts = build_parts(cfg)
     robot = parts.robot
@@ -148,12 +156,13 @@ def _initial_behaviour(b, robot, out_dir: Path, resumed: bool, task_name: str):
     resume reads that copy, not the file as it may have changed since."""
     kept = out_dir / "init.xml"
     path = kept if resumed and kept.exists() else project_path(b.init_file)
-    init = xml_io.load(path, robot)
+    gait = isinstance(b, GaitBehaviourSettings)
+    init = xml_io.load_gait(path) if gait else xml_io.load(path, robot)
     made_for = init.recorded.get("task.name")
     if made_for and task_schema(made_for) is not task_schema(task_name):  # a kick's slots do not start a get-up
         raise NaoLabError(f"behaviour.init_file={b.init_file} was made for task.name={made_for}; this run's task is "
                           f"{task_name}: start from a {task_name} behaviour, or behaviour.init_file=null")
-    if init.recorded.get("behaviour.profile", b.profile) != b.profile:
+    if not gait and init.recorded.get("behaviour.profile", b.profile) != b.profile:
         log.warning("%s was made with behaviour.profile=%s; searched with %s", b.init_file,
                     init.recorded["behaviour.profile"], b.profile)
     if not resumed:

@@ -129,10 +129,14 @@ def test_every_experiment_builds_its_world_task_and_search_space(compose, experi
         path = project_path(b.init_file)
         if not path.exists():
             pytest.skip(f"{path} is absent: {experiment} starts from a file in ../shared beside the checkout")
-        init = xml_io.load(path, parts.robot)
+        init = xml_io.load_gait(path) if b.name == "gait" else xml_io.load(path, parts.robot)
     encoding = make_encoding(b, parts.robot, spec.task, init, parts.sim)
-    assert encoding.dimension >= b.slots and o.popsize >= 2
     behaviour = encoding.decode(encoding.initial())
+    assert o.popsize >= 2
+    if b.name == "gait":  # every parameter searched unless behaviour.searched names some
+        assert encoding.dimension == (len(b.searched) or len(behaviour.params))
+        return
+    assert encoding.dimension >= b.slots
     assert behaviour.profile == b.profile and len(behaviour.slots) >= b.slots
 
 

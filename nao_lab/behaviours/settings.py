@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
+from nao_lab.behaviours.gait import NAMES as GAIT_PARAMS
 from nao_lab.behaviours.slots import Profile
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 
@@ -46,3 +47,30 @@ class BehaviourSettings:
 
     # the settings that decide how a slot behaviour plays, beside its task's: what an evaluation records
     PLAYED_WITH = ("behaviour.profile",)
+
+
+@dataclass(frozen=True)
+@defaults_from("behaviour/gait")
+class GaitBehaviourSettings:
+    """``behaviour=gait``: a parametric walk (``nao_lab.behaviours.gait``); defaults from
+    ``conf/behaviour/gait.yaml`` (which documents each)."""
+
+    name: str = CONF  # the kind of behaviour
+    init_file: Optional[str] = CONF  # a gait file to search around (None: the engine's defaults)
+    searched: List[str] = field(default_factory=list)  # the parameters CMA-ES searches (empty: all)
+    search_radius: float = within(CONF, 0.0, 1.0, open_lo=True)  # share of each parameter's range around init_file's value
+    file: Optional[str] = CONF  # the gait file mode=evaluate and mode=replay play
+
+    def __post_init__(self) -> None:
+        coerce_fields(self, "behaviour")
+        if self.name != "gait":
+            raise ValueError(f"behaviour.name={self.name!r}: these are the gait's settings")
+        bad = [n for n in self.searched if n not in GAIT_PARAMS]
+        if bad:
+            raise ValueError(f"behaviour.searched: {bad[0]!r} is not a gait parameter: choose from {', '.join(GAIT_PARAMS)}")
+
+    @property
+    def source(self) -> Optional[str]:
+        return self.file
+
+    PLAYED_WITH = ()  # a gait file holds all of how it plays

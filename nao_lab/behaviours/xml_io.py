@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from nao_lab.behaviours.gait import GaitBehaviour
 from nao_lab.behaviours.slots import Profile, Slot, SlotBehaviour
 from nao_lab.errors import NaoLabError
 from nao_lab.robot import facts as F
@@ -117,9 +118,10 @@ def _joint_by_fcp_id(robot) -> dict[str, str]:
     return {_file_id(robot, j): j.name for j in robot.joints}
 
 
-def writes_fcp(robot) -> bool:
-    """Can ``robot``'s behaviours be written in FC Portugal's format? (Its ids are the NAO's.)"""
-    return isinstance(robot, RobotModel)
+def writes_fcp(robot, behaviour=None) -> bool:
+    """Can ``robot``'s behaviours (``behaviour``: this one) be written in FC Portugal's format? (Its
+    ids are the NAO's; a gait has no slots.)"""
+    return isinstance(robot, RobotModel) and not isinstance(behaviour, GaitBehaviour)
 
 
 def _nao_only(robot, where: str) -> None:
@@ -144,6 +146,8 @@ def loads(text: str, robot: RobotModel | None = None, where: str = "<string>", f
     """Parse behaviour XML (format detected unless ``fmt`` is given)."""
     robot = robot or build_robot(0)
     root = _parse_tree(text, where)
+    if root.tag == "gait":
+        raise BehaviourFileError(f"{where}:{root.line}: a gait, not slots: play it with behaviour=gait")
     if root.tag != "behavior":
         raise BehaviourFileError(f"{where}:{root.line}: the root element is <{root.tag}>, expected <behavior>")
     fmt = fmt or detect_format(root)
@@ -271,9 +275,50 @@ def dumps(behaviour: SlotBehaviour, robot: RobotModel | None = None, fmt: str = 
     return "\n".join(lines) + "\n"
 
 
-def save(behaviour: SlotBehaviour, path: str | Path, robot: RobotModel | None = None, fmt: str = "dissertation") -> None:
+def save(behaviour: SlotBehaviour | GaitBehaviour, path: str | Path, robot: RobotModel | None = None,
+         fmt: str = "dissertation") -> None:
     """Write atomically (a temporary file renamed into place): a reader never sees half a file."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(dumps(behaviour, robot, fmt))
+    tmp.write_text(dumps_gait(behaviour) if isinstance(behaviour, GaitBehaviour) else dumps(behaviour, robot, fmt))
     tmp.replace(path)
+
+
+# -- gaits (behaviour=gait) -------------------------------------------------------------------
+# <gait name="..." description="..." task.name="walk" ...> <param name="period" value="0.5"/> ... </gait>
+# each parameter by name (nao_lab.behaviours.gait PARAMS), a missing one at its default; the root's
+# dotted attributes record how it was played, as a slot file's do.
+
+def dumps_gait(gait: GaitBehaviour) -> str:
+    extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in gait.recorded.items())
+    lines = ['<?xml version="1.0" encoding="utf-8"?>',
+             f"<gait name={quoteattr(gait.name)} description={quoteattr(gait.description)}{extra}>"]
+    lines += [f"    <param name=\"{k}\" value=\"{float(v)!r}\"/>" for k, v in gait.params.items()]
+    lines.append("</gait>")
+    return "\n".join(lines) + "\n"
+
+
+def loads_gait(text: str, where: str = "<string>") -> GaitBehaviour:
+    root = _parse_tree(text, where)
+    if root.tag == "behavior":
+        raise BehaviourFileError(f"{where}:{root.line}: slots, not a gait: play it with behaviour=slots")
+    if root.tag != "gait":
+        raise BehaviourFileError(f"{where}:{root.line}: the root element is <{root.tag}>, expected <gait>")
+    values: dict[str, float] = {}
+    for el in root.children:
+        if el.tag != "param" or el.children:
+            raise BehaviourFileError(f"{where}:{el.line}: <{el.tag}> inside <gait>, expected <param name=.. value=../>")
+        name = el.attrs.get("name", "")
+        if name in values:
+            raise BehaviourFileError(f"{where}:{el.line}: parameter {name!r} given twice")
+        values[name] = _float(el.attrs.get("value"), name or "value", where, el.line)
+    try:
+        return GaitBehaviour(values, name=root.attrs.get("name", "gait"), description=root.attrs.get("description", ""),
+                             recorded=_recorded(root))
+    except ValueError as err:
+        raise BehaviourFileError(f"{where}:{root.line}: {err}") from None
+
+
+def load_gait(path: str | Path) -> GaitBehaviour:
+    path = Path(path)
+    return loads_gait(_read(path), str(path))

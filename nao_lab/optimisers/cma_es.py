@@ -381,7 +381,7 @@ class CmaRun:
         recorded = {**self.recorded, **{f"sim.{k}": repr(v) for k, v in behaviour.gains.items()}}  # searched gains: its world's
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
-        if xml_io.writes_fcp(self.robot):  # FC Portugal's numeric format has only the NAO's joints
+        if xml_io.writes_fcp(self.robot, named):  # FC Portugal's numeric format has only the NAO's joints (and slots)
             xml_io.save(named, self.out / f"{stem}_fcp.xml", self.robot, "fcp")
 
 

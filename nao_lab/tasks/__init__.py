@@ -14,14 +14,15 @@ from typing import Any
 
 from nao_lab.behaviours.neural import ActionMap, NeuralBehaviour, PolicyShape
 from nao_lab.envs.nao_env import NaoEnv
+from nao_lab.errors import NaoLabError
 from nao_lab.robot.facts import CYCLE
 from nao_lab.robot import robot_of
-from nao_lab.tasks import getup, kick
+from nao_lab.tasks import getup, kick, walk
 from nao_lab.tasks.kind import Figure, TaskKind
 
-TASKS: dict[str, TaskKind] = {k.name: k for k in (getup.TASK, kick.KICK, kick.TARGETED)}
+TASKS: dict[str, TaskKind] = {k.name: k for k in (getup.TASK, kick.KICK, kick.TARGETED, walk.TASK)}
 
-__all__ = ["Figure", "PolicyRunner", "TASKS", "TaskKind", "kind", "register"]
+__all__ = ["Figure", "PolicyRunner", "TASKS", "TaskKind", "check_plays", "kind", "register"]
 
 
 def register(k: TaskKind) -> TaskKind:
@@ -45,6 +46,13 @@ def check(settings, reward, robot, neural: bool = False) -> None:
     """Refuse, in one line and before any world is built, a reward of another task (or of the
     other path: ``neural`` is a policy's episodes) or a scene that cannot be set up."""
     kind(settings).check(settings, reward, robot, neural)
+
+
+def check_plays(task_name: str, behaviour_name: str) -> None:
+    """Refuse, in one line, a behaviour kind the task does not play (a gait's get-up, a walk's slots)."""
+    k = kind(task_name)
+    if behaviour_name not in k.plays:
+        raise NaoLabError(f"task={k.name} plays behaviour={' or behaviour='.join(k.plays)}, not behaviour={behaviour_name}")
 
 
 def failed_outcome(settings):

@@ -46,6 +46,7 @@ class TaskKind:
     describe: Callable[[dict], str]
     plot: Callable[..., Any]
     success_first: bool = True  # a learning curve shows the success rate (else the score, until a success)
+    plays: tuple[str, ...] = ("slots", "neural")  # the behaviour kinds its episodes play (behaviour.name)
 
 
 @dataclass(frozen=True)
