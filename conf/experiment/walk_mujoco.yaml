@@ -10,6 +10,9 @@ defaults:
   - override /task: walk
   - override /behaviour: gait
   - _self_
+behaviour:
+  init_file: experiments/walk/hand_gait.xml  # by hand: 12 cm steps, 0.35 s strides (0.51 m/s on MuJoCo without noise)
+  search_radius: 0.3      # a third of each parameter's range around it
 task:
   direction_noise: 5.0    # deg: the target a little off the start heading in most trials
 optimiser:

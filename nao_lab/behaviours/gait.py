@@ -11,8 +11,9 @@ and adds:
 - damping from the gyroscope (ankle pitch from the pitch rate, hip and ankle roll from the roll
   rate): what keeps an open-loop cycle from growing a wobble into a fall;
 - steering from the command (the target's bearing in the torso frame, rad, left positive, as a
-  team's localisation gives it): one side's steps longer than the other's, so the path bends
-  toward the target.
+  team's localisation gives it): the leg on the side to turn to yaws its foot out while it swings
+  (the NAO's hip yaw-pitch joint, whose pitch the hip pitch takes back) and back in stance, so
+  the body turns over it. (Steps of unequal length did not turn it: the feet slip.)
 
 Everything starts from the stance the robot stands in: the amplitudes grow over ``ramp``
 seconds, so the first steps are small. Angles are degrees in the server's raw sign (the NAO's:
@@ -61,7 +62,8 @@ PARAMS: tuple[Param, ...] = (
     Param("ramp", 1.0, 0.2, 3.0, "s", "the amplitudes grow from the stance over this time"),
     Param("gyro_pitch", 0.0, -0.1, 0.1, "deg per deg/s", "ankle pitch from the torso's pitch rate"),
     Param("gyro_roll", 0.0, -0.1, 0.1, "deg per deg/s", "hip and ankle roll from the torso's roll rate"),
-    Param("steer", 0.5, 0.0, 2.0, "per rad", "each step's length changed by this share per rad of the target's bearing"),
+    Param("steer", 0.3, 0.0, 2.0, "rad per rad", "a stride turns this much per rad of the target's bearing"),
+    Param("max_turn", 10.0, 0.0, 30.0, "deg", "the most a stride turns"),
 )
 PARAM = {p.name: p for p in PARAMS}
 NAMES = tuple(p.name for p in PARAMS)
@@ -128,7 +130,7 @@ class Legs:
 
 
 # the joints a gait drives, by role (the NAO's perceptor names)
-LEGS = {"l": ("llj2", "llj3", "llj4", "llj5", "llj6"), "r": ("rlj2", "rlj3", "rlj4", "rlj5", "rlj6")}
+LEGS = {"l": ("llj2", "llj3", "llj4", "llj5", "llj6"), "r": ("rlj2", "rlj3", "rlj4", "rlj5", "rlj6")}  # and lj1: the turn
 ARMS = {"l": ("laj1", "laj2", "laj3", "laj4"), "r": ("raj1", "raj2", "raj3", "raj4")}
 # the arms' rest: down along the body, elbows bent in (FC Portugal's stance's arms)
 ARM_REST = {"laj1": -90.0, "raj1": -90.0, "laj3": -90.0, "raj3": 90.0, "laj4": 0.0, "raj4": 0.0}
@@ -172,18 +174,23 @@ class GaitPlayer:
         if self.phase < before:
             self.steps += 1
         swing = 0.5 * (1.0 - g["double_support"])
-        turn = max(-0.5, min(0.5, g["steer"] * bearing))  # toward a target on the left: longer right steps
+        cap = math.radians(g["max_turn"])
+        turn = max(-cap, min(cap, g["steer"] * bearing))  # rad a stride: toward a target on the left, +
         out = self.q0.copy()
         pitch_rate, roll_rate = float(gyro[0]), float(gyro[1])
         sway = grow * math.radians(g["sway"]) * math.sin(2 * math.pi * (self.phase + g["sway_phase"]))
         sway += math.radians(g["gyro_roll"] * roll_rate)
         settle = min(1.0, t / 0.2)  # the stance itself reached from the sensed angles in 0.2 s
-        for side, psi, sign, share in (("l", self.phase, 1.0, 1 - turn), ("r", (self.phase + 0.5) % 1.0, -1.0, 1 + turn)):
-            x, lift = self._foot(psi, grow * g["step_length"] * share, swing)
+        for side, psi, sign in (("l", self.phase, 1.0), ("r", (self.phase + 0.5) % 1.0, -1.0)):
+            x, lift = self._foot(psi, grow * g["step_length"], swing)
             z = g["hip_height"] - grow * g["step_height"] * lift
             hip, knee, ankle = self.legs.solve(x, z)
             roll = sway + sign * math.radians(g["width"])
-            legs = (roll, hip + math.radians(g["lean"]), knee,
+            # this leg turns the body when the turn is to its side: out in the air, back on the ground
+            out_yaw = max(0.0, sign * turn) * (psi / swing if psi < swing else 1 - (psi - swing) / (1 - swing))
+            i = self.index[f"{side}lj1"]
+            out[i] = -math.sqrt(2) * math.degrees(out_yaw)  # the 45-degree axis: half its turn is yaw, half pitch
+            legs = (roll, hip + math.radians(g["lean"]) - out_yaw, knee,
                     ankle + math.radians(g["ankle_offset"] + g["gyro_pitch"] * pitch_rate), -roll)
             for name, value in zip(LEGS[side], legs):
                 i = self.index[name]
