@@ -50,9 +50,12 @@ def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding | GaitEncoding
     stance = task.behaviour_pose
     start = None if stance is None else dict(zip(robot.joint_names, np.degrees(named_joint_angles(robot, stance))))
     try:
+        if b.switch and getattr(task, "approach", None) != "walk":
+            raise NaoLabError("behaviour.switch searches a walk-in kick's switch: it needs task=kick task.approach=walk")
         return SlotEncoding(robot, b.slots, b.symmetric, init, b.search_radius, b.delta_min, b.delta_max,
                             search_all=b.search_all_joints, start=start, profile=b.profile,
-                            gains={k: tuple(v) for k, v in (b.gains or {}).items()})
+                            gains={k: tuple(v) for k, v in (b.gains or {}).items()},
+                            switch={k: tuple(v) for k, v in (b.switch or {}).items()})
     except ValueError as err:
         raise NaoLabError(str(err)) from None
 

@@ -26,3 +26,10 @@ near_foul_depth: 0.0    # m of self-penetration beyond a pair's resting overlap 
 near_foul_penalty: 0.0  # fitness lost per mm beyond near_foul_depth: keeps a margin to the foul (0 = off)
 sway_penalty: 0.0       # fitness lost per radian of the torso's largest tilt during the kick and the fall watch (0 = off)
 turn_penalty: 0.0       # fitness lost per radian of the torso's largest turn from its start heading (0 = off; a robot turned away loses its ball from view)
+# the walk-in kick (the dissertation's setup: "the agent walks to the ball ..., then tries to shoot the ball")
+approach: stand         # stand: the robot stands behind the ball | walk: it walks to the ball with approach_gait, then the slots take over
+approach_gait: experiments/walk/best_gait.xml  # the gait it walks with (approach=walk): the committed walk
+approach_distance: [1.0, 2.0]  # m, [min, max] of the ball's gap ahead of its kick place at the start (approach=walk), drawn per trial
+approach_timeout: 10.0  # s the walk may take; then the slots start wherever the robot is
+switch_distance: 0.1    # m of the ball's gap at which the slots take over (a behaviour that searched it records its own)
+switch_phase: 0.0       # share of the gait's stride (0: the left foot lifts) at which they take over

@@ -11,6 +11,10 @@ from nao_lab.behaviours.slots import Profile
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 
 
+# a walk-in kick's switch (task.switch_distance, task.switch_phase): what behaviour.switch may search
+SWITCH_RANGES = {"distance": (0.0, 1.0), "phase": (0.0, 1.0)}
+
+
 @dataclass(frozen=True)
 @defaults_from("behaviour/slots")
 class BehaviourSettings:
@@ -25,6 +29,7 @@ class BehaviourSettings:
     delta_max: float = CONF
     search_all_joints: bool = CONF
     gains: Dict[str, List[float]] = field(default_factory=dict)  # name -> [lower, upper]: PD gains searched with the slots
+    switch: Dict[str, List[float]] = field(default_factory=dict)  # distance|phase -> [lower, upper]: a walk-in kick's switch
     file: Optional[str] = CONF
     name: str = CONF  # the kind of behaviour (behaviour=neural: a policy, NeuralBehaviourSettings)
 
@@ -39,6 +44,12 @@ class BehaviourSettings:
         for name, bounds in (self.gains or {}).items():
             if len(bounds) != 2 or not 0 <= bounds[0] <= bounds[1] or not all(map(math.isfinite, bounds)):
                 raise ValueError(f"behaviour.gains.{name}={list(bounds)}: give [lower, upper] with 0 <= lower <= upper")
+        for name, bounds in (self.switch or {}).items():
+            if name not in SWITCH_RANGES:
+                raise ValueError(f"behaviour.switch.{name}: no such switch: choose from {', '.join(SWITCH_RANGES)}")
+            lo, hi = SWITCH_RANGES[name]
+            if len(bounds) != 2 or not lo <= bounds[0] <= bounds[1] <= hi:
+                raise ValueError(f"behaviour.switch.{name}={list(bounds)}: give [lower, upper] within [{lo:g}, {hi:g}]")
 
     @property
     def source(self) -> Optional[str]:

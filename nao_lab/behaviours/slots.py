@@ -61,6 +61,9 @@ class SlotBehaviour:
     # the PD gains it is played with, where the engine takes them (the league's: kp_legs, kd_legs,
     # kp_rest, kd_rest), searched with its slots (behaviour.gains); empty: the world's own
     gains: dict[str, float] = field(default_factory=dict)
+    # a walk-in kick's switch from the walk to the slots (``distance``, m; ``phase``, of the stride),
+    # searched with its slots (behaviour.switch); its file records them as task.switch_*; empty: the task's
+    switch: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not isinstance(self.profile, Profile):

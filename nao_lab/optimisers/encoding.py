@@ -33,6 +33,7 @@ class Param:
     lower: float
     upper: float
     gain: str | None = None  # a PD gain searched with the slots (``gains``)
+    switch: str | None = None  # a walk-in kick's switch searched with the slots (``switch``: distance, phase)
 
 
 def _carried(init: SlotBehaviour, slots: int, start: dict[str, float] | None, delta: float,
@@ -52,7 +53,8 @@ class SlotEncoding:
     def __init__(self, robot: RobotModel, slots: int, symmetric: bool = False, init: SlotBehaviour | None = None,
                  search_radius: float = 45.0, delta_min: float = 0.04, delta_max: float = 1.0,
                  search_all: bool = False, start: dict[str, float] | None = None,
-                 profile: Profile = Profile.sinusoidal, gains: dict[str, tuple[float, float]] | None = None) -> None:
+                 profile: Profile = Profile.sinusoidal, gains: dict[str, tuple[float, float]] | None = None,
+                 switch: dict[str, tuple[float, float]] | None = None) -> None:
         self.profile = Profile(profile)  # how every decoded behaviour is played
         if init is not None and slots < len(init.slots):  # never silently more than asked (a grid's slots=2,3 would match)
             raise ValueError(f"behaviour.slots={slots} is fewer than the {len(init.slots)} slots of the initial behaviour "
@@ -89,10 +91,13 @@ class SlotEncoding:
             self.fixed.append({j: v for j, v in (listed or {}).items() if j not in controlled})
         for name, (lo, hi) in (gains or {}).items():  # after every slot's: one set for the whole behaviour
             params.append(Param(-1, None, float(lo), float(hi), gain=name))
+        for name, (lo, hi) in (switch or {}).items():  # the walk-in kick's switch, one for the whole behaviour
+            params.append(Param(-1, None, float(lo), float(hi), switch=name))
         self.params = params
         self.lower = np.array([p.lower for p in params])
         self.upper = np.array([p.upper for p in params])
-        self.names = [f"gain.{p.gain}" if p.gain else f"s{p.slot}.{p.joint or 'delta'}" for p in params]
+        self.names = [f"gain.{p.gain}" if p.gain else f"switch.{p.switch}" if p.switch else f"s{p.slot}.{p.joint or 'delta'}"
+                      for p in params]
 
     def _init_value(self, listed: dict[str, float], joint: str) -> float:
         if joint in listed:
@@ -110,9 +115,13 @@ class SlotEncoding:
         slots: list[dict] = [dict(self.fixed[s]) for s in range(self.slots)]
         deltas = [0.0] * self.slots
         gains: dict[str, float] = {}
+        switch: dict[str, float] = {}
         for p, value in zip(self.params, v):
             if p.gain:
                 gains[p.gain] = float(value)
+                continue
+            if p.switch:
+                switch[p.switch] = float(value)
                 continue
             if p.joint is None:
                 deltas[p.slot] = float(value)
@@ -123,7 +132,7 @@ class SlotEncoding:
                 if other != p.joint:
                     slots[p.slot][other] = float(sign * value) + 0.0
         return SlotBehaviour(tuple(Slot(d, t) for d, t in zip(deltas, slots)), name="optimised", profile=self.profile,
-                             gains=gains)
+                             gains=gains, switch=switch)
 
     def encode(self, behaviour: SlotBehaviour) -> np.ndarray:
         """Behaviour -> unit-box vector (joints it does not list take the middle of their bounds)."""
@@ -132,6 +141,9 @@ class SlotEncoding:
             slot = behaviour.slots[p.slot] if 0 <= p.slot < len(behaviour.slots) else None
             if p.gain:  # its own, or those its file records it was played with
                 value = behaviour.gains.get(p.gain, float(behaviour.recorded.get(f"sim.{p.gain}", (p.lower + p.upper) / 2)))
+            elif p.switch:  # likewise
+                value = behaviour.switch.get(p.switch, float(behaviour.recorded.get(f"task.switch_{p.switch}",
+                                                                                   (p.lower + p.upper) / 2)))
             elif p.joint is None:
                 value = slot.delta if slot else (p.lower + p.upper) / 2
             elif slot is not None and (p.joint in slot.targets or (self.symmetric and self.robot.mirror[p.joint][0] in slot.targets)):

@@ -121,13 +121,13 @@ class PpoRun:
         self.norm, self.actor_body, self.critic_body = make_networks(self.shape)
         critic_body = self.critic_body
         scale = AddStateIndependentNormalScale(self.act_dim, init_value=o.init_log_std)
-        module = TensorDictModule(torch.nn.Sequential(self.actor_body, scale), in_keys=["observation"],
-                                  out_keys=["loc", "scale"])
+        self.actor_net = torch.nn.Sequential(self.actor_body, scale)  # observation -> (loc, scale)
+        module = TensorDictModule(self.actor_net, in_keys=["observation"], out_keys=["loc", "scale"])
         tanh = o.distribution == Distribution.tanh_normal
+        dist_class, dist_kwargs = (TanhNormal, {"low": -1.0, "high": 1.0}) if tanh else (IndependentNormal, {})
         self.actor = ProbabilisticActor(
             module, in_keys=["loc", "scale"], spec=Bounded(-1.0, 1.0, shape=(self.act_dim,)),
-            distribution_class=TanhNormal if tanh else IndependentNormal,
-            distribution_kwargs={"low": -1.0, "high": 1.0} if tanh else {}, return_log_prob=True)
+            distribution_class=dist_class, distribution_kwargs=dist_kwargs, return_log_prob=True)
         self.scale = scale
         self.sampler = SamplingPolicy(self.actor_body, scale, tanh)
         self.critic = ValueOperator(critic_body, in_keys=["observation"])
@@ -135,6 +135,10 @@ class PpoRun:
                                 entropy_coeff=o.entropy if o.entropy > 0 else None, critic_coeff=o.critic_coeff,
                                 normalize_advantage=o.normalize_advantage, functional=False)
         self.gae = GAE(gamma=o.gamma, lmbda=o.lmbda, value_network=self.critic, average_gae=False)
+        # ClipPPOLoss's own terms on plain tensors (no entropy bonus: Table 5.2's); with one, TorchRL's
+        self.lean = None if o.entropy > 0 else LeanClipLoss(
+            self.actor_net, self.critic_body, lambda loc, scale: dist_class(loc, scale, **dist_kwargs), o.clip,
+            o.critic_coeff, o.normalize_advantage)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, foreach=True)  # 7% off an update here
 
     def _collector(self, seed: int):
@@ -342,14 +346,16 @@ class PpoRun:
             flat.set("action_log_prob", self.actor.get_dist(flat).log_prob(flat["action"]))
         sums: dict[str, float] = {}
         steps = 0
+        if self.lean is not None:
+            tensors = self.lean.tensors(flat)  # the batch's columns once, not a TensorDict per minibatch
         for _ in range(o.epochs):
             perm = torch.randperm(flat.numel())
             for idx in perm.split(o.minibatch):
-                losses = self.loss(flat[idx])
+                losses = self.lean(*(t[idx] for t in tensors)) if self.lean is not None else self.loss(flat[idx])
                 total = losses["loss_objective"] + losses["loss_critic"]
                 if "loss_entropy" in losses.keys():
                     total = total + losses["loss_entropy"]
-                self.optim.zero_grad()
+                self.optim.zero_grad(set_to_none=True)
                 total.backward()
                 if o.max_grad_norm > 0:
                     torch.nn.utils.clip_grad_norm_(self.loss.parameters(), o.max_grad_norm)
@@ -439,6 +445,41 @@ class PpoRun:
 
 class _WorkerLost(Exception):
     """A collector worker's process ended while the run needed it (killed, out of memory)."""
+
+
+class LeanClipLoss:
+    """TorchRL's ``ClipPPOLoss`` (clip on the log-ratio, the advantages standardised per minibatch
+    as its ``_standardize`` does, the critic's smooth L1 times ``critic_coeff``, means over the
+    minibatch) computed on plain tensors: the same numbers and gradients (tests/optimisers/
+    test_ppo_speed.py holds it to TorchRL's), without the per-minibatch TensorDict clones, key
+    lookups and logging reductions that were most of an update's time."""
+
+    def __init__(self, actor_net, critic_body, dist, clip: float, critic_coeff: float, normalize: bool) -> None:
+        self.actor_net, self.critic_body, self.dist = actor_net, critic_body, dist  # dist(loc, scale): the actor's
+        self.bounds = (math.log1p(-clip), math.log1p(clip))
+        self.critic_coeff, self.normalize = critic_coeff, normalize
+
+    @staticmethod
+    def tensors(flat) -> tuple:
+        """(observation, action, old log-prob, advantage, value target) of a batch, as tensors."""
+        return (flat["observation"], flat["action"], flat["action_log_prob"], flat["advantage"],
+                flat["value_target"])
+
+    def __call__(self, obs, action, old_log_prob, advantage, value_target) -> dict:
+        if self.normalize and advantage.numel() > 1:
+            advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(torch.finfo(torch.float).resolution)
+        loc, scale = self.actor_net(obs)
+        log_prob = self.dist(loc, scale).log_prob(action)
+        log_weight = (log_prob - old_log_prob).unsqueeze(-1)
+        clipped = log_weight.clamp(*self.bounds)
+        gain = torch.minimum(log_weight.exp() * advantage, clipped.exp() * advantage)
+        value = self.critic_body(obs)
+        critic = torch.nn.functional.smooth_l1_loss(value_target, value, reduction="none")
+        with torch.no_grad():
+            kl = (old_log_prob - log_prob).mean()
+            clip_fraction = (clipped != log_weight).to(log_weight.dtype).mean()
+        return {"loss_objective": -gain.mean(), "loss_critic": self.critic_coeff * critic.mean(),
+                "kl_approx": kl, "clip_fraction": clip_fraction}
 
 
 class _Watchdog:

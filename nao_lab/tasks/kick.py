@@ -8,8 +8,11 @@ walked there with its team's walking controller, nao-lab places the robot. A pla
 the field or inside the robot is refused with a one-line error; a noisy draw that would put
 the ball inside the foot is drawn again.
 
-Episode (``KickTask.run``): hold the stance ``settle_time`` seconds with the ball in place,
-play the behaviour, return to the stance (``after_move``: each joint at its top speed; a kick's
+Episode (``KickTask.run``): hold the stance ``settle_time`` seconds with the ball in place
+(``approach=walk``: the ball lies ``approach_distance`` further ahead and the robot walks to it
+with ``approach_gait``, steering its kicking foot to the ball's kick place, until the ball's gap
+is within ``switch_distance`` at ``switch_phase`` of the stride: the dissertation's setup, "the agent
+walks to the ball using FC Portugal's walking controllers"), play the behaviour, return to the stance (``after_move``: each joint at its top speed; a kick's
 swing may end in that return, as the committed kick's does) and hold it until the ball is
 slower than ``stop_speed`` (or, never touched, half a second after the behaviour) or
 ``timeout`` seconds after the behaviour began. Recorded: the ball's displacement dx, dy in the
@@ -31,7 +34,10 @@ from typing import ClassVar, Optional
 
 import numpy as np
 
+from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.gait import GaitPlayer
 from nao_lab.behaviours.slots import AfterMove, PoseMove, SlotBehaviour, SlotPlayer
+from nao_lab.paths import project_path
 from nao_lab.envs.nao_env import NaoEnv, Term
 from nao_lab.robot.model import RobotModel
 from nao_lab.rewards.kick import KickReward, KickRewardSettings, KickTrace
@@ -61,6 +67,11 @@ class Stance(StrEnum):
 class Foot(StrEnum):
     rfoot = "rfoot"
     lfoot = "lfoot"
+
+
+class Approach(StrEnum):
+    stand = "stand"  # the robot stands behind the ball in its stance
+    walk = "walk"  # it walks to the ball with a gait, then the slots take over
 
 
 class TouchBy(StrEnum):
@@ -100,12 +111,26 @@ class KickSettings:
     near_foul_penalty: float = at_least(CONF)  # fitness lost per mm beyond near_foul_depth (0: off)
     sway_penalty: float = at_least(CONF)  # fitness lost per radian of the torso's largest tilt (0: off)
     turn_penalty: float = at_least(CONF)  # fitness lost per radian of the torso's largest turn from its start heading (0: off)
+    approach: Approach = CONF  # stand | walk: walk to the ball with approach_gait, then kick
+    approach_gait: Optional[str] = CONF  # the gait file the robot walks with (approach=walk)
+    approach_distance: tuple[float, float] = within(CONF, 0.0, 10.0)  # m, [min, max] of the ball's gap at the start
+    approach_timeout: float = within(CONF, 0.0, 60.0, open_lo=True)  # s the walk may take before the slots start
+    switch_distance: float = within(CONF, 0.0, 1.0)  # m of the ball's gap at which the slots take over
+    switch_phase: float = within(CONF, 0.0, 1.0)  # share of the gait's stride at which they do
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
-    RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by")
+    RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by",
+                                           "approach", "approach_gait", "approach_distance", "switch_distance",
+                                           "switch_phase")
 
     def __post_init__(self) -> None:
         coerce_fields(self, "task")
+        lo, hi = self.approach_distance
+        if not lo <= hi:
+            raise ValueError(f"task.approach_distance={list(self.approach_distance)} must be [min, max]")
+        if self.approach == Approach.walk and not self.approach_gait:
+            raise ValueError("task.approach=walk walks with a gait: give task.approach_gait=<gait xml> "
+                             "(experiments/walk/best_gait.xml is the committed walk)")
         x0, x1, y0, y1 = self.target_box
         if not (x0 <= x1 and y0 <= y1):
             raise ValueError(f"task.target_box={list(self.target_box)} must be [x_min, x_max, y_min, y_max]")
@@ -131,11 +156,14 @@ class KickSettings:
     def draws(self) -> bool:
         """Does the task itself draw anything per trial (beside the server's noise)? The ball's
         place with ``ball_noise``, a targeted kick's target unless fixed."""
-        return self.ball_noise > 0 or (self.targeted and self.target is None)
+        walk_draws = self.approach == Approach.walk and self.approach_distance[0] < self.approach_distance[1]
+        return self.ball_noise > 0 or (self.targeted and self.target is None) or walk_draws
 
     def noiseless(self) -> "KickSettings":
-        """These settings with the ball where the task puts it (no ``ball_noise``)."""
-        return replace(self, ball_noise=0.0)
+        """These settings with the ball where the task puts it (no ``ball_noise``; a walk-in's from the
+        middle of ``approach_distance``)."""
+        middle = sum(self.approach_distance) / 2
+        return replace(self, ball_noise=0.0, approach_distance=(middle, middle))
 
 
 @dataclass(frozen=True)
@@ -245,8 +273,9 @@ class KickScene:
         c, sn = math.cos(yaw), math.sin(yaw)
         half = env.robot.box_half
         radius = sim.ball_radius
+        ahead = float(rng.uniform(*s.approach_distance)) if s.approach == Approach.walk else 0.0
         for _ in range(20):  # a noisy draw inside the foot is drawn again
-            off = np.asarray(s.ball_offset, float)
+            off = np.asarray(s.ball_offset, float) + np.array([ahead, 0.0])
             if s.ball_noise > 0:
                 off = off + rng.normal(0.0, s.ball_noise, 2)
             ball = np.array([foot[0] + c * off[0] - sn * off[1], foot[1] + sn * off[0] + c * off[1], radius])
@@ -317,6 +346,10 @@ class KickTask:
         self.cycle = env.sim.cycle
         self._stance = np.degrees(named_joint_angles(env.robot, self.settings.stance))
         self._back = PoseMove.for_robot(env.robot, self._stance, self.cycle, self.settings.after_move)
+        self._walk = None  # the approach's gait player (approach=walk)
+        if self.settings.approach == Approach.walk:
+            gait = xml_io.load_gait(project_path(self.settings.approach_gait))
+            self._walk = GaitPlayer(gait, env.robot, self.cycle)
 
     def _step(self, targets: np.ndarray) -> bool:
         return any(self.env.drive(targets))  # the environment clips to the ranges
@@ -333,6 +366,8 @@ class KickTask:
         episode, sim = env.task, env.sim
         if behaviour.gains:  # its own PD gains (searched with it), for this episode
             sim.use_gains(behaviour.gains)
+        if self._walk is not None and self._approach(episode, sim, behaviour):
+            return episode.outcome
         while episode.settling:  # the stance held, the ball in place
             if self._step(self._stance):
                 return episode.outcome
@@ -348,6 +383,33 @@ class KickTask:
             episode.acting(active, player.done)
             if self._step(targets):
                 return episode.outcome
+
+
+    def _approach(self, episode: "KickEpisode", sim, behaviour: SlotBehaviour) -> bool:
+        """Walk to the ball (``approach=walk``) until its gap is within the switch distance as the
+        stride passes the switch phase (the behaviour's own, if it searched them; else the task's),
+        or the approach's time is up; True if the episode ended on the way (a fall)."""
+        s, walk = self.settings, self._walk
+        distance = behaviour.switch.get("distance", s.switch_distance)
+        phase = behaviour.switch.get("phase", s.switch_phase)
+        walk.start(sim.last.q)
+        recording = self.env.recording
+        while episode.settling:
+            p = sim.last
+            gap, bearing = episode.kick_gap(p)
+            before = walk.phase
+            if recording:
+                self.env.annotate(slot=-1)
+            if self._step(walk.targets(p.gyro, bearing)):
+                return True
+            if gap <= distance and _passes(before, walk.phase, phase):
+                episode.kick_begins()
+        return False
+
+
+def _passes(before: float, now: float, phase: float) -> bool:
+    """Did a stride's phase go past ``phase`` from ``before`` to ``now`` (it wraps at 1)?"""
+    return before < phase <= now if before <= now else phase > before or phase <= now
 
 
 class KickWatch:
@@ -546,6 +608,9 @@ class KickEpisode:
         self.scene = KickScene.place(env, s, env.np_random)
         cycle = env.sim.cycle
         self._settle = round(self.settings.settle_time / cycle) if self._motion is not None else 0
+        self._walking = self._motion is not None and s.approach == Approach.walk
+        if self._walking:  # the lead-in is the walk to the ball, which its driver ends (kick_begins)
+            self._settle = round(s.approach_timeout / cycle)
         self._slot, self._motion_over, self._over_at = 0, self._motion is None, None
         self._limit = round(self.settings.timeout / cycle)
         # a slot behaviour's cycles in which the tilt counts: its slots, then the fall watch
@@ -621,10 +686,31 @@ class KickEpisode:
             terms.update(self._finish(p.ball_pos if ball is None else ball, failed, seen))
         return float(sum(terms.values())), terms
 
+    def kick_gap(self, p: Perception) -> tuple[float, float]:
+        """(gap, bearing): how far (m) the ball lies ahead of its kick place (``ball_offset`` from the
+        kicking foot), along the torso's heading, and the bearing (rad, left +) the torso should
+        walk on to bring the kicking foot there: what a walk-in's driver steers by."""
+        foot = self._to_torso(p, p.box_pos[self.env.sim.box_names.index(self.settings.kicking_foot)])
+        ball = self._to_torso(p, p.ball_pos)
+        gap, side = ball - foot - np.asarray(self.settings.ball_offset, float)
+        return float(gap), math.atan2(float(side), max(float(gap), 0.3))  # near the ball: no sharp turn
+
+    def kick_begins(self) -> None:
+        """A walk-in's driver: the walk is over, the slots begin (the ball's start is where it lies now)."""
+        self._settle = 0
+        self._ball_start = self.env.sim.last.ball_pos.copy()
+
     def _settling_step(self, p: Perception) -> tuple[float, dict[str, float]]:
-        """A cycle of a slot behaviour's lead-in: only the torso's lowest height is watched."""
+        """A cycle of a slot behaviour's lead-in: only the torso's lowest height is watched (and, on
+        a walk to the ball, a touch: a ball walked into is no kick, s_b = 0)."""
         self._settle -= 1
         self.watch.lowest = min(self.watch.lowest, float(p.torso_pos[2]))
+        if self._walking and not p.sim_failed:
+            self.watch.touch(self.env.sim, 0)
+        if self._walking and self.watch.fell:  # fallen on the way: the episode ends, the ball where it lies
+            self._ball_start = self.scene.ball_start.copy()
+            self._done = True
+            return 0.0, self._finish(p.ball_pos, False)
         if p.sim_failed:
             self._ball_start = p.ball_pos.copy()
             self._done = True
@@ -743,6 +829,14 @@ def plot_distribution(out: Path, outcomes: list[KickOutcome], title: str) -> Pat
 def check(settings: KickSettings, reward, robot, neural: bool = False) -> None:
     if reward is not None:  # None: the episode's default for the path
         check_reward(settings, reward, neural)
+    if neural and settings.approach == Approach.walk:
+        raise ValueError("task.approach=walk is a slot kick's (a gait walks to the ball, the slots kick); a policy "
+                         "stands behind it (task.approach=stand)")
+    if settings.approach == Approach.walk:
+        path = project_path(settings.approach_gait)
+        if not path.is_file():
+            raise ValueError(f"task.approach_gait={settings.approach_gait}: no such file")
+        xml_io.load_gait(path)  # a bad file is its own one line
     check_placement(robot, settings)
 
 

@@ -1,0 +1,2 @@
+- experiment=walk_mujoco
+- server.noise_command=0.2

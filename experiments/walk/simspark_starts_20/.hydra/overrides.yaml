@@ -1,0 +1,10 @@
+- mode=evaluate
+- task=walk
+- behaviour=gait
+- behaviour.file=experiments/walk/best_gait.xml
+- sim=simspark
+- task.distance=10
+- task.timeout=30
+- evaluate.trials=20
+- evaluate.noise_joint=0
+- evaluate.noise_command=0

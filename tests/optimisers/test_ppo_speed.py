@@ -1,0 +1,56 @@
+"""PPO's lean update (``LeanClipLoss``): the same losses and gradients as TorchRL's ``ClipPPOLoss``
+on the same minibatch, for either action distribution; so the speed (make bench) costs nothing of
+the dissertation's settings."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+from tensordict import TensorDict
+
+from nao_lab.bench import _ppo_spec
+from nao_lab.optimisers.ppo import PpoRun, PpoSettings
+
+
+@pytest.mark.parametrize("distribution", ["tanh_normal", "clipped_normal"])
+@pytest.mark.parametrize("normalize", [True, False])
+def test_the_lean_loss_is_torchrls_clip_loss(tmp_path, distribution, normalize):
+    o = PpoSettings(distribution=distribution, normalize_advantage=normalize)
+    run = PpoRun(o, _ppo_spec(), _ppo_spec(), tmp_path, "", 1, "get-up")
+    assert run.lean is not None
+    torch.manual_seed(3)
+    n = 64
+    obs = torch.randn(n, run.obs_dim) * 3
+    with torch.no_grad():
+        loc, scale = run.actor_net(obs)
+        # actions away from the old policy's mean, so that some ratios leave the clip range
+        action = torch.tanh(loc + 3 * scale * torch.randn_like(loc)) if distribution == "tanh_normal" else \
+            loc + 3 * scale * torch.randn_like(loc)
+        old = run.actor.get_dist(TensorDict({"observation": obs, "loc": loc, "scale": scale}, [n])).log_prob(action)
+        old = old + 0.3 * torch.randn_like(old)  # an older policy's
+    batch = TensorDict({"observation": obs, "action": action, "action_log_prob": old,
+                        "advantage": torch.randn(n, 1) * 2 + 0.5, "value_target": torch.randn(n, 1)}, [n])
+    params = list(run.loss.parameters())
+
+    def grads(losses):
+        for p in params:
+            p.grad = None
+        (losses["loss_objective"] + losses["loss_critic"]).backward()
+        return [None if p.grad is None else p.grad.clone() for p in params]
+
+    theirs = run.loss(batch.clone())
+    g_theirs = grads(theirs)
+    mine = run.lean(*run.lean.tensors(batch))
+    g_mine = grads(mine)
+    for k in ("loss_objective", "loss_critic", "clip_fraction", "kl_approx"):
+        assert float(mine[k].detach()) == pytest.approx(float(theirs[k].detach()), rel=1e-5, abs=1e-7), k
+    assert 0 < float(theirs["clip_fraction"]) < 1  # the clip is exercised
+    for a, b in zip(g_theirs, g_mine):
+        assert (a is None) == (b is None)
+        if a is not None:
+            assert torch.allclose(a, b, rtol=1e-4, atol=1e-7)
+
+
+def test_an_entropy_bonus_keeps_torchrls_loss(tmp_path):
+    run = PpoRun(PpoSettings(entropy=0.01), _ppo_spec(), _ppo_spec(), tmp_path, "", 1, "get-up")
+    assert run.lean is None
