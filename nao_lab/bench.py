@@ -462,9 +462,19 @@ def bench_ppo(cycles: int = 16384) -> dict:
         rate = frames / (time.perf_counter() - t0)
         batch = next(batches)
         collector.shutdown()
-        t0 = time.perf_counter()
-        run._update(batch)
-        update = time.perf_counter() - t0
+        # the update side by side on the same batch: TorchRL's ClipPPOLoss, then the lean loss (the same
+        # numbers on plain tensors, tests/optimisers/test_ppo_speed.py); each the median of three
+        lean, updates = run.lean, {}
+        for name, loss in (("torchrl", None), ("lean", lean)):
+            run.lean = loss
+            times = []
+            for _ in range(3):
+                t0 = time.perf_counter()
+                run._update(batch.clone())
+                times.append(time.perf_counter() - t0)
+            updates[name] = float(np.median(times))
+        run.lean = lean
+        update = updates["lean"]
         obs = batch["observation"].reshape(-1, batch["observation"].shape[-1])
         sampler = run.sampler
         from tensordict import TensorDict
@@ -478,10 +488,13 @@ def bench_ppo(cycles: int = 16384) -> dict:
             "raw_env_cycles_per_s": raw, "collector_frames_per_s": rate, "collector_over_raw": rate / raw,
             "forward_ms_per_step": 1e3 * forward, "update_s_per_batch": update,
             "training_frames_per_s": o.frames_per_batch / (o.frames_per_batch / rate + update),
+            "update_s_per_batch_torchrl": updates["torchrl"],
+            "training_frames_per_s_torchrl": o.frames_per_batch / (o.frames_per_batch / rate + updates["torchrl"]),
+            "training_over_raw": o.frames_per_batch / (o.frames_per_batch / rate + update) / raw,
             "memory_mb": peak / 2 ** 20}
         log.info("ppo, %d worker(s): raw env %.0f c/s, collector %.0f frames/s (%.0f%%), forward %.2f ms a step of %d "
-                 "worlds, update %.2f s a batch of %d, memory %.0f MB", w, raw, rate, 100 * rate / raw, 1e3 * forward,
-                 PPO_ENVS, update, o.frames_per_batch, peak / 2 ** 20)
+                 "worlds, update %.2f s a batch of %d (TorchRL's loss: %.2f s), memory %.0f MB", w, raw, rate,
+                 100 * rate / raw, 1e3 * forward, PPO_ENVS, update, o.frames_per_batch, updates["torchrl"], peak / 2 ** 20)
     return out
 
 
@@ -580,11 +593,15 @@ def table(results: dict) -> str:
     ppo = results.get("ppo")
     if ppo:
         keys = ["raw_env_cycles_per_s", "collector_frames_per_s", "collector_over_raw", "forward_ms_per_step",
-                "update_s_per_batch", "training_frames_per_s", "memory_mb"]
-        rows = [[w, *(ppo[f"workers_{w}"][k] for k in keys)] for w in (1, 2)]
-        parts += ["", f"PPO collection ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker)",
-                  tabulate(rows, ["workers", "raw env c/s", "collector f/s", "collector/raw", "forward ms", "update s/batch",
-                                  "training f/s", "memory MB"], floatfmt=("", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".0f"))]
+                "update_s_per_batch_torchrl", "training_frames_per_s_torchrl", "update_s_per_batch",
+                "training_frames_per_s", "training_over_raw", "memory_mb"]
+        rows = [[w, *(ppo[f"workers_{w}"].get(k, float("nan")) for k in keys)] for w in (1, 2)]
+        parts += ["", f"PPO training ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker; the update "
+                      "with TorchRL's ClipPPOLoss and with the lean loss, on the same batch)",
+                  tabulate(rows, ["workers", "raw env c/s", "collector f/s", "collector/raw", "forward ms",
+                                  "update s (TorchRL)", "training f/s (TorchRL)", "update s (lean)", "training f/s (lean)",
+                                  "training/raw", "memory MB"],
+                           floatfmt=("", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".2f", ".0f", ".2f", ".0f"))]
     lg = results.get("league")
     if lg:
         rows = [["MuJoCo mj_step, 4 substeps (the limit)", lg["bare_mj_step_cycles_per_s"]],

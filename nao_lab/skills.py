@@ -233,7 +233,7 @@ def replay_skill(cfg: DictConfig, out_dir: Path) -> float:
                        task=spec.task.noiseless())
     source = str(settings(cfg.behaviour).source)
     rec = open_stream(recorder, out_dir, f"replay {Path(source).name}")
-    film = EpisodeFilm(rec, spec, recorder.joints)
+    film = EpisodeFilm(rec, spec, recorder.joints, plots=out_dir)  # and each episode's top view (<label>_support.png)
     outs = []
     try:
         for k in range(r.episodes):

@@ -165,7 +165,8 @@ class GaitPlayer:
         u = (psi - swing) / (1 - swing)
         return length / 2 - length * u, 0.0
 
-    def targets(self, gyro: np.ndarray, bearing: float = 0.0) -> np.ndarray:
+    def targets(self, gyro: np.ndarray, bearing: float = 0.0, pace: float = 1.0) -> np.ndarray:
+        """``pace``: the share of ``step_length`` to step (a walk-in kick slows near the ball)."""
         g, self.k = self.gait.params, self.k + 1
         t = self.k * self.cycle
         grow = min(1.0, t / g["ramp"])
@@ -182,7 +183,7 @@ class GaitPlayer:
         sway += math.radians(g["gyro_roll"] * roll_rate)
         settle = min(1.0, t / 0.2)  # the stance itself reached from the sensed angles in 0.2 s
         for side, psi, sign in (("l", self.phase, 1.0), ("r", (self.phase + 0.5) % 1.0, -1.0)):
-            x, lift = self._foot(psi, grow * g["step_length"], swing)
+            x, lift = self._foot(psi, grow * pace * g["step_length"], swing)
             z = g["hip_height"] - grow * g["step_height"] * lift
             hip, knee, ankle = self.legs.solve(x, z)
             roll = sway + sign * math.radians(g["width"])

@@ -25,18 +25,19 @@ log = logging.getLogger("nao_lab")
 class EpisodeFilm:
     """Plays jobs in one world of its own and records each as an episode of ``rec``."""
 
-    def __init__(self, rec, spec: WorldSpec, joints: bool = True) -> None:
+    def __init__(self, rec, spec: WorldSpec, joints: bool = True, plots: Path | None = None) -> None:
         # a world a recorder watches may report more (a league robot's lean world: every body's pose)
         recording = getattr(spec.sim, "recording", None)
         self.rec, self.spec, self.joints = rec, replace(spec, sim=recording()) if recording else spec, joints
         self._evaluator: SerialEvaluator | None = None
         self.labels: list[str] = []
+        self.plots = plots  # a directory: each episode's top view there too (mode=replay)
 
     def play(self, job: EvalJob, label: str):
         if self._evaluator is None:
             self._evaluator = SerialEvaluator(self.spec)
         env = self._evaluator.task.env
-        recorder = EpisodeRecorder(self.rec, env.robot, label, self.joints)
+        recorder = EpisodeRecorder(self.rec, env.robot, label, self.joints, self.plots)
         env.hooks.subscribe(recorder)
         try:
             (outcome,) = self._evaluator.evaluate([job])

@@ -30,6 +30,7 @@ from nao_lab.errors import NaoLabError
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 from nao_lab.recorders.league_rerun import log_meshes
 from nao_lab.recorders.records import CycleRecord, quaternions
+from nao_lab.recorders.support import SupportTrack, plot_support, support_track
 from nao_lab.robot.model import RobotModel
 
 log = logging.getLogger("nao_lab")
@@ -202,10 +203,11 @@ def _ground_grid(x0: float = -3.0, x1: float = 24.0, y0: float = -6.0, y1: float
 
 class EpisodeRecorder:
     """A ``Recorder`` (nao_lab.recorders.hooks) writing each episode it sees to ``rec`` under
-    ``episodes/<label>``; ``label`` names the next episode (several in a row get ``_1``, ``_2``)."""
+    ``episodes/<label>``; ``label`` names the next episode (several in a row get ``_1``, ``_2``);
+    with ``plots`` (a directory), a NAO's episode also as a top view, ``<label>_support.png``."""
 
-    def __init__(self, rec, robot: RobotModel, label: str, joints: bool = True) -> None:
-        self.rec, self.robot, self.label, self.joints = rec, robot, label, joints
+    def __init__(self, rec, robot: RobotModel, label: str, joints: bool = True, plots: Path | None = None) -> None:
+        self.rec, self.robot, self.label, self.joints, self.plots = rec, robot, label, joints, plots
         self.labels: list[str] = []  # the episodes written, in order
         self._records: list[CycleRecord] = []
 
@@ -219,6 +221,10 @@ class EpisodeRecorder:
         label = self.label if self.label not in self.labels else f"{self.label}_{len(self.labels)}"
         self.labels.append(label)
         _send_episode(self.rec, self.robot, f"episodes/{label}", self._records, r, self.joints)
+        if self.plots is not None and isinstance(self.robot, RobotModel) and self._records:
+            ball = [x.ball_pos for x in self._records if x.ball_pos is not None]
+            plot_support(Path(self.plots) / f"{label}_support.png", support_track(self.robot, self._records),
+                         np.array(ball) if ball else None, label)
         self._records = []
 
 
@@ -250,6 +256,8 @@ def _send_episode(rec, robot: RobotModel, root: str, records: list[CycleRecord],
                          indexes=[rr.TimeColumn("sim_time", duration=[records[k].time for k in with_ball]),
                                   rr.TimeColumn("cycle", sequence=[records[k].cycle for k in with_ball])],
                          columns=rr.Points3D.columns(positions=[records[k].ball_pos for k in with_ball]))
+    if nao:  # balance from above: the centre of mass on the ground, the support polygon, the footsteps
+        _send_support(rec, root, support_track(robot, records), index)
     target = next((r.target_xy for r in records if r.target_xy is not None), None)
     if target is not None:
         rec.log(f"{root}/target", rr.Points3D([(target[0], target[1], 0.0)], radii=0.1, colors=[_TARGET],
@@ -287,6 +295,27 @@ def _send_episode(rec, robot: RobotModel, root: str, records: list[CycleRecord],
         text = ", ".join(f"{k}={v:.4g}" for k, v in end.reward_terms.items())
         rec.log(f"{root}/outcome", rr.TextLog(f"episode end: {text}", level="INFO"))
     rec.reset_time()
+
+
+def _send_support(rec, root: str, track: SupportTrack, index) -> None:
+    import rerun as rr
+
+    ground = np.column_stack([track.com_xy, np.zeros(len(track.com_xy))])
+    colors = np.where(track.over_support[:, None], np.array([[40, 170, 60]]), np.array([[240, 140, 20]])).astype(np.uint8)
+    rec.log(f"{root}/com", rr.Points3D.from_fields(radii=0.012), static=True)
+    rec.send_columns(f"{root}/com", indexes=index, columns=rr.Points3D.columns(positions=ground, colors=colors))
+    if track.steps:
+        rec.log(f"{root}/footsteps", rr.Points3D([(s.xy[0], s.xy[1], 0.0) for s in track.steps], radii=0.015,
+                                                 colors=[(40, 90, 220) if s.foot.startswith("l") else (220, 50, 50)
+                                                         for s in track.steps],
+                                                 labels=[f"{s.foot[0].upper()}{k + 1}" for k, s in enumerate(track.steps)]),
+                static=True)
+    for t, poly in zip(track.times, track.polygons):
+        rec.set_time("sim_time", duration=float(t))
+        strip = [(float(x), float(y), 0.001) for x, y in poly] + ([(float(poly[0][0]), float(poly[0][1]), 0.001)]
+                                                                   if len(poly) else [])
+        rec.log(f"{root}/support", rr.LineStrips3D([strip] if len(strip) > 1 else [], colors=[(120, 120, 120)],
+                                                   radii=0.003))
 
 
 def _shape(rr, b):

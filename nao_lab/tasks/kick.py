@@ -117,11 +117,12 @@ class KickSettings:
     approach_timeout: float = within(CONF, 0.0, 60.0, open_lo=True)  # s the walk may take before the slots start
     switch_distance: float = within(CONF, 0.0, 1.0)  # m of the ball's gap at which the slots take over
     switch_phase: float = within(CONF, 0.0, 1.0)  # share of the gait's stride at which they do
+    switch_slow: float = within(CONF, 0.0, 2.0)  # m before the switch over which the walk's steps shrink (0: full pace)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by",
                                            "approach", "approach_gait", "approach_distance", "switch_distance",
-                                           "switch_phase")
+                                           "switch_phase", "switch_slow")
 
     def __post_init__(self) -> None:
         coerce_fields(self, "task")
@@ -392,6 +393,7 @@ class KickTask:
         s, walk = self.settings, self._walk
         distance = behaviour.switch.get("distance", s.switch_distance)
         phase = behaviour.switch.get("phase", s.switch_phase)
+        slow = behaviour.switch.get("slow", s.switch_slow)
         walk.start(sim.last.q)
         recording = self.env.recording
         while episode.settling:
@@ -400,7 +402,9 @@ class KickTask:
             before = walk.phase
             if recording:
                 self.env.annotate(slot=-1)
-            if self._step(walk.targets(p.gyro, bearing)):
+            # within ``slow`` of the switch the steps shrink, to a fifth of the gait's at the switch
+            pace = 1.0 if slow <= 0 else min(1.0, 0.2 + 0.8 * max(0.0, gap - distance) / slow)
+            if self._step(walk.targets(p.gyro, bearing, pace)):
                 return True
             if gap <= distance and _passes(before, walk.phase, phase):
                 episode.kick_begins()

@@ -1,0 +1,9 @@
+- mode=evaluate
+- task=walk
+- behaviour=gait
+- behaviour.file=experiments/walk/best_gait.xml
+- sim=simspark
+- task.distance=10
+- task.timeout=30
+- evaluate.trials=200
+- evaluate.workers=1
