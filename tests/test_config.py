@@ -124,6 +124,13 @@ def test_every_experiment_builds_its_world_task_and_search_space(compose, experi
     spec, eval_spec = world_spec(cfg, parts), world_spec(cfg, parts, evaluation=True)
     assert eval_spec.server.beam_noise_xy == cfg.evaluate.beam_noise_xy
     b, o = settings(cfg.behaviour), settings(cfg.optimiser)
+    if o.name == "ppo":  # a policy's search space is its environment's
+        from nao_lab.tasks import policy_env
+
+        env = policy_env(world_spec(cfg, parts, neural=True, observe_action=o.observe_action))
+        assert env.observation_space.shape[0] > 0 and env.action_space.shape[0] == 20
+        env.close()
+        return
     init = None
     if b.init_file:
         path = project_path(b.init_file)

@@ -1,0 +1,7 @@
+- mode=evaluate
+- task=walk
+- behaviour=gait
+- behaviour.file=experiments/walk/best_gait.xml
+- sim=mujoco
+- evaluate.workers=1
+- noise@evaluate=world

@@ -1,0 +1,6 @@
+- mode=evaluate
+- task=walk
+- behaviour=gait
+- behaviour.file=experiments/walk/best_gait.xml
+- sim=pybullet
+- evaluate.workers=1

@@ -1,0 +1,5 @@
+- mode=replay
+- task=walk
+- behaviour=gait
+- behaviour.file=experiments/walk/best_gait.xml
+- sim=mujoco
