@@ -7,9 +7,9 @@ defaults:
   - server: league        # the league server around the physics: command delay, beam and sensor noise
   - noise@evaluate: evaluation  # the evaluation's noise (conf/noise/evaluation.yaml): evaluate.beam_noise_xy, beam_noise_angle, noise_joint, noise_command
   - referee: penetration  # self-collision rule: penetration (2019 rule, 4 mm) | simspark (the server's own test)
-  - task: getup           # the skill: getup | kick | targeted_kick
-  - optional reward: ${task}  # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2)
-  - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate
+  - task: getup           # the skill: getup | kick | targeted_kick | walk
+  - optional reward: ${task}  # fitness: the task's own (conf/reward/<task>.yaml) | getup_final_height (5.4) | getup_time (5.5) | getup_time_capped (5.6) | getup_discounted (5.7) | kick_distance (6.2) | kick_slot_gated (6.3) | kick_gated_linear (6.3 + a metre's worth, ours) | kick_sparse (6.4) | target_distance (7.2) | walk_speed (W.1, ours) | walk_progress (W.2, ours)
+  - behaviour: slots      # slot behaviours: slots searched, symmetry, profile, initial solution, file to evaluate | gait: a parametric walk (task=walk) | neural: a policy file
   - optimiser: cma        # the optimiser: cma (CMA-ES via pycma)
   - recorder: none        # watching: none | rerun (episodes, series and fitness curves in Rerun)
   - optional task_optimiser: ${task}_${optimiser}_${behaviour}  # the trio's own tweaks, if it has a file (getup_cma_slots: refine the committed get-up)

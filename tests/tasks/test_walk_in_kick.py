@@ -3,7 +3,6 @@ over at the switch; the switch is searched with the slots and recorded in the ki
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pytest
