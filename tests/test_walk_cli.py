@@ -50,7 +50,7 @@ def test_the_walk_in_kick_searches_its_switch_and_records_it(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     result = xml_io.recorded(tmp_path / "result.xml")
     assert result["task.approach"] == "walk" and result["task.approach_gait"] == "experiments/walk/hand_gait.xml"
-    for key in ("task.switch_distance", "task.switch_phase", "task.switch_slow"):
+    for key in ("task.switch_distance", "task.switch_phase", "task.switch_slow", "task.switch_pace"):
         assert key in result
     assert 0.0 <= float(result["task.switch_distance"]) <= 0.3 and 0.0 <= float(result["task.switch_slow"]) <= 1.2
 

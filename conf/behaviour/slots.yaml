@@ -11,5 +11,5 @@ delta_min: 0.06         # s, the shortest slot (a floor against slots that only 
 delta_max: 1.0          # s, the longest slot
 search_all_joints: false  # with init_file: also search the joints a slot does not list (centred on the target they carry)
 gains: {}               # {kp_legs: [lower, upper], ...} (command line: +behaviour.gains.kp_legs=[100,400]): PD gains searched with the slots, one set per behaviour (the league's robots: kp_legs, kd_legs, kp_rest, kd_rest; its file records them)
-switch: {}              # {distance: [lower, upper], phase: [lower, upper], slow: [lower, upper]} (task.approach=walk): the walk-in kick's switch to the slots, searched with them (its file records task.switch_*)
+switch: {}              # {distance: [lower, upper], phase: [lower, upper], slow: [lower, upper], pace: [lower, upper]} (task.approach=walk): the walk-in kick's switch to the slots, searched with them (its file records task.switch_*)
 file: null              # XML played by mode=evaluate (either format)

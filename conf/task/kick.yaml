@@ -33,4 +33,5 @@ approach_distance: [1.0, 2.0]  # m, [min, max] of the ball's gap ahead of its ki
 approach_timeout: 10.0  # s the walk may take; then the slots start wherever the robot is
 switch_distance: 0.1    # m of the ball's gap at which the slots take over (a behaviour that searched it records its own)
 switch_phase: 0.0       # share of the gait's stride (0: the left foot lifts) at which they take over
-switch_slow: 0.0        # m before the switch over which the walk's steps shrink to a fifth (0 = full pace into the kick)
+switch_slow: 0.0        # m before the switch over which the walk's steps shrink (0 = full pace into the kick)
+switch_pace: 0.2        # the share of the gait's step left at the switch, where switch_slow > 0 (0: stepping in place)

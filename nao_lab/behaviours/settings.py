@@ -11,8 +11,8 @@ from nao_lab.behaviours.slots import Profile
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
 
 
-# a walk-in kick's switch (task.switch_distance, switch_phase, switch_slow): what behaviour.switch may search
-SWITCH_RANGES = {"distance": (0.0, 1.0), "phase": (0.0, 1.0), "slow": (0.0, 2.0)}
+# a walk-in kick's switch (task.switch_distance, switch_phase, switch_slow, switch_pace): what behaviour.switch may search
+SWITCH_RANGES = {"distance": (0.0, 1.0), "phase": (0.0, 1.0), "slow": (0.0, 2.0), "pace": (0.0, 1.0)}
 
 
 @dataclass(frozen=True)

@@ -118,11 +118,12 @@ class KickSettings:
     switch_distance: float = within(CONF, 0.0, 1.0)  # m of the ball's gap at which the slots take over
     switch_phase: float = within(CONF, 0.0, 1.0)  # share of the gait's stride at which they do
     switch_slow: float = within(CONF, 0.0, 2.0)  # m before the switch over which the walk's steps shrink (0: full pace)
+    switch_pace: float = within(CONF, 0.0, 1.0)  # the share of the gait's step left at the switch (switch_slow > 0)
 
     # what a behaviour file records of the episode it was made for (nao_lab.behaviours.xml_io)
     RECORDED: ClassVar[tuple[str, ...]] = ("stance", "after_move", "kicking_foot", "ball_offset", "settle_time", "touch_by",
                                            "approach", "approach_gait", "approach_distance", "switch_distance",
-                                           "switch_phase", "switch_slow")
+                                           "switch_phase", "switch_slow", "switch_pace")
 
     def __post_init__(self) -> None:
         coerce_fields(self, "task")
@@ -394,6 +395,7 @@ class KickTask:
         distance = behaviour.switch.get("distance", s.switch_distance)
         phase = behaviour.switch.get("phase", s.switch_phase)
         slow = behaviour.switch.get("slow", s.switch_slow)
+        least = behaviour.switch.get("pace", s.switch_pace)
         walk.start(sim.last.q)
         recording = self.env.recording
         while episode.settling:
@@ -402,8 +404,8 @@ class KickTask:
             before = walk.phase
             if recording:
                 self.env.annotate(slot=-1)
-            # within ``slow`` of the switch the steps shrink, to a fifth of the gait's at the switch
-            pace = 1.0 if slow <= 0 else min(1.0, 0.2 + 0.8 * max(0.0, gap - distance) / slow)
+            # within ``slow`` of the switch the steps shrink, to ``least`` of the gait's at the switch
+            pace = 1.0 if slow <= 0 else min(1.0, least + (1 - least) * max(0.0, gap - distance) / slow)
             if self._step(walk.targets(p.gyro, bearing, pace)):
                 return True
             if gap <= distance and _passes(before, walk.phase, phase):
