@@ -8,6 +8,7 @@ from dataclasses import replace
 from omegaconf import DictConfig, OmegaConf
 
 from nao_lab.behaviours import xml_io
+from nao_lab.behaviours.gait import check_robot as check_gait_robot
 from nao_lab.behaviours.neural import NeuralBehaviour
 from nao_lab.config import settings, typed
 from nao_lab.errors import NaoLabError
@@ -89,7 +90,12 @@ def played_gait(cfg: DictConfig, mode: str):
     path = project_path(b.file)
     gait = xml_io.load_gait(path)
     cfg = apply_recorded(cfg, gait.recorded, str(b.file), command_line())
-    return cfg, build_parts(cfg), gait, gait.recorded
+    parts = build_parts(cfg)
+    try:
+        check_gait_robot(parts.robot)
+    except ValueError as err:
+        raise NaoLabError(str(err)) from None
+    return cfg, parts, gait, gait.recorded
 
 
 def _gait_world(cfg: DictConfig, mode: str):

@@ -19,7 +19,7 @@ from nao_lab.config import settings, task_schema, to_attribute
 from nao_lab.errors import NaoLabError
 from nao_lab.paths import project_path
 from nao_lab.optimisers.cma_es import CmaRun, check_options, summarise_trials, trial_seed
-from nao_lab.behaviours.gait import NAMES as GAIT_PARAMS, GaitEncoding
+from nao_lab.behaviours.gait import NAMES as GAIT_PARAMS, GaitEncoding, check_robot as check_gait_robot
 from nao_lab.behaviours.settings import GaitBehaviourSettings
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import EvalJob, WorldSpec
@@ -38,6 +38,7 @@ def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding | GaitEncoding
     if given; ``sim``: the engine's settings, whose ``GAINS`` a behaviour may bring (``behaviour.gains``)."""
     if isinstance(b, GaitBehaviourSettings):
         try:
+            check_gait_robot(robot)
             return GaitEncoding(init, tuple(b.searched) or GAIT_PARAMS, b.search_radius)
         except ValueError as err:
             raise NaoLabError(str(err)) from None

@@ -136,11 +136,19 @@ ARMS = {"l": ("laj1", "laj2", "laj3", "laj4"), "r": ("raj1", "raj2", "raj3", "ra
 ARM_REST = {"laj1": -90.0, "raj1": -90.0, "laj3": -90.0, "raj3": 90.0, "laj4": 0.0, "raj4": 0.0}
 
 
+def check_robot(robot) -> None:
+    """A gait walks a NAO (its leg chain, its joint names): anything else is one line."""
+    if not isinstance(robot, RobotModel):
+        raise ValueError(f"behaviour=gait walks the NAO types (robot=nao0 .. nao4); robot {getattr(robot, 'name', robot)} "
+                         "has no gait here")
+
+
 class GaitPlayer:
     """Plays a ``GaitBehaviour``: ``start(q)`` with the angles sensed (deg, model order), then
     each cycle ``targets(gyro, bearing)`` -> the coming cycle's targets (deg, model order)."""
 
     def __init__(self, gait: GaitBehaviour, robot: RobotModel, cycle: float) -> None:
+        check_robot(robot)
         names = robot.joint_names
         missing = [n for side in ("l", "r") for n in LEGS[side] + ARMS[side] if n not in names]
         if missing:
