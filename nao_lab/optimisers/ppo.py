@@ -136,9 +136,10 @@ class PpoRun:
                                 normalize_advantage=o.normalize_advantage, functional=False)
         self.gae = GAE(gamma=o.gamma, lmbda=o.lmbda, value_network=self.critic, average_gae=False)
         # ClipPPOLoss's own terms on plain tensors (no entropy bonus: Table 5.2's); with one, TorchRL's
+        # (the bodies are Sequential(normaliser, MLP): make_networks)
         self.lean = None if o.entropy > 0 else LeanClipLoss(
-            self.actor_net, self.critic_body, lambda loc, scale: dist_class(loc, scale, **dist_kwargs), o.clip,
-            o.critic_coeff, o.normalize_advantage)
+            self.norm, self.actor_body[1], scale, self.critic_body[1], lambda loc, sd: dist_class(loc, sd, **dist_kwargs),
+            o.clip, o.critic_coeff, o.normalize_advantage)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, foreach=True)  # 7% off an update here
 
     def _collector(self, seed: int):
@@ -346,6 +347,7 @@ class PpoRun:
             flat.set("action_log_prob", self.actor.get_dist(flat).log_prob(flat["action"]))
         sums: dict[str, float] = {}
         steps = 0
+        params = list(self.loss.parameters())
         if self.lean is not None:
             tensors = self.lean.tensors(flat)  # the batch's columns once, not a TensorDict per minibatch
         for _ in range(o.epochs):
@@ -358,7 +360,7 @@ class PpoRun:
                 self.optim.zero_grad(set_to_none=True)
                 total.backward()
                 if o.max_grad_norm > 0:
-                    torch.nn.utils.clip_grad_norm_(self.loss.parameters(), o.max_grad_norm)
+                    torch.nn.utils.clip_grad_norm_(params, o.max_grad_norm)
                 self.optim.step()
                 for k in ("loss_objective", "loss_critic", "loss_entropy", "entropy", "kl_approx", "clip_fraction"):
                     if k in losses.keys():
@@ -452,28 +454,32 @@ class LeanClipLoss:
     as its ``_standardize`` does, the critic's smooth L1 times ``critic_coeff``, means over the
     minibatch) computed on plain tensors: the same numbers and gradients (tests/optimisers/
     test_ppo_speed.py holds it to TorchRL's), without the per-minibatch TensorDict clones, key
-    lookups and logging reductions that were most of an update's time."""
+    lookups and logging reductions that were most of an update's time; and the observations
+    normalised once a batch (the normaliser's statistics move only after the update), not twice a
+    minibatch."""
 
-    def __init__(self, actor_net, critic_body, dist, clip: float, critic_coeff: float, normalize: bool) -> None:
-        self.actor_net, self.critic_body, self.dist = actor_net, critic_body, dist  # dist(loc, scale): the actor's
+    def __init__(self, norm, actor_mlp, scale, critic_mlp, dist, clip: float, critic_coeff: float,
+                 normalize: bool) -> None:
+        self.norm, self.actor_mlp, self.scale, self.critic_mlp = norm, actor_mlp, scale, critic_mlp
+        self.dist = dist  # dist(loc, scale): the actor's distribution
         self.bounds = (math.log1p(-clip), math.log1p(clip))
         self.critic_coeff, self.normalize = critic_coeff, normalize
 
-    @staticmethod
-    def tensors(flat) -> tuple:
-        """(observation, action, old log-prob, advantage, value target) of a batch, as tensors."""
-        return (flat["observation"], flat["action"], flat["action_log_prob"], flat["advantage"],
-                flat["value_target"])
+    def tensors(self, flat) -> tuple:
+        """(normalised observation, action, old log-prob, advantage, value target) of a batch."""
+        with torch.no_grad():
+            z = self.norm(flat["observation"])
+        return (z, flat["action"], flat["action_log_prob"], flat["advantage"], flat["value_target"])
 
-    def __call__(self, obs, action, old_log_prob, advantage, value_target) -> dict:
+    def __call__(self, z, action, old_log_prob, advantage, value_target) -> dict:
         if self.normalize and advantage.numel() > 1:
             advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(torch.finfo(torch.float).resolution)
-        loc, scale = self.actor_net(obs)
+        loc, scale = self.scale(self.actor_mlp(z))
         log_prob = self.dist(loc, scale).log_prob(action)
         log_weight = (log_prob - old_log_prob).unsqueeze(-1)
         clipped = log_weight.clamp(*self.bounds)
         gain = torch.minimum(log_weight.exp() * advantage, clipped.exp() * advantage)
-        value = self.critic_body(obs)
+        value = self.critic_mlp(z)
         critic = torch.nn.functional.smooth_l1_loss(value_target, value, reduction="none")
         with torch.no_grad():
             kl = (old_log_prob - log_prob).mean()
