@@ -138,8 +138,7 @@ class PpoRun:
         # ClipPPOLoss's own terms on plain tensors (no entropy bonus: Table 5.2's); with one, TorchRL's
         # (the bodies are Sequential(normaliser, MLP): make_networks)
         self.lean = None if o.entropy > 0 else LeanClipLoss(
-            self.norm, self.actor_body[1], scale, self.critic_body[1], lambda loc, sd: dist_class(loc, sd, **dist_kwargs),
-            o.clip, o.critic_coeff, o.normalize_advantage)
+            self.norm, self.actor_body[1], scale, self.critic_body[1], tanh, o.clip, o.critic_coeff, o.normalize_advantage)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, foreach=True)  # 7% off an update here
 
     def _collector(self, seed: int):
@@ -454,28 +453,42 @@ class LeanClipLoss:
     as its ``_standardize`` does, the critic's smooth L1 times ``critic_coeff``, means over the
     minibatch) computed on plain tensors: the same numbers and gradients (tests/optimisers/
     test_ppo_speed.py holds it to TorchRL's), without the per-minibatch TensorDict clones, key
-    lookups and logging reductions that were most of an update's time; and the observations
-    normalised once a batch (the normaliser's statistics move only after the update), not twice a
-    minibatch."""
+    lookups and logging reductions that were most of an update's time. Two more things are done once
+    a batch rather than each minibatch: the observations normalised (the normaliser's statistics move
+    only after the update), and the part of a ``TanhNormal`` action's log-probability that depends on
+    the action alone (the pre-squash value ``u = atanh(a)``, a clamped at 1 - 1e-6 as TorchRL's safe
+    atanh does, and the squash's log-Jacobian ``2 (log 2 - u - softplus(-2u))``), leaving each
+    minibatch the Normal's log-density at ``u``."""
 
-    def __init__(self, norm, actor_mlp, scale, critic_mlp, dist, clip: float, critic_coeff: float,
+    HALF_LOG_2PI = 0.5 * math.log(2 * math.pi)
+
+    def __init__(self, norm, actor_mlp, scale, critic_mlp, tanh: bool, clip: float, critic_coeff: float,
                  normalize: bool) -> None:
         self.norm, self.actor_mlp, self.scale, self.critic_mlp = norm, actor_mlp, scale, critic_mlp
-        self.dist = dist  # dist(loc, scale): the actor's distribution
+        self.tanh = tanh  # TanhNormal actions (else IndependentNormal's)
         self.bounds = (math.log1p(-clip), math.log1p(clip))
         self.critic_coeff, self.normalize = critic_coeff, normalize
 
     def tensors(self, flat) -> tuple:
-        """(normalised observation, action, old log-prob, advantage, value target) of a batch."""
+        """(normalised observation, pre-squash action, its log-Jacobian, old log-prob, advantage, value
+        target) of a batch."""
         with torch.no_grad():
             z = self.norm(flat["observation"])
-        return (z, flat["action"], flat["action_log_prob"], flat["advantage"], flat["value_target"])
+            a = flat["action"]
+            if self.tanh:
+                lim = 1.0 - torch.finfo(a.dtype).resolution
+                u = a.clamp(-lim, lim).atanh()
+                jacobian = (2 * (math.log(2.0) - u - torch.nn.functional.softplus(-2 * u))).sum(-1)
+            else:
+                u, jacobian = a, torch.zeros(a.shape[:-1], dtype=a.dtype)
+        return (z, u, jacobian, flat["action_log_prob"], flat["advantage"], flat["value_target"])
 
-    def __call__(self, z, action, old_log_prob, advantage, value_target) -> dict:
+    def __call__(self, z, u, jacobian, old_log_prob, advantage, value_target) -> dict:
         if self.normalize and advantage.numel() > 1:
             advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(torch.finfo(torch.float).resolution)
         loc, scale = self.scale(self.actor_mlp(z))
-        log_prob = self.dist(loc, scale).log_prob(action)
+        density = -((u - loc) ** 2) / (2 * scale ** 2) - scale.log() - self.HALF_LOG_2PI
+        log_prob = density.sum(-1) - jacobian
         log_weight = (log_prob - old_log_prob).unsqueeze(-1)
         clipped = log_weight.clamp(*self.bounds)
         gain = torch.minimum(log_weight.exp() * advantage, clipped.exp() * advantage)
