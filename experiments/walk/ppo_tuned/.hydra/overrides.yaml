@@ -1,0 +1,2 @@
+- experiment=walk_ppo_tuned
+- optimiser.max_wall_time=1800
