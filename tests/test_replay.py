@@ -80,7 +80,8 @@ def test_a_file_made_for_another_task_or_robot_says_how_to_play_it(compose):
     assert on_pybullet.sim.engine == "pybullet"
 
 
-MUJOCO_MADE = ("best_kick.xml", "best_kick_fcp.xml")  # the committed kick (kick_mujoco_linear's) and its export
+MUJOCO_MADE = ("best_kick.xml", "best_kick_fcp.xml",  # the committed kick (kick_mujoco_linear's) and its export
+               "best_gait.xml", "hand_gait.xml")  # the committed walk (walk_mujoco's) and the hand gait it began from
 
 
 def test_the_committed_files_record_how_their_figures_were_made():
@@ -97,7 +98,9 @@ def test_the_committed_files_record_how_their_figures_were_made():
                    "simspark" if "simspark" in str(path) else  # searched on the NAO's league server itself
                    "ensemble" if "ensemble" in str(path) else  # searched on MuJoCo and pybullet at once
                    "mujoco" if "mujoco" in str(path) or path.name in MUJOCO_MADE else "pybullet")
-        assert "behaviour.profile" in rec and rec["sim.engine"] == made_on, path
+        gait = "<gait " in xml_io.read(path)  # a gait has no profile: its file is its parameters
+        assert (gait and rec["task.name"] == "walk") or "behaviour.profile" in rec, path
+        assert rec["sim.engine"] == made_on, path
 
 
 def test_evaluate_plays_a_kick_as_its_file_says(tmp_path):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<gait name="hand_gait" description="by hand: the engine defaults with 12 cm steps at 0.35 s a stride (0.51 m/s on MuJoCo, no noise)" task.name="walk" task.start_pose="standing_bent_knees">
+<gait name="hand_gait" description="by hand: the engine defaults with 12 cm steps at 0.35 s a stride (0.51 m/s on MuJoCo, no noise)" task.name="walk" task.start_pose="standing_bent_knees" sim.engine="mujoco">
     <param name="period" value="0.35"/>
     <param name="step_length" value="0.12"/>
     <param name="step_height" value="0.025"/>

@@ -139,7 +139,8 @@ class PpoRun:
         # (the bodies are Sequential(normaliser, MLP): make_networks)
         self.lean = None if o.entropy > 0 else LeanClipLoss(
             self.norm, self.actor_body[1], scale, self.critic_body[1], tanh, o.clip, o.critic_coeff, o.normalize_advantage)
-        self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, foreach=True)  # 7% off an update here
+        # fused: Adam's step in one kernel, a quarter of the foreach step's time here (the same update rule)
+        self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, fused=True)
 
     def _collector(self, seed: int):
         from torchrl.collectors import Collector, MultiSyncCollector
@@ -359,7 +360,7 @@ class PpoRun:
                 self.optim.zero_grad(set_to_none=True)
                 total.backward()
                 if o.max_grad_norm > 0:
-                    torch.nn.utils.clip_grad_norm_(params, o.max_grad_norm)
+                    torch.nn.utils.clip_grad_norm_(params, o.max_grad_norm, foreach=False)  # faster for 8 small tensors
                 self.optim.step()
                 for k in ("loss_objective", "loss_critic", "loss_entropy", "entropy", "kl_approx", "clip_fraction"):
                     if k in losses.keys():
