@@ -327,7 +327,11 @@ class _NoBar:
 class Bar(tqdm):
     """tqdm, whose bar an interrupt may catch half-built (a Ctrl-C or SIGTERM inside its
     constructor): tqdm's ``__del__`` then fails at the interpreter's exit and prints a traceback
-    after the run's one line (seen in tests/test_processes.py). A half-built bar has nothing to close."""
+    after the run's one line (seen in tests/test_processes.py). A half-built bar has nothing to close.
+    No monitor thread either: tqdm's (which only retunes how often a bar redraws) could be caught
+    joining at a SIGTERM's exit and print its traceback after the run's one line (seen there too)."""
+
+    monitor_interval = 0
 
     def __del__(self) -> None:
         try:
