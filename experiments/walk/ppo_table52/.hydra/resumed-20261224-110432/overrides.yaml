@@ -1,0 +1,3 @@
+- optimiser=ppo
+- resume=experiments/walk/ppo_table52
+- optimiser.max_wall_time=0
