@@ -67,35 +67,35 @@ def _check_fits(policy: NeuralBehaviour, spec, path) -> None:
                           f"gives {policy.shape.actions} actions; this world ({spec.task.name}, robot type "
                           f"{spec.robot_type}) has {n_obs} and {n_act}")
 
-def played_slots(cfg: DictConfig, mode: str):
-    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the behaviour, what it records)."""
+def _recorded_file(cfg: DictConfig, mode: str, what: str, recorded_of):
+    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the file's path, what it
+    records): the config's mistakes first, then the file's (``recorded_of(path)``)."""
     b = settings(cfg.behaviour)
     if not b.file:
-        raise NaoLabError(f"mode={mode} needs behaviour.file=<xml> (either format)")
-    world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
+        raise NaoLabError(f"mode={mode} needs behaviour.file={what}")
+    world_spec(cfg, build_parts(cfg), evaluation=True)
     path = project_path(b.file)
-    recorded = xml_io.recorded(path)
+    recorded = recorded_of(path)
     cfg = apply_recorded(cfg, recorded, str(b.file), command_line())
-    parts = build_parts(cfg)
+    return cfg, build_parts(cfg), path, recorded
+
+
+def played_slots(cfg: DictConfig, mode: str):
+    """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the behaviour, what it records)."""
+    cfg, parts, path, recorded = _recorded_file(cfg, mode, "<xml> (either format)", xml_io.recorded)
     behaviour = replace(xml_io.load(path, parts.robot), profile=settings(cfg.behaviour).profile)
     return cfg, parts, behaviour, recorded
 
 
 def played_gait(cfg: DictConfig, mode: str):
     """(cfg with ``behaviour.file``'s recorded settings applied, its parts, the gait, what it records)."""
-    b = settings(cfg.behaviour)
-    if not b.file:
-        raise NaoLabError(f"mode={mode} needs behaviour.file=<gait xml>")
-    world_spec(cfg, build_parts(cfg), evaluation=True)  # the config's mistakes first, then the file's
-    path = project_path(b.file)
-    gait = xml_io.load_gait(path)
-    cfg = apply_recorded(cfg, gait.recorded, str(b.file), command_line())
-    parts = build_parts(cfg)
+    # the whole gait read first: a slot file given as a gait says so before its settings are applied
+    cfg, parts, path, recorded = _recorded_file(cfg, mode, "<gait xml>", lambda p: xml_io.load_gait(p).recorded)
     try:
         check_gait_robot(parts.robot)
     except ValueError as err:
         raise NaoLabError(str(err)) from None
-    return cfg, parts, gait, gait.recorded
+    return cfg, parts, xml_io.load_gait(path), recorded
 
 
 def _gait_world(cfg: DictConfig, mode: str):

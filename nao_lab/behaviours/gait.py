@@ -101,6 +101,7 @@ class GaitBehaviour:
     description: str = ""
     recorded: dict[str, str] = field(default_factory=dict, compare=False)
     gains: dict[str, float] = field(default_factory=dict)  # none: a gait plays in the world's own gains
+    switch: dict[str, float] = field(default_factory=dict)  # none: a walk-in kick's switch is its slots'
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", check_params(self.params, f"gait {self.name}"))

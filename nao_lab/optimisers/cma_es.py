@@ -379,7 +379,7 @@ class CmaRun:
 
     def _write_xml(self, behaviour: SlotBehaviour, stem: str, what: str) -> None:
         recorded = {**self.recorded, **{f"sim.{k}": repr(v) for k, v in behaviour.gains.items()},  # searched gains: its world's
-                    **{f"task.switch_{k}": repr(v) for k, v in getattr(behaviour, "switch", {}).items()}}  # and a walk-in's switch
+                    **{f"task.switch_{k}": repr(v) for k, v in behaviour.switch.items()}}  # and a walk-in's switch
         named = replace(behaviour, name=stem, description=f"nao-lab CMA-ES {self.skill}: {what}", recorded=recorded)
         xml_io.save(named, self.out / f"{stem}.xml", self.robot, "dissertation")
         if xml_io.writes_fcp(self.robot, named):  # FC Portugal's numeric format has only the NAO's joints (and slots)

@@ -30,14 +30,10 @@ from nao_lab.rewards.walk import WalkReward, WalkRewardSettings, WalkTrace
 from nao_lab.settings import CONF, at_least, choices, coerce_fields, defaults_from, within
 from nao_lab.sim.poses import StartPoseName, check_start
 from nao_lab.stats import wilson_interval
+from nao_lab.tasks.kick import yaw_of
 from nao_lab.tasks.kind import Figure, TaskKind
 
 STANDING_STARTS = ("standing_bent_knees", "standing_zero")
-
-
-def yaw_of(rot: np.ndarray) -> float:
-    """Heading (rad) of a torso -> world rotation matrix."""
-    return math.atan2(rot[1, 0], rot[0, 0])
 
 
 def wrap(angle: float) -> float:
