@@ -10,17 +10,20 @@ Soundness (faithful to "physically sound"): 10 s standing in the zero pose stays
 (head above 0.5 m), no joint faster than its speed limit (5% slack), ground penetration
 below 5 mm. A sweep over time step, solver iterations and drag shows what each costs.
 PPO (``bench_ppo``): the collector's frames/s against the raw policy environment's cycles/s
-with the same worker count, the network's forward pass, an update's time, a training's memory.
+with the same worker count, the network's forward pass, an update's time (TorchRL's loss, the lean
+loss, the lean loss compiled), the trainer's own frames/s (``PpoRun.run``), a training's memory.
 Writes ``bench/results.json`` (fields in the README) and prints a table.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import logging
 import multiprocessing as mp
 import os
+import shutil
 import statistics
 import subprocess
 import time
@@ -405,6 +408,7 @@ def sweep(cycles: int, presets: list[str]) -> list[dict]:
 
 
 PPO_ENVS = 16  # worlds per collector worker (optimiser.envs_per_worker of the experiments)
+PPO_LOOP_ITERATIONS = 12  # the trainer's own run: 12 batches of 2,048 frames (the first, which compiles, not counted)
 
 
 def _ppo_spec():
@@ -437,6 +441,20 @@ def _raw_policy_env(args) -> float:
     return rate
 
 
+def _ppo_loop(o, workers: int) -> float:
+    """Frames per second of ``PpoRun.run`` on the bench's get-up, from its second iteration on."""
+    from nao_lab.optimisers.ppo import PpoRun
+
+    out = ROOT / "bench" / "ppo_loop"
+    shutil.rmtree(out, ignore_errors=True)
+    o = replace(o, eval_every=10**9, checkpoint_every=10**9, logger="none", summary_trials=0)
+    PpoRun(o, _ppo_spec(), _ppo_spec(), out, "", workers, "get-up").run()
+    with open(out / "progress.csv") as f:
+        rows = list(csv.DictReader(f))
+    first, last = rows[0], rows[-1]
+    return (float(last["frames"]) - float(first["frames"])) / (float(last["wall_time"]) - float(first["wall_time"]))
+
+
 def bench_ppo(cycles: int = 16384) -> dict:
     """The PPO pipeline on the get-up (MuJoCo, either side, eq. 5.8), one and two workers."""
     from nao_lab.optimisers.ppo import PpoRun, PpoSettings
@@ -450,31 +468,36 @@ def bench_ppo(cycles: int = 16384) -> dict:
                 raw = float(sum(pool.map(_raw_policy_env, [(cycles, barrier)] * w)))
         o = PpoSettings(workers=w, envs_per_worker=PPO_ENVS)
         run = PpoRun(o, _ppo_spec(), _ppo_spec(), ROOT / "bench" / "ppo_run", "", w, "get-up")
-        collector = run._collector(0)
-        batches = iter(collector)
-        next(batches)  # workers started, worlds built
-        peak = 0
-        t0, frames = time.perf_counter(), 0
-        while frames < cycles:
-            frames += next(batches).numel()
-            procs = [psutil.Process()] + psutil.Process().children(recursive=True)
-            peak = max(peak, sum(p.memory_info().rss for p in procs if p.is_running()))
-        rate = frames / (time.perf_counter() - t0)
-        batch = next(batches)
-        collector.shutdown()
-        # the update side by side on the same batch: TorchRL's ClipPPOLoss, then the lean loss (the same
-        # numbers on plain tensors, tests/optimisers/test_ppo_speed.py); each the median of three
-        lean, updates = run.lean, {}
-        for name, loss in (("torchrl", None), ("lean", lean)):
-            run.lean = loss
+        peak, rates = 0, {}
+        # one process: TorchRL's Collector, then nao-lab's LeanCollector (the same batches); several: TorchRL's
+        for kind in ("torchrl", "lean") if w == 1 else ("torchrl",):
+            run.collector_kind = kind
+            collector = run._collector(0)
+            batches = iter(collector)
+            next(batches)  # workers started, worlds built
+            t0, frames = time.perf_counter(), 0
+            while frames < cycles:
+                frames += next(batches).numel()
+                procs = [psutil.Process()] + psutil.Process().children(recursive=True)
+                peak = max(peak, sum(p.memory_info().rss for p in procs if p.is_running()))
+            rates[kind] = frames / (time.perf_counter() - t0)
+            batch = next(batches)
+            collector.shutdown()
+        rate = rates[run.collector_kind]
+        # the update side by side on the same batch: TorchRL's ClipPPOLoss, the lean loss (the same numbers
+        # on plain tensors, tests/optimisers/test_ppo_speed.py) and the lean loss compiled (optimiser.compile,
+        # the default); each the median of three after one unmeasured update (the compiled one compiles there)
+        updates = {}
+        for kind in ("torchrl", "lean", "compiled"):
+            run.update_kind = kind
+            run._update(batch.clone())
             times = []
             for _ in range(3):
                 t0 = time.perf_counter()
                 run._update(batch.clone())
                 times.append(time.perf_counter() - t0)
-            updates[name] = float(np.median(times))
-        run.lean = lean
-        update = updates["lean"]
+            updates[kind] = float(np.median(times))
+        update = updates["compiled"]
         obs = batch["observation"].reshape(-1, batch["observation"].shape[-1])
         sampler = run.sampler
         from tensordict import TensorDict
@@ -486,15 +509,23 @@ def bench_ppo(cycles: int = 16384) -> dict:
         forward = (time.perf_counter() - t0) / 500
         out[f"workers_{w}"] = {
             "raw_env_cycles_per_s": raw, "collector_frames_per_s": rate, "collector_over_raw": rate / raw,
+            "collector_frames_per_s_torchrl": rates["torchrl"],
             "forward_ms_per_step": 1e3 * forward, "update_s_per_batch": update,
             "training_frames_per_s": o.frames_per_batch / (o.frames_per_batch / rate + update),
             "update_s_per_batch_torchrl": updates["torchrl"],
             "training_frames_per_s_torchrl": o.frames_per_batch / (o.frames_per_batch / rate + updates["torchrl"]),
+            "update_s_per_batch_lean": updates["lean"],
+            "training_frames_per_s_lean": o.frames_per_batch / (o.frames_per_batch / rate + updates["lean"]),
             "training_over_raw": o.frames_per_batch / (o.frames_per_batch / rate + update) / raw,
             "memory_mb": peak / 2 ** 20}
+        # and the trainer itself (PpoRun.run: collect, GAE, update, weights to the workers, the progress row),
+        # its frames over its wall time after the first iteration (the one that compiles)
+        loop = _ppo_loop(replace(o, total_frames=PPO_LOOP_ITERATIONS * o.frames_per_batch), w)
+        out[f"workers_{w}"].update(training_loop_frames_per_s=loop, training_loop_over_raw=loop / raw)
         log.info("ppo, %d worker(s): raw env %.0f c/s, collector %.0f frames/s (%.0f%%), forward %.2f ms a step of %d "
-                 "worlds, update %.2f s a batch of %d (TorchRL's loss: %.2f s), memory %.0f MB", w, raw, rate,
-                 100 * rate / raw, 1e3 * forward, PPO_ENVS, update, o.frames_per_batch, updates["torchrl"], peak / 2 ** 20)
+                 "worlds, update %.2f s a batch of %d (TorchRL's loss: %.2f s, lean eager %.2f s), the trainer %.0f "
+                 "frames/s (%.0f%% of raw), memory %.0f MB", w, raw, rate, 100 * rate / raw, 1e3 * forward, PPO_ENVS,
+                 update, o.frames_per_batch, updates["torchrl"], updates["lean"], loop, 100 * loop / raw, peak / 2 ** 20)
     return out
 
 
@@ -592,16 +623,21 @@ def table(results: dict) -> str:
                            floatfmt=("", ".2f", ".1f", ".2f", ".1f", "+.1f"))]
     ppo = results.get("ppo")
     if ppo:
-        keys = ["raw_env_cycles_per_s", "collector_frames_per_s", "collector_over_raw", "forward_ms_per_step",
-                "update_s_per_batch_torchrl", "training_frames_per_s_torchrl", "update_s_per_batch",
-                "training_frames_per_s", "training_over_raw", "memory_mb"]
+        keys = ["raw_env_cycles_per_s", "collector_frames_per_s_torchrl", "collector_frames_per_s", "collector_over_raw",
+                "forward_ms_per_step",
+                "update_s_per_batch_torchrl", "training_frames_per_s_torchrl", "update_s_per_batch_lean",
+                "update_s_per_batch", "training_frames_per_s", "training_over_raw", "training_loop_frames_per_s",
+                "training_loop_over_raw", "memory_mb"]
         rows = [[w, *(ppo[f"workers_{w}"].get(k, float("nan")) for k in keys)] for w in (1, 2)]
         parts += ["", f"PPO training ({ppo['task']}, {ppo['engine']}, {ppo['envs_per_worker']} worlds a worker; the update "
-                      "with TorchRL's ClipPPOLoss and with the lean loss, on the same batch)",
-                  tabulate(rows, ["workers", "raw env c/s", "collector f/s", "collector/raw", "forward ms",
-                                  "update s (TorchRL)", "training f/s (TorchRL)", "update s (lean)", "training f/s (lean)",
-                                  "training/raw", "memory MB"],
-                           floatfmt=("", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".2f", ".0f", ".2f", ".0f"))]
+                      "with TorchRL's ClipPPOLoss, the lean loss and the lean loss compiled (the default), on the same "
+                      "batch; one process's collector TorchRL's and nao-lab's lean one (the default); then the trainer itself)",
+                  tabulate(rows, ["workers", "raw env c/s", "collector f/s (TorchRL)", "collector f/s", "collector/raw",
+                                  "forward ms",
+                                  "update s (TorchRL)", "training f/s (TorchRL)", "update s (lean)", "update s (compiled)",
+                                  "training f/s", "training/raw", "trainer f/s", "trainer/raw", "memory MB"],
+                           floatfmt=("", ".0f", ".0f", ".0f", ".2f", ".2f", ".2f", ".0f", ".2f", ".2f", ".0f", ".2f",
+                                     ".0f", ".2f", ".0f"))]
     lg = results.get("league")
     if lg:
         rows = [["MuJoCo mj_step, 4 substeps (the limit)", lg["bare_mj_step_cycles_per_s"]],

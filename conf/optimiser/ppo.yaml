@@ -16,6 +16,7 @@ lmbda: 0.95             # GAE's lambda (Table 5.2)
 critic_coeff: 0.5       # weight of the value loss (Baselines' vf_coef)
 max_grad_norm: 0.5      # gradients clipped to this norm (0 = off; Baselines' default)
 normalize_advantage: true  # advantages standardised per minibatch (Baselines does)
+compile: true           # the update's loss compiled (torch.compile): the same numbers, ~30% less update time; first minibatch ~20 s (eager where no C++ compiler)
 hidden: [64, 64]        # hidden layer widths of the policy and the value networks (Baselines' MLP)
 activation: tanh        # tanh | relu | elu
 distribution: tanh_normal  # tanh_normal (squashed into [-1, 1]) | clipped_normal (a Normal, clipped by the environment)

@@ -81,10 +81,14 @@ class SamplingPolicy(TensorDictModuleBase):
         self.body, self.scale, self.squash = body, scale, squash
 
     @torch.no_grad()
-    def forward(self, td):
+    def sample(self, observation: torch.Tensor) -> torch.Tensor:
+        """Actions for a batch of observations (plain tensors: the one-process collector's way)."""
         from torchrl.modules.distributions.continuous import SafeTanhTransform
 
-        loc, std = self.scale(self.body(td.get("observation")))
+        loc, std = self.scale(self.body(observation))
         x = loc + std * torch.randn_like(loc)
-        td.set("action", SafeTanhTransform()(x) if self.squash else x)
+        return SafeTanhTransform()(x) if self.squash else x
+
+    def forward(self, td):
+        td.set("action", self.sample(td.get("observation")))
         return td

@@ -139,6 +139,12 @@ class PpoRun:
         # (the bodies are Sequential(normaliser, MLP): make_networks)
         self.lean = None if o.entropy > 0 else LeanClipLoss(
             self.norm, self.actor_body[1], scale, self.critic_body[1], tanh, o.clip, o.critic_coeff, o.normalize_advantage)
+        # the ways to compute a minibatch's loss, the same numbers (tests/optimisers/test_ppo_speed.py); make
+        # bench times each on one batch by setting update_kind
+        self.updates = {"torchrl": None, "lean": self.lean,
+                        "compiled": CompiledLoss(self.lean) if self.lean is not None else None}
+        self.update_kind = "torchrl" if self.lean is None else ("compiled" if o.compile else "lean")
+        self.collector_kind = "lean"  # one process: LeanCollector, TorchRL's Collector's batches (make bench: "torchrl")
         # fused: Adam's step in one kernel, a quarter of the foreach step's time here (the same update rule)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=o.lr, fused=True)
 
@@ -147,8 +153,10 @@ class PpoRun:
 
         o = self.o
         if self.workers <= 1:
-            return Collector(EnvMaker(self.spec, o.observe_action, seed, o.envs_per_worker, self.shape), self.sampler,
-                             frames_per_batch=o.frames_per_batch, total_frames=-1)
+            maker = EnvMaker(self.spec, o.observe_action, seed, o.envs_per_worker, self.shape)
+            if self.collector_kind == "lean":
+                return LeanCollector(maker, self.sampler, o.frames_per_batch)
+            return Collector(maker, self.sampler, frames_per_batch=o.frames_per_batch, total_frames=-1)
         makers = [EnvMaker(self.spec, o.observe_action, seed + k, o.envs_per_worker, self.shape) for k in range(self.workers)]
         return MultiSyncCollector(makers, self.sampler, frames_per_batch=o.frames_per_batch, total_frames=-1)
 
@@ -348,12 +356,13 @@ class PpoRun:
         sums: dict[str, float] = {}
         steps = 0
         params = list(self.loss.parameters())
-        if self.lean is not None:
-            tensors = self.lean.tensors(flat)  # the batch's columns once, not a TensorDict per minibatch
+        lean = self.updates[self.update_kind]
+        if lean is not None:
+            tensors = lean.tensors(flat)  # the batch's columns once, not a TensorDict per minibatch
         for _ in range(o.epochs):
             perm = torch.randperm(flat.numel())
             for idx in perm.split(o.minibatch):
-                losses = self.lean(*(t[idx] for t in tensors)) if self.lean is not None else self.loss(flat[idx])
+                losses = lean(*(t[idx] for t in tensors)) if lean is not None else self.loss(flat[idx])
                 total = losses["loss_objective"] + losses["loss_critic"]
                 if "loss_entropy" in losses.keys():
                     total = total + losses["loss_entropy"]
@@ -445,6 +454,33 @@ class PpoRun:
         return PpoSummary({"stop": stop}, self.iteration, self.frames)
 
 
+class LeanCollector:
+    """The one-process collector (``optimiser.workers=1``): TorchRL's ``Collector`` on a
+    ``NaoTorchEnv`` gives the same batches, key for key and number for number (tests/optimisers/
+    test_ppo_speed.py), but builds and copies TensorDicts at every step, about 1 ms a step of 16
+    worlds (a sixth of a batch's collection); this one fills plain arrays and builds one
+    TensorDict a batch (``NaoTorchEnv.collect``). Several workers keep TorchRL's
+    ``MultiSyncCollector``. Its construction resets the worlds, as TorchRL's does."""
+
+    def __init__(self, make_env, sampler: SamplingPolicy, frames_per_batch: int) -> None:
+        self.env, self.sampler = make_env(), sampler
+        self.steps = frames_per_batch // self.env.batch_size[0]
+        self.env.reset()
+
+    def set_seed(self, seed: int) -> int:
+        return self.env.set_seed(seed)
+
+    def reset(self) -> None:
+        self.env.reset()
+
+    def __iter__(self):
+        while True:
+            yield self.env.collect(self.sampler.sample, self.steps)
+
+    def shutdown(self) -> None:
+        self.env.close()
+
+
 class _WorkerLost(Exception):
     """A collector worker's process ended while the run needed it (killed, out of memory)."""
 
@@ -500,6 +536,35 @@ class LeanClipLoss:
             clip_fraction = (clipped != log_weight).to(log_weight.dtype).mean()
         return {"loss_objective": -gain.mean(), "loss_critic": self.critic_coeff * critic.mean(),
                 "kl_approx": kl, "clip_fraction": clip_fraction}
+
+
+class CompiledLoss:
+    """``LeanClipLoss``'s forward and backward compiled into one graph (``torch.compile``, inductor's
+    C++ kernels): the per-operation dispatch that is most of a small network's minibatch step goes.
+    A run compiles it at its first minibatch (about 20 s, a second or two from inductor's on-disk
+    cache); where this machine cannot compile (no C++ compiler), one warning and the eager loss,
+    the same numbers."""
+
+    def __init__(self, loss: LeanClipLoss) -> None:
+        self.loss, self._fn = loss, None
+        self.tensors = loss.tensors
+
+    def __call__(self, *minibatch) -> dict:
+        if self._fn is None:
+            import torch._inductor.config as inductor
+
+            inductor.compile_threads = 1  # compiled in this process: no pool of compile workers outliving the run
+            self._fn = torch.compile(self.loss.__call__, dynamic=False)  # a fixed minibatch: one graph, no guards on sizes
+        if self._fn is False:
+            return self.loss(*minibatch)
+        try:
+            return self._fn(*minibatch)
+        except Exception as err:  # torch._dynamo's or inductor's: the loss itself is the eager one's
+            first = str(err).strip().splitlines()
+            log.warning("optimiser.compile: the loss could not be compiled here (%s: %s); going on with the eager "
+                        "loss (the same numbers, slower)", type(err).__name__, first[0] if first else "")
+            self._fn = False
+            return self.loss(*minibatch)
 
 
 class _Watchdog:

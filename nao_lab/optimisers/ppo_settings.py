@@ -37,6 +37,7 @@ class PpoSettings:
     critic_coeff: float = at_least(CONF)
     max_grad_norm: float = at_least(CONF)
     normalize_advantage: bool = CONF
+    compile: bool = CONF
     hidden: tuple[int, ...] = within(CONF, 1, 4096)  # each layer's width
     activation: Activation = CONF
     distribution: Distribution = CONF

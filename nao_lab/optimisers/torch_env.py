@@ -74,16 +74,25 @@ class NaoTorchEnv(EnvBase):
 
     def _reset(self, tensordict=None, **kwargs) -> TensorDict:
         mask = None if tensordict is None else tensordict.get("_reset", None)
-        which = range(len(self.envs)) if mask is None else np.nonzero(mask.reshape(-1).numpy())[0]
+        self._reset_worlds(range(len(self.envs)) if mask is None else np.nonzero(mask.reshape(-1).numpy())[0])
+        zero = np.zeros((len(self.envs), 1), bool)
+        return self._out(done=zero, terminated=zero.copy(), truncated=zero.copy())
+
+    def _reset_worlds(self, which) -> None:
         for i in which:  # in order: the episode seeds follow the worlds' index
             self._obs[i], _ = self.envs[i].reset(seed=int(self._seeds.integers(2 ** 31)))
             self._maps[i].start()
             self._scalars[i] = 0.0
-        zero = np.zeros((len(self.envs), 1), bool)
-        return self._out(done=zero, terminated=zero.copy(), truncated=zero.copy())
 
     def _step(self, tensordict: TensorDict) -> TensorDict:
-        actions = tensordict.get("action").detach().numpy()
+        rewards, term, trunc = self._step_worlds(tensordict.get("action").detach().numpy())
+        out = self._out(done=term | trunc, terminated=term, truncated=trunc)
+        out.set("reward", torch.from_numpy(rewards))
+        return out
+
+    def _step_worlds(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each world one step: (reward, terminated, truncated), each [envs, 1]; the observations and
+        the episodes' figures updated in place."""
         n = len(self.envs)
         rewards = np.zeros((n, 1), np.float32)
         term, trunc = np.zeros((n, 1), bool), np.zeros((n, 1), bool)
@@ -96,9 +105,48 @@ class NaoTorchEnv(EnvBase):
             s[i, 1] += 1
             if te or tr:
                 s[i, 2:] = outcome_figures(env.task.outcome)
-        out = self._out(done=term | trunc, terminated=term, truncated=trunc)
-        out.set("reward", torch.from_numpy(rewards))
-        return out
+        return rewards, term, trunc
+
+    def collect(self, sample, steps: int) -> TensorDict:
+        """``steps`` steps of every world under ``sample`` (observations [envs, n_obs] -> actions
+        [envs, n_act], plain tensors), a world whose episode ended reset at once: the batch
+        TorchRL's ``Collector`` gives for this environment ([envs, steps]; the root's
+        observation, figures and (all false) flags, the action, and under ``next`` the step's
+        results before any reset), built once rather than a TensorDict a step; episodes go on
+        across calls."""
+        n, k = len(self.envs), len(EPISODE_KEYS)
+        obs = np.empty((steps, n, self._obs.shape[1]), np.float32)
+        next_obs = np.empty_like(obs)
+        scalars, next_scalars = np.empty((steps, n, k), np.float32), np.empty((steps, n, k), np.float32)
+        rewards, term, trunc = (np.empty((steps, n, 1), np.float32), np.empty((steps, n, 1), bool),
+                                np.empty((steps, n, 1), bool))
+        actions = None
+        for t in range(steps):
+            obs[t], scalars[t] = self._obs, self._scalars
+            with torch.no_grad():
+                a = sample(torch.from_numpy(obs[t]))
+            if actions is None:
+                actions = torch.empty((steps,) + tuple(a.shape), dtype=a.dtype)
+            actions[t] = a
+            rewards[t], term[t], trunc[t] = self._step_worlds(a.numpy())
+            next_obs[t], next_scalars[t] = self._obs, self._scalars
+            ended = np.nonzero((term[t] | trunc[t])[:, 0])[0]
+            if len(ended):
+                self._reset_worlds(ended)
+
+        def columns(a: np.ndarray) -> torch.Tensor:  # [steps, envs, ...] -> [envs, steps, ...]
+            return torch.from_numpy(np.ascontiguousarray(np.swapaxes(a, 0, 1)))
+
+        false = torch.zeros((n, steps, 1), dtype=torch.bool)
+        root = {"observation": columns(obs), "action": actions.transpose(0, 1).contiguous(),
+                "done": false, "terminated": false.clone(), "truncated": false.clone()}
+        term_t, trunc_t = columns(term), columns(trunc)
+        after = {"observation": columns(next_obs), "reward": columns(rewards), "done": term_t | trunc_t,
+                 "terminated": term_t, "truncated": trunc_t}
+        s, ns = columns(scalars), columns(next_scalars)
+        for i, key in enumerate(EPISODE_KEYS):
+            root[key], after[key] = s[..., i:i + 1], ns[..., i:i + 1]
+        return TensorDict({**root, "next": TensorDict(after, [n, steps])}, [n, steps])
 
     def close(self, *, raise_if_closed: bool = True) -> None:
         try:
