@@ -23,9 +23,9 @@ import json
 import logging
 import multiprocessing as mp
 import os
-import shutil
 import statistics
 import subprocess
+import tempfile
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -445,12 +445,11 @@ def _ppo_loop(o, workers: int) -> float:
     """Frames per second of ``PpoRun.run`` on the bench's get-up, from its second iteration on."""
     from nao_lab.optimisers.ppo import PpoRun
 
-    out = ROOT / "bench" / "ppo_loop"
-    shutil.rmtree(out, ignore_errors=True)
     o = replace(o, eval_every=10**9, checkpoint_every=10**9, logger="none", summary_trials=0)
-    PpoRun(o, _ppo_spec(), _ppo_spec(), out, "", workers, "get-up").run()
-    with open(out / "progress.csv") as f:
-        rows = list(csv.DictReader(f))
+    with tempfile.TemporaryDirectory() as out:  # its checkpoint and plots are not the bench's results
+        PpoRun(o, _ppo_spec(), _ppo_spec(), Path(out), "", workers, "get-up").run()
+        with open(Path(out) / "progress.csv") as f:
+            rows = list(csv.DictReader(f))
     first, last = rows[0], rows[-1]
     return (float(last["frames"]) - float(first["frames"])) / (float(last["wall_time"]) - float(first["wall_time"]))
 
