@@ -116,3 +116,26 @@ def test_the_compiled_loss_is_the_lean_loss(tmp_path):
         if a is not None:
             assert torch.allclose(a, b, rtol=1e-4, atol=1e-6)
     assert any(a is not None and float(a.abs().sum()) > 0 for a in g_eager)
+
+
+def test_a_machine_that_cannot_compile_gets_one_warning_and_the_eager_loss(tmp_path, monkeypatch, caplog):
+    run = PpoRun(PpoSettings(), _ppo_spec(), _ppo_spec(), tmp_path, "", 1, "get-up")
+
+    def no_compiler(fn, **kwargs):
+        def fails(*args):
+            raise RuntimeError("InvalidCxxCompiler: No working C++ compiler found")
+        return fails
+
+    monkeypatch.setattr(torch, "compile", no_compiler)
+    torch.manual_seed(5)
+    n = 64
+    minibatch = (torch.randn(n, run.obs_dim), torch.randn(n, run.act_dim), torch.randn(n), torch.randn(n),
+                 torch.randn(n, 1), torch.randn(n, 1))
+    with caplog.at_level("WARNING", logger="nao_lab"):
+        first = run.updates["compiled"](*minibatch)
+        second = run.updates["compiled"](*minibatch)
+    eager = run.updates["lean"](*minibatch)
+    for k in ("loss_objective", "loss_critic"):
+        assert float(first[k].detach()) == float(second[k].detach()) == float(eager[k].detach())
+    warnings = [r for r in caplog.records if "could not be compiled" in r.getMessage()]
+    assert len(warnings) == 1 and "No working C++ compiler" in warnings[0].getMessage()
