@@ -1,4 +1,5 @@
-"""How hard a kick hits: one noiseless episode of a kick file on sim=mujoco (the fitted contact),
+"""How hard a kick hits: one noiseless episode of a kick file as mode=evaluate plays it (the world and
+task its file records: MuJoCo's fitted contact, a walk-in kick's walk and switch),
 the kicking foot's fastest front-face speed in the 4 cycles up to its touch of the ball, the
 ball's top speed in the 3 cycles after, their ratio, and where the ball ends; beside the server's long kick's record (its left
 foot 3.4 m/s, the ball 5.98 m/s: 1.76x, 5.24 m).
@@ -11,35 +12,42 @@ from __future__ import annotations
 import sys
 
 import numpy as np
+from hydra import compose, initialize_config_dir
 
-from nao_lab.behaviours import xml_io
-from nao_lab.config import preset
-from nao_lab.optimisers.evaluator import SerialEvaluator, WorldSpec
-from nao_lab.sim.referee import RefereeSettings
-from nao_lab.sim.simulator import ServerSettings
-from nao_lab.tasks.kick import KickSettings, TouchBy
+from nao_lab.config import register
+from nao_lab.optimisers.evaluator import SerialEvaluator
+from nao_lab.paths import CONF_DIR
+from nao_lab.played import played_world
+
+NOISELESS = ["evaluate.noise_joint=0", "evaluate.noise_command=0", "evaluate.beam_noise_xy=0", "evaluate.beam_noise_angle=0",
+             "task.ball_noise=0"]
 
 
 def hit(path: str) -> dict:
-    behaviour = xml_io.load(path)
-    task = KickSettings(touch_by=TouchBy.kicking_foot)
-    ev = SerialEvaluator(WorldSpec(0, preset("sim", "mujoco"), RefereeSettings(), ServerSettings(), task))
-    env = ev.task.env
+    """One noiseless episode of ``path`` as ``mode=evaluate`` plays it (the file's recorded world and
+    task: its contact settings, a walk-in kick's walk and switch), watched each cycle."""
+    register()  # the config's schemas, as the CLI registers them
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        cfg = compose(config_name="config", overrides=["mode=evaluate", "task=kick", "sim=mujoco", f"behaviour.file={path}",
+                                                          *NOISELESS])
+    cfg, spec, behaviour = played_world(cfg, "evaluate")
+    ev = SerialEvaluator(spec)
+    env, task = ev.task.env, spec.task
     sim = env.sim
     i = sim.box_names.index(task.kicking_foot)
     half = np.asarray(env.robot.body[task.kicking_foot].size) / 2
     toes, balls, touched = [], [], []
-    step = env.step
+    drive = env.drive
 
-    def watched(action):  # the episode's own step, with the front face and the ball recorded
-        out = step(action)
+    def watched(action):  # the episode's own cycle, with the front face and the ball recorded
+        out = drive(action)
         p = sim.last
         toes.append(p.box_pos[i] + p.box_rot[i] @ np.array([half[0], 0.0, 0.0]))
         balls.append(p.ball_pos.copy())
         touched.append(task.kicking_foot in sim.ball_contacts())
         return out
 
-    env.step = watched
+    env.drive = watched
     try:
         out = ev.task.run(behaviour, seed=0)
     finally:
