@@ -1,75 +1,75 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES kick: the best candidate sampled" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.0006265492118355537" task.switch_phase="0.08412417729229385" task.switch_slow="0.5711638830523997" task.switch_pace="0.17023256141360862" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
-    <slot delta="0.06634373434097757">
+<behavior description="nao-lab CMA-ES kick: the best candidate sampled" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.011193047192265288" task.switch_phase="0.22686852097134658" task.switch_slow="0.9854993442308735" task.switch_pace="0.184028940849087" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
+    <slot delta="0.04323529957984095">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-33.410278597166254"/>
-        <move id="3" angle="-5.29827647903263"/>
-        <move id="4" angle="14.08479540184091"/>
-        <move id="5" angle="-0.42520678530849665"/>
-        <move id="6" angle="41.39080607210491"/>
-        <move id="7" angle="62.14933472058046"/>
-        <move id="8" angle="-60.582661169287675"/>
-        <move id="9" angle="-104.97013573228578"/>
-        <move id="10" angle="45.87333722606965"/>
-        <move id="11" angle="26.930251096066467"/>
-        <move id="12" angle="2.9408874662183706"/>
-        <move id="13" angle="-30.299856865063553"/>
-        <move id="14" angle="-89.30065956390482"/>
-        <move id="15" angle="-44.32864565506562"/>
-        <move id="16" angle="76.60788790879937"/>
-        <move id="17" angle="19.128992975098974"/>
-        <move id="18" angle="-8.430017899656562"/>
-        <move id="19" angle="-2.1275002012524595"/>
-        <move id="20" angle="21.189967043192645"/>
-        <move id="21" angle="25.435006229005573"/>
+        <move id="2" angle="-38.73931486723456"/>
+        <move id="3" angle="-10.548724688829317"/>
+        <move id="4" angle="18.17834659510935"/>
+        <move id="5" angle="-24.063938385048957"/>
+        <move id="6" angle="33.80421646238425"/>
+        <move id="7" angle="38.566516677012956"/>
+        <move id="8" angle="-34.72367733547178"/>
+        <move id="9" angle="-109.88872648186477"/>
+        <move id="10" angle="62.58716794585447"/>
+        <move id="11" angle="44.28376645765588"/>
+        <move id="12" angle="9.640293031781262"/>
+        <move id="13" angle="4.239435613726499"/>
+        <move id="14" angle="-80.29637025110429"/>
+        <move id="15" angle="-64.32630744854305"/>
+        <move id="16" angle="29.48450657279044"/>
+        <move id="17" angle="18.35925433379667"/>
+        <move id="18" angle="15.380988901706552"/>
+        <move id="19" angle="30.98114691278395"/>
+        <move id="20" angle="61.26733980803699"/>
+        <move id="21" angle="84.32758133925421"/>
     </slot>
-    <slot delta="0.04120871453493608">
+    <slot delta="0.04000527359877899">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-0.1593490383583145"/>
-        <move id="3" angle="-25.332143721363288"/>
-        <move id="4" angle="-6.9021914532078235"/>
-        <move id="5" angle="12.749471737025324"/>
-        <move id="6" angle="39.349743277341176"/>
-        <move id="7" angle="83.59892236613733"/>
-        <move id="8" angle="-57.22040798026049"/>
-        <move id="9" angle="-35.66881992240403"/>
-        <move id="10" angle="19.230896423196853"/>
-        <move id="11" angle="-36.372595194855435"/>
-        <move id="12" angle="-7.425715915193543"/>
-        <move id="13" angle="9.228618004474919"/>
-        <move id="14" angle="-84.55380869468486"/>
-        <move id="15" angle="-118.77757077225631"/>
-        <move id="16" angle="94.18349543290732"/>
-        <move id="17" angle="55.2937686202393"/>
-        <move id="18" angle="15.67669827119473"/>
-        <move id="19" angle="34.1560515961083"/>
-        <move id="20" angle="81.81267577505778"/>
-        <move id="21" angle="25.530003623023003"/>
+        <move id="2" angle="-8.558624923106734"/>
+        <move id="3" angle="0.8611949037925655"/>
+        <move id="4" angle="26.078679798939255"/>
+        <move id="5" angle="13.159625254693161"/>
+        <move id="6" angle="6.888393088638419"/>
+        <move id="7" angle="97.46638107644743"/>
+        <move id="8" angle="0.9731071049270668"/>
+        <move id="9" angle="-8.280388621089074"/>
+        <move id="10" angle="39.34907027969383"/>
+        <move id="11" angle="29.74510000560329"/>
+        <move id="12" angle="-1.3974163861639113"/>
+        <move id="13" angle="-32.821004041953195"/>
+        <move id="14" angle="-68.11507779047315"/>
+        <move id="15" angle="-119.78872138006979"/>
+        <move id="16" angle="31.380595838166347"/>
+        <move id="17" angle="74.20259512242146"/>
+        <move id="18" angle="23.72328952108073"/>
+        <move id="19" angle="-2.2286123903966804"/>
+        <move id="20" angle="42.887303023677745"/>
+        <move id="21" angle="66.76928304751885"/>
     </slot>
-    <slot delta="0.34649284863536706">
+    <slot delta="0.08234511879713999">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-3.5974338592745028"/>
-        <move id="3" angle="0.7788344619237364"/>
-        <move id="4" angle="19.22239518885644"/>
-        <move id="5" angle="30.166103452554808"/>
-        <move id="6" angle="40.379467410519375"/>
-        <move id="7" angle="40.3363088409124"/>
-        <move id="8" angle="-22.24251275317384"/>
-        <move id="9" angle="-18.447681519264307"/>
-        <move id="10" angle="52.24887799542543"/>
-        <move id="11" angle="2.6190291157540884"/>
-        <move id="12" angle="-5.009197920634868"/>
-        <move id="13" angle="-39.29016781085461"/>
-        <move id="14" angle="-79.31397495720869"/>
-        <move id="15" angle="-100.97117351196934"/>
-        <move id="16" angle="37.23936404791226"/>
-        <move id="17" angle="69.67365257556331"/>
-        <move id="18" angle="96.97326524826502"/>
-        <move id="19" angle="75.94790541499853"/>
-        <move id="20" angle="2.373151215712511"/>
-        <move id="21" angle="18.77673667220242"/>
+        <move id="2" angle="-13.22161484931149"/>
+        <move id="3" angle="-20.54625858360695"/>
+        <move id="4" angle="-24.570957970120656"/>
+        <move id="5" angle="44.11446660333397"/>
+        <move id="6" angle="-15.23690377978746"/>
+        <move id="7" angle="30.75253363792367"/>
+        <move id="8" angle="-28.119984527898644"/>
+        <move id="9" angle="-13.630833876294119"/>
+        <move id="10" angle="74.36484208736466"/>
+        <move id="11" angle="20.602123679892493"/>
+        <move id="12" angle="-5.458646748819195"/>
+        <move id="13" angle="-24.03690151661663"/>
+        <move id="14" angle="-45.67059429334461"/>
+        <move id="15" angle="-81.76305395116688"/>
+        <move id="16" angle="47.68989753414206"/>
+        <move id="17" angle="37.94329990251582"/>
+        <move id="18" angle="117.19420174904437"/>
+        <move id="19" angle="61.83555632146154"/>
+        <move id="20" angle="72.06921389106438"/>
+        <move id="21" angle="50.57978130539535"/>
     </slot>
 </behavior>

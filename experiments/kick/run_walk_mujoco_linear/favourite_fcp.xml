@@ -1,75 +1,75 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.00302543615745215" task.switch_phase="0.19625339565939817" task.switch_slow="0.6577294984816255" task.switch_pace="0.19862377487221342" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
-    <slot delta="0.040290750028372777">
+<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.004374379973618506" task.switch_phase="0.20983352497241153" task.switch_slow="1.132818014156089" task.switch_pace="0.1759961593614554" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
+    <slot delta="0.043992386636548524">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-30.319037122393617"/>
-        <move id="3" angle="-0.052066625507123376"/>
-        <move id="4" angle="22.56968942193646"/>
-        <move id="5" angle="-4.717306653762307"/>
-        <move id="6" angle="37.89640517742182"/>
-        <move id="7" angle="59.141081038314226"/>
-        <move id="8" angle="-71.0203899530278"/>
-        <move id="9" angle="-103.41054541576595"/>
-        <move id="10" angle="52.981479837742796"/>
-        <move id="11" angle="26.954896293018216"/>
-        <move id="12" angle="16.66267915140302"/>
-        <move id="13" angle="-34.68239976428212"/>
-        <move id="14" angle="-81.94196410884288"/>
-        <move id="15" angle="-21.929457138859576"/>
-        <move id="16" angle="84.750333760022"/>
-        <move id="17" angle="24.911359555885795"/>
-        <move id="18" angle="-5.310017249246911"/>
-        <move id="19" angle="-17.879677937094318"/>
-        <move id="20" angle="6.750580113421144"/>
-        <move id="21" angle="13.965086222591857"/>
+        <move id="2" angle="-37.81617509498628"/>
+        <move id="3" angle="-8.631939274817931"/>
+        <move id="4" angle="14.527542622650675"/>
+        <move id="5" angle="-18.574307854932393"/>
+        <move id="6" angle="27.311183414968376"/>
+        <move id="7" angle="38.74649643388007"/>
+        <move id="8" angle="-31.91398108978769"/>
+        <move id="9" angle="-123.3600869482254"/>
+        <move id="10" angle="58.59693851834534"/>
+        <move id="11" angle="44.84963509100898"/>
+        <move id="12" angle="8.463188167600904"/>
+        <move id="13" angle="-2.1715368225963374"/>
+        <move id="14" angle="-78.70716209551934"/>
+        <move id="15" angle="-64.55761080005188"/>
+        <move id="16" angle="34.71873606382428"/>
+        <move id="17" angle="14.642951460255098"/>
+        <move id="18" angle="22.65976207604507"/>
+        <move id="19" angle="48.57031445692359"/>
+        <move id="20" angle="68.32675831252867"/>
+        <move id="21" angle="77.55694891072129"/>
     </slot>
-    <slot delta="0.040056856167351974">
+    <slot delta="0.04155869894343758">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-7.13199132313818"/>
-        <move id="3" angle="-28.104596928409148"/>
-        <move id="4" angle="-11.817926139217384"/>
-        <move id="5" angle="11.825890758584805"/>
-        <move id="6" angle="44.72101752956805"/>
-        <move id="7" angle="84.55306410102818"/>
-        <move id="8" angle="-55.639505518216865"/>
-        <move id="9" angle="-24.511283840263076"/>
-        <move id="10" angle="17.08506755289107"/>
-        <move id="11" angle="-26.008049680619997"/>
-        <move id="12" angle="-6.174145977497396"/>
-        <move id="13" angle="10.731794502893397"/>
-        <move id="14" angle="-71.04410112683458"/>
-        <move id="15" angle="-118.9744782868134"/>
-        <move id="16" angle="93.25538024957956"/>
-        <move id="17" angle="57.00792330843547"/>
-        <move id="18" angle="2.527500075951174"/>
-        <move id="19" angle="37.11620107502264"/>
-        <move id="20" angle="76.66169972641025"/>
-        <move id="21" angle="30.437026293124532"/>
+        <move id="2" angle="-5.740230269500387"/>
+        <move id="3" angle="-0.014620520328683995"/>
+        <move id="4" angle="18.505592083732438"/>
+        <move id="5" angle="11.973894395581482"/>
+        <move id="6" angle="6.350466734705333"/>
+        <move id="7" angle="93.18672034409735"/>
+        <move id="8" angle="0.6522909753464887"/>
+        <move id="9" angle="-7.600406004932552"/>
+        <move id="10" angle="55.441221568621415"/>
+        <move id="11" angle="28.36806030409018"/>
+        <move id="12" angle="-5.891568122297343"/>
+        <move id="13" angle="-31.902769458514562"/>
+        <move id="14" angle="-93.45870411624011"/>
+        <move id="15" angle="-113.66683985274058"/>
+        <move id="16" angle="34.80806753439602"/>
+        <move id="17" angle="68.51790238089109"/>
+        <move id="18" angle="16.515591441054696"/>
+        <move id="19" angle="-4.336647332993385"/>
+        <move id="20" angle="47.101040170942554"/>
+        <move id="21" angle="63.149096379086515"/>
     </slot>
-    <slot delta="0.34225274187799765">
+    <slot delta="0.053454875340051965">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-1.7377021462128184"/>
-        <move id="3" angle="-0.11826861868273397"/>
-        <move id="4" angle="10.65134023226863"/>
-        <move id="5" angle="38.17522424679487"/>
-        <move id="6" angle="19.999661914330012"/>
-        <move id="7" angle="33.62896896434769"/>
-        <move id="8" angle="-22.224544909019464"/>
-        <move id="9" angle="-16.637345360865268"/>
-        <move id="10" angle="57.08418896232373"/>
-        <move id="11" angle="15.34277479049647"/>
-        <move id="12" angle="-7.981040264812041"/>
-        <move id="13" angle="-43.537663741723954"/>
-        <move id="14" angle="-74.0455709061425"/>
-        <move id="15" angle="-114.7890621112396"/>
-        <move id="16" angle="24.717627140352736"/>
-        <move id="17" angle="89.02056408297966"/>
-        <move id="18" angle="92.59457363416584"/>
-        <move id="19" angle="79.68589916661182"/>
-        <move id="20" angle="2.75288764243777"/>
-        <move id="21" angle="19.228785166713255"/>
+        <move id="2" angle="-18.93721327080387"/>
+        <move id="3" angle="-21.752454632040415"/>
+        <move id="4" angle="-9.129495491875273"/>
+        <move id="5" angle="41.797712798919854"/>
+        <move id="6" angle="-2.575456798600154"/>
+        <move id="7" angle="33.71484128134543"/>
+        <move id="8" angle="-25.98069193882487"/>
+        <move id="9" angle="-22.622351538085006"/>
+        <move id="10" angle="66.03563958769664"/>
+        <move id="11" angle="23.503381114498907"/>
+        <move id="12" angle="-0.4811874622652077"/>
+        <move id="13" angle="-14.095465453803172"/>
+        <move id="14" angle="-37.025234549392536"/>
+        <move id="15" angle="-86.21839252014212"/>
+        <move id="16" angle="46.61350821327214"/>
+        <move id="17" angle="46.25423022049246"/>
+        <move id="18" angle="101.31570870197652"/>
+        <move id="19" angle="56.79827479217806"/>
+        <move id="20" angle="68.20967329152077"/>
+        <move id="21" angle="50.44621564612082"/>
     </slot>
 </behavior>

@@ -1,0 +1,3 @@
+- resume=experiments/kick/run_walk_mujoco_linear
+- optimiser.max_wall_time=7800
+- optimiser.workers=1
