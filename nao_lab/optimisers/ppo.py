@@ -457,10 +457,11 @@ class PpoRun:
 class LeanCollector:
     """The one-process collector (``optimiser.workers=1``): TorchRL's ``Collector`` on a
     ``NaoTorchEnv`` gives the same batches, key for key and number for number (tests/optimisers/
-    test_ppo_speed.py), but builds and copies TensorDicts at every step, about 1 ms a step of 16
-    worlds (a sixth of a batch's collection); this one fills plain arrays and builds one
-    TensorDict a batch (``NaoTorchEnv.collect``). Several workers keep TorchRL's
-    ``MultiSyncCollector``. Its construction resets the worlds, as TorchRL's does."""
+    test_ppo_speed.py), but builds and copies TensorDicts at every step (about 1 ms a step of 16
+    worlds by profile); this one fills plain arrays and builds one TensorDict a batch
+    (``NaoTorchEnv.collect``): make bench measured it 18% faster with the other core busy, 2% on
+    a quiet machine. Several workers keep TorchRL's ``MultiSyncCollector``. Its construction
+    resets the worlds, as TorchRL's does."""
 
     def __init__(self, make_env, sampler: SamplingPolicy, frames_per_batch: int) -> None:
         self.env, self.sampler = make_env(), sampler
