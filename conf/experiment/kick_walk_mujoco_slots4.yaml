@@ -6,7 +6,7 @@ defaults:
   - kick_walk_mujoco_linear  # everything as the second stage, except:
   - _self_
 behaviour:
-  init_file: experiments/kick/walk_in_stage2_30min.xml  # stage 2's result after its first 30 minutes (the run went on with resume=)
+  init_file: experiments/kick/walk_in_mujoco_stage2_30min.xml  # stage 2's result after its first 30 minutes (the run went on with resume=)
   slots: 4                # its 3 plus a copy of its last
 reward:
   linear_weight: 0.2      # fitness per metre of dx - |dy| on top of eq. 6.3 (a fall's 0.5 = 2.5 m)

@@ -207,12 +207,19 @@ def test_a_run_on_the_server_killed_outright_leaves_no_server_behind(tmp_path):
                              "evaluate.trials=200", "evaluate.workers=2"], cwd=ROOT, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     try:
+        def living(p) -> bool:  # a server that ended as it was listed (one that failed to start, restarted) is not one
+            try:
+                return p.is_running() and p.status() not in (psutil.STATUS_ZOMBIE, psutil.STATUS_DEAD)
+            except psutil.Error:
+                return False
+
         deadline = time.time() + 120
         servers = []
         while time.time() < deadline and len(servers) < 2:
             time.sleep(0.2)
             try:
-                servers = [p for p in psutil.Process(proc.pid).children(recursive=True) if "rcssserver3d" in p.name()]
+                servers = [p for p in psutil.Process(proc.pid).children(recursive=True)
+                           if "rcssserver3d" in p.name() and living(p)]
             except psutil.Error:
                 servers = []
         assert len(servers) == 2, "two servers, one a worker"
