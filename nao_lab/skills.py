@@ -26,6 +26,7 @@ from nao_lab.optimisers.evaluator import EvalJob, WorldSpec
 from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
 from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream, send_blueprint
 from nao_lab.records import write_json
+from nao_lab.stats import finite_mean
 from nao_lab.played import played_world
 from nao_lab.worlds import build_parts, evaluator_workers, make_evaluator, play_trials, world_spec, worker_count
 from nao_lab.replay import check_own_run, command_line, recorded_settings, restore_run_config
@@ -203,13 +204,6 @@ def judge(cfg: DictConfig) -> Judged:
     return Judged(cfg, spec, spec.robot_type, recorded, outs, summarise_trials(spec.task, outs).figures)
 
 
-def _finite_mean(values) -> float | None:
-    """The mean of the finite values; None where there are none (the league server's kicks: no
-    contacts reported, so no fitness), rather than numpy's warning and a NaN."""
-    finite = [v for v in values if np.isfinite(v)]
-    return float(np.mean(finite)) if finite else None
-
-
 def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
     j = judge(cfg)
     cfg, spec, outs, figures = j.cfg, j.spec, j.outs, j.figures
@@ -217,7 +211,7 @@ def evaluate_skill(cfg: DictConfig, out_dir: Path) -> float:
     played = {k: to_attribute(OmegaConf.select(cfg, k)) for k in (b.PLAYED_WITH + tuple(recorded_settings(cfg)))}
     source = str(b.source)
     result = {"behaviour": source, "robot_type": j.robot_type, **figures,
-              "fitness_mean": _finite_mean([o.fitness for o in outs]),
+              "fitness_mean": finite_mean([o.fitness for o in outs]),
               "played_with": played, "task": asdict(spec.task), "reward": asdict(spec.reward),
               "referee": asdict(spec.referee), "server": asdict(spec.server)}
     write_json(out_dir / "evaluation.json", result)

@@ -17,3 +17,10 @@ def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float,
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
     return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def finite_mean(values) -> float | None:
+    """The mean of the finite values; None where there are none (the league server's kick trials
+    have no fitness: it reports no contacts), rather than numpy's warning and a NaN."""
+    finite = [float(v) for v in values if math.isfinite(v)]
+    return sum(finite) / len(finite) if finite else None

@@ -14,6 +14,7 @@ from nao_lab.behaviours.neural import ActionMode
 from nao_lab.config import settings
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import summarise_trials
+from nao_lab.stats import finite_mean
 from nao_lab.optimisers.imitation import load_teachers, references
 from nao_lab.optimisers.ppo import PpoRun, PpoSettings
 from nao_lab.records import write_json
@@ -64,7 +65,7 @@ def train_policy(cfg: DictConfig, out_dir: Path) -> float:
         finally:
             evaluator.close()
         record = summarise_trials(spec.task, outs).figures
-        record["result_fitness_mean"] = float(np.nanmean([x.fitness for x in outs]))
+        record["result_fitness_mean"] = finite_mean([x.fitness for x in outs])
         log.info("result (policy.pt): %s", tasks.describe(spec.task, record))
     record.update(result="policy.pt", total_iterations=run.iteration, frames=run.frames, wall_time=run.wall,
                   imitation_frames=run.imitation_frames,

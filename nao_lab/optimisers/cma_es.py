@@ -39,6 +39,7 @@ from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import Bar, EvalJob, Evaluator
 from nao_lab.plain_files import read_json
+from nao_lab.stats import finite_mean
 from nao_lab.plots import plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
@@ -449,10 +450,14 @@ def summarise_trials(task_settings, outs: list, state: _State | None = None, sto
         best_generation=state.best_generation if state else None,
         total_generations=state.generation if state else 0,
         evaluations=state.evaluations if state else n,
-        best_fitness=state.best_fitness if state else float(np.nanmean([o.fitness for o in outs])) if n else float("nan"),
+        best_fitness=state.best_fitness if state else _or_nan(finite_mean([o.fitness for o in outs])),
         wall_time=state.wall_time if state else 0.0,
         stop=stop,
     )
+
+
+def _or_nan(value: float | None) -> float:
+    return float("nan") if value is None else value
 
 
 def _progress(s: CmaSettings, start: _State):
