@@ -1,75 +1,75 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.004374379973618506" task.switch_phase="0.20983352497241153" task.switch_slow="1.132818014156089" task.switch_pace="0.1759961593614554" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
-    <slot delta="0.043992386636548524">
+<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="mujoco" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.03455838689734297" task.switch_phase="0.2539256804734602" task.switch_slow="1.1999989080316502" task.switch_pace="0.1807145768079573" sim.ball_robot_erp="0.0678" sim.ball_robot_cfm="0.00459" sim.ball_robot_slip="0.0282" sim.ball_robot_bounce="0.846" sim.ground_robot_erp="0.4" sim.ground_robot_cfm="0.0001" sim.ground_robot_slip="0.005" behaviour.profile="linear">
+    <slot delta="0.04430575049936683">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-37.81617509498628"/>
-        <move id="3" angle="-8.631939274817931"/>
-        <move id="4" angle="14.527542622650675"/>
-        <move id="5" angle="-18.574307854932393"/>
-        <move id="6" angle="27.311183414968376"/>
-        <move id="7" angle="38.74649643388007"/>
-        <move id="8" angle="-31.91398108978769"/>
-        <move id="9" angle="-123.3600869482254"/>
-        <move id="10" angle="58.59693851834534"/>
-        <move id="11" angle="44.84963509100898"/>
-        <move id="12" angle="8.463188167600904"/>
-        <move id="13" angle="-2.1715368225963374"/>
-        <move id="14" angle="-78.70716209551934"/>
-        <move id="15" angle="-64.55761080005188"/>
-        <move id="16" angle="34.71873606382428"/>
-        <move id="17" angle="14.642951460255098"/>
-        <move id="18" angle="22.65976207604507"/>
-        <move id="19" angle="48.57031445692359"/>
-        <move id="20" angle="68.32675831252867"/>
-        <move id="21" angle="77.55694891072129"/>
+        <move id="2" angle="-35.11730104636612"/>
+        <move id="3" angle="-8.316034724909905"/>
+        <move id="4" angle="13.407338579430451"/>
+        <move id="5" angle="-19.847138656982622"/>
+        <move id="6" angle="31.076526736662665"/>
+        <move id="7" angle="39.181521087359755"/>
+        <move id="8" angle="-48.746794014366756"/>
+        <move id="9" angle="-129.9351862623367"/>
+        <move id="10" angle="64.40376066059763"/>
+        <move id="11" angle="46.198013452152466"/>
+        <move id="12" angle="6.378826136080278"/>
+        <move id="13" angle="7.997675127713698"/>
+        <move id="14" angle="-83.4039290921174"/>
+        <move id="15" angle="-43.71362289910245"/>
+        <move id="16" angle="35.87809238958063"/>
+        <move id="17" angle="11.181508241997804"/>
+        <move id="18" angle="18.86717322852256"/>
+        <move id="19" angle="46.1804926482126"/>
+        <move id="20" angle="52.56922764505518"/>
+        <move id="21" angle="85.57280043906835"/>
     </slot>
-    <slot delta="0.04155869894343758">
+    <slot delta="0.04056195358942284">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-5.740230269500387"/>
-        <move id="3" angle="-0.014620520328683995"/>
-        <move id="4" angle="18.505592083732438"/>
-        <move id="5" angle="11.973894395581482"/>
-        <move id="6" angle="6.350466734705333"/>
-        <move id="7" angle="93.18672034409735"/>
-        <move id="8" angle="0.6522909753464887"/>
-        <move id="9" angle="-7.600406004932552"/>
-        <move id="10" angle="55.441221568621415"/>
-        <move id="11" angle="28.36806030409018"/>
-        <move id="12" angle="-5.891568122297343"/>
-        <move id="13" angle="-31.902769458514562"/>
-        <move id="14" angle="-93.45870411624011"/>
-        <move id="15" angle="-113.66683985274058"/>
-        <move id="16" angle="34.80806753439602"/>
-        <move id="17" angle="68.51790238089109"/>
-        <move id="18" angle="16.515591441054696"/>
-        <move id="19" angle="-4.336647332993385"/>
-        <move id="20" angle="47.101040170942554"/>
-        <move id="21" angle="63.149096379086515"/>
+        <move id="2" angle="-0.9480228846441179"/>
+        <move id="3" angle="-5.196057110002265"/>
+        <move id="4" angle="11.057358197241264"/>
+        <move id="5" angle="0.2747151896079103"/>
+        <move id="6" angle="7.612373035335713"/>
+        <move id="7" angle="96.6206175749281"/>
+        <move id="8" angle="-4.257417045805099"/>
+        <move id="9" angle="-13.910327162247427"/>
+        <move id="10" angle="45.12218558756929"/>
+        <move id="11" angle="30.234411430375914"/>
+        <move id="12" angle="5.376762045286462"/>
+        <move id="13" angle="-25.980572477471036"/>
+        <move id="14" angle="-76.99433247468961"/>
+        <move id="15" angle="-102.09184218144513"/>
+        <move id="16" angle="47.2126311486831"/>
+        <move id="17" angle="54.83004358910564"/>
+        <move id="18" angle="19.797541694207787"/>
+        <move id="19" angle="-4.697274436602717"/>
+        <move id="20" angle="48.724594202104385"/>
+        <move id="21" angle="63.79755620264616"/>
     </slot>
-    <slot delta="0.053454875340051965">
+    <slot delta="0.040292242571944144">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-18.93721327080387"/>
-        <move id="3" angle="-21.752454632040415"/>
-        <move id="4" angle="-9.129495491875273"/>
-        <move id="5" angle="41.797712798919854"/>
-        <move id="6" angle="-2.575456798600154"/>
-        <move id="7" angle="33.71484128134543"/>
-        <move id="8" angle="-25.98069193882487"/>
-        <move id="9" angle="-22.622351538085006"/>
-        <move id="10" angle="66.03563958769664"/>
-        <move id="11" angle="23.503381114498907"/>
-        <move id="12" angle="-0.4811874622652077"/>
-        <move id="13" angle="-14.095465453803172"/>
-        <move id="14" angle="-37.025234549392536"/>
-        <move id="15" angle="-86.21839252014212"/>
-        <move id="16" angle="46.61350821327214"/>
-        <move id="17" angle="46.25423022049246"/>
-        <move id="18" angle="101.31570870197652"/>
-        <move id="19" angle="56.79827479217806"/>
-        <move id="20" angle="68.20967329152077"/>
-        <move id="21" angle="50.44621564612082"/>
+        <move id="2" angle="-21.99356519948288"/>
+        <move id="3" angle="-21.34313253253554"/>
+        <move id="4" angle="17.084668576090813"/>
+        <move id="5" angle="32.299937413515416"/>
+        <move id="6" angle="-17.077887237370813"/>
+        <move id="7" angle="47.31509690706133"/>
+        <move id="8" angle="-31.645044903302654"/>
+        <move id="9" angle="-31.931680894930928"/>
+        <move id="10" angle="68.91850671266317"/>
+        <move id="11" angle="21.185073476961307"/>
+        <move id="12" angle="-1.6617001914838383"/>
+        <move id="13" angle="-11.664189878336236"/>
+        <move id="14" angle="-29.974684478695167"/>
+        <move id="15" angle="-91.76945162805698"/>
+        <move id="16" angle="48.00318035793846"/>
+        <move id="17" angle="35.88855248723038"/>
+        <move id="18" angle="92.37477228156716"/>
+        <move id="19" angle="63.06532345351454"/>
+        <move id="20" angle="82.4178510875022"/>
+        <move id="21" angle="42.50524502439336"/>
     </slot>
 </behavior>

@@ -1,0 +1,3 @@
+- resume=experiments/kick/run_walk_mujoco_linear
+- optimiser.max_wall_time=9300
+- optimiser.workers=0
