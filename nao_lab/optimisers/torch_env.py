@@ -120,13 +120,11 @@ class NaoTorchEnv(EnvBase):
         scalars, next_scalars = np.empty((steps, n, k), np.float32), np.empty((steps, n, k), np.float32)
         rewards, term, trunc = (np.empty((steps, n, 1), np.float32), np.empty((steps, n, 1), bool),
                                 np.empty((steps, n, 1), bool))
-        actions = None
+        actions = torch.empty((steps,) + tuple(self.action_spec.shape), dtype=self.action_spec.dtype)
         for t in range(steps):
             obs[t], scalars[t] = self._obs, self._scalars
             with torch.no_grad():
                 a = sample(torch.from_numpy(obs[t]))
-            if actions is None:
-                actions = torch.empty((steps,) + tuple(a.shape), dtype=a.dtype)
             actions[t] = a
             rewards[t], term[t], trunc[t] = self._step_worlds(a.numpy())
             next_obs[t], next_scalars[t] = self._obs, self._scalars
