@@ -18,7 +18,7 @@ than its count are refused.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -46,7 +46,8 @@ def _carried(init: SlotBehaviour, slots: int, start: dict[str, float] | None, de
         src = init.slots[k] if k < len(init.slots) else Slot(delta, {})
         carried = {**carried, **src.targets}
         out.append(Slot(src.delta, dict(carried) if fill or k >= len(init.slots) else dict(src.targets)))
-    return SlotBehaviour(tuple(out), name=init.name, description=init.description)
+    # the rest kept: what the file records (a walk-in kick's switch, the gains) is the search's start too
+    return replace(init, slots=tuple(out))
 
 
 class SlotEncoding:

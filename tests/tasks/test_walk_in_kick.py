@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from nao_lab import tasks
+from nao_lab.behaviours import xml_io
 from nao_lab.behaviours.slots import Slot, SlotBehaviour
 from nao_lab.config import preset
 from nao_lab.optimisers.encoding import SlotEncoding
@@ -65,3 +66,16 @@ def test_what_a_walk_in_cannot_play_is_one_line():
         KickSettings(approach_distance=(2.0, 1.0))
     assert KickSettings(approach="walk", approach_gait=GAIT).draws  # the ball's distance is drawn per trial
     assert not KickSettings(approach="walk", approach_gait=GAIT).noiseless().draws
+
+
+def test_a_search_from_a_walk_in_kick_file_starts_from_its_recorded_switch():
+    # the file records its switch as task.switch_*; a search seeded by it (behaviour.init_file) must
+    # start there, not at the middle of behaviour.switch's box (it did: the padded init lost them)
+    robot = robot_of(0)
+    text = ('<behavior name="k" type="SlotBehavior" task.switch_distance="0.02" task.switch_phase="0.75">'
+            '<slot delta="0.1"><move id="rleg3" angle="20"/></slot></behavior>')
+    init = xml_io.loads(text, robot)
+    start = {j: 0.0 for j in robot.joint_names}
+    enc = SlotEncoding(robot, 2, init=init, search_all=True, start=start,
+                       switch={"distance": (0.0, 0.4), "phase": (0.0, 1.0)})
+    assert enc.decode(enc.initial()).switch == pytest.approx({"distance": 0.02, "phase": 0.75})
