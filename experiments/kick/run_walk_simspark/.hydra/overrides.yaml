@@ -1,0 +1,1 @@
+- experiment=kick_walk_simspark
