@@ -21,7 +21,7 @@ evaluate:
   trials: 25              # the summary's: the judgement's 25 ball places
   workers: 1              # a server's trials one after another, as judged
   noise_joint: 0.0        # as the search's
-  noise_command: 0.0
+  noise_command: 0.0      # rad/s: likewise
 task:
   fall_penalty: 11.0      # eq. 6.2's step from 5 m to 6 m (36 - 25): a fall is never worth a metre
   foul_penalty: 11.0      # a foul likewise (eq. 6.3 units were 1.0)
