@@ -1,75 +1,75 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="simspark" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.02867764087338386" task.switch_phase="0.2310510021617342" task.switch_slow="1.113519444984806" task.switch_pace="0.17510854742350407" behaviour.profile="linear">
-    <slot delta="0.042558056274797466">
+<behavior description="nao-lab CMA-ES kick: pycma's mean" auto_head="0" robot.type_id="0" task.name="kick" sim.engine="simspark" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.024471468696049003" task.switch_phase="0.23807742243334842" task.switch_slow="1.126079569686291" task.switch_pace="0.16052038192689114" behaviour.profile="linear">
+    <slot delta="0.0441390412779969">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-32.57644180230561"/>
-        <move id="3" angle="-2.2762913279289805"/>
-        <move id="4" angle="18.03624918047575"/>
-        <move id="5" angle="-15.006044059457523"/>
-        <move id="6" angle="24.661406780566942"/>
-        <move id="7" angle="36.618325336686844"/>
-        <move id="8" angle="-31.365316285516386"/>
-        <move id="9" angle="-127.14303134170183"/>
-        <move id="10" angle="59.599528491871354"/>
-        <move id="11" angle="46.90558703915235"/>
-        <move id="12" angle="9.240294417335114"/>
-        <move id="13" angle="8.190815583351029"/>
-        <move id="14" angle="-86.04607788029821"/>
-        <move id="15" angle="-40.34878339336772"/>
-        <move id="16" angle="43.86722739883293"/>
-        <move id="17" angle="10.518659253421319"/>
-        <move id="18" angle="29.22757665159655"/>
-        <move id="19" angle="36.68751208931464"/>
-        <move id="20" angle="59.084167030694076"/>
-        <move id="21" angle="87.75711403332818"/>
+        <move id="2" angle="-31.135878538249457"/>
+        <move id="3" angle="-1.646506402142876"/>
+        <move id="4" angle="19.601453023934326"/>
+        <move id="5" angle="-14.830783470462997"/>
+        <move id="6" angle="26.43154706955012"/>
+        <move id="7" angle="36.31805300587559"/>
+        <move id="8" angle="-36.31720367031997"/>
+        <move id="9" angle="-125.66512060677502"/>
+        <move id="10" angle="57.92686137802174"/>
+        <move id="11" angle="47.200748586830834"/>
+        <move id="12" angle="9.95682547202523"/>
+        <move id="13" angle="7.824520729177408"/>
+        <move id="14" angle="-84.92919026988469"/>
+        <move id="15" angle="-39.60538999882096"/>
+        <move id="16" angle="42.108190382430244"/>
+        <move id="17" angle="8.264650745207483"/>
+        <move id="18" angle="32.36346545702963"/>
+        <move id="19" angle="36.988762365432656"/>
+        <move id="20" angle="57.51740976010179"/>
+        <move id="21" angle="86.54586454558492"/>
     </slot>
-    <slot delta="0.040000000038368885">
+    <slot delta="0.04027870702734871">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-1.5156281351843148"/>
-        <move id="3" angle="0.9802725214502814"/>
-        <move id="4" angle="13.791201655956428"/>
-        <move id="5" angle="4.948804633282904"/>
-        <move id="6" angle="5.841340783481382"/>
-        <move id="7" angle="96.88713232701491"/>
-        <move id="8" angle="-2.755374590647655"/>
-        <move id="9" angle="0.16026645930548966"/>
-        <move id="10" angle="41.02894925231786"/>
-        <move id="11" angle="37.308139076860876"/>
-        <move id="12" angle="1.834457520627872"/>
-        <move id="13" angle="-28.45893316682507"/>
-        <move id="14" angle="-89.17010019147179"/>
-        <move id="15" angle="-95.86000930788407"/>
-        <move id="16" angle="30.963263844421785"/>
-        <move id="17" angle="61.87520384208941"/>
-        <move id="18" angle="27.918707975769898"/>
-        <move id="19" angle="-7.15308136400629"/>
-        <move id="20" angle="40.60560158250273"/>
-        <move id="21" angle="70.5225678126898"/>
+        <move id="2" angle="-1.0385187863251701"/>
+        <move id="3" angle="0.9970905961007261"/>
+        <move id="4" angle="13.360722421849708"/>
+        <move id="5" angle="7.668272069829676"/>
+        <move id="6" angle="6.11043345343619"/>
+        <move id="7" angle="96.04414543304259"/>
+        <move id="8" angle="-3.476924799410341"/>
+        <move id="9" angle="0.09355284192147195"/>
+        <move id="10" angle="43.675036033455505"/>
+        <move id="11" angle="35.36125731289488"/>
+        <move id="12" angle="4.0048708062215965"/>
+        <move id="13" angle="-28.85371977891939"/>
+        <move id="14" angle="-92.21296569517042"/>
+        <move id="15" angle="-97.75253044227631"/>
+        <move id="16" angle="28.932515478035423"/>
+        <move id="17" angle="61.82105120101296"/>
+        <move id="18" angle="30.59979803384244"/>
+        <move id="19" angle="-7.589473811046076"/>
+        <move id="20" angle="41.55914735171328"/>
+        <move id="21" angle="73.03169363419133"/>
     </slot>
-    <slot delta="0.046212498385968595">
+    <slot delta="0.05648608937828555">
         <move id="0" angle="0.0"/>
         <move id="1" angle="0.0"/>
-        <move id="2" angle="-12.197957515865227"/>
-        <move id="3" angle="-27.729921525027954"/>
-        <move id="4" angle="18.945470249339387"/>
-        <move id="5" angle="36.809770383951985"/>
-        <move id="6" angle="-11.86818367351114"/>
-        <move id="7" angle="42.40975217893017"/>
-        <move id="8" angle="-23.526175681075223"/>
-        <move id="9" angle="-35.66975480827917"/>
-        <move id="10" angle="73.54058918503564"/>
-        <move id="11" angle="19.38288334217016"/>
-        <move id="12" angle="3.0336193583213813"/>
-        <move id="13" angle="-11.27906443258702"/>
-        <move id="14" angle="-33.357755812488115"/>
-        <move id="15" angle="-102.98661614063793"/>
-        <move id="16" angle="51.6464234784452"/>
-        <move id="17" angle="52.74304816037432"/>
-        <move id="18" angle="101.48713968879896"/>
-        <move id="19" angle="71.85583123977877"/>
-        <move id="20" angle="79.3827596294694"/>
-        <move id="21" angle="43.219946931547184"/>
+        <move id="2" angle="-15.60591283268537"/>
+        <move id="3" angle="-24.897449510520424"/>
+        <move id="4" angle="19.382916138895368"/>
+        <move id="5" angle="33.41859397040693"/>
+        <move id="6" angle="-12.570271324864294"/>
+        <move id="7" angle="40.71061890442709"/>
+        <move id="8" angle="-22.583880967028463"/>
+        <move id="9" angle="-32.694938210467875"/>
+        <move id="10" angle="73.71847416707578"/>
+        <move id="11" angle="14.698130449969554"/>
+        <move id="12" angle="6.031665975938893"/>
+        <move id="13" angle="-11.525313498626005"/>
+        <move id="14" angle="-35.508473997501774"/>
+        <move id="15" angle="-102.54662756694256"/>
+        <move id="16" angle="52.300921406731696"/>
+        <move id="17" angle="49.97300442121465"/>
+        <move id="18" angle="102.39239166033343"/>
+        <move id="19" angle="72.53279283260966"/>
+        <move id="20" angle="78.82811668950468"/>
+        <move id="21" angle="44.36765032189803"/>
     </slot>
 </behavior>

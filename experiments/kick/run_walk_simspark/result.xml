@@ -1,75 +1,75 @@
 <?xml version="1.0" encoding="utf-8"?>
-<behavior name="result" type="SlotBehavior" robot.type_id="0" task.name="kick" sim.engine="simspark" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.027381845122367802" task.switch_phase="0.23328083941134287" task.switch_slow="1.081463122820629" task.switch_pace="0.14482499826556616" behaviour.profile="linear">
-    <slot delta="0.04002910911417606">
+<behavior name="result" type="SlotBehavior" robot.type_id="0" task.name="kick" sim.engine="simspark" task.stance="bent_knees" task.after_move="direct" task.kicking_foot="rfoot" task.ball_offset="[0.168, -0.053]" task.settle_time="0.5" task.touch_by="kicking_foot" task.approach="walk" task.approach_gait="experiments/walk/best_gait.xml" task.approach_distance="[1.0, 2.0]" task.switch_distance="0.024471468696049003" task.switch_phase="0.23807742243334842" task.switch_slow="1.126079569686291" task.switch_pace="0.16052038192689114" behaviour.profile="linear">
+    <slot delta="0.0441390412779969">
         <move id="head1" angle="0.0"/>
         <move id="head2" angle="0.0"/>
-        <move id="lleg1" angle="-32.557582138062266"/>
-        <move id="rleg1" angle="-2.3240506097787588"/>
-        <move id="lleg2" angle="19.637536681305924"/>
-        <move id="rleg2" angle="15.622307963038416"/>
-        <move id="lleg3" angle="22.30756837887813"/>
-        <move id="rleg3" angle="36.38497302559433"/>
-        <move id="lleg4" angle="-30.471469472245964"/>
-        <move id="rleg4" angle="-127.80470902744585"/>
-        <move id="lleg5" angle="57.0155896361347"/>
-        <move id="rleg5" angle="46.007927618691916"/>
-        <move id="lleg6" angle="10.755487151474604"/>
-        <move id="rleg6" angle="-8.692506100782904"/>
-        <move id="larm1" angle="-86.76646205053675"/>
-        <move id="rarm1" angle="-40.67710492427976"/>
-        <move id="larm2" angle="46.0310261806106"/>
-        <move id="rarm2" angle="-10.426379519124481"/>
-        <move id="larm3" angle="-29.086064656644993"/>
-        <move id="rarm3" angle="41.03971022431422"/>
-        <move id="larm4" angle="-60.34828169483952"/>
-        <move id="rarm4" angle="87.57395274081401"/>
+        <move id="lleg1" angle="-31.135878538249457"/>
+        <move id="rleg1" angle="-1.646506402142876"/>
+        <move id="lleg2" angle="19.601453023934326"/>
+        <move id="rleg2" angle="14.830783470462997"/>
+        <move id="lleg3" angle="26.43154706955012"/>
+        <move id="rleg3" angle="36.31805300587559"/>
+        <move id="lleg4" angle="-36.31720367031997"/>
+        <move id="rleg4" angle="-125.66512060677502"/>
+        <move id="lleg5" angle="57.92686137802174"/>
+        <move id="rleg5" angle="47.200748586830834"/>
+        <move id="lleg6" angle="9.95682547202523"/>
+        <move id="rleg6" angle="-7.824520729177408"/>
+        <move id="larm1" angle="-84.92919026988469"/>
+        <move id="rarm1" angle="-39.60538999882096"/>
+        <move id="larm2" angle="42.108190382430244"/>
+        <move id="rarm2" angle="-8.264650745207483"/>
+        <move id="larm3" angle="-32.36346545702963"/>
+        <move id="rarm3" angle="36.988762365432656"/>
+        <move id="larm4" angle="-57.51740976010179"/>
+        <move id="rarm4" angle="86.54586454558492"/>
     </slot>
-    <slot delta="0.040001363966859084">
+    <slot delta="0.04027870702734871">
         <move id="head1" angle="0.0"/>
         <move id="head2" angle="0.0"/>
-        <move id="lleg1" angle="0.015552059342560653"/>
-        <move id="rleg1" angle="0.5277685835233115"/>
-        <move id="lleg2" angle="15.232979782621435"/>
-        <move id="rleg2" angle="-4.736612530645409"/>
-        <move id="lleg3" angle="5.576666357189623"/>
-        <move id="rleg3" angle="96.22960220912961"/>
-        <move id="lleg4" angle="-2.4548864324687543"/>
-        <move id="rleg4" angle="0.8889655007644492"/>
-        <move id="lleg5" angle="41.13388422829615"/>
-        <move id="rleg5" angle="36.77957016626647"/>
-        <move id="lleg6" angle="1.081358751472301"/>
-        <move id="rleg6" angle="29.817641704237175"/>
-        <move id="larm1" angle="-92.0297462607916"/>
-        <move id="rarm1" angle="-95.02906678505875"/>
-        <move id="larm2" angle="29.55661172869342"/>
-        <move id="rarm2" angle="-60.27650046960961"/>
-        <move id="larm3" angle="-26.25093018714061"/>
-        <move id="rarm3" angle="-5.111232832565236"/>
-        <move id="larm4" angle="-40.23515481183689"/>
-        <move id="rarm4" angle="73.17944714036875"/>
+        <move id="lleg1" angle="-1.0385187863251701"/>
+        <move id="rleg1" angle="0.9970905961007261"/>
+        <move id="lleg2" angle="13.360722421849708"/>
+        <move id="rleg2" angle="-7.668272069829676"/>
+        <move id="lleg3" angle="6.11043345343619"/>
+        <move id="rleg3" angle="96.04414543304259"/>
+        <move id="lleg4" angle="-3.476924799410341"/>
+        <move id="rleg4" angle="0.09355284192147195"/>
+        <move id="lleg5" angle="43.675036033455505"/>
+        <move id="rleg5" angle="35.36125731289488"/>
+        <move id="lleg6" angle="4.0048708062215965"/>
+        <move id="rleg6" angle="28.85371977891939"/>
+        <move id="larm1" angle="-92.21296569517042"/>
+        <move id="rarm1" angle="-97.75253044227631"/>
+        <move id="larm2" angle="28.932515478035423"/>
+        <move id="rarm2" angle="-61.82105120101296"/>
+        <move id="larm3" angle="-30.59979803384244"/>
+        <move id="rarm3" angle="-7.589473811046076"/>
+        <move id="larm4" angle="-41.55914735171328"/>
+        <move id="rarm4" angle="73.03169363419133"/>
     </slot>
-    <slot delta="0.045319230269637044">
+    <slot delta="0.05648608937828555">
         <move id="head1" angle="0.0"/>
         <move id="head2" angle="0.0"/>
-        <move id="lleg1" angle="-14.394071923483445"/>
-        <move id="rleg1" angle="-27.272371619739786"/>
-        <move id="lleg2" angle="16.00677347673112"/>
-        <move id="rleg2" angle="-36.23816181977746"/>
-        <move id="lleg3" angle="-10.342572347985525"/>
-        <move id="rleg3" angle="42.49794452375789"/>
-        <move id="lleg4" angle="-24.48780632166615"/>
-        <move id="rleg4" angle="-36.088029282681816"/>
-        <move id="lleg5" angle="73.38431538996748"/>
-        <move id="rleg5" angle="18.397371106910988"/>
-        <move id="lleg6" angle="4.310909010298779"/>
-        <move id="rleg6" angle="11.690071973708527"/>
-        <move id="larm1" angle="-31.052876188994965"/>
-        <move id="rarm1" angle="-101.07200150809587"/>
-        <move id="larm2" angle="51.460473688289404"/>
-        <move id="rarm2" angle="-52.927960018646196"/>
-        <move id="larm3" angle="-102.90056035970267"/>
-        <move id="rarm3" angle="71.53638729462631"/>
-        <move id="larm4" angle="-79.64572767840495"/>
-        <move id="rarm4" angle="44.04368479630263"/>
+        <move id="lleg1" angle="-15.60591283268537"/>
+        <move id="rleg1" angle="-24.897449510520424"/>
+        <move id="lleg2" angle="19.382916138895368"/>
+        <move id="rleg2" angle="-33.41859397040693"/>
+        <move id="lleg3" angle="-12.570271324864294"/>
+        <move id="rleg3" angle="40.71061890442709"/>
+        <move id="lleg4" angle="-22.583880967028463"/>
+        <move id="rleg4" angle="-32.694938210467875"/>
+        <move id="lleg5" angle="73.71847416707578"/>
+        <move id="rleg5" angle="14.698130449969554"/>
+        <move id="lleg6" angle="6.031665975938893"/>
+        <move id="rleg6" angle="11.525313498626005"/>
+        <move id="larm1" angle="-35.508473997501774"/>
+        <move id="rarm1" angle="-102.54662756694256"/>
+        <move id="larm2" angle="52.300921406731696"/>
+        <move id="rarm2" angle="-49.97300442121465"/>
+        <move id="larm3" angle="-102.39239166033343"/>
+        <move id="rarm3" angle="72.53279283260966"/>
+        <move id="larm4" angle="-78.82811668950468"/>
+        <move id="rarm4" angle="44.36765032189803"/>
     </slot>
 </behavior>

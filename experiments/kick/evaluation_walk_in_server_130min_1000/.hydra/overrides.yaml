@@ -1,0 +1,7 @@
+- mode=evaluate
+- task=kick
+- behaviour.file=experiments/kick/run_walk_simspark/result.xml
+- sim=mujoco
+- evaluate.trials=1000
+- task.ball_noise=0.01
+- evaluate.workers=1

@@ -1,0 +1,2 @@
+- resume=experiments/kick/run_walk_simspark
+- optimiser.max_wall_time=7800

@@ -1,0 +1,9 @@
+- mode=evaluate
+- task=kick
+- behaviour.file=experiments/kick/run_walk_simspark/result.xml
+- sim=simspark
+- evaluate.trials=25
+- evaluate.noise_joint=0
+- evaluate.noise_command=0
+- task.ball_noise=0.01
+- evaluate.workers=1
