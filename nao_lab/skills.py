@@ -26,12 +26,12 @@ from nao_lab.optimisers.evaluator import EvalJob, WorldSpec
 from nao_lab.optimisers.watch import EpisodeFilm, RunWatcher
 from nao_lab.recorders.rerun import RerunSettings, close_stream, open_stream, send_blueprint
 from nao_lab.records import write_json
-from nao_lab.stats import finite_mean
 from nao_lab.played import played_world
 from nao_lab.worlds import build_parts, evaluator_workers, make_evaluator, play_trials, world_spec, worker_count
 from nao_lab.replay import check_own_run, command_line, recorded_settings, restore_run_config
 from nao_lab.sim.poses import named_joint_angles
 from nao_lab.sim.simulator import NOISE_KEYS
+from nao_lab.stats import finite_mean
 
 log = logging.getLogger("nao_lab")
 def make_encoding(b, robot, task, init, sim=None) -> SlotEncoding | GaitEncoding:

@@ -14,10 +14,10 @@ from nao_lab.behaviours.neural import ActionMode
 from nao_lab.config import settings
 from nao_lab.errors import NaoLabError
 from nao_lab.optimisers.cma_es import summarise_trials
-from nao_lab.stats import finite_mean
 from nao_lab.optimisers.imitation import load_teachers, references
 from nao_lab.optimisers.ppo import PpoRun, PpoSettings
 from nao_lab.records import write_json
+from nao_lab.stats import finite_mean
 from nao_lab.replay import check_own_run, command_line, restore_run_config
 from nao_lab.worlds import build_parts, make_evaluator, play_trials, world_spec, worker_count
 

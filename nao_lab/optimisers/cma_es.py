@@ -39,11 +39,11 @@ from nao_lab.optimisers import checkpoints
 from nao_lab.optimisers.encoding import SlotEncoding
 from nao_lab.optimisers.evaluator import Bar, EvalJob, Evaluator
 from nao_lab.plain_files import read_json
-from nao_lab.stats import finite_mean
 from nao_lab.plots import plot_fitness
 from nao_lab.records import write_json
 from nao_lab.robot.model import RobotModel
 from nao_lab.settings import CONF, coerce_fields, defaults_from, within
+from nao_lab.stats import finite_mean
 from nao_lab import tasks
 from nao_lab.tasks.getup import GetUpSettings
 
